@@ -1,0 +1,67 @@
+# Every third-party dependency is found here, once. Targets link only what they use.
+include_guard(GLOBAL)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(TBB REQUIRED)
+
+# Solvers
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(NLopt REQUIRED)
+if(NOT TARGET NLopt::nlopt)
+  add_library(NLopt::nlopt INTERFACE IMPORTED)
+  set_target_properties(NLopt::nlopt PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${NLOPT_INCLUDE_DIRS}" INTERFACE_LINK_LIBRARIES "${NLOPT_LIBRARIES}")
+endif()
+find_package(CHOLMOD REQUIRED)   # cmake/FindCHOLMOD.cmake
+find_package(LEMON REQUIRED NAMES lemon)
+if(NOT TARGET omtscan_lemon)
+  add_library(omtscan_lemon INTERFACE)
+  target_include_directories(omtscan_lemon SYSTEM INTERFACE ${LEMON_INCLUDE_DIRS})
+  target_link_libraries(omtscan_lemon INTERFACE lemon)
+  add_library(LEMON::lemon ALIAS omtscan_lemon)
+endif()
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)
+
+# Mapping and sensing
+find_package(octomap REQUIRED)
+if(NOT TARGET omtscan_octomap)
+  add_library(omtscan_octomap INTERFACE)
+  target_include_directories(omtscan_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(omtscan_octomap INTERFACE ${OCTOMAP_LIBRARIES})
+  add_library(octomap::octomap ALIAS omtscan_octomap)
+endif()
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(sdformat12 REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Tests and benchmarks
+if(OMTSCAN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(OMTSCAN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# ROS 1 (roscpp from Debian, no catkin)
+set(OMTSCAN_HAVE_ROS OFF)
+if(NOT OMTSCAN_WITH_ROS STREQUAL "OFF")
+  set(_ros_req "")
+  if(OMTSCAN_WITH_ROS STREQUAL "ON")
+    set(_ros_req REQUIRED)
+  endif()
+  pkg_check_modules(ROS ${_ros_req} IMPORTED_TARGET roscpp tf2_ros geometry_msgs nav_msgs
+                    sensor_msgs visualization_msgs std_msgs std_srvs)
+  if(ROS_FOUND)
+    set(OMTSCAN_HAVE_ROS ON)
+  endif()
+endif()
+message(STATUS "omtscan: ROS 1 adapter ${OMTSCAN_HAVE_ROS}")

@@ -1,0 +1,4 @@
+omtscan_library(experiments
+  SOURCES
+    atomic_file.cpp
+  PUBLIC_DEPS omtscan::scanner omtscan::robots_sim)

@@ -1,0 +1,164 @@
+#include "formulations/grid/geodesic.hpp"
+
+#include <cmath>
+#include <memory>
+#include <queue>
+
+namespace omtscan {
+
+namespace {
+
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+bool open(const TraversableGrid& g, Cell c) { return g.in_bounds(c) && g[c] != 0; }
+
+// A diagonal step needs both orthogonal neighbours open so that paths never clip a corner.
+bool step_allowed(const TraversableGrid& g, Cell c, int k) {
+  if (k < 4) return true;
+  return open(g, {c.ix + kDx[k], c.iy}) && open(g, {c.ix, c.iy + kDy[k]});
+}
+
+}  // namespace
+
+GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> sources) {
+  const GridGeometry& geo = free.geometry();
+  GeodesicField f{Grid2D<double>(geo, kUnreachable), Grid2D<std::int32_t>(geo, -1)};
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    const Cell c = sources[s];
+    if (!open(free, c)) continue;
+    const std::size_t i = geo.index(c);
+    if (f.distance[i] == 0.0) continue;  // duplicate source: first one wins
+    f.distance[i] = 0.0;
+    f.source[i] = static_cast<std::int32_t>(s);
+    queue.emplace(0.0, i);
+  }
+  const double h = geo.resolution;
+  const double step[8] = {h, h, h, h, h * std::sqrt(2.0), h * std::sqrt(2.0), h * std::sqrt(2.0), h * std::sqrt(2.0)};
+  while (!queue.empty()) {
+    auto [d, i] = queue.top();
+    queue.pop();
+    if (d > f.distance[i]) continue;
+    const Cell c = geo.cell_of_index(i);
+    for (int k = 0; k < 8; ++k) {
+      const Cell n{c.ix + kDx[k], c.iy + kDy[k]};
+      if (!open(free, n) || !step_allowed(free, c, k)) continue;
+      const std::size_t j = geo.index(n);
+      const double nd = d + step[k];
+      if (nd < f.distance[j]) {
+        f.distance[j] = nd;
+        f.source[j] = f.source[i];
+        queue.emplace(nd, j);
+      }
+    }
+  }
+  return f;
+}
+
+std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>& distance, Cell from) {
+  std::vector<Cell> path;
+  if (!distance.in_bounds(from) || !std::isfinite(distance[from])) return path;
+  const double h = distance.resolution();
+  Cell c = from;
+  path.push_back(c);
+  while (distance[c] > 0.0) {
+    // The predecessor minimises distance[n] + step(c, n) over the moves Dijkstra allows.
+    Cell best = c;
+    double best_through = kUnreachable;
+    for (int k = 0; k < 8; ++k) {
+      const Cell n{c.ix + kDx[k], c.iy + kDy[k]};
+      if (!open(free, n) || !step_allowed(free, c, k) || !(distance[n] < distance[c])) continue;
+      const double through = distance[n] + (k < 4 ? h : h * std::sqrt(2.0));
+      if (through < best_through) {
+        best_through = through;
+        best = n;
+      }
+    }
+    if (best == c) break;  // cannot happen on a Dijkstra field; guards against a corrupt one
+    c = best;
+    path.push_back(c);
+  }
+  return path;
+}
+
+std::optional<Cell> nearest_free_cell(const TraversableGrid& free, Point2 p, double max_radius_m) {
+  const GridGeometry& geo = free.geometry();
+  const Cell c0 = geo.world_to_cell(p);
+  if (open(free, c0)) return c0;
+  const int r = static_cast<int>(std::ceil(max_radius_m / geo.resolution));
+  std::optional<Cell> best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell c{c0.ix + dx, c0.iy + dy};
+      if (!open(free, c)) continue;
+      const double d2 = squared_distance(geo.cell_center(c), p);
+      if (d2 < best_d2 && d2 <= max_radius_m * max_radius_m + 1e-12) {
+        best_d2 = d2;
+        best = c;
+      }
+    }
+  }
+  return best;
+}
+
+GeodesicOracle::GeodesicOracle(TraversableGrid free, double snap_radius_m)
+    : free_(std::move(free)), snap_radius_m_(snap_radius_m), unreachable_(free_.geometry(), kUnreachable) {}
+
+const Grid2D<double>* GeodesicOracle::field_for(Cell c) const {
+  const std::size_t key = free_.geometry().index(c);
+  std::lock_guard lock(mutex_);
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second.get();
+  const Cell sources[1] = {c};
+  auto field = std::make_unique<Grid2D<double>>(geodesic_field(free_, sources).distance);
+  const Grid2D<double>* ptr = field.get();
+  cache_.emplace(key, std::move(field));
+  return ptr;
+}
+
+double GeodesicOracle::distance(Point2 a, Point2 b) const {
+  const auto ca = snap(a);
+  const auto cb = snap(b);
+  if (!ca || !cb) return kUnreachable;
+  return (*field_for(*ca))[*cb];
+}
+
+std::vector<double> GeodesicOracle::matrix(std::span<const Point2> points) const {
+  const std::size_t n = points.size();
+  std::vector<double> m(n * n, kUnreachable);
+  std::vector<std::optional<Cell>> cells(n);
+  for (std::size_t i = 0; i < n; ++i) cells[i] = snap(points[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    m[i * n + i] = cells[i] ? 0.0 : kUnreachable;
+    if (!cells[i]) continue;
+    const Grid2D<double>& f = *field_for(*cells[i]);
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!cells[j]) continue;
+      m[i * n + j] = m[j * n + i] = f[*cells[j]];
+    }
+  }
+  return m;
+}
+
+std::vector<Point2> GeodesicOracle::path(Point2 a, Point2 b) const {
+  const auto ca = snap(a);
+  const auto cb = snap(b);
+  if (!ca || !cb) return {};
+  // Descending b's field from a walks from a to b.
+  const std::vector<Cell> cells = descend_path(free_, *field_for(*cb), *ca);
+  std::vector<Point2> out;
+  out.reserve(cells.size());
+  for (const Cell& c : cells) out.push_back(free_.geometry().cell_center(c));
+  return out;
+}
+
+const Grid2D<double>& GeodesicOracle::field_from(Point2 a) const {
+  const auto ca = snap(a);
+  if (!ca) return unreachable_;
+  return *field_for(*ca);
+}
+
+}  // namespace omtscan

@@ -1,0 +1,2 @@
+list(APPEND OMTSCAN_SOLVERS_SOURCES
+  assignment/register_assigners.cpp)

@@ -1,0 +1,2 @@
+list(APPEND OMTSCAN_SOLVERS_SOURCES
+  smoothing/register_smoothers.cpp)

@@ -1,0 +1,27 @@
+# GoogleTest suites. Labels: unit (fast, no services), integration (whole pipelines, installs),
+# ros (needs roscore), slurm (needs the Slurm daemons), fuzz (bounded libFuzzer runs).
+include(GoogleTest)
+
+# omtscan_test(<name> SOURCES ... [DEPS ...] [LABELS ...])
+function(omtscan_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_features(${name} PRIVATE cxx_std_20)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock
+                        omtscan_warnings omtscan_sanitize)
+  target_compile_definitions(${name} PRIVATE OMTSCAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${ARG_LABELS}"
+               ENVIRONMENT "OMTSCAN_SHARED_DATA=${OMTSCAN_SHARED_DATA}"
+               SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(formulations)
+add_subdirectory(consumer)

@@ -1,0 +1,5 @@
+omtscan_test(test_grid_fields
+  SOURCES
+    test_distance_field.cpp
+    test_geodesic.cpp
+  DEPS omtscan::formulations)

@@ -1,0 +1,2 @@
+robots:
+  count: [1, 2

@@ -1,0 +1,1 @@
+robots: {count: 1, name: "x y"}

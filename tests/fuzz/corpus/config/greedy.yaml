@@ -1,0 +1,3 @@
+assignment:
+  backend: greedy
+  targets: 2
