@@ -1,4 +1,6 @@
 omtscan_library(experiments
   SOURCES
     atomic_file.cpp
-  PUBLIC_DEPS omtscan::scanner omtscan::robots_sim)
+    topview.cpp
+  PUBLIC_DEPS omtscan::scanner omtscan::robots_sim
+  PRIVATE_DEPS PkgConfig::CAIRO)

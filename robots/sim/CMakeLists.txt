@@ -1,4 +1,4 @@
 omtscan_library(robots_sim
   SOURCES
-    camera_model.cpp
+    sim_defaults.cpp
   PUBLIC_DEPS omtscan::scanner)

@@ -1,4 +1,4 @@
-#include "robots/sim/camera_model.hpp"
+#include "scanner/camera_model.hpp"
 
 #include <cmath>
 

@@ -1,0 +1,1 @@
+#include "robots/sim/sim_defaults.hpp"
