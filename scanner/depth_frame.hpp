@@ -8,13 +8,10 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/vec3.hpp"
 #include "scanner/camera_model.hpp"
 
 namespace omtscan {
-
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
-};
 
 struct DepthFrame {
   int robot = -1;
