@@ -24,6 +24,12 @@ if(OMTSCAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${OMTSCAN_CCACHE}")
 endif()
 
+if(OMTSCAN_FUZZ)
+  # Instrument every library for coverage so libFuzzer sees into the code it drives.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(OmtscanHelpers)
 include(OmtscanDependencies)

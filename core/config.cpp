@@ -130,6 +130,14 @@ SourceLocation loc_of(const std::string& file, const YAML::Node& n) {
   return {file, m.line + 1, m.column + 1};
 }
 
+std::string describe(const YAML::Node& n);
+
+// Keys must be plain names; YAML allows complex keys ("? [a, b]"), configs do not.
+std::string key_name(const YAML::Node& key, const std::string& file) {
+  if (!key.IsScalar()) throw ConfigError(loc_of(file, key), "", "a key must be a name, got " + describe(key));
+  return key.Scalar();
+}
+
 std::string describe(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list";
@@ -227,7 +235,7 @@ RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs:
   sources.push_back(name);
   RawConfig mine;
   for (auto it = root.begin(); it != root.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    const std::string key = key_name(it->first, name);
     const SourceLocation key_loc = loc_of(name, it->first);
     if (key == "base") continue;
     if (key == "description") {
@@ -241,7 +249,7 @@ RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs:
     RawSection sec;
     sec.loc = key_loc;
     for (auto kv = it->second.begin(); kv != it->second.end(); ++kv) {
-      const std::string k = kv->first.as<std::string>();
+      const std::string k = key_name(kv->first, name);
       RawValue v{kv->second, loc_of(name, kv->first), loc_of(name, kv->second)};
       if (v.value_loc.line == 0) v.value_loc = v.key_loc;
       if (k == "backend") sec.backend = std::move(v);
@@ -284,6 +292,30 @@ RawConfig parse_overrides(const std::vector<std::string>& overrides) {
   return raw;
 }
 
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::size_t extra = 0;
+    if (c < 0x80) extra = 0;
+    else if (c >= 0xC2 && c <= 0xDF) extra = 1;
+    else if (c >= 0xE0 && c <= 0xEF) extra = 2;
+    else if (c >= 0xF0 && c <= 0xF4) extra = 3;
+    else return false;
+    if (i + extra >= s.size() && extra > 0) return false;
+    for (std::size_t k = 1; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+    }
+    i += extra + 1;
+  }
+  return true;
+}
+
+// Text values must be UTF-8 so that the canonical YAML (and its hash) reads back identically.
+const std::string& checked_text(const YAML::Node& n, const RawValue& raw, const std::string& key) {
+  if (!valid_utf8(n.Scalar())) throw ConfigError(raw.value_loc, key, "text is not valid UTF-8");
+  return n.Scalar();
+}
+
 template <class T>
 std::optional<T> parse_number(const std::string& s) {
   T v{};
@@ -322,16 +354,16 @@ ParamValue convert(const RawValue& raw, const ParamSpec& spec, const std::string
     }
     case ParamType::kString: {
       if (!n.IsScalar()) throw bad("expected a string");
-      return n.Scalar();
+      return checked_text(n, raw, key);
     }
     case ParamType::kStringList: {
       std::vector<std::string> out;
       if (n.IsScalar()) {
-        out.push_back(n.Scalar());
+        out.push_back(checked_text(n, raw, key));
       } else if (n.IsSequence()) {
         for (const auto& e : n) {
           if (!e.IsScalar()) throw ConfigError(loc_of(raw.value_loc.file, e), key, "expected a list of names");
-          out.push_back(e.Scalar());
+          out.push_back(checked_text(e, raw, key));
         }
       } else if (!n.IsNull()) {
         throw bad("expected a list of names");

@@ -217,3 +217,37 @@ TEST(ConfigYaml, RoundTripsThroughText) {
 
 }  // namespace
 }  // namespace omtscan
+
+namespace omtscan {
+namespace {
+
+// Found by fuzz_config: complex keys ("? [x, y]") used to escape as a yaml-cpp exception.
+TEST(ConfigErrors, ComplexKeyIsAConfigError) {
+  const ConfigError e = load_error("robots:\n  ? [x, y]\n  : 1\n");
+  EXPECT_THAT(e.what(), HasSubstr("a key must be a name"));
+  EXPECT_EQ(e.where().line, 2);
+}
+
+}  // namespace
+}  // namespace omtscan
+
+namespace omtscan {
+namespace {
+
+// Found by fuzz_config: invalid UTF-8 did not survive the canonical YAML round trip.
+TEST(ConfigErrors, InvalidUtf8TextIsRejected) {
+  ConfigSchema s;
+  s.add_section("robots", "", {ParamSpec::text("name", "a", {}, "")});
+  try {
+    load_config_text("robots:\n  name: \"x\xda\xda\"\n", "u.yaml", s);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("not valid UTF-8"));
+    EXPECT_EQ(e.where().line, 2);
+  }
+  EXPECT_EQ(load_config_text("robots:\n  name: \"caf\xc3\xa9\"\n", "u.yaml", s).params("robots").get_string("name"),
+            "caf\xc3\xa9");
+}
+
+}  // namespace
+}  // namespace omtscan
