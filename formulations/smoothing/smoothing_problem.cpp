@@ -1,0 +1,126 @@
+#include "formulations/smoothing/smoothing_problem.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace omtscan {
+
+namespace {
+
+bool finite(Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+[[noreturn]] void broken(const std::string& field, const std::string& why) {
+  throw InvalidArgument("SmoothingProblem." + field + ": " + why);
+}
+
+void require_positive(double v, const char* field) {
+  if (!(std::isfinite(v) && v > 0.0)) broken(field, fmt::format("must be finite and > 0, got {}", v));
+}
+
+void require_non_negative(double v, const char* field) {
+  if (!(std::isfinite(v) && v >= 0.0)) broken(field, fmt::format("must be finite and >= 0, got {}", v));
+}
+
+}  // namespace
+
+void SmoothingProblem::validate() const {
+  if (polyline.empty()) broken("polyline", "is empty (needs at least the robot position)");
+  for (std::size_t i = 0; i < polyline.size(); ++i) {
+    if (!finite(polyline[i])) broken(fmt::format("polyline[{}]", i), "is not finite");
+  }
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const SmoothingTask& t = tasks[k];
+    if (t.sample >= polyline.size()) {
+      broken(fmt::format("tasks[{}].sample", k),
+             fmt::format("{} is beyond the last sample {}", t.sample, polyline.size() - 1));
+    }
+    if (k > 0 && t.sample < tasks[k - 1].sample) {
+      broken(fmt::format("tasks[{}].sample", k),
+             fmt::format("{} comes before the previous task's sample {}", t.sample, tasks[k - 1].sample));
+    }
+    if (!finite(t.anchor)) broken(fmt::format("tasks[{}].anchor", k), "is not finite");
+    if (!std::isfinite(t.theta)) broken(fmt::format("tasks[{}].theta", k), "is not finite");
+  }
+  if (!eta) broken("eta", "is missing");
+  if (eta->grid().width() == 0 || eta->grid().height() == 0) broken("eta", "has an empty grid");
+  require_non_negative(lambda, "lambda");
+  require_positive(eta_floor, "eta_floor");
+  require_non_negative(clearance, "clearance");
+  require_non_negative(clearance_margin, "clearance_margin");
+  require_positive(speed, "speed");
+  require_positive(max_yaw_rate, "max_yaw_rate");
+  if (!std::isfinite(start_yaw)) broken("start_yaw", "is not finite");
+}
+
+std::vector<Point2> resample_polyline(std::span<const Point2> line, double spacing) {
+  if (!(spacing > 0.0)) throw InvalidArgument("resample_polyline: spacing must be > 0");
+  std::vector<Point2> out;
+  if (line.empty()) return out;
+  std::vector<double> cum(line.size(), 0.0);
+  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + distance(line[i - 1], line[i]);
+  const double length = cum.back();
+  out.push_back(line.front());
+  if (!(length > 0.0)) return out;
+  const auto pieces = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(length / spacing)));
+  std::size_t seg = 1;
+  for (std::size_t j = 1; j < pieces; ++j) {
+    const double s = length * static_cast<double>(j) / static_cast<double>(pieces);
+    while (seg + 1 < line.size() && cum[seg] < s) ++seg;
+    const double len = cum[seg] - cum[seg - 1];
+    const double u = len > 0.0 ? std::clamp((s - cum[seg - 1]) / len, 0.0, 1.0) : 0.0;
+    out.push_back(line[seg - 1] + (line[seg] - line[seg - 1]) * u);
+  }
+  out.push_back(line.back());
+  return out;
+}
+
+SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pose2> views,
+                                         const GeodesicOracle& oracle,
+                                         std::shared_ptr<const DistanceField> eta,
+                                         const SmoothingSettings& settings) {
+  if (!eta) throw InvalidArgument("build_smoothing_problem: eta is missing");
+  if (!(settings.spacing > 0.0)) throw InvalidArgument("build_smoothing_problem: spacing must be > 0");
+  SmoothingProblem p;
+  p.lambda = settings.lambda;
+  p.eta_floor = settings.eta_floor;
+  p.clearance = settings.clearance;
+  p.clearance_margin = settings.clearance_margin.value_or(0.9 * eta->grid().resolution());
+  p.speed = settings.speed;
+  p.max_yaw_rate = settings.max_yaw_rate;
+  p.start_yaw = robot.theta;
+  p.eta = std::move(eta);
+  p.polyline.push_back(robot.position());
+  Point2 from = robot.position();
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    const Point2 to = views[k].position();
+    std::vector<Point2> leg = oracle.path(from, to);
+    if (leg.empty()) {
+      throw InvalidArgument(fmt::format(
+          "build_smoothing_problem: view {} at ({:.3f}, {:.3f}) is unreachable from ({:.3f}, {:.3f})", k,
+          to.x, to.y, from.x, from.y));
+    }
+    // The grid path joins cell centres; the exact start and view positions close it.
+    leg.insert(leg.begin(), from);
+    leg.push_back(to);
+    leg.erase(std::unique(leg.begin(), leg.end()), leg.end());
+    const std::vector<Point2> samples = resample_polyline(leg, settings.spacing);
+    p.polyline.insert(p.polyline.end(), samples.begin() + 1, samples.end());
+    p.tasks.push_back({p.polyline.size() - 1, to, views[k].theta});
+    from = to;
+  }
+  p.validate();
+  return p;
+}
+
+std::vector<double> clearance_bounds(const SmoothingProblem& problem) {
+  std::vector<double> b(problem.size());
+  const double want = problem.clearance + problem.clearance_margin;
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = std::min(want, problem.eta->value(problem.polyline[i]));
+  return b;
+}
+
+}  // namespace omtscan
