@@ -1,1 +1,4 @@
-list(APPEND OMTSCAN_FORMULATIONS_SOURCES)
+list(APPEND OMTSCAN_FORMULATIONS_SOURCES
+  routing/distance_matrix.cpp
+  routing/multi_routing_problem.cpp
+  routing/routing_problem.cpp)

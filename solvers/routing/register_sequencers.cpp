@@ -1,11 +1,15 @@
 // Every sequencer back-end is registered here, explicitly, in one place.
 #include "solvers/registries.hpp"
+#include "solvers/routing/christofides.hpp"
+#include "solvers/routing/nearest.hpp"
 
 namespace omtscan {
 
 const Registry<Sequencer>& sequencer_registry() {
   static const Registry<Sequencer> registry = [] {
     Registry<Sequencer> r("sequencer", "order of one robot's tasks (open path from the robot)");
+    r.add(christofides_backend_info(), [](const ParamSet& p) { return make_christofides_sequencer(p); });
+    r.add(nearest_backend_info(), [](const ParamSet& p) { return make_nearest_sequencer(p); });
     return r;
   }();
   return registry;
