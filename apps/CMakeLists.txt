@@ -2,6 +2,7 @@ omtscan_executable(omtscan
   SOURCES
     cmd_config.cpp
     cmd_list.cpp
+    cmd_tsp.cpp
     main.cpp
   DEPS omtscan::experiments CLI11::CLI11)
 target_include_directories(omtscan PRIVATE ${PROJECT_SOURCE_DIR})

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
 
   omtscan::app::add_list_command(app);
   omtscan::app::add_config_command(app);
+  omtscan::app::add_tsp_command(app);
 
   try {
     app.parse(argc, argv);

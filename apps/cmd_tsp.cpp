@@ -1,0 +1,125 @@
+// `omtscan tsp FILE.tsp`: solve a TSPLIB instance as a closed tour with a registered sequencer and
+// report n, length, time and the gap to the optimum when one is known (--optima FILE, a sibling
+// NAME.opt.tour, or an optima.txt next to the instance).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "experiments/atomic_file.hpp"
+#include "experiments/tsplib.hpp"
+#include "solvers/registries.hpp"
+#include "solvers/routing/sequencer.hpp"
+
+namespace omtscan::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TspOptions {
+  std::string file;
+  std::string solver = "christofides";
+  std::vector<std::string> polish;
+  std::string variant;
+  std::string tour_out;
+  std::string optima;
+};
+
+struct KnownOptimum {
+  double value = 0.0;
+  std::string source;
+};
+
+std::optional<KnownOptimum> lookup_optimum(const TspOptions& o, const TsplibInstance& inst, const std::string& name) {
+  const fs::path file(o.file);
+  if (!o.optima.empty()) {
+    const auto table = read_optima(o.optima);  // the user asked for this file: its faults are errors
+    if (auto it = table.find(name); it != table.end()) return KnownOptimum{it->second, o.optima};
+    log::warn("{} has no optimum for '{}'", o.optima, name);
+  }
+  for (const fs::path& tour : {file.parent_path() / (name + ".opt.tour"), fs::path(file).replace_extension(".opt.tour")}) {
+    if (!fs::exists(tour)) continue;
+    try {
+      const std::vector<int> t = read_tsplib_tour(tour, inst.dimension);
+      return KnownOptimum{tsplib_tour_length(inst, t), tour.string()};
+    } catch (const InputError& e) {
+      log::warn("ignoring optimal tour: {}", e.what());
+    }
+  }
+  const fs::path table_file = file.parent_path() / "optima.txt";
+  if (fs::exists(table_file)) {
+    try {
+      const auto table = read_optima(table_file);
+      if (auto it = table.find(name); it != table.end()) return KnownOptimum{it->second, table_file.string()};
+    } catch (const InputError& e) {
+      log::warn("ignoring optima table: {}", e.what());
+    }
+  }
+  return std::nullopt;
+}
+
+void run_tsp(const TspOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const TsplibInstance inst = read_tsplib(o.file);
+  const std::string name = inst.name.empty() ? fs::path(o.file).stem().string() : inst.name;
+  RoutingProblem problem;
+  problem.start = 0;
+  problem.end_rule = EndRule::kClosed;
+  problem.distances = inst.distance_matrix();
+  for (int i = 1; i < inst.dimension; ++i) problem.tasks.push_back(i);
+  const auto t1 = Clock::now();
+
+  ParamSet params;
+  if (!o.polish.empty()) params.set("polish", o.polish);
+  if (!o.variant.empty()) params.set("variant", o.variant);
+  const auto sequencer = sequencer_registry().create(o.solver, params);
+  const auto t2 = Clock::now();
+  RoutingResult result = sequencer->sequence(problem);
+  const auto t3 = Clock::now();
+  result.summary.time_s = std::chrono::duration<double>(t3 - t2).count();
+  if (!result.summary.usable()) throw Error("tsp: " + result.summary.brief());
+  const double read_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  const double solve_ms = result.summary.time_s * 1e3;
+
+  fmt::print("instance: {} ({}, {})\n", name, inst.weight_type_name, o.file);
+  fmt::print("n: {}\n", inst.dimension);
+  fmt::print("solver: {}{}\n", o.solver, o.polish.empty() ? "" : " + " + join_names(o.polish));
+  fmt::print("length: {}\n", result.length);
+  fmt::print("time: {:.1f} ms (read {:.1f} ms, solve {:.1f} ms)\n", read_ms + solve_ms, read_ms, solve_ms);
+  if (const auto opt = lookup_optimum(o, inst, name)) {
+    fmt::print("optimum: {} ({})\n", opt->value, opt->source);
+    fmt::print("gap: {:.2f}%\n", opt->value > 0 ? 100.0 * (result.length - opt->value) / opt->value : 0.0);
+  } else {
+    fmt::print("gap: unknown (no optimum found)\n");
+  }
+  log::info("{}", result.summary.brief());
+  if (!o.tour_out.empty()) {
+    write_file_atomic(o.tour_out, format_tsplib_tour(name, result.order,
+                                                     fmt::format("length {} by omtscan {}", result.length, o.solver)));
+    fmt::print("tour: {}\n", o.tour_out);
+  }
+}
+
+}  // namespace
+
+void add_tsp_command(CLI::App& app) {
+  auto opts = std::make_shared<TspOptions>();
+  auto* cmd = app.add_subcommand("tsp", "solve a TSPLIB instance (closed tour) and report length, time and gap");
+  cmd->add_option("file", opts->file, "TSPLIB .tsp file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--solver", opts->solver, "sequencer back-end (see `omtscan list`)")->capture_default_str();
+  cmd->add_option("--polish", opts->polish, "local search after construction: two_opt, or_opt")->delimiter(',');
+  cmd->add_option("--variant", opts->variant, "christofides open-path variant (paper, hoogeveen)");
+  cmd->add_option("--tour-out", opts->tour_out, "write the tour in TSPLIB .tour format");
+  cmd->add_option("--optima", opts->optima, "file of 'name optimum' lines");
+  cmd->callback([opts] { run_tsp(*opts); });
+}
+
+}  // namespace omtscan::app
