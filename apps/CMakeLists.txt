@@ -1,7 +1,9 @@
 omtscan_executable(omtscan
   SOURCES
     cmd_config.cpp
+    cmd_experiment.cpp
     cmd_list.cpp
+    cmd_scene.cpp
     cmd_tsp.cpp
     main.cpp
   DEPS omtscan::experiments CLI11::CLI11)

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   omtscan::app::add_list_command(app);
   omtscan::app::add_config_command(app);
   omtscan::app::add_tsp_command(app);
+  omtscan::app::add_scene_command(app);
+  omtscan::app::add_experiment_command(app);
 
   try {
     app.parse(argc, argv);

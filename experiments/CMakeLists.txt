@@ -1,7 +1,12 @@
 omtscan_library(experiments
   SOURCES
     atomic_file.cpp
+    run_spec.cpp
+    runner.cpp
+    slurm.cpp
+    subprocess.cpp
+    sweep.cpp
     topview.cpp
     tsplib.cpp
   PUBLIC_DEPS omtscan::scanner omtscan::robots_sim
-  PRIVATE_DEPS PkgConfig::CAIRO)
+  PRIVATE_DEPS PkgConfig::CAIRO nlohmann_json::nlohmann_json yaml-cpp)

@@ -1,0 +1,345 @@
+#include "experiments/runner.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "experiments/atomic_file.hpp"
+#include "experiments/subprocess.hpp"
+
+namespace omtscan {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string to_string(RunState s) {
+  switch (s) {
+    case RunState::kPending: return "pending";
+    case RunState::kOk: return "ok";
+    case RunState::kFailed: return "failed";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const int t = static_cast<int>(std::lround(s));
+  if (t >= 3600) return fmt::format("{}h{:02}m", t / 3600, (t / 60) % 60);
+  if (t >= 60) return fmt::format("{}m{:02}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+json spec_json(const RunSpec& s) {
+  return {{"method", s.method}, {"scene", s.scene}, {"robots", s.robots}, {"seed", s.seed},
+          {"overrides", s.overrides}, {"labels", s.labels}};
+}
+
+RunSpec spec_from_json(const json& j) {
+  RunSpec s;
+  s.method = j.at("method").get<std::string>();
+  s.scene = j.at("scene").get<std::string>();
+  s.robots = j.at("robots").get<int>();
+  s.seed = j.at("seed").get<std::uint64_t>();
+  s.overrides = j.at("overrides").get<std::vector<std::string>>();
+  s.labels = j.at("labels").get<std::map<std::string, std::string>>();
+  return s;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) throw InputError({p.string()}, "cannot open");
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw InputError({p.string()}, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+std::string tail_of(const fs::path& p, std::size_t max_chars) {
+  std::ifstream in(p);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string s = buf.str();
+  if (s.size() > max_chars) s = s.substr(s.size() - max_chars);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  const auto nl = s.rfind('\n');
+  return nl == std::string::npos ? s : s.substr(nl + 1);  // the last line says most
+}
+
+}  // namespace
+
+std::string SweepSummary::brief() const {
+  return fmt::format("{} runs: {} ok ({} skipped), {} failed, {}", total, ok, skipped, failed, format_duration(wall_s));
+}
+
+fs::path run_dir(const fs::path& out_dir, const std::string& key) { return out_dir / "runs" / key; }
+
+SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile, const fs::path& out_dir,
+                            const ConfigSchema& schema, const std::vector<fs::path>& search_paths) {
+  SweepManifest m;
+  m.sweep = sweep.name;
+  m.profile = profile;
+  m.timeout_s = sweep.profiles.at(profile).timeout_s;
+  std::set<std::string> seen;
+  for (RunSpec& spec : expand_sweep(sweep, profile)) {
+    const ResolvedConfig cfg = resolve_run_config(spec, schema, search_paths);  // errors surface before any run
+    RunRecord r;
+    r.key = run_key(cfg, spec.scene);
+    r.spec = std::move(spec);
+    if (!seen.insert(r.key).second) continue;  // two grid points that resolve alike run once
+    m.runs.push_back(std::move(r));
+  }
+  json j{{"sweep", m.sweep}, {"profile", m.profile}, {"timeout_s", m.timeout_s}, {"runs", json::array()}};
+  for (const auto& r : m.runs) j["runs"].push_back({{"key", r.key}, {"spec", spec_json(r.spec)}});
+  write_file_atomic(out_dir / "sweep.json", j.dump(2) + "\n");
+  return m;
+}
+
+SweepManifest read_manifest(const fs::path& out_dir) {
+  const fs::path p = out_dir / "sweep.json";
+  const json j = read_json(p);
+  SweepManifest m;
+  try {
+    m.sweep = j.at("sweep").get<std::string>();
+    m.profile = j.at("profile").get<std::string>();
+    m.timeout_s = j.at("timeout_s").get<double>();
+    for (const auto& r : j.at("runs")) {
+      RunRecord rec;
+      rec.key = r.at("key").get<std::string>();
+      rec.spec = spec_from_json(r.at("spec"));
+      m.runs.push_back(std::move(rec));
+    }
+  } catch (const json::exception& e) {
+    throw InputError({p.string()}, std::string("not a sweep manifest: ") + e.what());
+  }
+  return m;
+}
+
+RunState read_run_state(const fs::path& out_dir, const std::string& key, std::string* reason) {
+  const fs::path dir = run_dir(out_dir, key);
+  const bool has_result = fs::is_regular_file(dir / "run.json");
+  if (fs::is_regular_file(dir / "status.json")) {
+    try {
+      const json s = read_json(dir / "status.json");
+      const std::string state = s.value("status", "");
+      if (reason) *reason = s.value("reason", "");
+      if (state == "ok" && has_result) return RunState::kOk;
+      if (state == "failed") return RunState::kFailed;
+    } catch (const Error&) {
+    }
+  }
+  // run.json is written atomically and last by a completed scan: a runner killed between the scan's
+  // end and its own status write still counts the run as done.
+  return has_result ? RunState::kOk : RunState::kPending;
+}
+
+RunRecord execute_run(const RunRecord& run, const fs::path& out_dir, double timeout_s, const RunnerOptions& options) {
+  RunRecord r = run;
+  const fs::path dir = run_dir(out_dir, run.key);
+  std::error_code ec;
+  fs::remove_all(dir, ec);  // a previous attempt's partial output must not be mistaken for this one
+  fs::create_directories(dir);
+  std::vector<std::string> argv{options.scan_program.empty() ? self_executable().string() : options.scan_program.string()};
+  argv.insert(argv.end(), options.scan_subcommand.begin(), options.scan_subcommand.end());
+  const auto args = run.spec.scan_args(dir);
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.push_back("--quiet");
+  const auto t0 = Clock::now();
+  bool timed_out = false;
+  ExitStatus status;
+  try {
+    Subprocess child = Subprocess::spawn(argv, dir / "stdout.log", dir / "stderr.log");
+    while (true) {
+      if (auto s = child.poll()) {
+        status = *s;
+        break;
+      }
+      if (seconds_since(t0) > timeout_s) {
+        timed_out = true;
+        child.kill();
+        status = child.wait();
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (const Error& e) {
+    status = ExitStatus{true, 127, 0};
+    r.reason = e.what();
+  }
+  r.wall_s = seconds_since(t0);
+  if (timed_out) {
+    r.state = RunState::kFailed;
+    r.reason = fmt::format("timed out after {}", format_duration(timeout_s));
+  } else if (!status.ok()) {
+    r.state = RunState::kFailed;
+    const std::string last = tail_of(dir / "stderr.log", 2000);
+    if (r.reason.empty()) r.reason = status.describe() + (last.empty() ? "" : ": " + last);
+  } else if (!fs::is_regular_file(dir / "run.json")) {
+    r.state = RunState::kFailed;
+    r.reason = "exited 0 but wrote no run.json";
+  } else {
+    r.state = RunState::kOk;
+  }
+  const json s{{"key", r.key}, {"status", to_string(r.state)}, {"reason", r.reason}, {"wall_time_s", r.wall_s},
+               {"spec", spec_json(r.spec)}};
+  write_file_atomic(dir / "status.json", s.dump(2) + "\n");
+  return r;
+}
+
+SweepSummary run_local(SweepManifest& manifest, const fs::path& out_dir, const RunnerOptions& options) {
+  SweepSummary sum;
+  sum.total = static_cast<int>(manifest.runs.size());
+  const auto t0 = Clock::now();
+  std::deque<std::size_t> pending;
+  for (std::size_t i = 0; i < manifest.runs.size(); ++i) {
+    RunRecord& r = manifest.runs[i];
+    if (options.resume && read_run_state(out_dir, r.key) == RunState::kOk) {
+      r.state = RunState::kOk;
+      ++sum.ok;
+      ++sum.skipped;
+    } else {
+      pending.push_back(i);
+    }
+  }
+  const int jobs = std::max(1, options.jobs);
+  const bool tty = ::isatty(STDERR_FILENO);
+  int finished_here = 0;
+  auto report = [&](const RunRecord* just) {
+    if (!options.progress) return;
+    const int done = sum.ok + sum.failed;
+    const double elapsed = seconds_since(t0);
+    const int todo = sum.total - done;
+    const double eta = finished_here > 0 ? elapsed / finished_here * todo : NAN;
+    const int width = 30;
+    const int fill = sum.total ? done * width / sum.total : width;
+    const std::string bar = std::string(fill, '#') + std::string(width - fill, '.');
+    const std::string line = fmt::format("[{}] {}/{} done, {} failed, ETA {}", bar, done, sum.total, sum.failed,
+                                         todo == 0 ? "0s" : format_duration(eta));
+    if (tty) {
+      std::fprintf(stderr, "\r%s", line.c_str());
+      if (todo == 0) std::fprintf(stderr, "\n");
+    } else {
+      std::fprintf(stderr, "%s%s\n", line.c_str(),
+                   just ? fmt::format("  ({} {} {}: {})", just->spec.method, just->spec.scene, just->key,
+                                      just->state == RunState::kOk ? "ok" : just->reason).c_str() : "");
+    }
+    std::fflush(stderr);
+  };
+  report(nullptr);
+  // Each worker is a thread that waits on one child process; the children do the work.
+  std::vector<std::thread> workers;
+  std::mutex mutex;
+  for (int w = 0; w < jobs; ++w) {
+    workers.emplace_back([&] {
+      while (true) {
+        std::size_t i;
+        {
+          std::lock_guard lock(mutex);
+          if (pending.empty()) return;
+          i = pending.front();
+          pending.pop_front();
+        }
+        RunRecord r = execute_run(manifest.runs[i], out_dir, manifest.timeout_s, options);
+        std::lock_guard lock(mutex);
+        manifest.runs[i] = r;
+        (r.state == RunState::kOk ? sum.ok : sum.failed)++;
+        ++finished_here;
+        report(&manifest.runs[i]);
+      }
+    });
+  }
+  for (auto& t : workers) t.join();
+  sum.wall_s = seconds_since(t0);
+  return sum;
+}
+
+namespace {
+
+void flatten(const json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string k = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object()) {
+      flatten(*it, k, out);
+    } else if (it->is_string()) {
+      out[k] = it->get<std::string>();
+    } else if (it->is_number_float()) {
+      out[k] = fmt::format("{}", it->get<double>());
+    } else if (!it->is_array()) {
+      out[k] = it->dump();
+    }
+  }
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+fs::path collect_results(const fs::path& out_dir) {
+  const SweepManifest m = read_manifest(out_dir);
+  std::set<std::string> label_keys, metric_keys;
+  std::vector<std::map<std::string, std::string>> metrics(m.runs.size());
+  std::vector<RunState> states(m.runs.size());
+  std::vector<std::string> reasons(m.runs.size());
+  for (std::size_t i = 0; i < m.runs.size(); ++i) {
+    const RunRecord& r = m.runs[i];
+    for (const auto& [k, v] : r.spec.labels) label_keys.insert(k);
+    states[i] = read_run_state(out_dir, r.key, &reasons[i]);
+    if (states[i] == RunState::kOk) {
+      const json run = read_json(run_dir(out_dir, r.key) / "run.json");
+      if (run.contains("metrics")) flatten(run["metrics"], "", metrics[i]);
+      if (run.contains("scene") && run["scene"].is_object()) flatten(run["scene"], "scene", metrics[i]);
+      for (const auto& [k, v] : metrics[i]) metric_keys.insert(k);
+    }
+  }
+  std::string csv = "key,method,scene,robots,seed";
+  for (const auto& k : label_keys) csv += "," + csv_field(k);
+  csv += ",status,reason";
+  for (const auto& k : metric_keys) csv += "," + csv_field(k);
+  csv += "\n";
+  for (std::size_t i = 0; i < m.runs.size(); ++i) {
+    const RunRecord& r = m.runs[i];
+    csv += fmt::format("{},{},{},{},{}", r.key, csv_field(r.spec.method), csv_field(r.spec.scene), r.spec.robots,
+                       r.spec.seed);
+    for (const auto& k : label_keys) {
+      auto it = r.spec.labels.find(k);
+      csv += "," + csv_field(it == r.spec.labels.end() ? "" : it->second);
+    }
+    csv += "," + to_string(states[i]) + "," + csv_field(states[i] == RunState::kFailed ? reasons[i] : "");
+    for (const auto& k : metric_keys) {
+      auto it = metrics[i].find(k);
+      csv += "," + csv_field(it == metrics[i].end() ? "" : it->second);
+    }
+    csv += "\n";
+  }
+  const fs::path out = out_dir / "summary.csv";
+  write_file_atomic(out, csv);
+  return out;
+}
+
+}  // namespace omtscan
