@@ -39,7 +39,7 @@ std::string capture(const std::string& cmd, int* rc) {
 }  // namespace
 
 SlurmRun write_slurm_array(const SweepManifest& manifest, const SlurmOptions& slurm, const fs::path& out_dir,
-                           const fs::path& omtscan_program, bool resume) {
+                           const fs::path& omtscan_program, const fs::path& scan_program, bool resume) {
   const fs::path dir = fs::absolute(out_dir);
   std::string keys;
   int n = 0;
@@ -61,8 +61,9 @@ SlurmRun write_slurm_array(const SweepManifest& manifest, const SlurmOptions& sl
   if (!slurm.partition.empty()) s += fmt::format("#SBATCH --partition={}\n", slurm.partition);
   for (const auto& e : slurm.extra) s += "#SBATCH " + e + "\n";
   s += "set -eu\n";
-  s += fmt::format("exec {} experiment run-one {} --index \"$SLURM_ARRAY_TASK_ID\"\n",
-                   shell_quote(fs::absolute(omtscan_program).string()), shell_quote(dir.string()));
+  s += fmt::format("exec {} experiment run-one {} --index \"$SLURM_ARRAY_TASK_ID\"{}\n",
+                   shell_quote(fs::absolute(omtscan_program).string()), shell_quote(dir.string()),
+                   scan_program.empty() ? "" : " --scan-program " + shell_quote(fs::absolute(scan_program).string()));
   write_file_atomic(run.script, s);
   fs::permissions(run.script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
   return run;
@@ -82,8 +83,7 @@ std::string slurm_task_key(const fs::path& out_dir, int index) {
 SweepSummary run_slurm(SweepManifest& manifest, const SlurmOptions& slurm, const fs::path& out_dir,
                        const RunnerOptions& options, double poll_s) {
   const auto t0 = std::chrono::steady_clock::now();
-  const fs::path program = options.scan_program.empty() ? self_executable() : options.scan_program;
-  SlurmRun run = write_slurm_array(manifest, slurm, out_dir, program, options.resume);
+  SlurmRun run = write_slurm_array(manifest, slurm, out_dir, self_executable(), options.scan_program, options.resume);
   SweepSummary sum;
   sum.total = static_cast<int>(manifest.runs.size());
   std::ifstream pending(fs::absolute(out_dir) / "slurm" / "pending.txt");

@@ -16,9 +16,10 @@ struct SlurmRun {
 };
 
 /// Writes DIR/slurm/pending.txt (keys of the runs to do) and the sbatch script. No submission.
+/// Array tasks call `omtscan_program experiment run-one`; a non-empty scan_program is passed on.
 SlurmRun write_slurm_array(const SweepManifest& manifest, const SlurmOptions& slurm,
                            const std::filesystem::path& out_dir, const std::filesystem::path& omtscan_program,
-                           bool resume);
+                           const std::filesystem::path& scan_program, bool resume);
 
 /// Submits with sbatch, waits until squeue no longer lists the job, then reads the run states.
 /// Throws Error when sbatch fails. `poll_s` is the squeue interval.

@@ -1,0 +1,2 @@
+robots:
+  speed: 0.3
