@@ -1,0 +1,142 @@
+#include "robots/sim/depth_camera.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace omtscan::sim {
+namespace {
+
+constexpr int kTile = 4;  // 4 x 4 pixels = one 16-ray packet (two 8-ray, four 4-ray packets)
+
+// Rays reach a little past max_range so that the pixel shift of the noise model can still read
+// surfaces near the limit; the range limits are applied to the final depth.
+double cast_range(const DepthCameraOptions& o) { return o.max_range * 1.05 + 0.05; }
+
+DepthFrame frame_for(Pose2 pose, double height, const CameraModel& camera) {
+  DepthFrame f;
+  f.origin = {pose.x, pose.y, height};
+  f.yaw = pose.theta;
+  f.camera = camera;
+  return f;
+}
+
+struct Scratch {
+  std::vector<Ray> rays;
+  std::vector<RayHit> hits;
+};
+
+// Depth along the optical axis: ray directions have unit z_cam, so the hit distance is the depth.
+std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double far,
+                          RayQueryMode mode) {
+  thread_local Scratch s;
+  const int w = f.width(), h = f.height();
+  const int tiles_x = (w + kTile - 1) / kTile, tiles_y = (h + kTile - 1) / kTile;
+  const std::size_t n = static_cast<std::size_t>(tiles_x) * tiles_y * kTile * kTile;
+  s.rays.resize(n);
+  s.hits.resize(n);
+  std::size_t k = 0;
+  for (int ty = 0; ty < tiles_y; ++ty) {
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      for (int dy = 0; dy < kTile; ++dy) {
+        for (int dx = 0; dx < kTile; ++dx, ++k) {
+          const int u = tx * kTile + dx, v = ty * kTile + dy;
+          if (u < w && v < h) {
+            s.rays[k] = Ray{f.origin, f.ray(u, v), far};
+          } else {
+            s.rays[k] = Ray{f.origin, {1, 0, 0}, -1.0};  // padding lane, inactive
+          }
+        }
+      }
+    }
+  }
+  caster.cast(s.rays, s.hits, mode);
+  std::vector<float> depth(static_cast<std::size_t>(w) * h, std::numeric_limits<float>::infinity());
+  k = 0;
+  for (int ty = 0; ty < tiles_y; ++ty) {
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      for (int dy = 0; dy < kTile; ++dy) {
+        for (int dx = 0; dx < kTile; ++dx, ++k) {
+          const int u = tx * kTile + dx, v = ty * kTile + dy;
+          if (u < w && v < h && s.hits[k].hit()) {
+            depth[static_cast<std::size_t>(v) * w + u] = static_cast<float>(s.hits[k].distance);
+          }
+        }
+      }
+    }
+  }
+  return depth;
+}
+
+}  // namespace
+
+void DepthCameraOptions::validate() const {
+  camera.validate();
+  if (!std::isfinite(mount_height)) throw InvalidArgument("DepthCameraOptions.mount_height must be finite");
+  if (!(min_range >= 0.0) || !std::isfinite(min_range)) {
+    throw InvalidArgument("DepthCameraOptions.min_range must be finite and >= 0");
+  }
+  if (!(max_range > min_range) || !std::isfinite(max_range)) {
+    throw InvalidArgument("DepthCameraOptions.max_range must be finite and > min_range");
+  }
+  noise.validate();
+}
+
+DepthCamera::DepthCamera(std::shared_ptr<const RayCaster> caster, double floor_z,
+                         DepthCameraOptions options)
+    : caster_(std::move(caster)), floor_z_(floor_z), options_(options) {
+  if (!caster_) throw InvalidArgument("DepthCamera: no ray caster");
+  options_.validate();
+}
+
+DepthCamera::DepthCamera(const Scene& scene, DepthCameraOptions options)
+    : DepthCamera(std::make_shared<const RayCaster>(scene.mesh), scene.floor_z, options) {}
+
+std::vector<float> DepthCamera::clean_depth(Pose2 pose) const {
+  const DepthFrame f = frame_for(pose, camera_height(), options_.camera);
+  return render(*caster_, f, cast_range(options_), options_.query);
+}
+
+DepthCapture DepthCamera::capture(const CaptureRequest& req) const {
+  if (options_.noise.enabled && req.rng == nullptr) {
+    throw InvalidArgument("DepthCamera::capture: noise is enabled but the request has no rng");
+  }
+  DepthCapture out;
+  DepthFrame& f = out.frame;
+  f = frame_for(req.pose, camera_height(), options_.camera);
+  f.robot = req.robot;
+  f.stamp_s = req.stamp_s;
+  f.at_task_view = req.at_task_view;
+  f.depth = render(*caster_, f, cast_range(options_), options_.query);
+  if (options_.noise.enabled) {
+    f.depth = add_depth_noise(f.depth, options_.camera, options_.noise, *req.rng);
+  }
+  const float lo = static_cast<float>(options_.min_range);
+  const float hi = static_cast<float>(options_.max_range);
+  const int w = f.width(), h = f.height();
+  out.points.reserve(f.depth.size());
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      float& z = f.depth[static_cast<std::size_t>(v) * w + u];
+      if (!(z >= lo && z <= hi)) {  // also catches +inf (no hit) and NaN
+        z = 0.0f;
+        continue;
+      }
+      out.points.push_back(f.point(u, v));
+    }
+  }
+  return out;
+}
+
+std::vector<DepthCapture> DepthCamera::capture_all(std::span<const CaptureRequest> requests) const {
+  std::vector<DepthCapture> out(requests.size());
+  tbb::parallel_for(std::size_t{0}, requests.size(),
+                    [&](std::size_t i) { out[i] = capture(requests[i]); });
+  return out;
+}
+
+}  // namespace omtscan::sim
