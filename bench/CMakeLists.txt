@@ -10,3 +10,4 @@ function(omtscan_bench name)
 endfunction()
 
 omtscan_bench(bench_grid SOURCES bench_grid.cpp DEPS omtscan::formulations)
+omtscan_bench(bench_routing SOURCES bench_routing.cpp DEPS omtscan::experiments)
