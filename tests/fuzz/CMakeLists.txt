@@ -17,3 +17,4 @@ function(omtscan_fuzzer name)
 endfunction()
 
 omtscan_fuzzer(fuzz_config SOURCES fuzz_config.cpp DEPS omtscan::core)
+omtscan_fuzzer(fuzz_tsplib SOURCES fuzz_tsplib.cpp DEPS omtscan::experiments)
