@@ -1,5 +1,6 @@
 omtscan_executable(omtscan
   SOURCES
+    cmd_assign.cpp
     cmd_config.cpp
     cmd_experiment.cpp
     cmd_list.cpp

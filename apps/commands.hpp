@@ -9,6 +9,7 @@
 namespace omtscan::app {
 
 void add_list_command(CLI::App& app);
+void add_assign_command(CLI::App& app);
 void add_config_command(CLI::App& app);
 void add_tsp_command(CLI::App& app);
 void add_scene_command(CLI::App& app);

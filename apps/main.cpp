@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   });
 
   omtscan::app::add_list_command(app);
+  omtscan::app::add_assign_command(app);
   omtscan::app::add_config_command(app);
   omtscan::app::add_tsp_command(app);
   omtscan::app::add_scene_command(app);

@@ -1,5 +1,6 @@
 omtscan_library(experiments
   SOURCES
+    assignment_io.cpp
     atomic_file.cpp
     run_spec.cpp
     runner.cpp

@@ -24,6 +24,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(formulations)
+add_subdirectory(assignment)
 add_subdirectory(routing)
 add_subdirectory(sim)
 add_subdirectory(consumer)

@@ -1,1 +1,5 @@
-list(APPEND OMTSCAN_FORMULATIONS_SOURCES)
+list(APPEND OMTSCAN_FORMULATIONS_SOURCES
+  assignment/assignment.cpp
+  assignment/assignment_geodesics.cpp
+  assignment/assignment_problem.cpp
+  assignment/objective.cpp)
