@@ -37,14 +37,17 @@ struct KnownOptimum {
   std::string source;
 };
 
-std::optional<KnownOptimum> lookup_optimum(const TspOptions& o, const TsplibInstance& inst, const std::string& name) {
+std::optional<KnownOptimum> lookup_optimum(const TspOptions& o, const TsplibInstance& inst,
+                                           const std::string& name) {
   const fs::path file(o.file);
   if (!o.optima.empty()) {
-    const auto table = read_optima(o.optima);  // the user asked for this file: its faults are errors
+    const auto table =
+        read_optima(o.optima);  // the user asked for this file: its faults are errors
     if (auto it = table.find(name); it != table.end()) return KnownOptimum{it->second, o.optima};
     log::warn("{} has no optimum for '{}'", o.optima, name);
   }
-  for (const fs::path& tour : {file.parent_path() / (name + ".opt.tour"), fs::path(file).replace_extension(".opt.tour")}) {
+  for (const fs::path& tour :
+       {file.parent_path() / (name + ".opt.tour"), fs::path(file).replace_extension(".opt.tour")}) {
     if (!fs::exists(tour)) continue;
     try {
       const std::vector<int> t = read_tsplib_tour(tour, inst.dimension);
@@ -57,7 +60,8 @@ std::optional<KnownOptimum> lookup_optimum(const TspOptions& o, const TsplibInst
   if (fs::exists(table_file)) {
     try {
       const auto table = read_optima(table_file);
-      if (auto it = table.find(name); it != table.end()) return KnownOptimum{it->second, table_file.string()};
+      if (auto it = table.find(name); it != table.end())
+        return KnownOptimum{it->second, table_file.string()};
     } catch (const InputError& e) {
       log::warn("ignoring optima table: {}", e.what());
     }
@@ -93,17 +97,20 @@ void run_tsp(const TspOptions& o) {
   fmt::print("n: {}\n", inst.dimension);
   fmt::print("solver: {}{}\n", o.solver, o.polish.empty() ? "" : " + " + join_names(o.polish));
   fmt::print("length: {}\n", result.length);
-  fmt::print("time: {:.1f} ms (read {:.1f} ms, solve {:.1f} ms)\n", read_ms + solve_ms, read_ms, solve_ms);
+  fmt::print("time: {:.1f} ms (read {:.1f} ms, solve {:.1f} ms)\n", read_ms + solve_ms, read_ms,
+             solve_ms);
   if (const auto opt = lookup_optimum(o, inst, name)) {
     fmt::print("optimum: {} ({})\n", opt->value, opt->source);
-    fmt::print("gap: {:.2f}%\n", opt->value > 0 ? 100.0 * (result.length - opt->value) / opt->value : 0.0);
+    fmt::print("gap: {:.2f}%\n",
+               opt->value > 0 ? 100.0 * (result.length - opt->value) / opt->value : 0.0);
   } else {
     fmt::print("gap: unknown (no optimum found)\n");
   }
   log::info("{}", result.summary.brief());
   if (!o.tour_out.empty()) {
     write_file_atomic(o.tour_out, format_tsplib_tour(name, result.order,
-                                                     fmt::format("length {} by omtscan {}", result.length, o.solver)));
+                                                     fmt::format("length {} by omtscan {}",
+                                                                 result.length, o.solver)));
     fmt::print("tour: {}\n", o.tour_out);
   }
 }
@@ -112,10 +119,13 @@ void run_tsp(const TspOptions& o) {
 
 void add_tsp_command(CLI::App& app) {
   auto opts = std::make_shared<TspOptions>();
-  auto* cmd = app.add_subcommand("tsp", "solve a TSPLIB instance (closed tour) and report length, time and gap");
+  auto* cmd = app.add_subcommand(
+      "tsp", "solve a TSPLIB instance (closed tour) and report length, time and gap");
   cmd->add_option("file", opts->file, "TSPLIB .tsp file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--solver", opts->solver, "sequencer back-end (see `omtscan list`)")->capture_default_str();
-  cmd->add_option("--polish", opts->polish, "local search after construction: two_opt, or_opt")->delimiter(',');
+  cmd->add_option("--solver", opts->solver, "sequencer back-end (see `omtscan list`)")
+      ->capture_default_str();
+  cmd->add_option("--polish", opts->polish, "local search after construction: two_opt, or_opt")
+      ->delimiter(',');
   cmd->add_option("--variant", opts->variant, "christofides open-path variant (paper, hoogeveen)");
   cmd->add_option("--tour-out", opts->tour_out, "write the tour in TSPLIB .tour format");
   cmd->add_option("--optima", opts->optima, "file of 'name optimum' lines");

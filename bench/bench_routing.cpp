@@ -1,7 +1,8 @@
 // Routing benchmarks. First a table over every TSPLIB instance in ../shared/data/tsplib: gap to the
 // proven optimum and solve time for christofides, christofides + 2-opt + Or-opt, nearest and
 // nearest + polish, with the goals checked; then Google Benchmark timings of pr1002 end to end
-// (read + matrix + solve), a 60-task open path and genetic_mtsp / amtsp with 60 tasks and 10 robots.
+// (read + matrix + solve), a 60-task open path and genetic_mtsp / amtsp with 60 tasks and 10
+// robots.
 //
 // Goals: mean gap christofides <= 12%, with polish <= 5%; pr1002 end to end <= 1 s; 60-task open
 // path <= 2 ms; genetic_mtsp 60 tasks / 10 robots <= 200 ms at its defaults.
@@ -30,7 +31,8 @@ using namespace omtscan;
 using Clock = std::chrono::steady_clock;
 
 fs::path tsplib_dir() {
-  if (const char* env = std::getenv("OMTSCAN_SHARED_DATA"); env && *env) return fs::path(env) / "tsplib";
+  if (const char* env = std::getenv("OMTSCAN_SHARED_DATA"); env && *env)
+    return fs::path(env) / "tsplib";
   return fs::path(OMTSCAN_SHARED_DATA_DEFAULT) / "tsplib";
 }
 
@@ -78,7 +80,8 @@ double time_ms(const Sequencer& s, const RoutingProblem& p, RoutingResult& out) 
 void print_tsplib_table() {
   const fs::path dir = tsplib_dir();
   if (!fs::exists(dir / "optima.txt")) {
-    fmt::print("TSPLIB data not found at {} (set OMTSCAN_SHARED_DATA); table skipped\n", dir.string());
+    fmt::print("TSPLIB data not found at {} (set OMTSCAN_SHARED_DATA); table skipped\n",
+               dir.string());
     return;
   }
   const auto optima = read_optima(dir / "optima.txt");
@@ -91,7 +94,8 @@ void print_tsplib_table() {
   fmt::print("{:<10} {:>5}", "instance", "n");
   for (const auto& c : table_configs()) fmt::print(" | {:>15}", c.label);
   fmt::print("\n{:<10} {:>5}", "", "");
-  for (std::size_t k = 0; k < table_configs().size(); ++k) fmt::print(" | {:>6} {:>8}", "gap%", "ms");
+  for (std::size_t k = 0; k < table_configs().size(); ++k)
+    fmt::print(" | {:>6} {:>8}", "gap%", "ms");
   fmt::print("\n");
   std::vector<double> gap_sum(table_configs().size(), 0.0), ms_sum(table_configs().size(), 0.0);
   int count = 0;
@@ -115,11 +119,14 @@ void print_tsplib_table() {
   }
   if (count == 0) return;
   fmt::print("{:<10} {:>5}", "mean", count);
-  for (std::size_t k = 0; k < table_configs().size(); ++k) fmt::print(" | {:>6.2f} {:>8.2f}", gap_sum[k] / count, ms_sum[k] / count);
+  for (std::size_t k = 0; k < table_configs().size(); ++k)
+    fmt::print(" | {:>6.2f} {:>8.2f}", gap_sum[k] / count, ms_sum[k] / count);
   fmt::print("\n");
   const double chr = gap_sum[0] / count, pol = gap_sum[1] / count;
-  fmt::print("goal: mean gap christofides <= 12%: {:.2f}% {}\n", chr, chr <= 12.0 ? "MET" : "MISSED");
-  fmt::print("goal: mean gap christofides + polish <= 5%: {:.2f}% {}\n\n", pol, pol <= 5.0 ? "MET" : "MISSED");
+  fmt::print("goal: mean gap christofides <= 12%: {:.2f}% {}\n", chr,
+             chr <= 12.0 ? "MET" : "MISSED");
+  fmt::print("goal: mean gap christofides + polish <= 5%: {:.2f}% {}\n\n", pol,
+             pol <= 5.0 ? "MET" : "MISSED");
 }
 
 // A robot and `tasks` task views scattered over a 20 x 20 m floor (the planner's scale).
@@ -168,8 +175,10 @@ void BM_Pr1002EndToEnd(benchmark::State& state, std::vector<std::string> polish)
   }
   state.counters["gap_pct"] = 100.0 * (length - 259045.0) / 259045.0;
 }
-BENCHMARK_CAPTURE(BM_Pr1002EndToEnd, christofides, std::vector<std::string>{})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pr1002EndToEnd, christofides_2opt_oropt, std::vector<std::string>{"two_opt", "or_opt"})
+BENCHMARK_CAPTURE(BM_Pr1002EndToEnd, christofides, std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pr1002EndToEnd, christofides_2opt_oropt,
+                  std::vector<std::string>{"two_opt", "or_opt"})
     ->Unit(benchmark::kMillisecond);
 
 void BM_OpenPath60(benchmark::State& state, std::string variant, std::vector<std::string> polish) {
@@ -184,10 +193,12 @@ void BM_OpenPath60(benchmark::State& state, std::string variant, std::vector<std
   }
   state.counters["length_m"] = length;
 }
-BENCHMARK_CAPTURE(BM_OpenPath60, paper, std::string("paper"), std::vector<std::string>{})->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_OpenPath60, paper, std::string("paper"), std::vector<std::string>{})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_OpenPath60, hoogeveen, std::string("hoogeveen"), std::vector<std::string>{})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_OpenPath60, paper_2opt_oropt, std::string("paper"), std::vector<std::string>{"two_opt", "or_opt"})
+BENCHMARK_CAPTURE(BM_OpenPath60, paper_2opt_oropt, std::string("paper"),
+                  std::vector<std::string>{"two_opt", "or_opt"})
     ->Unit(benchmark::kMicrosecond);
 
 void BM_OpenPath60Nearest(benchmark::State& state) {
@@ -214,7 +225,8 @@ void BM_Dispatch60x10(benchmark::State& state, std::string backend) {
   state.counters["makespan_m"] = r.makespan;
   state.counters["iterations"] = r.summary.iterations;
 }
-BENCHMARK_CAPTURE(BM_Dispatch60x10, genetic_mtsp, std::string("genetic_mtsp"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Dispatch60x10, genetic_mtsp, std::string("genetic_mtsp"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Dispatch60x10, amtsp, std::string("amtsp"))->Unit(benchmark::kMillisecond);
 
 }  // namespace
@@ -227,7 +239,9 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  fmt::print("\ngoals: pr1002 end to end <= 1 s; 60-task open path <= 2 ms; genetic_mtsp 60 tasks / 10 robots "
-             "<= 200 ms (compare the rows above)\n");
+  fmt::print(
+      "\ngoals: pr1002 end to end <= 1 s; 60-task open path <= 2 ms; genetic_mtsp 60 tasks / 10 "
+      "robots "
+      "<= 200 ms (compare the rows above)\n");
   return 0;
 }

@@ -23,7 +23,7 @@ enum class TsplibWeightType { kEuc2d, kCeil2d, kMan2d, kMax2d, kAtt, kGeo, kExpl
 inline constexpr int kTsplibMaxDimension = 100000;
 
 struct TsplibInstance {
-  std::string source;            // file name used in messages
+  std::string source;  // file name used in messages
   std::string name;
   std::string comment;
   int dimension = 0;
@@ -48,14 +48,16 @@ TsplibInstance read_tsplib(const std::filesystem::path& file);
 
 /// Parses a .tour / .opt.tour file: the node order, 0-based. When expected_dimension > 0 the tour
 /// must be a permutation of that many nodes (and its DIMENSION, if present, must agree).
-std::vector<int> parse_tsplib_tour(std::string_view text, const std::string& source, int expected_dimension = 0);
+std::vector<int> parse_tsplib_tour(std::string_view text, const std::string& source,
+                                   int expected_dimension = 0);
 std::vector<int> read_tsplib_tour(const std::filesystem::path& file, int expected_dimension = 0);
 
 /// Closed tour length of a 0-based order.
 double tsplib_tour_length(const TsplibInstance& instance, std::span<const int> tour);
 
 /// A .tour file (TSPLIB format, 1-based, -1, EOF) for a 0-based closed order.
-std::string format_tsplib_tour(const std::string& name, std::span<const int> tour, const std::string& comment = {});
+std::string format_tsplib_tour(const std::string& name, std::span<const int> tour,
+                               const std::string& comment = {});
 
 /// `name value` lines (blank lines and # comments allowed), e.g. ../shared/data/tsplib/optima.txt.
 std::map<std::string, double> parse_optima(std::string_view text, const std::string& source);

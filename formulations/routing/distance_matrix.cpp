@@ -16,15 +16,17 @@ DistanceMatrix::DistanceMatrix(std::size_t n, std::vector<double> values) : n_(n
 }
 
 DistanceMatrix DistanceMatrix::euclidean(std::span<const Point2> points) {
-  return from_function(points.size(), [&](std::size_t i, std::size_t j) { return distance(points[i], points[j]); });
+  return from_function(
+      points.size(), [&](std::size_t i, std::size_t j) { return distance(points[i], points[j]); });
 }
 
-DistanceMatrix DistanceMatrix::geodesic(const GeodesicOracle& oracle, std::span<const Point2> points) {
+DistanceMatrix DistanceMatrix::geodesic(const GeodesicOracle& oracle,
+                                        std::span<const Point2> points) {
   return DistanceMatrix(points.size(), oracle.matrix(points));
 }
 
-DistanceMatrix DistanceMatrix::from_function(std::size_t n,
-                                             const std::function<double(std::size_t, std::size_t)>& d) {
+DistanceMatrix DistanceMatrix::from_function(
+    std::size_t n, const std::function<double(std::size_t, std::size_t)>& d) {
   std::vector<double> v(n * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) v[i * n + j] = v[j * n + i] = d(i, j);

@@ -25,7 +25,8 @@ class DistanceMatrix {
   /// Geodesic (grid shortest-path) distances between points; unreachable pairs are +inf.
   static DistanceMatrix geodesic(const GeodesicOracle& oracle, std::span<const Point2> points);
   /// d(i, j) for i < j from a function, mirrored; zero diagonal.
-  static DistanceMatrix from_function(std::size_t n, const std::function<double(std::size_t, std::size_t)>& d);
+  static DistanceMatrix from_function(std::size_t n,
+                                      const std::function<double(std::size_t, std::size_t)>& d);
 
   std::size_t size() const { return n_; }
   double operator()(std::size_t i, std::size_t j) const { return (*values_)[i * n_ + j]; }
@@ -36,7 +37,8 @@ class DistanceMatrix {
 
  private:
   std::size_t n_ = 0;
-  std::shared_ptr<const std::vector<double>> values_ = std::make_shared<const std::vector<double>>();
+  std::shared_ptr<const std::vector<double>> values_ =
+      std::make_shared<const std::vector<double>>();
 };
 
 }  // namespace omtscan

@@ -20,19 +20,24 @@ std::string MultiRoutingProblem::validate() const {
   std::unordered_map<int, std::string> owner;  // node -> field that uses it
   for (std::size_t r = 0; r < robot_starts.size(); ++r) {
     const int s = robot_starts[r];
-    if (s < 0 || s >= n) return fmt::format("robot_starts[{}]: node {} outside the {} x {} distance matrix", r, s, n, n);
+    if (s < 0 || s >= n)
+      return fmt::format("robot_starts[{}]: node {} outside the {} x {} distance matrix", r, s, n,
+                         n);
     const std::string me = fmt::format("robot_starts[{}]", r);
-    if (auto [it, fresh] = owner.emplace(s, me); !fresh) return fmt::format("{}: node {} is also {}", me, s, it->second);
+    if (auto [it, fresh] = owner.emplace(s, me); !fresh)
+      return fmt::format("{}: node {} is also {}", me, s, it->second);
   }
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const int t = tasks[k];
-    if (t < 0 || t >= n) return fmt::format("tasks[{}]: node {} outside the {} x {} distance matrix", k, t, n, n);
+    if (t < 0 || t >= n)
+      return fmt::format("tasks[{}]: node {} outside the {} x {} distance matrix", k, t, n, n);
     const std::string me = fmt::format("tasks[{}]", k);
-    if (auto [it, fresh] = owner.emplace(t, me); !fresh) return fmt::format("{}: node {} is also {}", me, t, it->second);
+    if (auto [it, fresh] = owner.emplace(t, me); !fresh)
+      return fmt::format("{}: node {} is also {}", me, t, it->second);
   }
   if (!task_positions.empty() && task_positions.size() != tasks.size()) {
-    return fmt::format("task_positions: {} positions for {} tasks (give none or one per task)", task_positions.size(),
-                       tasks.size());
+    return fmt::format("task_positions: {} positions for {} tasks (give none or one per task)",
+                       task_positions.size(), tasks.size());
   }
   for (std::size_t k = 0; k < task_positions.size(); ++k) {
     if (!std::isfinite(task_positions[k].x) || !std::isfinite(task_positions[k].y)) {
@@ -43,11 +48,13 @@ std::string MultiRoutingProblem::validate() const {
   nodes.insert(nodes.end(), tasks.begin(), tasks.end());
   for (std::size_t a = 0; a < nodes.size(); ++a) {
     const auto i = static_cast<std::size_t>(nodes[a]);
-    if (distances(i, i) != 0.0) return fmt::format("distances({0}, {0}): diagonal must be 0, got {1}", i, distances(i, i));
+    if (distances(i, i) != 0.0)
+      return fmt::format("distances({0}, {0}): diagonal must be 0, got {1}", i, distances(i, i));
     for (std::size_t b = a + 1; b < nodes.size(); ++b) {
       const auto j = static_cast<std::size_t>(nodes[b]);
       const double dij = distances(i, j), dji = distances(j, i);
-      if (!std::isfinite(dij) || dij < 0.0) return fmt::format("distances({}, {}): must be finite and >= 0, got {}", i, j, dij);
+      if (!std::isfinite(dij) || dij < 0.0)
+        return fmt::format("distances({}, {}): must be finite and >= 0, got {}", i, j, dij);
       if (std::abs(dij - dji) > 1e-9 * std::max(1.0, std::abs(dij))) {
         return fmt::format("distances: not symmetric at ({}, {}): {} vs {}", i, j, dij, dji);
       }

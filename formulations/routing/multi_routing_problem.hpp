@@ -33,8 +33,8 @@ struct MultiRoutingProblem {
   double route_length(std::span<const int> route) const;
   /// The objective value of a set of routes (one per robot).
   double cost(const std::vector<std::vector<int>>& routes) const;
-  /// Empty when `routes` has one route per robot, each starting at its robot, and every task appears
-  /// in exactly one route exactly once (and nothing else appears). Else what is wrong.
+  /// Empty when `routes` has one route per robot, each starting at its robot, and every task
+  /// appears in exactly one route exactly once (and nothing else appears). Else what is wrong.
   std::string check_routes(const std::vector<std::vector<int>>& routes) const;
 };
 

@@ -20,11 +20,11 @@ enum class EndRule {
 const EnumNames<EndRule>& end_rule_names();  // "free", "fixed", "closed"
 
 struct RoutingProblem {
-  int start = 0;               // node index of the robot (row of `distances`)
-  std::vector<int> tasks;      // node indices to visit, each once; none equal to start
+  int start = 0;           // node index of the robot (row of `distances`)
+  std::vector<int> tasks;  // node indices to visit, each once; none equal to start
   EndRule end_rule = EndRule::kFree;
-  int end = -1;                // kFixed only: the task node that must come last
-  DistanceMatrix distances;    // symmetric, finite, >= 0 over every node used
+  int end = -1;              // kFixed only: the task node that must come last
+  DistanceMatrix distances;  // symmetric, finite, >= 0 over every node used
 
   /// Empty when the problem is well formed, else which field is broken and why
   /// (e.g. "tasks[3]: node 7 appears twice").

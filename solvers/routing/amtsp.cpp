@@ -20,8 +20,10 @@ namespace {
 struct TaskMetric {
   const MultiRoutingProblem& p;
   double operator()(int a, int b) const {
-    if (!p.task_positions.empty()) return squared_distance(p.task_positions[a], p.task_positions[b]);
-    const double d = p.distances(static_cast<std::size_t>(p.tasks[a]), static_cast<std::size_t>(p.tasks[b]));
+    if (!p.task_positions.empty())
+      return squared_distance(p.task_positions[a], p.task_positions[b]);
+    const double d =
+        p.distances(static_cast<std::size_t>(p.tasks[a]), static_cast<std::size_t>(p.tasks[b]));
     return d * d;
   }
 };
@@ -55,7 +57,8 @@ std::vector<int> seed_centres(int n, int k, const TaskMetric& d2, Rng& rng) {
 }
 
 // Cluster label of each task, k clusters (k <= n), every cluster non-empty.
-std::vector<int> cluster(const MultiRoutingProblem& p, int k, int max_iter, Rng& rng, int& iterations) {
+std::vector<int> cluster(const MultiRoutingProblem& p, int k, int max_iter, Rng& rng,
+                         int& iterations) {
   const int n = static_cast<int>(p.tasks.size());
   const TaskMetric d2{p};
   const std::vector<int> seeds = seed_centres(n, k, d2, rng);
@@ -89,7 +92,8 @@ std::vector<int> cluster(const MultiRoutingProblem& p, int k, int max_iter, Rng&
       int far = -1;
       double far_d = -1.0;
       for (int i = 0; i < n; ++i) {
-        if (count[label[i]] > 1 && dist_to(i, label[i]) > far_d) far_d = dist_to(i, label[i]), far = i;
+        if (count[label[i]] > 1 && dist_to(i, label[i]) > far_d)
+          far_d = dist_to(i, label[i]), far = i;
       }
       if (far < 0) continue;
       --count[label[far]];
@@ -125,7 +129,8 @@ std::vector<int> cluster(const MultiRoutingProblem& p, int k, int max_iter, Rng&
 
 class Amtsp final : public Dispatcher {
  public:
-  explicit Amtsp(AmtspOptions o) : o_(std::move(o)), sequencer_(sequencer_registry().create(o_.sequencer)) {}
+  explicit Amtsp(AmtspOptions o)
+      : o_(std::move(o)), sequencer_(sequencer_registry().create(o_.sequencer)) {}
 
   DispatchResult dispatch(const MultiRoutingProblem& p) const override {
     DispatchResult result;
@@ -163,8 +168,8 @@ class Amtsp final : public Dispatcher {
           rp.distances = p.distances;
           RoutingResult rr = sequencer_->sequence(rp);
           if (!rr.summary.usable()) {
-            result.summary = SolveSummary::failure("amtsp", SolveStatus::kFailed,
-                                                   "cluster sequencer failed: " + rr.summary.brief());
+            result.summary = SolveSummary::failure(
+                "amtsp", SolveStatus::kFailed, "cluster sequencer failed: " + rr.summary.brief());
             return result;
           }
           cost[static_cast<std::size_t>(c) * robots + r] = rr.length;
@@ -176,7 +181,8 @@ class Amtsp final : public Dispatcher {
                                             : routing_detail::min_cost_assignment(k, robots, cost);
       std::vector<std::vector<int>> routes(static_cast<std::size_t>(robots));
       for (int r = 0; r < robots; ++r) routes[r] = {p.robot_starts[r]};
-      for (int c = 0; c < k; ++c) routes[robot_of[c]] = path[static_cast<std::size_t>(c) * robots + robot_of[c]];
+      for (int c = 0; c < k; ++c)
+        routes[robot_of[c]] = path[static_cast<std::size_t>(c) * robots + robot_of[c]];
       const double value = p.cost(routes);
       if (value < best_cost) {
         best_cost = value;
@@ -186,8 +192,8 @@ class Amtsp final : public Dispatcher {
     measure_routes(p, result);
     result.summary = SolveSummary::success(
         "amtsp", total_iterations,
-        fmt::format("K = {}, {} restarts, {} k-means iterations, clusters by {}", k, o_.restarts, total_iterations,
-                    o_.sequencer));
+        fmt::format("K = {}, {} restarts, {} k-means iterations, clusters by {}", k, o_.restarts,
+                    total_iterations, o_.sequencer));
     return result;
   }
 
@@ -200,13 +206,16 @@ class Amtsp final : public Dispatcher {
 
 BackendInfo amtsp_backend_info() {
   const AmtspOptions d;
-  return {"amtsp",
-          "AmTSP (Faigl et al. 2012): k-means with K = R, cluster path costs, Hungarian assignment",
-          {ParamSpec::integer("restarts", d.restarts, 1, 1000, "clusterings tried; the best is kept"),
-           ParamSpec::integer("kmeans_iterations", d.kmeans_iterations, 1, 100000, "cap per clustering"),
-           ParamSpec::text("sequencer", d.sequencer, {"christofides", "nearest"},
-                           "sequencer that prices and orders each cluster"),
-           ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt, "random seed")}};
+  return {
+      "amtsp",
+      "AmTSP (Faigl et al. 2012): k-means with K = R, cluster path costs, Hungarian assignment",
+      {ParamSpec::integer("restarts", d.restarts, 1, 1000, "clusterings tried; the best is kept"),
+       ParamSpec::integer("kmeans_iterations", d.kmeans_iterations, 1, 100000,
+                          "cap per clustering"),
+       ParamSpec::text("sequencer", d.sequencer, {"christofides", "nearest"},
+                       "sequencer that prices and orders each cluster"),
+       ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt,
+                          "random seed")}};
 }
 
 std::unique_ptr<Dispatcher> make_amtsp_dispatcher(const AmtspOptions& options) {

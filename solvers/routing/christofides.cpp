@@ -11,7 +11,8 @@ namespace omtscan {
 
 const EnumNames<ChristofidesVariant>& christofides_variant_names() {
   static const EnumNames<ChristofidesVariant> names(
-      "christofides variant", {{ChristofidesVariant::kPaper, "paper"}, {ChristofidesVariant::kHoogeveen, "hoogeveen"}});
+      "christofides variant",
+      {{ChristofidesVariant::kPaper, "paper"}, {ChristofidesVariant::kHoogeveen, "hoogeveen"}});
   return names;
 }
 
@@ -21,7 +22,8 @@ using routing_detail::LocalRoute;
 using Edge = std::pair<int, int>;
 
 // Prim's algorithm on the dense local matrix, O(m^2). With forced_end >= 0 the tree must contain
-// the edge 0-forced_end (it is taken first), which is how the paper's rule keeps end and start adjacent.
+// the edge 0-forced_end (it is taken first), which is how the paper's rule keeps end and start
+// adjacent.
 std::vector<Edge> minimum_spanning_tree(const LocalRoute& r, int forced_end) {
   const int m = r.size();
   std::vector<double> key(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());
@@ -58,17 +60,18 @@ std::vector<int> degrees(int m, const std::vector<Edge>& edges) {
   return deg;
 }
 
-// Minimum-weight perfect matching among `vertices` (local ids). With with_dummy, one extra vertex at
-// distance 0 from all of them except `no_dummy` joins the matching; the vertex it takes is returned
-// through dummy_mate and its edge is left out. Throws nothing: an impossible matching (never for a
-// complete graph) yields an empty list.
-std::vector<Edge> min_matching(const LocalRoute& r, const std::vector<int>& vertices, bool with_dummy,
-                               int no_dummy, int* dummy_mate) {
+// Minimum-weight perfect matching among `vertices` (local ids). With with_dummy, one extra vertex
+// at distance 0 from all of them except `no_dummy` joins the matching; the vertex it takes is
+// returned through dummy_mate and its edge is left out. Throws nothing: an impossible matching
+// (never for a complete graph) yields an empty list.
+std::vector<Edge> min_matching(const LocalRoute& r, const std::vector<int>& vertices,
+                               bool with_dummy, int no_dummy, int* dummy_mate) {
   const int k0 = static_cast<int>(vertices.size());
   const int k = k0 + (with_dummy ? 1 : 0);
   std::vector<double> w(static_cast<std::size_t>(k) * static_cast<std::size_t>(k), 0.0);
   for (int i = 0; i < k0; ++i) {
-    for (int j = 0; j < k0; ++j) w[static_cast<std::size_t>(i) * k + j] = r(vertices[i], vertices[j]);
+    for (int j = 0; j < k0; ++j)
+      w[static_cast<std::size_t>(i) * k + j] = r(vertices[i], vertices[j]);
   }
   if (with_dummy) {
     for (int i = 0; i < k0; ++i) {
@@ -144,17 +147,20 @@ std::vector<int> odd_vertices(const std::vector<int>& deg) {
 // Classic Christofides tour from 0, as an order starting at 0.
 std::vector<int> closed_tour(const LocalRoute& r) {
   std::vector<Edge> edges = minimum_spanning_tree(r, -1);
-  const std::vector<Edge> match = min_matching(r, odd_vertices(degrees(r.size(), edges)), false, -1, nullptr);
+  const std::vector<Edge> match =
+      min_matching(r, odd_vertices(degrees(r.size(), edges)), false, -1, nullptr);
   edges.insert(edges.end(), match.begin(), match.end());
   std::vector<int> walk = euler_walk(r.size(), edges, 0);
   return shortcut(r.size(), walk, -1);
 }
 
-// The paper's rule: tour whose tree contains end-start, read end -> start -> ..., end-start dropped.
+// The paper's rule: tour whose tree contains end-start, read end -> start -> ..., end-start
+// dropped.
 std::vector<int> paper_path(const LocalRoute& r, int end) {
   const int m = r.size();
   std::vector<Edge> edges = minimum_spanning_tree(r, end);
-  const std::vector<Edge> match = min_matching(r, odd_vertices(degrees(m, edges)), false, -1, nullptr);
+  const std::vector<Edge> match =
+      min_matching(r, odd_vertices(degrees(m, edges)), false, -1, nullptr);
   edges.insert(edges.end(), match.begin(), match.end());
   std::vector<int> circuit = euler_walk(m, edges, end);
   circuit.pop_back();  // cyclic now
@@ -179,7 +185,7 @@ std::vector<int> hoogeveen_path(const LocalRoute& r, int end) {
   const int m = r.size();
   std::vector<Edge> edges = minimum_spanning_tree(r, -1);
   std::vector<int> deg = degrees(m, edges);
-  deg[0] += 1;  // odd(T) xor {s}
+  deg[0] += 1;                 // odd(T) xor {s}
   if (end > 0) deg[end] += 1;  // ... xor {t}
   int dummy_mate = -1;
   const std::vector<Edge> match = min_matching(r, odd_vertices(deg), end < 0, 0, &dummy_mate);
@@ -210,10 +216,12 @@ class ChristofidesSequencer final : public routing_detail::SequencerBase {
       return closed_tour(r);
     }
     if (variant_ == ChristofidesVariant::kHoogeveen) {
-      note = r.end_rule == EndRule::kFixed ? "hoogeveen path, fixed end" : "hoogeveen path, free end";
+      note =
+          r.end_rule == EndRule::kFixed ? "hoogeveen path, fixed end" : "hoogeveen path, free end";
       return hoogeveen_path(r, r.end_rule == EndRule::kFixed ? r.end : -1);
     }
-    note = r.end_rule == EndRule::kFixed ? "paper rule, fixed end" : "paper rule, farthest task as end";
+    note = r.end_rule == EndRule::kFixed ? "paper rule, fixed end"
+                                         : "paper rule, farthest task as end";
     return paper_path(r, r.end_rule == EndRule::kFixed ? r.end : farthest_task(r));
   }
 
@@ -224,17 +232,21 @@ class ChristofidesSequencer final : public routing_detail::SequencerBase {
 }  // namespace
 
 BackendInfo christofides_backend_info() {
-  BackendInfo info{"christofides", "MST + blossom matching + Euler walk + shortcut (paper rule or Hoogeveen path)", {}};
-  info.params.push_back(ParamSpec::text("variant", "paper", christofides_variant_names().names(),
-                                        "open paths: paper = farthest task as end, tour, drop end-start; "
-                                        "hoogeveen = match odd(T) xor {s, t}, Euler path s -> t"));
+  BackendInfo info{"christofides",
+                   "MST + blossom matching + Euler walk + shortcut (paper rule or Hoogeveen path)",
+                   {}};
+  info.params.push_back(
+      ParamSpec::text("variant", "paper", christofides_variant_names().names(),
+                      "open paths: paper = farthest task as end, tour, drop end-start; "
+                      "hoogeveen = match odd(T) xor {s, t}, Euler path s -> t"));
   for (auto& p : polish_param_specs()) info.params.push_back(std::move(p));
   return info;
 }
 
 std::unique_ptr<Sequencer> make_christofides_sequencer(const ParamSet& params) {
-  const auto variant = params.has("variant") ? christofides_variant_names().parse(params.get_string("variant"))
-                                             : ChristofidesVariant::kPaper;
+  const auto variant = params.has("variant")
+                           ? christofides_variant_names().parse(params.get_string("variant"))
+                           : ChristofidesVariant::kPaper;
   return std::make_unique<ChristofidesSequencer>(variant, polish_options_from(params));
 }
 

@@ -1,9 +1,10 @@
-// `christofides`: minimum spanning tree + minimum-weight perfect matching of the odd-degree vertices
-// (LEMON's blossom algorithm, exact) + Euler walk + shortcutting.
+// `christofides`: minimum spanning tree + minimum-weight perfect matching of the odd-degree
+// vertices (LEMON's blossom algorithm, exact) + Euler walk + shortcutting.
 //
 // Closed tours: the classic algorithm (<= 1.5 x optimum on metric instances).
 // Open paths from the robot, two variants:
-//  - "paper" (the default, as in the paper): the end is the fixed end, or else the task farthest from
+//  - "paper" (the default, as in the paper): the end is the fixed end, or else the task farthest
+//  from
 //    the robot; the tree is forced to contain the edge end-start, the tour is built as usual with
 //    its Euler circuit read from the end through the start, and that edge is dropped.
 //  - "hoogeveen" (Hoogeveen 1991): match odd(T) xor {s, t} and walk an Euler path from s to t

@@ -9,7 +9,8 @@
 namespace omtscan {
 
 struct DispatchResult {
-  /// One open route per robot as node indices, its start first (just the start when it got nothing).
+  /// One open route per robot as node indices, its start first (just the start when it got
+  /// nothing).
   std::vector<std::vector<int>> routes;
   std::vector<double> lengths;  // per robot
   double total_length = 0.0;    // sum of lengths

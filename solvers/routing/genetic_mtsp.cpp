@@ -26,7 +26,9 @@ struct Individual {
 
 class GeneticMtsp final : public Dispatcher {
  public:
-  explicit GeneticMtsp(GeneticMtspOptions o) : o_(o) { o_.population = std::max(8, (o_.population + 7) / 8 * 8); }
+  explicit GeneticMtsp(GeneticMtspOptions o) : o_(o) {
+    o_.population = std::max(8, (o_.population + 7) / 8 * 8);
+  }
 
   DispatchResult dispatch(const MultiRoutingProblem& p) const override {
     DispatchResult result;
@@ -39,9 +41,12 @@ class GeneticMtsp final : public Dispatcher {
     // Local matrix: robots 0..R-1, then tasks R..R+n-1.
     const int m = robots + n;
     std::vector<double> d(static_cast<std::size_t>(m) * m);
-    auto node = [&](int i) { return static_cast<std::size_t>(i < robots ? p.robot_starts[i] : p.tasks[i - robots]); };
+    auto node = [&](int i) {
+      return static_cast<std::size_t>(i < robots ? p.robot_starts[i] : p.tasks[i - robots]);
+    };
     for (int i = 0; i < m; ++i) {
-      for (int j = 0; j < m; ++j) d[static_cast<std::size_t>(i) * m + j] = p.distances(node(i), node(j));
+      for (int j = 0; j < m; ++j)
+        d[static_cast<std::size_t>(i) * m + j] = p.distances(node(i), node(j));
     }
     auto dist = [&](int i, int j) { return d[static_cast<std::size_t>(i) * m + j]; };
     const bool min_max = p.objective == MultiObjective::kMinMax;
@@ -52,7 +57,8 @@ class GeneticMtsp final : public Dispatcher {
         const int hi = r == robots - 1 ? n : ind.breaks[r];
         if (lo >= hi) continue;
         double len = dist(r, robots + ind.perm[lo]);
-        for (int k = lo + 1; k < hi; ++k) len += dist(robots + ind.perm[k - 1], robots + ind.perm[k]);
+        for (int k = lo + 1; k < hi; ++k)
+          len += dist(robots + ind.perm[k - 1], robots + ind.perm[k]);
         f.secondary += len;
         f.primary = std::max(f.primary, len);
       }
@@ -113,7 +119,9 @@ class GeneticMtsp final : public Dispatcher {
           const int move = k % 4;  // 0 keep, 1 flip, 2 swap, 3 slide; k >= 4 also new breaks
           if (n > 1 && move == 1) std::reverse(child.perm.begin() + i, child.perm.begin() + j + 1);
           if (n > 1 && move == 2) std::swap(child.perm[i], child.perm[j]);
-          if (n > 1 && move == 3) std::rotate(child.perm.begin() + i, child.perm.begin() + i + 1, child.perm.begin() + j + 1);
+          if (n > 1 && move == 3)
+            std::rotate(child.perm.begin() + i, child.perm.begin() + i + 1,
+                        child.perm.begin() + j + 1);
           if (k >= 4) random_breaks(child.breaks);
         }
       }
@@ -129,10 +137,12 @@ class GeneticMtsp final : public Dispatcher {
       for (int k = lo; k < hi; ++k) route.push_back(p.tasks[best.perm[k]]);
     }
     measure_routes(p, result);
-    const std::string msg = fmt::format("{} generations of {}, best found in generation {}{}", generation, pop,
-                                        best_generation, stalled ? " (stalled)" : " (generation cap)");
-    result.summary = stalled ? SolveSummary::success("genetic_mtsp", generation, msg)
-                             : SolveSummary::failure("genetic_mtsp", SolveStatus::kApproximate, msg);
+    const std::string msg =
+        fmt::format("{} generations of {}, best found in generation {}{}", generation, pop,
+                    best_generation, stalled ? " (stalled)" : " (generation cap)");
+    result.summary = stalled
+                         ? SolveSummary::success("genetic_mtsp", generation, msg)
+                         : SolveSummary::failure("genetic_mtsp", SolveStatus::kApproximate, msg);
     result.summary.iterations = generation;
     return result;
   }
@@ -146,12 +156,15 @@ class GeneticMtsp final : public Dispatcher {
 BackendInfo genetic_mtsp_backend_info() {
   const GeneticMtspOptions d;
   return {"genetic_mtsp",
-          "genetic mTSP (permutation + breaks; groups of 8 with flip/swap/slide), open paths from each robot",
-          {ParamSpec::integer("population", d.population, 8, 100000, "population size (rounded up to a multiple of 8)"),
+          "genetic mTSP (permutation + breaks; groups of 8 with flip/swap/slide), open paths from "
+          "each robot",
+          {ParamSpec::integer("population", d.population, 8, 100000,
+                              "population size (rounded up to a multiple of 8)"),
            ParamSpec::integer("generations", d.generations, 1, 1e8, "cap on generations"),
            ParamSpec::integer("stall_generations", d.stall_generations, 1, 1e8,
                               "stop after this many generations without improvement"),
-           ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt, "random seed")}};
+           ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt,
+                              "random seed")}};
 }
 
 std::unique_ptr<Dispatcher> make_genetic_mtsp_dispatcher(const GeneticMtspOptions& options) {

@@ -1,9 +1,10 @@
 // `genetic_mtsp` (the mTSP baseline): a genetic algorithm in the style of Kirk's fixed-start open
 // mTSP GA. A chromosome is a permutation of the tasks plus R-1 break points; robot r takes the r-th
-// stretch as an open path from its own start. Each generation the population is shuffled into groups
-// of 8; the best of each group survives unchanged and seeds seven offspring: flip, swap and slide of
-// a random stretch, new breaks, and the three moves combined with new breaks. Min-sum by default,
-// min-max when the problem asks for it. Fixed seed; a generation cap and a stall limit end the run.
+// stretch as an open path from its own start. Each generation the population is shuffled into
+// groups of 8; the best of each group survives unchanged and seeds seven offspring: flip, swap and
+// slide of a random stretch, new breaks, and the three moves combined with new breaks. Min-sum by
+// default, min-max when the problem asks for it. Fixed seed; a generation cap and a stall limit end
+// the run.
 #pragma once
 
 #include <cstdint>

@@ -10,8 +10,10 @@ std::vector<int> min_cost_assignment(int rows, int cols, const std::vector<doubl
   if (rows == 0) return {};
   const double inf = std::numeric_limits<double>::infinity();
   // 1-based arrays as in the classic formulation; column 0 is a virtual start.
-  std::vector<double> u(static_cast<std::size_t>(rows) + 1, 0.0), v(static_cast<std::size_t>(cols) + 1, 0.0);
-  std::vector<int> p(static_cast<std::size_t>(cols) + 1, 0), way(static_cast<std::size_t>(cols) + 1, 0);
+  std::vector<double> u(static_cast<std::size_t>(rows) + 1, 0.0),
+      v(static_cast<std::size_t>(cols) + 1, 0.0);
+  std::vector<int> p(static_cast<std::size_t>(cols) + 1, 0),
+      way(static_cast<std::size_t>(cols) + 1, 0);
   auto a = [&](int i, int j) { return cost[static_cast<std::size_t>(i - 1) * cols + (j - 1)]; };
   for (int i = 1; i <= rows; ++i) {
     p[0] = i;

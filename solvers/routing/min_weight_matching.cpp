@@ -12,8 +12,11 @@ namespace omtscan::routing_detail {
 
 std::vector<int> min_weight_perfect_matching(int k, const std::vector<double>& weights) {
   if (k == 0) return {};
-  if (k % 2 != 0 || weights.size() != static_cast<std::size_t>(k) * static_cast<std::size_t>(k)) return {};
-  const auto w = [&](int i, int j) { return weights[static_cast<std::size_t>(i) * static_cast<std::size_t>(k) + j]; };
+  if (k % 2 != 0 || weights.size() != static_cast<std::size_t>(k) * static_cast<std::size_t>(k))
+    return {};
+  const auto w = [&](int i, int j) {
+    return weights[static_cast<std::size_t>(i) * static_cast<std::size_t>(k) + j];
+  };
   double max_w = 0.0;
   for (int i = 0; i < k; ++i) {
     for (int j = i + 1; j < k; ++j) {
@@ -36,7 +39,8 @@ std::vector<int> min_weight_perfect_matching(int k, const std::vector<double>& w
       gain[g.addEdge(nodes[i], nodes[j])] = c - w(i, j);
     }
   }
-  lemon::MaxWeightedPerfectMatching<lemon::SmartGraph, lemon::SmartGraph::EdgeMap<double>> matching(g, gain);
+  lemon::MaxWeightedPerfectMatching<lemon::SmartGraph, lemon::SmartGraph::EdgeMap<double>> matching(
+      g, gain);
   if (!matching.run()) return {};
   std::vector<int> mate(static_cast<std::size_t>(k), -1);
   for (int i = 0; i < k; ++i) {

@@ -11,7 +11,8 @@ class NearestSequencer final : public routing_detail::SequencerBase {
   using SequencerBase::SequencerBase;
 
  protected:
-  std::vector<int> construct(const routing_detail::LocalRoute& r, std::string& note) const override {
+  std::vector<int> construct(const routing_detail::LocalRoute& r,
+                             std::string& note) const override {
     const int m = r.size();
     std::vector<char> used(static_cast<std::size_t>(m), 0);
     std::vector<int> order{0};

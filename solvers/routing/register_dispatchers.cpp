@@ -8,7 +8,8 @@ namespace omtscan {
 const Registry<Dispatcher>& dispatcher_registry() {
   static const Registry<Dispatcher> registry = [] {
     Registry<Dispatcher> r("dispatcher", "joint assignment and routing for all robots");
-    r.add(genetic_mtsp_backend_info(), [](const ParamSet& p) { return make_genetic_mtsp_dispatcher(p); });
+    r.add(genetic_mtsp_backend_info(),
+          [](const ParamSet& p) { return make_genetic_mtsp_dispatcher(p); });
     r.add(amtsp_backend_info(), [](const ParamSet& p) { return make_amtsp_dispatcher(p); });
     return r;
   }();

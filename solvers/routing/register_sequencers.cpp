@@ -8,7 +8,8 @@ namespace omtscan {
 const Registry<Sequencer>& sequencer_registry() {
   static const Registry<Sequencer> registry = [] {
     Registry<Sequencer> r("sequencer", "order of one robot's tasks (open path from the robot)");
-    r.add(christofides_backend_info(), [](const ParamSet& p) { return make_christofides_sequencer(p); });
+    r.add(christofides_backend_info(),
+          [](const ParamSet& p) { return make_christofides_sequencer(p); });
     r.add(nearest_backend_info(), [](const ParamSet& p) { return make_nearest_sequencer(p); });
     return r;
   }();

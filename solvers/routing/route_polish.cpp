@@ -9,23 +9,27 @@
 namespace omtscan {
 
 const EnumNames<PolishMove>& polish_move_names() {
-  static const EnumNames<PolishMove> names("polish move",
-                                           {{PolishMove::kTwoOpt, "two_opt"}, {PolishMove::kOrOpt, "or_opt"}});
+  static const EnumNames<PolishMove> names(
+      "polish move", {{PolishMove::kTwoOpt, "two_opt"}, {PolishMove::kOrOpt, "or_opt"}});
   return names;
 }
 
 std::vector<ParamSpec> polish_param_specs() {
-  return {ParamSpec::text_list("polish", {}, polish_move_names().names(),
-                               "local search after construction, in this order, repeated until no gain"),
-          ParamSpec::integer("polish_neighbors", 10, 1, 1000, "candidate neighbours per node for the polish moves")};
+  return {ParamSpec::text_list(
+              "polish", {}, polish_move_names().names(),
+              "local search after construction, in this order, repeated until no gain"),
+          ParamSpec::integer("polish_neighbors", 10, 1, 1000,
+                             "candidate neighbours per node for the polish moves")};
 }
 
 PolishOptions polish_options_from(const ParamSet& params) {
   PolishOptions o;
   if (params.has("polish")) {
-    for (const auto& name : params.get_list("polish")) o.moves.push_back(polish_move_names().parse(name));
+    for (const auto& name : params.get_list("polish"))
+      o.moves.push_back(polish_move_names().parse(name));
   }
-  if (params.has("polish_neighbors")) o.neighbors = static_cast<int>(params.get_int("polish_neighbors"));
+  if (params.has("polish_neighbors"))
+    o.neighbors = static_cast<int>(params.get_int("polish_neighbors"));
   return o;
 }
 
@@ -59,7 +63,9 @@ class Cycle {
   double cost(int a, int b) const { return (a == dummy_ || b == dummy_) ? 0.0 : r_(a, b); }
   int next(int v) const { return tour_[pos_[v] + 1 == n_ ? 0 : pos_[v] + 1]; }
   int prev(int v) const { return tour_[pos_[v] == 0 ? n_ - 1 : pos_[v] - 1]; }
-  bool fixed(int a, int b) const { return (a == fixed_a_ && b == fixed_b_) || (a == fixed_b_ && b == fixed_a_); }
+  bool fixed(int a, int b) const {
+    return (a == fixed_a_ && b == fixed_b_) || (a == fixed_b_ && b == fixed_a_);
+  }
   const std::vector<int>& neighbors(int v) const { return neighbors_[v]; }
 
   // Replaces cycle edges {a,b}, {c,d} by {a,c}, {b,d}; b is a's successor or predecessor and d is
@@ -86,7 +92,8 @@ class Cycle {
   }
 
  private:
-  // Reverses tour positions i..j (cyclic, inclusive, going forward), or equivalently its complement.
+  // Reverses tour positions i..j (cyclic, inclusive, going forward), or equivalently its
+  // complement.
   void reverse(int i, int j) {
     int len = (j - i + n_) % n_ + 1;
     if (2 * len > n_) {
@@ -112,8 +119,11 @@ class Cycle {
       for (int w = 0; w < m_; ++w) {
         if (w != v) cand.push_back(w);
       }
-      auto closer = [&](int a, int b) { return r_(v, a) < r_(v, b) || (r_(v, a) == r_(v, b) && a < b); };
-      if (kk < static_cast<int>(cand.size())) std::nth_element(cand.begin(), cand.begin() + kk, cand.end(), closer);
+      auto closer = [&](int a, int b) {
+        return r_(v, a) < r_(v, b) || (r_(v, a) == r_(v, b) && a < b);
+      };
+      if (kk < static_cast<int>(cand.size()))
+        std::nth_element(cand.begin(), cand.begin() + kk, cand.end(), closer);
       cand.resize(static_cast<std::size_t>(std::max(kk, 0)));
       std::sort(cand.begin(), cand.end(), closer);
       auto& list = neighbors_[v];
@@ -134,7 +144,8 @@ class Cycle {
 // A FIFO of nodes to look at, each at most once.
 class WorkQueue {
  public:
-  explicit WorkQueue(const std::vector<int>& initial, int n) : queued_(static_cast<std::size_t>(n), 0) {
+  explicit WorkQueue(const std::vector<int>& initial, int n)
+      : queued_(static_cast<std::size_t>(n), 0) {
     for (int v : initial) push(v);
   }
   void push(int v) {
@@ -224,8 +235,8 @@ int run_or_opt(Cycle& c, double eps, long long cap) {
             const int q = side == 0 ? x : c.next(x);
             if (in_seg(p) || in_seg(q) || q == a || c.fixed(p, q)) continue;
             const double pq = c.cost(p, q);
-            const double same = c.cost(p, b) + c.cost(e, q) - pq;      // p b..e q
-            const double flipped = c.cost(p, e) + c.cost(b, q) - pq;   // p e..b q
+            const double same = c.cost(p, b) + c.cost(e, q) - pq;     // p b..e q
+            const double flipped = c.cost(p, e) + c.cost(b, q) - pq;  // p e..b q
             if (removed - same > best_gain) {
               best_gain = removed - same;
               best_p = p, best_q = q, best_reversed = false;
@@ -253,7 +264,8 @@ int run_or_opt(Cycle& c, double eps, long long cap) {
 
 }  // namespace
 
-PolishStats polish_local(const LocalRoute& route, std::vector<int>& order, const PolishOptions& options) {
+PolishStats polish_local(const LocalRoute& route, std::vector<int>& order,
+                         const PolishOptions& options) {
   PolishStats stats;
   stats.before = stats.after = route.length(order);
   if (options.moves.empty() || route.size() < 3) return stats;
@@ -264,7 +276,8 @@ PolishStats polish_local(const LocalRoute& route, std::vector<int>& order, const
   for (int round = 0; round < options.max_rounds; ++round) {
     int moves = 0;
     for (PolishMove m : options.moves) {
-      moves += m == PolishMove::kTwoOpt ? run_two_opt(cycle, eps, cap) : run_or_opt(cycle, eps, cap);
+      moves +=
+          m == PolishMove::kTwoOpt ? run_two_opt(cycle, eps, cap) : run_or_opt(cycle, eps, cap);
     }
     stats.rounds = round + 1;
     stats.improvements += moves;
@@ -282,15 +295,19 @@ PolishStats polish_local(const LocalRoute& route, std::vector<int>& order, const
 
 }  // namespace routing_detail
 
-PolishStats polish_route(const RoutingProblem& problem, std::vector<int>& order, const PolishOptions& options) {
-  if (const std::string err = problem.validate(); !err.empty()) throw InvalidArgument("polish_route: " + err);
-  if (const std::string err = problem.check_route(order); !err.empty()) throw InvalidArgument("polish_route: " + err);
+PolishStats polish_route(const RoutingProblem& problem, std::vector<int>& order,
+                         const PolishOptions& options) {
+  if (const std::string err = problem.validate(); !err.empty())
+    throw InvalidArgument("polish_route: " + err);
+  if (const std::string err = problem.check_route(order); !err.empty())
+    throw InvalidArgument("polish_route: " + err);
   const routing_detail::LocalRoute local(problem);
   // Map the given order to local ids (tasks are distinct, so a lookup table suffices).
   std::vector<int> local_order;
   local_order.reserve(order.size());
   std::vector<int> node_to_local(problem.distances.size(), -1);
-  for (int i = 0; i < local.size(); ++i) node_to_local[static_cast<std::size_t>(local.nodes[i])] = i;
+  for (int i = 0; i < local.size(); ++i)
+    node_to_local[static_cast<std::size_t>(local.nodes[i])] = i;
   for (int v : order) local_order.push_back(node_to_local[static_cast<std::size_t>(v)]);
   PolishStats stats = routing_detail::polish_local(local, local_order, options);
   order = local.to_nodes(local_order);

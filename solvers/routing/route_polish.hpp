@@ -1,8 +1,8 @@
 // Local search that shortens a route without changing its start (and fixed end): 2-opt (reverse a
 // stretch) and Or-opt (move a run of 1-3 tasks elsewhere, either way round). Candidate moves come
-// from neighbour lists and a queue of "dirty" nodes (don't-look bits), so a pass over n = 1000 nodes
-// costs O(n k) evaluations rather than O(n^2). Usable after any sequencer, on closed tours and on
-// open paths; a move is applied only when it shortens the route, so polish never worsens it.
+// from neighbour lists and a queue of "dirty" nodes (don't-look bits), so a pass over n = 1000
+// nodes costs O(n k) evaluations rather than O(n^2). Usable after any sequencer, on closed tours
+// and on open paths; a move is applied only when it shortens the route, so polish never worsens it.
 #pragma once
 
 #include <string>
@@ -30,7 +30,8 @@ struct PolishStats {
 };
 
 /// Polishes `order` (node indices, a valid route of `problem`) in place.
-PolishStats polish_route(const RoutingProblem& problem, std::vector<int>& order, const PolishOptions& options);
+PolishStats polish_route(const RoutingProblem& problem, std::vector<int>& order,
+                         const PolishOptions& options);
 
 /// The declared parameters every sequencer offers: `polish` (list of two_opt, or_opt) and
 /// `polish_neighbors`.
@@ -41,7 +42,8 @@ PolishOptions polish_options_from(const ParamSet& params);
 namespace routing_detail {
 struct LocalRoute;
 /// The same on a route in local ids (solvers/routing/local_route.hpp).
-PolishStats polish_local(const LocalRoute& route, std::vector<int>& order, const PolishOptions& options);
+PolishStats polish_local(const LocalRoute& route, std::vector<int>& order,
+                         const PolishOptions& options);
 }  // namespace routing_detail
 
 }  // namespace omtscan

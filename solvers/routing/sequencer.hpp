@@ -9,8 +9,9 @@
 namespace omtscan {
 
 struct RoutingResult {
-  std::vector<int> order;  // node indices: start first, each task once, fixed end last; empty unless usable
-  double length = 0.0;     // RoutingProblem::route_length(order)
+  std::vector<int>
+      order;  // node indices: start first, each task once, fixed end last; empty unless usable
+  double length = 0.0;  // RoutingProblem::route_length(order)
   SolveSummary summary;
 };
 

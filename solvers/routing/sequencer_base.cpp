@@ -21,12 +21,14 @@ RoutingResult SequencerBase::sequence(const RoutingProblem& problem) const {
   }
   const PolishStats stats = polish_local(local, order, polish_);
   if (!polish_.moves.empty() && local.size() >= 3) {
-    note += fmt::format("; polish {} moves, {:.6g} -> {:.6g}", stats.improvements, stats.before, stats.after);
+    note += fmt::format("; polish {} moves, {:.6g} -> {:.6g}", stats.improvements, stats.before,
+                        stats.after);
   }
   result.order = local.to_nodes(order);
   result.length = problem.route_length(result.order);
   if (const std::string err = problem.check_route(result.order); !err.empty()) {
-    // A construction bug, never a property of the input: report it rather than hand out a bad route.
+    // A construction bug, never a property of the input: report it rather than hand out a bad
+    // route.
     result.summary = SolveSummary::failure(name_, SolveStatus::kFailed, "internal error: " + err);
     result.order.clear();
     return result;

@@ -13,7 +13,8 @@ namespace omtscan::routing_detail {
 
 class SequencerBase : public Sequencer {
  public:
-  SequencerBase(std::string name, PolishOptions polish) : name_(std::move(name)), polish_(std::move(polish)) {}
+  SequencerBase(std::string name, PolishOptions polish)
+      : name_(std::move(name)), polish_(std::move(polish)) {}
   RoutingResult sequence(const RoutingProblem& problem) const final;
 
  protected:

@@ -36,7 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const std::vector<int> tour = omtscan::parse_tsplib_tour(text, "fuzz.tour");
     const std::string again = omtscan::format_tsplib_tour("fuzz", tour);
-    if (omtscan::parse_tsplib_tour(again, "round.tour", static_cast<int>(tour.size())) != tour) __builtin_trap();
+    if (omtscan::parse_tsplib_tour(again, "round.tour", static_cast<int>(tour.size())) != tour)
+      __builtin_trap();
   } catch (const omtscan::Error&) {
   }
   return 0;

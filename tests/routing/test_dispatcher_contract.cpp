@@ -16,7 +16,8 @@ namespace omtscan {
 namespace {
 
 // Robots are nodes 0..R-1, tasks R..R+n-1.
-MultiRoutingProblem make_multi(const std::vector<Point2>& pts, int robots, bool positions, const DistanceMatrix& d) {
+MultiRoutingProblem make_multi(const std::vector<Point2>& pts, int robots, bool positions,
+                               const DistanceMatrix& d) {
   MultiRoutingProblem p;
   for (int r = 0; r < robots; ++r) p.robot_starts.push_back(r);
   for (int t = robots; t < static_cast<int>(pts.size()); ++t) {
@@ -54,8 +55,10 @@ TEST_P(DispatcherContract, RandomEuclidean) {
       for (bool positions : {false, true}) {
         for (MultiObjective obj : {MultiObjective::kMinSum, MultiObjective::kMinMax}) {
           SCOPED_TRACE(std::to_string(robots) + " robots, " + std::to_string(n) + " tasks, " +
-                       (positions ? "positions" : "matrix only") + ", " + multi_objective_names().name(obj));
-          MultiRoutingProblem p = make_multi(test::random_points(rng, robots + n), robots, positions);
+                       (positions ? "positions" : "matrix only") + ", " +
+                       multi_objective_names().name(obj));
+          MultiRoutingProblem p =
+              make_multi(test::random_points(rng, robots + n), robots, positions);
           p.objective = obj;
           test::ExpectValidDispatch(p, disp->dispatch(p));
         }
@@ -91,9 +94,11 @@ TEST_P(DispatcherContract, Degenerate) {
   struct Case {
     int robots, tasks;
   };
-  for (Case c : {Case{1, 0}, Case{3, 0}, Case{1, 1}, Case{4, 1}, Case{5, 2}, Case{10, 6}, Case{2, 2}}) {
+  for (Case c :
+       {Case{1, 0}, Case{3, 0}, Case{1, 1}, Case{4, 1}, Case{5, 2}, Case{10, 6}, Case{2, 2}}) {
     SCOPED_TRACE(std::to_string(c.robots) + " robots, " + std::to_string(c.tasks) + " tasks");
-    const MultiRoutingProblem p = make_multi(test::random_points(rng, c.robots + c.tasks), c.robots, true);
+    const MultiRoutingProblem p =
+        make_multi(test::random_points(rng, c.robots + c.tasks), c.robots, true);
     const DispatchResult r = disp->dispatch(p);
     test::ExpectValidDispatch(p, r);
     if (c.tasks == 0) {
@@ -136,7 +141,8 @@ TEST_P(DispatcherContract, InvalidProblemsAreReportedNotThrown) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllDispatchers, DispatcherContract, ::testing::ValuesIn(dispatcher_registry().names()),
+INSTANTIATE_TEST_SUITE_P(AllDispatchers, DispatcherContract,
+                         ::testing::ValuesIn(dispatcher_registry().names()),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

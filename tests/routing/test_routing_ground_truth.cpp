@@ -19,7 +19,8 @@ namespace {
 
 constexpr double kTol = 1e-9;
 
-std::unique_ptr<Sequencer> christofides(const std::string& variant, std::vector<std::string> polish = {}) {
+std::unique_ptr<Sequencer> christofides(const std::string& variant,
+                                        std::vector<std::string> polish = {}) {
   ParamSet p{{"variant", variant}};
   if (!polish.empty()) p.set("polish", polish);
   return sequencer_registry().create("christofides", p);
@@ -34,9 +35,15 @@ std::vector<DistanceMatrix> small_instances(int count, std::uint64_t seed) {
     std::vector<Point2> pts;
     for (int k = 0; k < nodes; ++k) {
       switch (i % 3) {
-        case 0: pts.push_back({rng.uniform(0, 10), rng.uniform(0, 10)}); break;
-        case 1: pts.push_back({(k % 2) * 8.0 + rng.uniform(0, 1), rng.uniform(0, 1)}); break;
-        default: pts.push_back({rng.uniform(0, 10), 0.0}); break;
+        case 0:
+          pts.push_back({rng.uniform(0, 10), rng.uniform(0, 10)});
+          break;
+        case 1:
+          pts.push_back({(k % 2) * 8.0 + rng.uniform(0, 1), rng.uniform(0, 1)});
+          break;
+        default:
+          pts.push_back({rng.uniform(0, 10), 0.0});
+          break;
       }
     }
     out.push_back(DistanceMatrix::euclidean(pts));
@@ -99,7 +106,8 @@ TEST(ChristofidesBruteForce, PaperRuleEndsAtTheFarthestTask) {
 }
 
 TEST(ChristofidesBruteForce, HoogeveenFreeEndNoWorseThanTheTreeBound) {
-  // The path is at most MST + matching <= 1.5 OPT; on a line it must be optimal (the MST is the path).
+  // The path is at most MST + matching <= 1.5 OPT; on a line it must be optimal (the MST is the
+  // path).
   const auto seq = christofides("hoogeveen");
   const std::vector<Point2> line = {{0, 0}, {3, 0}, {1, 0}, {7, 0}, {2, 0}, {5, 0}};
   const RoutingProblem p = test::make_problem(DistanceMatrix::euclidean(line), EndRule::kFree);
@@ -108,8 +116,10 @@ TEST(ChristofidesBruteForce, HoogeveenFreeEndNoWorseThanTheTreeBound) {
 
 TEST(PolishBruteForce, NeverWorsensAndStaysValid) {
   Rng rng(55);
-  const std::vector<std::vector<PolishMove>> lists = {
-      {PolishMove::kTwoOpt}, {PolishMove::kOrOpt}, {PolishMove::kTwoOpt, PolishMove::kOrOpt}, {PolishMove::kOrOpt, PolishMove::kTwoOpt}};
+  const std::vector<std::vector<PolishMove>> lists = {{PolishMove::kTwoOpt},
+                                                      {PolishMove::kOrOpt},
+                                                      {PolishMove::kTwoOpt, PolishMove::kOrOpt},
+                                                      {PolishMove::kOrOpt, PolishMove::kTwoOpt}};
   for (const DistanceMatrix& d : small_instances(40, 505)) {
     for (EndRule rule : {EndRule::kFree, EndRule::kFixed, EndRule::kClosed}) {
       const RoutingProblem p = test::make_problem(d, rule, rule == EndRule::kFixed ? 1 : -1);
@@ -152,7 +162,8 @@ TEST(PolishBruteForce, PolishedChristofidesNeverWorseThanPlain) {
   }
 }
 
-// Every 2-opt move checked exhaustively: after polishing with complete neighbour lists none improves.
+// Every 2-opt move checked exhaustively: after polishing with complete neighbour lists none
+// improves.
 TEST(Polish, TwoOptLocalOptimumOnClosedTours) {
   Rng rng(77);
   for (int trial = 0; trial < 5; ++trial) {
@@ -217,13 +228,14 @@ TEST(Polish, KeepsTheFixedEndAndTheStart) {
 }
 
 TEST(Polish, RejectsAnInvalidRoute) {
-  const RoutingProblem p = test::make_problem(DistanceMatrix::euclidean(std::vector<Point2>{{0, 0}, {1, 0}, {2, 0}}),
-                                              EndRule::kFree);
+  const RoutingProblem p = test::make_problem(
+      DistanceMatrix::euclidean(std::vector<Point2>{{0, 0}, {1, 0}, {2, 0}}), EndRule::kFree);
   std::vector<int> bad = {1, 0, 2};
   EXPECT_THROW(polish_route(p, bad, PolishOptions{{PolishMove::kTwoOpt}}), InvalidArgument);
 }
 
-double brute_force_matching(int k, const std::vector<double>& w, std::vector<char>& used, int matched = 0) {
+double brute_force_matching(int k, const std::vector<double>& w, std::vector<char>& used,
+                            int matched = 0) {
   int i = 0;
   while (i < k && used[i]) ++i;
   if (i == k) return 0.0;
@@ -247,8 +259,9 @@ TEST(BlossomMatching, EqualsEnumeration) {
     for (int i = 0; i < k; ++i) {
       for (int j = i + 1; j < k; ++j) {
         // Integer weights with many ties, some forbidden pairs.
-        const double v = trial % 4 == 0 && rng.bernoulli(0.2) ? std::numeric_limits<double>::infinity()
-                                                              : static_cast<double>(rng.integer(0, 9));
+        const double v = trial % 4 == 0 && rng.bernoulli(0.2)
+                             ? std::numeric_limits<double>::infinity()
+                             : static_cast<double>(rng.integer(0, 9));
         w[i * k + j] = w[j * k + i] = v;
       }
     }
@@ -285,7 +298,8 @@ TEST(HungarianAssignment, EqualsEnumeration) {
     double best_max = std::numeric_limits<double>::infinity(), best_max_sum = 0.0;
     do {
       double s = 0.0, m = 0.0;
-      for (int i = 0; i < rows; ++i) s += c[i * cols + perm[i]], m = std::max(m, c[i * cols + perm[i]]);
+      for (int i = 0; i < rows; ++i)
+        s += c[i * cols + perm[i]], m = std::max(m, c[i * cols + perm[i]]);
       best_sum = std::min(best_sum, s);
       if (m < best_max || (m == best_max && s < best_max_sum)) best_max = m, best_max_sum = s;
     } while (std::next_permutation(perm.begin(), perm.end()));
@@ -293,9 +307,11 @@ TEST(HungarianAssignment, EqualsEnumeration) {
       ASSERT_EQ(static_cast<int>(a.size()), rows);
       std::vector<int> sorted(a);
       std::sort(sorted.begin(), sorted.end());
-      EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "columns must be distinct";
+      EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end())
+          << "columns must be distinct";
       sum = mx = 0.0;
-      for (int i = 0; i < rows; ++i) sum += c[i * cols + a[i]], mx = std::max(mx, c[i * cols + a[i]]);
+      for (int i = 0; i < rows; ++i)
+        sum += c[i * cols + a[i]], mx = std::max(mx, c[i * cols + a[i]]);
     };
     double s1, m1, s2, m2;
     check(routing_detail::min_cost_assignment(rows, cols, c), s1, m1);
@@ -345,7 +361,8 @@ TEST(GeneticMtspBruteForce, FindsTheOptimumOfTinyInstances) {
     p.objective = trial % 2 ? MultiObjective::kMinMax : MultiObjective::kMinSum;
     const DispatchResult r = ga->dispatch(p);
     test::ExpectValidDispatch(p, r);
-    EXPECT_NEAR(p.cost(r.routes), brute_force_mtsp(p), 1e-9) << multi_objective_names().name(p.objective);
+    EXPECT_NEAR(p.cost(r.routes), brute_force_mtsp(p), 1e-9)
+        << multi_objective_names().name(p.objective);
   }
 }
 

@@ -15,7 +15,8 @@ DistanceMatrix square() {  // unit square corners 0..3
 }
 
 void ExpectMentions(const std::string& message, const std::string& what) {
-  EXPECT_NE(message.find(what), std::string::npos) << "'" << message << "' should mention '" << what << "'";
+  EXPECT_NE(message.find(what), std::string::npos)
+      << "'" << message << "' should mention '" << what << "'";
 }
 
 TEST(RoutingProblem, ValidateNamesTheBrokenField) {
@@ -90,7 +91,8 @@ TEST(RoutingProblem, EndRuleNames) {
 
 TEST(DistanceMatrix, RejectsAWrongSize) {
   EXPECT_THROW(DistanceMatrix(3, std::vector<double>(8, 0.0)), InvalidArgument);
-  const DistanceMatrix d = DistanceMatrix::from_function(3, [](std::size_t i, std::size_t j) { return 10.0 * i + j; });
+  const DistanceMatrix d =
+      DistanceMatrix::from_function(3, [](std::size_t i, std::size_t j) { return 10.0 * i + j; });
   EXPECT_EQ(d(0, 0), 0.0);
   EXPECT_EQ(d(1, 2), 12.0);
   EXPECT_EQ(d(2, 1), 12.0);  // mirrored
@@ -98,7 +100,8 @@ TEST(DistanceMatrix, RejectsAWrongSize) {
 
 TEST(DistanceMatrix, GeodesicGoesAroundWalls) {
   const GeodesicOracle oracle(test::walled_grid());
-  const std::vector<Point2> pts = {{1.0, 1.0}, {3.0, 1.0}};  // the wall at x = 2 m, y < 3 m lies between
+  const std::vector<Point2> pts = {{1.0, 1.0},
+                                   {3.0, 1.0}};  // the wall at x = 2 m, y < 3 m lies between
   const DistanceMatrix d = DistanceMatrix::geodesic(oracle, pts);
   EXPECT_GT(d(0, 1), 4.0);  // up to the gap at y = 3 m and back down
   EXPECT_DOUBLE_EQ(d(0, 1), d(1, 0));
@@ -139,10 +142,10 @@ TEST(MultiRoutingProblem, CostAndCheck) {
   EXPECT_DOUBLE_EQ(p.cost(routes), 2.0);
   p.objective = MultiObjective::kMinMax;
   EXPECT_DOUBLE_EQ(p.cost(std::vector<std::vector<int>>{{0, 3}, {1, 2}}), 1.0);
-  EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{0, 3}, {1}}), "");        // task 2 missing
+  EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{0, 3}, {1}}), "");  // task 2 missing
   EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{0, 3, 2}, {1, 2}}), "");  // task 2 twice
   EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{1, 3, 2}, {0}}), "");     // wrong starts
-  EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{0, 3, 2}}), "");          // one route short
+  EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{0, 3, 2}}), "");  // one route short
 }
 
 }  // namespace

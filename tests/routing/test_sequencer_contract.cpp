@@ -32,14 +32,18 @@ std::vector<SequencerConfig> all_configs() {
         out.push_back({b.name, {{spec.name, choice}}, b.name + "_" + spec.name + "_" + choice});
       }
     }
-    out.push_back({b.name, {{"polish", std::vector<std::string>{"two_opt", "or_opt"}}}, b.name + "_polished"});
+    out.push_back({b.name,
+                   {{"polish", std::vector<std::string>{"two_opt", "or_opt"}}},
+                   b.name + "_polished"});
   }
   return out;
 }
 
 class SequencerContract : public ::testing::TestWithParam<SequencerConfig> {
  protected:
-  std::unique_ptr<Sequencer> make() const { return sequencer_registry().create(GetParam().backend, GetParam().params); }
+  std::unique_ptr<Sequencer> make() const {
+    return sequencer_registry().create(GetParam().backend, GetParam().params);
+  }
 };
 
 TEST(SequencerRegistry, EveryBackendDeclaresPolish) {
@@ -72,7 +76,8 @@ TEST_P(SequencerContract, RandomEuclideanAllEndRules) {
     const DistanceMatrix d = DistanceMatrix::euclidean(pts);
     for (EndRule rule : {EndRule::kFree, EndRule::kFixed, EndRule::kClosed}) {
       SCOPED_TRACE("n = " + std::to_string(n) + ", end rule " + end_rule_names().name(rule));
-      const RoutingProblem p = test::make_problem(d, rule, rule == EndRule::kFixed ? n / 2 + 1 : -1);
+      const RoutingProblem p =
+          test::make_problem(d, rule, rule == EndRule::kFixed ? n / 2 + 1 : -1);
       const RoutingResult r = seq->sequence(p);
       test::ExpectValidRoute(p, r);
     }
@@ -136,7 +141,8 @@ TEST_P(SequencerContract, DuplicateAndCoincidentPoints) {
   // All points equal: every route has length 0.
   const std::vector<Point2> same(9, Point2{1.0, 2.0});
   for (EndRule rule : {EndRule::kFree, EndRule::kFixed, EndRule::kClosed}) {
-    const RoutingProblem p = test::make_problem(DistanceMatrix::euclidean(same), rule, rule == EndRule::kFixed ? 4 : -1);
+    const RoutingProblem p =
+        test::make_problem(DistanceMatrix::euclidean(same), rule, rule == EndRule::kFixed ? 4 : -1);
     const RoutingResult r = seq->sequence(p);
     test::ExpectValidRoute(p, r);
     EXPECT_EQ(r.length, 0.0);
@@ -144,7 +150,8 @@ TEST_P(SequencerContract, DuplicateAndCoincidentPoints) {
   // Pairs of duplicates, one of them on the robot.
   const std::vector<Point2> dup = {{0, 0}, {0, 0}, {3, 0}, {3, 0}, {3, 4}, {3, 4}, {0, 4}, {0, 4}};
   for (EndRule rule : {EndRule::kFree, EndRule::kFixed, EndRule::kClosed}) {
-    const RoutingProblem p = test::make_problem(DistanceMatrix::euclidean(dup), rule, rule == EndRule::kFixed ? 7 : -1);
+    const RoutingProblem p =
+        test::make_problem(DistanceMatrix::euclidean(dup), rule, rule == EndRule::kFixed ? 7 : -1);
     const RoutingResult r = seq->sequence(p);
     test::ExpectValidRoute(p, r);
     // The optimum here is the rectangle's perimeter (closed), three sides (free) - both easy.
@@ -176,7 +183,8 @@ TEST_P(SequencerContract, InvalidProblemsAreReportedNotThrown) {
 TEST_P(SequencerContract, Deterministic) {
   const auto a = make(), b = make();
   Rng rng(21);
-  const RoutingProblem p = test::make_problem(DistanceMatrix::euclidean(test::random_points(rng, 40)), EndRule::kFree);
+  const RoutingProblem p =
+      test::make_problem(DistanceMatrix::euclidean(test::random_points(rng, 40)), EndRule::kFree);
   EXPECT_EQ(a->sequence(p).order, b->sequence(p).order);
 }
 

@@ -1,5 +1,6 @@
-// Reusable checks and ground truth for routing tests: route/dispatch invariants written independently
-// of the formulation's own check_route, brute-force optima for small instances, instance makers.
+// Reusable checks and ground truth for routing tests: route/dispatch invariants written
+// independently of the formulation's own check_route, brute-force optima for small instances,
+// instance makers.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -27,8 +28,8 @@ inline double path_length(const DistanceMatrix& d, const std::vector<int>& order
   return len;
 }
 
-/// The result is usable and its order visits the start first, every task exactly once, nothing else,
-/// the fixed end last; its length is the length of that order.
+/// The result is usable and its order visits the start first, every task exactly once, nothing
+/// else, the fixed end last; its length is the length of that order.
 inline void ExpectValidRoute(const RoutingProblem& p, const RoutingResult& r) {
   ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
   EXPECT_FALSE(r.summary.backend.empty());
@@ -53,14 +54,16 @@ inline void ExpectValidDispatch(const MultiRoutingProblem& p, const DispatchResu
   double total = 0.0, worst = 0.0;
   for (std::size_t i = 0; i < r.routes.size(); ++i) {
     ASSERT_FALSE(r.routes[i].empty()) << "route " << i;
-    EXPECT_EQ(r.routes[i].front(), p.robot_starts[i]) << "route " << i << " must start at its robot";
+    EXPECT_EQ(r.routes[i].front(), p.robot_starts[i])
+        << "route " << i << " must start at its robot";
     visited.insert(r.routes[i].begin() + 1, r.routes[i].end());
     const double len = path_length(p.distances, r.routes[i], false);
     EXPECT_NEAR(r.lengths[i], len, 1e-9 * std::max(1.0, len)) << "route " << i;
     total += len;
     worst = std::max(worst, len);
   }
-  EXPECT_EQ(visited, std::multiset<int>(p.tasks.begin(), p.tasks.end())) << "tasks must be partitioned";
+  EXPECT_EQ(visited, std::multiset<int>(p.tasks.begin(), p.tasks.end()))
+      << "tasks must be partitioned";
   EXPECT_NEAR(r.total_length, total, 1e-9 * std::max(1.0, total));
   EXPECT_NEAR(r.makespan, worst, 1e-9 * std::max(1.0, worst));
 }
@@ -112,7 +115,8 @@ inline TraversableGrid walled_grid() {
 inline std::vector<Point2> random_free_points(Rng& rng, const TraversableGrid& g, int n) {
   std::vector<Point2> pts;
   while (static_cast<int>(pts.size()) < n) {
-    const Cell c{static_cast<int>(rng.integer(0, g.width() - 1)), static_cast<int>(rng.integer(0, g.height() - 1))};
+    const Cell c{static_cast<int>(rng.integer(0, g.width() - 1)),
+                 static_cast<int>(rng.integer(0, g.height() - 1))};
     if (g[c]) pts.push_back(g.geometry().cell_center(c));
   }
   return pts;
