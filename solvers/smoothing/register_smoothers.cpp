@@ -1,11 +1,106 @@
-// Every smoother back-end is registered here, explicitly, in one place.
+// Every smoother back-end is registered here, explicitly, in one place. Each registered back-end
+// is wrapped by SafeSmoother: the returned path never enters cells closer than the clearance to an
+// obstacle, and with `fallback: true` a failed solve falls back ipopt -> cholmod -> none (nlopt ->
+// cholmod -> none), recorded in the summary.
+#include <memory>
+
 #include "solvers/registries.hpp"
+#include "solvers/smoothing/cholmod_smoother.hpp"
+#include "solvers/smoothing/ipopt_smoother.hpp"
+#include "solvers/smoothing/nlopt_smoother.hpp"
+#include "solvers/smoothing/none_smoother.hpp"
+#include "solvers/smoothing/safe_smoother.hpp"
+#include "solvers/smoothing/smoother.hpp"
 
 namespace omtscan {
+
+namespace {
+
+using P = ParamSpec;
+
+P fallback_param() {
+  return P::boolean("fallback", true, "on failure fall back to cholmod, then none (recorded in the summary)");
+}
+
+P yaw_param() {
+  return P::text("yaw_interpolation", "hermite", {"hermite", "linear"},
+                 "camera yaw between task samples: Hermite (Catmull-Rom) or linear in time");
+}
+
+std::unique_ptr<Smoother> wrap(const std::string& name, std::unique_ptr<Smoother> primary,
+                               const ParamSet& p) {
+  std::vector<NamedSmoother> chain;
+  chain.push_back({name, std::move(primary)});
+  if (p.get_bool("fallback")) {
+    if (name != "cholmod") chain.push_back({"cholmod", std::make_unique<CholmodSmoother>()});
+    chain.push_back({"none", std::make_unique<NoneSmoother>()});
+  }
+  return std::make_unique<SafeSmoother>(std::move(chain),
+                                        yaw_interpolation_names().parse(p.get_string("yaw_interpolation")));
+}
+
+}  // namespace
 
 const Registry<Smoother>& smoother_registry() {
   static const Registry<Smoother> registry = [] {
     Registry<Smoother> r("smoother", "path optimisation of a route");
+    r.add({"ipopt",
+           "Ipopt interior point on the smoothing energy, exact sparse Hessian, clearance constraints",
+           {fallback_param(), yaw_param(),
+            P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
+            P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
+            P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
+            P::text("warm_start", "cholmod", {"cholmod", "route"},
+                    "start from the route after cholmod_iterations Gauss-Newton steps, or from the raw route"),
+            P::integer("cholmod_iterations", 30, 1, 100000, "Gauss-Newton steps of the cholmod warm start"),
+            P::integer("stall_iterations", 5, 0, 100000,
+                       "stop when the best energy improved by less than stall_tolerance over this many iterations (0: never)"),
+            P::real("stall_tolerance", 1e-6, 0.0, 1.0, "relative energy improvement that counts as progress")}},
+          [](const ParamSet& p) {
+            IpoptSmootherOptions o;
+            o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+            o.tolerance = p.get_double("tolerance");
+            o.clearance_constraints = p.get_bool("clearance_constraints");
+            o.warm_start = p.get_string("warm_start") == "route" ? IpoptWarmStart::kRoute : IpoptWarmStart::kCholmod;
+            o.cholmod_iterations = static_cast<int>(p.get_int("cholmod_iterations"));
+            o.stall_iterations = static_cast<int>(p.get_int("stall_iterations"));
+            o.stall_tolerance = p.get_double("stall_tolerance");
+            return wrap("ipopt", std::make_unique<IpoptSmoother>(o), p);
+          });
+    r.add({"nlopt", "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
+           {fallback_param(), yaw_param(),
+            P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
+                    "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
+            P::integer("max_evaluations", 3000, 1, 10000000, "cap on energy evaluations"),
+            P::real("tolerance", 1e-10, 0.0, 1.0, "relative energy change to stop at (ftol_rel)")}},
+          [](const ParamSet& p) {
+            NloptSmootherOptions o;
+            const std::string& a = p.get_string("algorithm");
+            o.algorithm = a == "mma" ? NloptAlgorithm::kMma : a == "slsqp" ? NloptAlgorithm::kSlsqp
+                                                                          : NloptAlgorithm::kLbfgs;
+            o.max_evaluations = static_cast<int>(p.get_int("max_evaluations"));
+            o.tolerance = p.get_double("tolerance");
+            return wrap("nlopt", std::make_unique<NloptSmoother>(o), p);
+          });
+    r.add({"cholmod",
+           "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by projection",
+           {fallback_param(), yaw_param(),
+            P::integer("max_iterations", 100, 1, 100000, "Gauss-Newton iteration cap"),
+            P::real("tolerance", 1e-9, 0.0, 1.0, "relative energy decrease to stop at"),
+            P::boolean("project", true, "project samples to eta(p_i) >= robot radius + margin")}},
+          [](const ParamSet& p) {
+            CholmodSmootherOptions o;
+            o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+            o.tolerance = p.get_double("tolerance");
+            o.project = p.get_bool("project");
+            return wrap("cholmod", std::make_unique<CholmodSmoother>(o), p);
+          });
+    r.add({"none", "NoPO ablation: the raw route; the camera turns in place at each task", {}},
+          [](const ParamSet&) {
+            std::vector<NamedSmoother> chain;
+            chain.push_back({"none", std::make_unique<NoneSmoother>()});
+            return std::make_unique<SafeSmoother>(std::move(chain), YawInterpolation::kTurnInPlace);
+          });
     return r;
   }();
   return registry;

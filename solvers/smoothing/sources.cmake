@@ -1,2 +1,8 @@
 list(APPEND OMTSCAN_SOLVERS_SOURCES
-  smoothing/register_smoothers.cpp)
+  smoothing/cholmod_smoother.cpp
+  smoothing/ipopt_smoother.cpp
+  smoothing/nlopt_smoother.cpp
+  smoothing/none_smoother.cpp
+  smoothing/register_smoothers.cpp
+  smoothing/safe_smoother.cpp
+  smoothing/smoother_common.cpp)

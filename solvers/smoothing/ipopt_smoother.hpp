@@ -1,0 +1,42 @@
+// `ipopt`: the energy minimised by Ipopt 3.11's interior point method with exact first and second
+// derivatives (sparse block-tridiagonal Hessian of the Lagrangian) and, per free sample, the
+// clearance constraint eta(p_i) >= clearance + margin (lowered to the raw route's own eta where
+// that is closer, so the warm start, the raw route, is feasible). Bilinear eta has a C0 gradient,
+// so Ipopt's KKT test may never be met near a minimum on a kink and its iterates can wander: the
+// best feasible point visited is returned, and a stall criterion ends the solve. For the same
+// reason Newton steps from the raw route overshoot the kinks and need 60-200 iterations (each a
+// MUMPS factorisation, ~2-3 ms at 200 samples), so by default the route is first brought near the
+// minimum by the cholmod Gauss-Newton pass and Ipopt polishes it under the exact constraints.
+#pragma once
+
+#include "solvers/smoothing/smoother.hpp"
+
+namespace omtscan {
+
+enum class IpoptWarmStart { kRoute, kCholmod };
+
+struct IpoptSmootherOptions {
+  int max_iterations = 200;        // Ipopt max_iter; no wall-clock limit
+  double tolerance = 1e-7;         // Ipopt tol
+  bool clearance_constraints = true;
+  /// Stop once the best feasible energy improved by less than stall_tolerance (relative) over
+  /// this many iterations (0: never); the best feasible iterate is returned either way.
+  int stall_iterations = 5;
+  double stall_tolerance = 1e-6;
+  bool adaptive_mu = true;         // Ipopt mu_strategy adaptive (else monotone)
+  /// kCholmod: the route after a few frozen-weight Gauss-Newton steps (see the note above);
+  /// kRoute: the raw route itself.
+  IpoptWarmStart warm_start = IpoptWarmStart::kCholmod;
+  int cholmod_iterations = 30;     // Gauss-Newton iterations of the cholmod warm start
+};
+
+class IpoptSmoother final : public Smoother {
+ public:
+  explicit IpoptSmoother(IpoptSmootherOptions options = {}) : options_(options) {}
+  SmoothingResult smooth(const SmoothingProblem& problem) const override;
+
+ private:
+  IpoptSmootherOptions options_;
+};
+
+}  // namespace omtscan

@@ -1,0 +1,14 @@
+// `none`: the NoPO ablation. The raw route unchanged (registered with the camera turning in place
+// at each task).
+#pragma once
+
+#include "solvers/smoothing/smoother.hpp"
+
+namespace omtscan {
+
+class NoneSmoother final : public Smoother {
+ public:
+  SmoothingResult smooth(const SmoothingProblem& problem) const override;
+};
+
+}  // namespace omtscan

@@ -1,0 +1,56 @@
+#include "solvers/smoothing/smoother_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace omtscan::smoothing_detail {
+
+std::vector<double> to_variables(std::span<const Point2> path) {
+  std::vector<double> x;
+  x.reserve(path.empty() ? 0 : 2 * (path.size() - 1));
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    x.push_back(path[i].x);
+    x.push_back(path[i].y);
+  }
+  return x;
+}
+
+void from_variables(std::span<const double> x, std::vector<Point2>& path) {
+  for (std::size_t i = 1; i < path.size(); ++i) path[i] = {x[2 * (i - 1)], x[2 * (i - 1) + 1]};
+}
+
+std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem, const std::string& backend) {
+  try {
+    problem.validate();
+  } catch (const InvalidArgument& e) {
+    SmoothingResult r;
+    r.summary = SolveSummary::failure(backend, SolveStatus::kInvalidInput, e.what());
+    return r;
+  }
+  return std::nullopt;
+}
+
+bool project_clearance(const SmoothingProblem& problem, std::span<const double> bound,
+                       std::vector<Point2>& path) {
+  const DistanceField& eta = *problem.eta;
+  const double max_step = 0.5 * eta.grid().resolution();
+  bool moved = false;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    for (int k = 0; k < 4; ++k) {
+      const FieldSample s = eta.sample(path[i]);
+      const double deficit = bound[i] - s.value;
+      const double g2 = s.gradient.squared_norm();
+      if (deficit <= 0.0 || g2 < 1e-12) break;
+      Point2 step = s.gradient * (deficit / g2);
+      const double len = step.norm();
+      if (len > max_step) step = step * (max_step / len);
+      path[i] += step;
+      moved = true;
+    }
+  }
+  return moved;
+}
+
+}  // namespace omtscan::smoothing_detail

@@ -1,0 +1,273 @@
+// One contract suite over every registered smoother, the cross-check between the optimising
+// back-ends, the corridor / two-box shape checks, and the safety and fallback decorator.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "formulations/smoothing/path_clearance.hpp"
+#include "formulations/smoothing/path_metrics.hpp"
+#include "formulations/smoothing/smoothing_energy.hpp"
+#include "formulations/smoothing/smoothing_scenes.hpp"
+#include "solvers/registries.hpp"
+#include "solvers/smoothing/cholmod_smoother.hpp"
+#include "solvers/smoothing/none_smoother.hpp"
+#include "solvers/smoothing/safe_smoother.hpp"
+#include "solvers/smoothing/smoother.hpp"
+#include "tests/smoothing/smoothing_checks.hpp"
+
+namespace omtscan {
+namespace {
+
+const std::vector<SmoothingScene>& scenes() {
+  static const std::vector<SmoothingScene> s = [] {
+    std::vector<SmoothingScene> v{corridor_turn_scene(), two_boxes_scene(), open_room_scene()};
+    v.push_back(random_room_scene(3, 2, 200));
+    return v;
+  }();
+  return s;
+}
+
+/// The invariants every smoother promises (DESIGN.md section 3).
+void ExpectValidSmoothing(const SmoothingProblem& p, const SmoothingResult& r, bool must_improve) {
+  ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
+  ASSERT_EQ(r.path.size(), p.size());
+  EXPECT_EQ(r.path.front(), p.polyline.front()) << "the start must stay fixed";
+  const double e_raw = SmoothingEnergy(p).value(p.polyline);
+  EXPECT_NEAR(r.energy_before, e_raw, 1e-9 * e_raw);
+  EXPECT_NEAR(r.energy_after, SmoothingEnergy(p).value(r.path), 1e-9 * e_raw);
+  if (must_improve) {
+    EXPECT_LT(r.energy_after, 0.99 * r.energy_before) << r.summary.brief();
+  } else {
+    EXPECT_LE(r.energy_after, r.energy_before * (1 + 1e-12));
+  }
+  for (const SmoothingTask& t : p.tasks) {
+    EXPECT_LT(distance(r.path[t.sample], t.anchor), 0.05) << "task at sample " << t.sample;
+  }
+  // The scenes' routes keep clear of every too-close cell, so the results must too (no exemption).
+  ASSERT_TRUE(test::StrictlyClear(p, p.polyline)) << "scene precondition";
+  EXPECT_TRUE(test::StrictlyClear(p, r.path)) << r.summary.brief();
+  EXPECT_NEAR(r.min_clearance, min_clearance(*p.eta, r.path), 1e-12);
+  test::ExpectValidTrajectory(r.trajectory, r.path, p.tasks, p.speed, p.max_yaw_rate);
+}
+
+class SmootherContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<Smoother> make() const { return smoother_registry().create(GetParam()); }
+  bool optimises() const { return GetParam() != "none"; }
+};
+
+TEST_P(SmootherContract, LowersEnergyKeepsStartTasksAndClearance) {
+  const auto smoother = make();
+  for (const SmoothingScene& scene : scenes()) {
+    for (std::size_t r = 0; r < scene.robots.size(); ++r) {
+      SCOPED_TRACE(scene.name + " robot " + std::to_string(r));
+      const SmoothingProblem p = scene.problem(r);
+      const SmoothingResult res = smoother->smooth(p);
+      ExpectValidSmoothing(p, res, optimises());
+      EXPECT_EQ(res.summary.backend, GetParam()) << res.summary.brief();
+      EXPECT_TRUE(res.summary.fallback_from.empty()) << res.summary.brief();
+      EXPECT_EQ(res.turn_in_place, !optimises());
+    }
+  }
+}
+
+TEST_P(SmootherContract, CorridorTurnAndTwoBoxesGetRounderAndClearer) {
+  if (!optimises()) GTEST_SKIP() << "none returns the raw route by design";
+  const auto smoother = make();
+  for (const SmoothingScene& scene : {corridor_turn_scene(), two_boxes_scene()}) {
+    SCOPED_TRACE(scene.name);
+    const SmoothingProblem p = scene.problem();
+    const SmoothingResult res = smoother->smooth(p);
+    ASSERT_TRUE(res.summary.usable()) << res.summary.brief();
+    EXPECT_LT(max_curvature(res.path), max_curvature(p.polyline));
+    EXPECT_GT(min_clearance(*p.eta, res.path), min_clearance(*p.eta, p.polyline));
+  }
+}
+
+TEST_P(SmootherContract, InvalidProblemIsReportedNotThrown) {
+  SmoothingProblem p = two_boxes_scene().problem();
+  p.tasks.front().sample = p.size();
+  const SmoothingResult res = make()->smooth(p);
+  EXPECT_EQ(res.summary.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(res.summary.message.find("tasks[0].sample"), std::string::npos) << res.summary.message;
+  EXPECT_TRUE(res.path.empty());
+}
+
+TEST_P(SmootherContract, SingleSampleRouteIsReturnedAsIs) {
+  SmoothingProblem p = two_boxes_scene().problem();
+  p.polyline.resize(1);
+  p.tasks = {{0, p.polyline[0], 2.0}};
+  const SmoothingResult res = make()->smooth(p);
+  ASSERT_TRUE(res.summary.usable()) << res.summary.brief();
+  ASSERT_EQ(res.path.size(), 1u);
+  EXPECT_EQ(res.path[0], p.polyline[0]);
+  test::ExpectValidTrajectory(res.trajectory, res.path, p.tasks, p.speed, p.max_yaw_rate);
+}
+
+TEST_P(SmootherContract, DeclaresTheFallbackParameter) {
+  const BackendInfo* info = smoother_registry().info().find(GetParam());
+  ASSERT_NE(info, nullptr);
+  if (optimises()) {
+    ASSERT_NE(info->find("fallback"), nullptr);
+    EXPECT_EQ(std::get<bool>(info->find("fallback")->default_value), true);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, SmootherContract, ::testing::ValuesIn(smoother_registry().names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(SmootherRegistry, HasTheFourBackends) {
+  for (const char* name : {"ipopt", "nlopt", "cholmod", "none"}) EXPECT_TRUE(smoother_registry().contains(name)) << name;
+  EXPECT_THROW(smoother_registry().create("bogus"), UnknownNameError);
+}
+
+// ---- cross-check ----------------------------------------------------------------------------
+
+TEST(SmootherCrossCheck, IpoptNloptCholmodAgreeWithinOnePercent) {
+  // Where the clearance constraints stay inactive all three minimise the same energy from the
+  // same warm start and must land in the same minimum.
+  for (const SmoothingScene& scene : {open_room_scene(), corridor_turn_scene()}) {
+    SCOPED_TRACE(scene.name);
+    const SmoothingProblem p = scene.problem();
+    std::map<std::string, double> e;
+    for (const char* name : {"ipopt", "nlopt", "cholmod"}) {
+      const SmoothingResult r = smoother_registry().create(name)->smooth(p);
+      ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
+      EXPECT_EQ(r.summary.backend, name) << r.summary.brief();
+      EXPECT_EQ(r.repaired_samples, 0u) << name;
+      e[name] = r.energy_after;
+    }
+    const double lo = std::min({e["ipopt"], e["nlopt"], e["cholmod"]});
+    const double hi = std::max({e["ipopt"], e["nlopt"], e["cholmod"]});
+    EXPECT_LE(hi, 1.01 * lo) << "ipopt " << e["ipopt"] << ", nlopt " << e["nlopt"] << ", cholmod " << e["cholmod"];
+  }
+}
+
+TEST(SmootherCrossCheck, IpoptFromTheRawRouteLandsNearTheOthers) {
+  // Independent of the cholmod warm start: Ipopt from the raw route stalls on the kinks of the
+  // bilinear field a little above the others' minimum (measured 0.1 - 1.3 %), never above 2 %.
+  for (const SmoothingScene& scene : {open_room_scene(), corridor_turn_scene(), two_boxes_scene()}) {
+    SCOPED_TRACE(scene.name);
+    const SmoothingProblem p = scene.problem();
+    const ParamSet route{{"warm_start", std::string("route")}, {"stall_iterations", std::int64_t{30}},
+                         {"fallback", false}};
+    const SmoothingResult ipopt = smoother_registry().create("ipopt", route)->smooth(p);
+    const SmoothingResult nlopt = smoother_registry().create("nlopt")->smooth(p);
+    ASSERT_TRUE(ipopt.summary.usable()) << ipopt.summary.brief();
+    EXPECT_LT(ipopt.energy_after, ipopt.energy_before);
+    EXPECT_LE(ipopt.energy_after, 1.02 * nlopt.energy_after) << ipopt.summary.brief();
+    EXPECT_GE(ipopt.energy_after, 0.98 * nlopt.energy_after) << ipopt.summary.brief();
+  }
+}
+
+TEST(SmootherCrossCheck, ConstrainedNloptVariantsKeepClearanceToo) {
+  const SmoothingProblem p = two_boxes_scene().problem();
+  for (const char* alg : {"mma", "slsqp"}) {
+    SCOPED_TRACE(alg);
+    const SmoothingResult r = smoother_registry().create("nlopt", ParamSet{{"algorithm", std::string(alg)}})->smooth(p);
+    ExpectValidSmoothing(p, r, true);
+    EXPECT_EQ(r.summary.backend, "nlopt") << r.summary.brief();
+  }
+}
+
+// ---- safety and fallback --------------------------------------------------------------------
+
+// Test doubles for the decorator.
+class FailingSmoother final : public Smoother {
+ public:
+  SmoothingResult smooth(const SmoothingProblem&) const override {
+    SmoothingResult r;
+    r.summary = SolveSummary::failure("failing", SolveStatus::kFailed, "numerical breakdown");
+    return r;
+  }
+};
+
+class ThrowingSmoother final : public Smoother {
+ public:
+  SmoothingResult smooth(const SmoothingProblem&) const override { throw std::runtime_error("boom"); }
+};
+
+// A good smoother's result with a stretch of samples pushed 0.6 m sideways into the walls.
+class ReckLessSmoother final : public Smoother {
+ public:
+  SmoothingResult smooth(const SmoothingProblem& p) const override {
+    SmoothingResult r = smoother_registry().create("cholmod", ParamSet{{"fallback", false}})->smooth(p);
+    for (std::size_t i = 10; i < 16 && i < r.path.size(); ++i) r.path[i] += Point2{0.0, 0.6};
+    r.summary = SolveSummary::success("reckless");
+    return r;
+  }
+};
+
+TEST(SafeSmoother, FallsBackAndRecordsIt) {
+  const SmoothingProblem p = corridor_turn_scene().problem();
+  std::vector<NamedSmoother> chain;
+  chain.push_back({"ipopt", std::make_unique<FailingSmoother>()});
+  chain.push_back({"thrower", std::make_unique<ThrowingSmoother>()});
+  chain.push_back({"cholmod", smoother_registry().create("cholmod", ParamSet{{"fallback", false}})});
+  chain.push_back({"none", std::make_unique<NoneSmoother>()});
+  const SafeSmoother safe(std::move(chain), YawInterpolation::kHermite);
+  const SmoothingResult r = safe.smooth(p);
+  ExpectValidSmoothing(p, r, true);
+  EXPECT_EQ(r.summary.backend, "cholmod");
+  EXPECT_EQ(r.summary.fallback_from, "ipopt");
+  EXPECT_NE(r.summary.message.find("numerical breakdown"), std::string::npos) << r.summary.message;
+  EXPECT_NE(r.summary.message.find("boom"), std::string::npos) << r.summary.message;
+}
+
+TEST(SafeSmoother, WithoutFallbackAFailureReturnsTheSafeRawRoute) {
+  const SmoothingProblem p = corridor_turn_scene().problem();
+  std::vector<NamedSmoother> chain;
+  chain.push_back({"ipopt", std::make_unique<FailingSmoother>()});
+  const SmoothingResult r = SafeSmoother(std::move(chain), YawInterpolation::kHermite).smooth(p);
+  EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
+  EXPECT_EQ(r.path, p.polyline);
+  EXPECT_TRUE(test::StrictlyClear(p, r.path));
+}
+
+TEST(SafeSmoother, RepairsAPathThatEntersTooCloseCells) {
+  // With a clearance larger than any eta only the raw route's own cells are allowed: whatever the
+  // smoothed path does beyond them must be pulled back.
+  SmoothingProblem p = two_boxes_scene().problem();
+  p.clearance = 10.0;
+  p.clearance_margin = 0.0;
+  std::vector<NamedSmoother> chain;
+  CholmodSmootherOptions unprojected;
+  unprojected.project = false;
+  chain.push_back({"cholmod", std::make_unique<CholmodSmoother>(unprojected)});  // bare, unwrapped
+  const SmoothingResult unrepaired = chain.front().smoother->smooth(p);
+  const ClearanceChecker checker(*p.eta, p.clearance, p.polyline);
+  ASSERT_FALSE(checker.path_allowed(unrepaired.path)) << "the scene must make the smoother cut in";
+  const SmoothingResult r = SafeSmoother(std::move(chain), YawInterpolation::kLinear).smooth(p);
+  ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
+  EXPECT_EQ(r.summary.backend, "cholmod");
+  EXPECT_GT(r.repaired_samples, 0u);
+  EXPECT_TRUE(checker.path_allowed(r.path));
+  EXPECT_LT(r.energy_after, r.energy_before);
+}
+
+TEST(SafeSmoother, APathMadeWorseByTheRepairFallsBack) {
+  const SmoothingProblem p = corridor_turn_scene().problem();
+  ASSERT_FALSE(test::StrictlyClear(p, ReckLessSmoother().smooth(p).path)) << "the double must cut into walls";
+  std::vector<NamedSmoother> chain;
+  chain.push_back({"reckless", std::make_unique<ReckLessSmoother>()});
+  chain.push_back({"none", std::make_unique<NoneSmoother>()});
+  const SmoothingResult r = SafeSmoother(std::move(chain), YawInterpolation::kHermite).smooth(p);
+  ExpectValidSmoothing(p, r, false);
+  EXPECT_EQ(r.summary.backend, "none");
+  EXPECT_EQ(r.summary.fallback_from, "reckless");
+  EXPECT_NE(r.summary.message.find("raised the energy"), std::string::npos) << r.summary.message;
+}
+
+TEST(SafeSmoother, IpoptWithACapOfOneIterationStillReturnsASafePath) {
+  const SmoothingProblem p = two_boxes_scene().problem();
+  const SmoothingResult r = smoother_registry().create("ipopt", ParamSet{{"max_iterations", std::int64_t{1}}})->smooth(p);
+  ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
+  EXPECT_LE(r.energy_after, r.energy_before);
+  EXPECT_TRUE(test::StrictlyClear(p, r.path)) << r.summary.brief();
+}
+
+}  // namespace
+}  // namespace omtscan
