@@ -39,6 +39,10 @@ std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double f
   const std::size_t n = static_cast<std::size_t>(tiles_x) * tiles_y * kTile * kTile;
   s.rays.resize(n);
   s.hits.resize(n);
+  // DepthFrame::ray(u, v) without a sin/cos per pixel.
+  const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
+  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy();
+  const double cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
   std::size_t k = 0;
   for (int ty = 0; ty < tiles_y; ++ty) {
     for (int tx = 0; tx < tiles_x; ++tx) {
@@ -46,7 +50,8 @@ std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double f
         for (int dx = 0; dx < kTile; ++dx, ++k) {
           const int u = tx * kTile + dx, v = ty * kTile + dy;
           if (u < w && v < h) {
-            s.rays[k] = Ray{f.origin, f.ray(u, v), far};
+            const double xc = (u + 0.5 - cx) / fx, yc = (v + 0.5 - cy) / fy;
+            s.rays[k] = Ray{f.origin, {c + xc * sn, sn - xc * c, -yc}, far};
           } else {
             s.rays[k] = Ray{f.origin, {1, 0, 0}, -1.0};  // padding lane, inactive
           }
@@ -118,15 +123,23 @@ DepthCapture DepthCamera::capture(const CaptureRequest& req) const {
   const float lo = static_cast<float>(options_.min_range);
   const float hi = static_cast<float>(options_.max_range);
   const int w = f.width(), h = f.height();
-  out.points.reserve(f.depth.size());
+  std::size_t valid = 0;
+  for (float& z : f.depth) {
+    if (!(z >= lo && z <= hi)) z = 0.0f;  // also catches +inf (no hit) and NaN
+    valid += z > 0.0f;
+  }
+  out.points.reserve(valid);
+  const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
+  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy();
+  const double cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
   for (int v = 0; v < h; ++v) {
+    const double yc = (v + 0.5 - cy) / fy;
     for (int u = 0; u < w; ++u) {
-      float& z = f.depth[static_cast<std::size_t>(v) * w + u];
-      if (!(z >= lo && z <= hi)) {  // also catches +inf (no hit) and NaN
-        z = 0.0f;
-        continue;
-      }
-      out.points.push_back(f.point(u, v));
+      const double d = f.depth[static_cast<std::size_t>(v) * w + u];
+      if (d == 0.0) continue;
+      const double xc = (u + 0.5 - cx) / fx;  // as DepthFrame::point(u, v)
+      out.points.push_back({f.origin.x + d * (c + xc * sn), f.origin.y + d * (sn - xc * c),
+                            f.origin.z - d * yc});
     }
   }
   return out;

@@ -21,6 +21,7 @@
 // with a period of about 38 disparity steps, so statistics need a spread of depths.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -40,6 +41,20 @@ struct DepthNoiseOptions {
   void validate() const;
 };
 
+/// Standard normal draws for the per-pixel noise: Marsaglia & Tsang's ziggurat over xoshiro256**
+/// (Blackman & Vigna), seeded from one draw of an omtscan::Rng; several times faster than
+/// std::normal_distribution over mt19937_64, which matters at three draws per pixel.
+class NormalStream {
+ public:
+  explicit NormalStream(std::uint64_t seed);
+  double operator()();
+  double uniform();  // [0, 1), 53 bits
+
+ private:
+  std::uint64_t next();
+  std::uint64_t s_[4]{};
+};
+
 /// Step 2: depth (m) through a disparity quantised to disparity_step_px at focal length fx_native.
 double quantise_disparity(double z_m, double fx_native, const DepthNoiseOptions& options);
 
@@ -47,9 +62,10 @@ double quantise_disparity(double z_m, double fx_native, const DepthNoiseOptions&
 double kinect_quantise(double z_m, double standard_normal, const DepthNoiseOptions& options);
 
 /// Applies steps 1-3 to a clean depth image (row-major, metres along the optical axis, values <= 0
-/// or non-finite mean "no return"). Draws three normals per pixel, row-major, from `rng`, so the
-/// same seed gives the same image. Output pixels with no return are 0. Range limits are the
-/// caller's (the camera applies them after the noise).
+/// or non-finite mean "no return"). Takes one 64-bit draw from `rng` per image and draws the
+/// three normals per pixel (row-major) from a fast generator seeded with it, so the same stream
+/// gives the same image. Output pixels with no return are 0. Range limits are the caller's (the
+/// camera applies them after the noise).
 std::vector<float> add_depth_noise(std::span<const float> clean, const CameraModel& camera,
                                    const DepthNoiseOptions& options, Rng& rng);
 

@@ -34,6 +34,34 @@ Stats stats(const std::vector<double>& e) {
   return s;
 }
 
+TEST(DepthNoise, NormalStreamIsStandardNormal) {
+  NormalStream a(17), b(17), c(18);
+  constexpr int kN = 1000000;
+  double sum = 0, sum2 = 0, sum4 = 0;
+  int below[5] = {0, 0, 0, 0, 0};
+  const double at[5] = {-2.0, -1.0, 0.0, 0.5, 3.6};  // the last point is in the ziggurat's tail
+  int same = 0, differ = 0;
+  for (int i = 0; i < kN; ++i) {
+    const double x = a();
+    same += x == b();
+    differ += x != c();
+    sum += x;
+    sum2 += x * x;
+    sum4 += x * x * x * x;
+    for (int k = 0; k < 5; ++k) below[k] += x < at[k];
+  }
+  EXPECT_EQ(same, kN);
+  EXPECT_GT(differ, kN - 10);
+  EXPECT_NEAR(sum / kN, 0.0, 0.005);
+  EXPECT_NEAR(sum2 / kN, 1.0, 0.005);
+  EXPECT_NEAR(sum4 / kN, 3.0, 0.05);
+  for (int k = 0; k < 5; ++k) {
+    const double cdf = 0.5 * std::erfc(-at[k] / std::sqrt(2.0));
+    EXPECT_NEAR(static_cast<double>(below[k]) / kN, cdf, 0.0025) << "at " << at[k];
+  }
+  EXPECT_GT(kN - below[4], 60);  // P(x > 3.6) = 1.6e-4: the tail is sampled
+}
+
 TEST(DepthNoise, QuantisationStaysWithinHalfAStep) {
   const DepthNoiseOptions o;
   for (double z = 0.2; z <= 3.2; z += 0.0137) {
@@ -134,6 +162,21 @@ TEST(DepthNoise, PixelShiftBlursEdgesNotFlatWalls) {
   // The flat wall facing the camera (right of the box) is unchanged.
   for (int v = 0; v < 120; ++v) {
     for (int u = 126; u < 160; ++u) EXPECT_NEAR(noisy[static_cast<std::size_t>(v) * 160 + u], 2.5, 1e-4);
+  }
+}
+
+TEST(DepthNoise, ImageModelIsTheComposedSteps) {
+  // Without the random parts the image model is exactly step 3 after step 2, pixel by pixel.
+  CameraModel cam;
+  std::vector<float> img(160 * 120);
+  for (std::size_t i = 0; i < img.size(); ++i) img[i] = static_cast<float>(0.15 + 3.2 * i / img.size());
+  DepthNoiseOptions o;
+  o.pixel_shift_sigma_px = 0.0;
+  o.kinect_sigma = 0.0;
+  Rng rng(1);
+  const auto out = add_depth_noise(img, cam, o, rng);
+  for (std::size_t i = 0; i < img.size(); ++i) {
+    EXPECT_NEAR(out[i], kinect_quantise(quantise_disparity(img[i], cam.fx, o), 0.0, o), 1e-6) << i;
   }
 }
 
