@@ -1,8 +1,9 @@
 // `omtscan tsp FILE.tsp`: solve a TSPLIB instance as a closed tour with a registered sequencer and
 // report n, length, time and the gap to the optimum when one is known (--optima FILE, a sibling
-// NAME.opt.tour, or an optima.txt next to the instance).
+// NAME.opt.tour, or an optima.txt next to the instance); optionally write the tour and a picture.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "experiments/atomic_file.hpp"
+#include "experiments/topview.hpp"
 #include "experiments/tsplib.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/routing/sequencer.hpp"
@@ -30,6 +32,7 @@ struct TspOptions {
   std::string variant;
   std::string tour_out;
   std::string optima;
+  std::string png;
 };
 
 struct KnownOptimum {
@@ -67,6 +70,29 @@ std::optional<KnownOptimum> lookup_optimum(const TspOptions& o, const TsplibInst
     }
   }
   return std::nullopt;
+}
+
+// The tour over the instance's coordinates, about 800 pixels across.
+void draw_tour(const TsplibInstance& inst, const std::vector<int>& order, const std::string& title,
+               const fs::path& png) {
+  if (inst.coords.empty())
+    throw Error("tsp: --png needs coordinates, and " + inst.name + " has none");
+  Point2 lo = inst.coords[0], hi = inst.coords[0];
+  for (const Point2& p : inst.coords) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, 1e-9});
+  TopView view(lo, hi, 800.0 / extent, 0.04 * extent);
+  view.fill_background({1, 1, 1});
+  std::vector<Point2> ring;
+  for (int v : order) ring.push_back(inst.coords[v]);
+  ring.push_back(ring.front());
+  view.draw_polyline(ring, palette_color(0), 0.003 * extent);
+  for (const Point2& p : inst.coords) view.draw_circle(p, 0.004 * extent, {0.2, 0.2, 0.2}, true);
+  view.draw_circle(inst.coords[order.front()], 0.01 * extent, palette_color(1), true);
+  view.draw_text_px(10, 20, title, {0, 0, 0}, 14);
+  view.write_png(png);
 }
 
 void run_tsp(const TspOptions& o) {
@@ -113,6 +139,13 @@ void run_tsp(const TspOptions& o) {
                                                                  result.length, o.solver)));
     fmt::print("tour: {}\n", o.tour_out);
   }
+  if (!o.png.empty()) {
+    draw_tour(
+        inst, result.order,
+        fmt::format("{}: {} ({}), length {}", name, o.solver, join_names(o.polish), result.length),
+        o.png);
+    fmt::print("picture: {}\n", o.png);
+  }
 }
 
 }  // namespace
@@ -129,6 +162,7 @@ void add_tsp_command(CLI::App& app) {
   cmd->add_option("--variant", opts->variant, "christofides open-path variant (paper, hoogeveen)");
   cmd->add_option("--tour-out", opts->tour_out, "write the tour in TSPLIB .tour format");
   cmd->add_option("--optima", opts->optima, "file of 'name optimum' lines");
+  cmd->add_option("--png", opts->png, "draw the tour over the coordinates (PNG)");
   cmd->callback([opts] { run_tsp(*opts); });
 }
 
