@@ -3,11 +3,17 @@ omtscan_library(robots_sim
     depth_camera.cpp
     depth_noise.cpp
     ground_truth.cpp
+    mesh_builder.cpp
     path_follower.cpp
     ray_caster.cpp
-    sim_defaults.cpp
+    scene_builtin.cpp
+    scene_mesh_loader.cpp
+    scene_plan.cpp
+    scene_procedural.cpp
+    scene_spec.cpp
+    scene_world_loader.cpp
     sim_robot.cpp
     start_positions.cpp
     timed_path.cpp
   PUBLIC_DEPS omtscan::scanner
-  PRIVATE_DEPS embree TBB::tbb)
+  PRIVATE_DEPS embree TBB::tbb assimp::assimp sdformat12::sdformat12)

@@ -7,3 +7,13 @@ omtscan_test(test_sensing
     test_sim_robot.cpp
     test_start_positions.cpp
   DEPS omtscan::robots_sim)
+omtscan_test(test_scenes
+  SOURCES
+    test_mesh_builder.cpp
+    test_scene_builtin.cpp
+    test_scene_mesh_loader.cpp
+    test_scene_plan.cpp
+    test_scene_procedural.cpp
+    test_scene_spec.cpp
+    test_scene_world_loader.cpp
+  DEPS omtscan::robots_sim)

@@ -1,1 +1,0 @@
-#include "robots/sim/sim_defaults.hpp"
