@@ -1,6 +1,20 @@
 omtscan_library(scanner
   SOURCES
     camera_model.cpp
+    frontier_task_source.cpp
+    importance.cpp
+    known_scene_task_source.cpp
+    map_options.cpp
+    occupancy_map.cpp
+    planning_maps.cpp
     register_task_sources.cpp
     run_config.cpp
-  PUBLIC_DEPS omtscan::solvers)
+    scan_state.cpp
+    termination.cpp
+    traversability.cpp
+    tsdf.cpp
+    validness_map.cpp
+    view_search.cpp
+    views_task_source.cpp
+  PUBLIC_DEPS omtscan::solvers
+  PRIVATE_DEPS octomap::octomap TBB::tbb)

@@ -1,0 +1,129 @@
+#include "scanner/importance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "scanner/voxel_raycast.hpp"
+
+namespace omtscan {
+
+double voxel_uncertainty(VoxelState state, double weight) {
+  switch (state) {
+    case VoxelState::kUnknown: return 1.0;
+    case VoxelState::kFree: return 0.0;
+    case VoxelState::kOccupied: return 1.0 / (1.0 + std::max(0.0, weight));
+  }
+  return 1.0;
+}
+
+namespace {
+
+// Open-addressing set of voxel keys, cleared in O(1) by a generation counter; one per thread.
+class KeySet {
+ public:
+  void clear() {
+    if (++gen_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      gen_ = 1;
+    }
+    size_ = 0;
+  }
+  /// True when the key was not in the set.
+  bool insert(std::uint64_t key) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    return insert_slot(key);
+  }
+
+ private:
+  bool insert_slot(std::uint64_t key) {
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+    while (stamp_[i] == gen_) {
+      if (keys_[i] == key) return false;
+      i = (i + 1) & mask;
+    }
+    stamp_[i] = gen_;
+    keys_[i] = key;
+    ++size_;
+    return true;
+  }
+  void grow() {
+    std::vector<std::uint64_t> old_keys = std::move(keys_);
+    std::vector<std::uint32_t> old_stamp = std::move(stamp_);
+    const std::uint32_t old_gen = gen_;
+    const std::size_t n = std::max<std::size_t>(1u << 14, 2 * old_keys.size());
+    keys_.assign(n, 0);
+    stamp_.assign(n, 0);
+    gen_ = 1;
+    size_ = 0;
+    for (std::size_t i = 0; i < old_keys.size(); ++i)
+      if (old_stamp[i] == old_gen) insert_slot(old_keys[i]);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t gen_ = 1;
+  std::size_t size_ = 0;
+};
+
+std::uint64_t pack_key(const VoxelIndex& v) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.x) & 0x1fffff) << 42) |
+         (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.y) & 0x1fffff) << 21) |
+         static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.z) & 0x1fffff);
+}
+
+}  // namespace
+
+ImportanceResult view_importance(const ScanState& state, const MapOptions& maps, const Pose2& view,
+                                 const ImportanceOptions& options) {
+  ImportanceResult out;
+  const OccupancyMap& occ = state.occupancy();
+  const double res = occ.resolution(), inv = occ.inv_resolution();
+  const int z_lo = voxel_coord(options.count_z_min + 1e-9, inv), z_hi = voxel_coord(options.count_z_max - 1e-9, inv);
+  const CameraModel& cam = maps.camera;
+  const int w = cam.sim_width(), h = cam.sim_height(), stride = std::max(1, options.stride_px);
+  const double c = std::cos(view.theta), s = std::sin(view.theta);
+  const Vec3 origin{view.x, view.y, maps.scanner_height};
+  const VoxelIndex start = occ.index_of(origin);
+  thread_local KeySet seen;
+  seen.clear();
+  std::vector<VoxelIndex> surfaces;
+  double sum = 0.0;
+  for (int v = stride / 2; v < h; v += stride) {
+    const double yc = (v + 0.5 - cam.sim_cy()) / cam.sim_fy();
+    for (int u = stride / 2; u < w; u += stride) {
+      const double xc = (u + 0.5 - cam.sim_cx()) / cam.sim_fx();
+      const Vec3 r{c + xc * s, s - xc * c, -yc};
+      const double rn = r.norm();
+      const double min_t = maps.min_range * rn, max_t = maps.max_range * rn;
+      ++out.rays;
+      walk_voxels(origin, r / rn, max_t, res, [&](const VoxelIndex& vx, double t) {
+        if (vx == start) return true;
+        const VoxelState st = occ.state(vx);
+        if (st == VoxelState::kFree) return true;
+        const bool counted = t >= min_t && vx.z >= z_lo && vx.z <= z_hi;
+        if (st == VoxelState::kUnknown) {
+          if (counted && seen.insert(pack_key(vx))) {
+            sum += 1.0;
+            ++out.unknown_voxels;
+          }
+          return true;
+        }
+        if (counted && seen.insert(pack_key(vx))) surfaces.push_back(vx);
+        return false;  // occupied: the ray ends here
+      });
+    }
+  }
+  const double wobs = options.observation_weight;
+  for (const VoxelIndex& vx : surfaces) {
+    const double W = state.surface_weight(vx);
+    const double gain = 1.0 / (1.0 + W) - 1.0 / (1.0 + W + wobs);
+    if (gain > 0.0) ++out.surface_voxels;
+    sum += gain;
+  }
+  out.importance = sum * res * res;
+  return out;
+}
+
+}  // namespace omtscan

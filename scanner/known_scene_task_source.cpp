@@ -1,0 +1,97 @@
+// `known_scene` (the UB method): task views extracted once from a complete reference map of the
+// scene, built by the caller from the ground truth, with every occupied voxel as a seed so that
+// all surfaces are covered. Each interval returns the cached views whose importance, measured on
+// the robots' actual scan, is still above the threshold.
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "scanner/task_sources.hpp"
+#include "scanner/view_search.hpp"
+
+namespace omtscan {
+
+namespace {
+
+class KnownSceneTaskSource final : public TaskSource {
+ public:
+  explicit KnownSceneTaskSource(const ParamSet& p)
+      : z_min_(p.get_double("z_min")), z_max_(p.get_double("z_max")),
+        max_views_(static_cast<std::size_t>(p.get_int("max_views"))) {
+    opts_.clearance_factor = p.get_double("clearance_factor");
+    opts_.preferred_distance = p.get_double("preferred_distance");
+    opts_.fov_margin = p.get_double("fov_margin");
+    opts_.max_candidates = static_cast<int>(p.get_int("max_candidates"));
+    opts_.max_heads = 0;
+    opts_.occlusion_aware = true;
+    opts_.score = false;
+    imp_.stride_px = static_cast<int>(p.get_int("importance_stride"));
+    imp_.count_z_min = z_min_;
+    imp_.count_z_max = z_max_;
+  }
+
+  std::string name() const override { return "known_scene"; }
+
+  TaskSet extract(const PlanningMaps& maps, const TaskContext& context) override {
+    if (!context.reference || !context.reference->state || !context.reference->validness) {
+      throw InvalidArgument("known_scene: TaskContext::reference must hold the maps of the complete scene");
+    }
+    const PlanningMaps& ref = *context.reference;
+    if (ref.state != cached_for_) {
+      ViewSearchOptions o = opts_;
+      o.max_views = max_views_;
+      const Grid2D<std::uint8_t> reach = reachable_cells(ref.floor, context.robots);
+      ViewSearchResult r = search_views(ref, surface_seeds(*ref.state, z_min_, z_max_), *ref.state,
+                                        context.robots.empty() ? nullptr : &reach, o);
+      cached_ = std::move(r.views);
+      seeds_without_view_ = r.no_view;
+      cached_for_ = ref.state;
+    }
+    TaskSet out;
+    for (TaskView tv : cached_) {
+      ++out.heads_examined;
+      tv.importance = view_importance(*maps.state, maps.options, tv.view, imp_).importance;
+      if (!(tv.importance > context.threshold)) {
+        ++out.dropped_low_importance;
+        continue;
+      }
+      out.tasks.push_back(tv);
+    }
+    out.unreachable = seeds_without_view_;
+    const std::string msg = fmt::format("{} of {} known-scene views left ({} surface seeds had no view)",
+                                        out.tasks.size(), cached_.size(), seeds_without_view_);
+    out.summary = out.tasks.empty() ? SolveSummary::failure(name(), SolveStatus::kNoSolution, msg)
+                                    : SolveSummary::success(name(), 1, msg);
+    return out;
+  }
+
+ private:
+  double z_min_, z_max_;
+  std::size_t max_views_;
+  ViewSearchOptions opts_;
+  ImportanceOptions imp_;
+  const ScanState* cached_for_ = nullptr;
+  std::vector<TaskView> cached_;
+  int seeds_without_view_ = 0;
+};
+
+}  // namespace
+
+BackendInfo known_scene_task_source_info() {
+  using P = ParamSpec;
+  return {"known_scene",
+          "views covering every surface of the ground-truth map, extracted once (UB)",
+          {P::real("clearance_factor", 1.5, 1.0, 10.0, "view positions need clearance > factor * robot radius"),
+           P::real("preferred_distance", 1.5, 0.0, 10.0, "tie-break among equally valid views: distance to the target, m"),
+           P::real("fov_margin", 0.8, 0.1, 1.0, "targets must lie within this share of the half fields of view"),
+           P::integer("max_candidates", 64, 1, 1000000, "visibility checks per surface voxel before giving it up"),
+           P::integer("max_views", 0, 0, 1000000, "stop after this many views (0 = until every surface is covered)"),
+           P::integer("importance_stride", 5, 1, 64, "pixel stride of the importance rays at the simulated resolution"),
+           P::real("z_min", 0.1, 0.0, 10.0, "lowest surface voxel centre to cover, m"),
+           P::real("z_max", 1.5, 0.0, 10.0, "highest surface voxel centre to cover, m")}};
+}
+
+std::unique_ptr<TaskSource> make_known_scene_task_source(const ParamSet& params) {
+  return std::make_unique<KnownSceneTaskSource>(params);
+}
+
+}  // namespace omtscan

@@ -1,0 +1,32 @@
+// Parameters of the maps derived from a ScanState every interval (2D projection, traversability,
+// validness, importance), with the DESIGN section 4 defaults, and their mapping from a run config.
+#pragma once
+
+#include "core/config.hpp"
+#include "scanner/camera_model.hpp"
+#include "scanner/scan_state.hpp"
+
+namespace omtscan {
+
+struct MapOptions {
+  double scanner_height = 1.1;  // h_s, m
+  double band_min = 0.1;        // obstacle height band, m
+  double band_max = 1.5;
+  double robot_radius = 0.18;   // m; traversable cells are farther than this from non-free cells
+  int yaw_bins = 72;            // validness view-angle bins (5 deg)
+  double validness_sigma = 0.6; // rad
+  double d_min = 0.5;           // valid scanning range, m
+  double d_max = 3.0;
+  double d_inf = 6.0;           // validness falls to 0 here, m
+  CameraModel camera{};         // field of view of task views and importance rays
+  double min_range = 0.2;       // depth range the sensor fuses, m (importance rays)
+  double max_range = 3.0;
+  /// Throws InvalidArgument naming the broken field.
+  void validate() const;
+};
+
+/// From the `sensor`, `maps` and `robots` sections of a resolved run config.
+MapOptions map_options_from_config(const ResolvedConfig& config);
+ScanStateOptions scan_state_options_from_config(const ResolvedConfig& config);
+
+}  // namespace omtscan

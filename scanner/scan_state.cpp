@@ -1,0 +1,100 @@
+#include "scanner/scan_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace omtscan {
+
+void ScanStateOptions::validate() const {
+  occupancy.validate();
+  tsdf.validate();
+}
+
+void MapChange::merge(const MapChange& other) {
+  occupancy.insert(occupancy.end(), other.occupancy.begin(), other.occupancy.end());
+  tsdf_blocks.insert(tsdf_blocks.end(), other.tsdf_blocks.begin(), other.tsdf_blocks.end());
+  footprints = footprints || other.footprints;
+}
+
+ScanState::ScanState(ScanStateOptions options)
+    : options_((options.validate(), options)), occupancy_(options_.occupancy), tsdf_(options_.tsdf) {}
+
+MapChange ScanState::integrate(const DepthFrame& frame) {
+  MapChange change;
+  OccupancyUpdate occ = occupancy_.insert(frame);
+  TsdfUpdate ts = tsdf_.integrate(frame);
+  change.occupancy = std::move(occ.changed);
+  change.tsdf_blocks = std::move(ts.blocks);
+  ++frames_;
+  last_stamp_ = std::max(last_stamp_, frame.stamp_s);
+  last_views_[frame.robot] = Pose2{frame.origin.x, frame.origin.y, frame.yaw};
+  return change;
+}
+
+MapChange ScanState::mark_footprint(Point2 centre, double radius) {
+  if (!(radius >= 0.0) || !std::isfinite(centre.x) || !std::isfinite(centre.y)) {
+    throw InvalidArgument("ScanState::mark_footprint: need a finite centre and radius >= 0");
+  }
+  const double res = resolution(), inv = occupancy_.inv_resolution();
+  const int x0 = voxel_coord(centre.x - radius, inv), x1 = voxel_coord(centre.x + radius, inv);
+  const int y0 = voxel_coord(centre.y - radius, inv), y1 = voxel_coord(centre.y + radius, inv);
+  const VoxelBox& box = occupancy_.states().box();
+  const int z0 = box.empty() ? 0 : box.lo.z, z1 = box.empty() ? 1 : box.hi.z;
+  occupancy_.ensure_covers({{x0, y0, z0}, {x1 + 1, y1 + 1, z1}});
+  footprints_.insert(pack(voxel_coord(centre.x, inv), voxel_coord(centre.y, inv)));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const double cx = (x + 0.5) * res, cy = (y + 0.5) * res;
+      if (std::hypot(cx - centre.x, cy - centre.y) <= radius) footprints_.insert(pack(x, y));
+    }
+  }
+  MapChange change;
+  change.footprints = true;
+  return change;
+}
+
+MapChange ScanState::mark_path(std::span<const Point2> path, double radius) {
+  MapChange change;
+  if (path.empty()) return change;
+  const double step = 0.5 * resolution();
+  change.merge(mark_footprint(path[0], radius));
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double len = distance(path[i - 1], path[i]);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int k = 1; k <= n; ++k) {
+      change.merge(mark_footprint(path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / n), radius));
+    }
+  }
+  return change;
+}
+
+GridGeometry ScanState::floor_geometry() const {
+  const VoxelBox& box = occupancy_.states().box();
+  GridGeometry g;
+  g.resolution = resolution();
+  if (box.empty()) return g;
+  g.origin = {box.lo.x * g.resolution, box.lo.y * g.resolution};
+  g.width = box.nx();
+  g.height = box.ny();
+  return g;
+}
+
+std::vector<std::pair<int, int>> ScanState::footprint_cells() const {
+  std::vector<std::pair<int, int>> out;
+  out.reserve(footprints_.size());
+  for (std::uint64_t k : footprints_) {
+    out.emplace_back(static_cast<int>(static_cast<std::uint32_t>(k >> 32)),
+                     static_cast<int>(static_cast<std::uint32_t>(k & 0xffffffffu)));
+  }
+  return out;
+}
+
+float ScanState::surface_weight(const VoxelIndex& v) const {
+  const double res = resolution();
+  const Vec3 lo{v.x * res, v.y * res, v.z * res};
+  return tsdf_.max_weight_in(lo, lo + Vec3{res, res, res});
+}
+
+}  // namespace omtscan

@@ -1,0 +1,81 @@
+// The fused knowledge of all robots: occupancy (OctoMap, 0.1 m), the TSDF (0.05 m, weights), the
+// floor cells robots have stood on or driven over (known free: the camera cannot see the floor
+// beside the robot), and bookkeeping of the frames fused so far.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <unordered_set>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/grid2d.hpp"
+#include "scanner/depth_frame.hpp"
+#include "scanner/occupancy_map.hpp"
+#include "scanner/tsdf.hpp"
+
+namespace omtscan {
+
+struct ScanStateOptions {
+  OccupancyOptions occupancy{};
+  TsdfOptions tsdf{};
+  void validate() const;
+};
+
+/// What changed in the maps; consumed by incremental updates (validness map).
+struct MapChange {
+  std::vector<VoxelIndex> occupancy;    // occupancy voxels whose state changed
+  std::vector<VoxelIndex> tsdf_blocks;  // TSDF blocks with updated voxels
+  bool footprints = false;              // floor cells were marked known free
+  void merge(const MapChange& other);
+  bool empty() const { return occupancy.empty() && tsdf_blocks.empty() && !footprints; }
+};
+
+class ScanState {
+ public:
+  explicit ScanState(ScanStateOptions options = {});
+
+  const ScanStateOptions& options() const { return options_; }
+  const OccupancyMap& occupancy() const { return occupancy_; }
+  const TsdfVolume& tsdf() const { return tsdf_; }
+  double resolution() const { return occupancy_.resolution(); }
+
+  /// Fuses one depth frame into occupancy and TSDF.
+  MapChange integrate(const DepthFrame& frame);
+  /// Marks the floor cells whose centres lie within `radius` of `centre` (and the cell containing
+  /// it) as known free.
+  MapChange mark_footprint(Point2 centre, double radius);
+  /// Footprints every half cell along a driven polyline.
+  MapChange mark_path(std::span<const Point2> path, double radius);
+
+  /// The floor grid: the occupancy mirror's xy extent at the occupancy resolution; cell (i, j)
+  /// is the column of voxels (box.lo.x + i, box.lo.y + j, *).
+  GridGeometry floor_geometry() const;
+  /// Whether a floor cell (world voxel column x, y) was marked by a footprint.
+  bool footprint(int x, int y) const { return footprints_.count(pack(x, y)) != 0; }
+  /// Every footprint column (x, y), in no particular order.
+  std::vector<std::pair<int, int>> footprint_cells() const;
+
+  /// W of an occupancy voxel: the largest TSDF weight among the TSDF voxels inside it.
+  float surface_weight(const VoxelIndex& v) const;
+
+  int frame_count() const { return frames_; }
+  double last_stamp() const { return last_stamp_; }
+  /// Last camera pose per robot id that delivered a frame.
+  const std::map<int, Pose2>& last_views() const { return last_views_; }
+
+ private:
+  static std::uint64_t pack(int x, int y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+  }
+  ScanStateOptions options_;
+  OccupancyMap occupancy_;
+  TsdfVolume tsdf_;
+  std::unordered_set<std::uint64_t> footprints_;
+  int frames_ = 0;
+  double last_stamp_ = 0.0;
+  std::map<int, Pose2> last_views_;
+};
+
+}  // namespace omtscan

@@ -1,0 +1,235 @@
+#include "scanner/view_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "formulations/grid/geodesic.hpp"
+#include "scanner/voxel_raycast.hpp"
+
+namespace omtscan {
+
+namespace {
+
+constexpr auto kFree = static_cast<std::uint8_t>(VoxelState::kFree);
+constexpr auto kUnknown = static_cast<std::uint8_t>(VoxelState::kUnknown);
+constexpr auto kOcc = static_cast<std::uint8_t>(VoxelState::kOccupied);
+
+struct Candidate {
+  float validness;
+  double penalty;  // |distance - preferred|
+  std::size_t cell;
+  int bin;
+};
+
+// Heap order: highest validness, then closest to the preferred distance, then lowest cell index.
+bool worse(const Candidate& a, const Candidate& b) {
+  return std::tie(a.validness, b.penalty, b.cell) < std::tie(b.validness, a.penalty, a.cell);
+}
+
+}  // namespace
+
+std::vector<SeedVoxel> uncertain_seeds(const ScanState& state, double z_min, double z_max, double poor_weight) {
+  std::vector<SeedVoxel> out;
+  const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
+  const VoxelBox& box = s.box();
+  if (box.empty()) return out;
+  const double inv = state.occupancy().inv_resolution(), res = state.resolution();
+  // Voxels whose centre lies in [z_min, z_max].
+  const int z0 = std::max(box.lo.z, voxel_coord(z_min - 0.5 * res + 1e-9, inv));
+  const int z1 = std::min(box.hi.z - 1, voxel_coord(z_max - 0.5 * res + 1e-9, inv));
+  const std::ptrdiff_t sy = s.stride_y(), sz = s.stride_z();
+  for (int z = z0; z <= z1; ++z) {
+    for (int y = box.lo.y; y < box.hi.y; ++y) {
+      for (int x = box.lo.x; x < box.hi.x; ++x) {
+        const std::size_t i = s.index({x, y, z});
+        const std::uint8_t v = s[i];
+        if (v == kFree) {
+          const bool interior = x > box.lo.x && y > box.lo.y && z > box.lo.z && x + 1 < box.hi.x &&
+                                y + 1 < box.hi.y && z + 1 < box.hi.z;
+          bool frontier;
+          if (interior) {
+            frontier = s[i - 1] == kUnknown || s[i + 1] == kUnknown || s[i - sy] == kUnknown ||
+                       s[i + sy] == kUnknown || s[i - sz] == kUnknown || s[i + sz] == kUnknown;
+          } else {
+            frontier = true;  // the box edge borders the unobserved outside
+          }
+          if (frontier) out.push_back({{x, y, z}, 1.0f});
+        } else if (v == kOcc && poor_weight > 0.0) {
+          const float W = state.surface_weight({x, y, z});
+          if (W < poor_weight) out.push_back({{x, y, z}, 1.0f / (1.0f + W)});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<SeedVoxel> surface_seeds(const ScanState& state, double z_min, double z_max) {
+  std::vector<SeedVoxel> out;
+  const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
+  const VoxelBox& box = s.box();
+  if (box.empty()) return out;
+  const double inv = state.occupancy().inv_resolution(), res = state.resolution();
+  const int z0 = std::max(box.lo.z, voxel_coord(z_min - 0.5 * res + 1e-9, inv));
+  const int z1 = std::min(box.hi.z - 1, voxel_coord(z_max - 0.5 * res + 1e-9, inv));
+  for (int z = z0; z <= z1; ++z)
+    for (int y = box.lo.y; y < box.hi.y; ++y)
+      for (int x = box.lo.x; x < box.hi.x; ++x)
+        if (s.get({x, y, z}) == kOcc) out.push_back({{x, y, z}, 1.0f});
+  return out;
+}
+
+Grid2D<std::uint8_t> reachable_cells(const Traversability2D& floor, std::span<const Pose2> robots, double snap_radius) {
+  Grid2D<std::uint8_t> out(floor.geometry(), 0);
+  std::vector<Cell> sources;
+  for (const Pose2& r : robots) {
+    if (auto c = nearest_free_cell(floor.traversable, r.position(), snap_radius)) sources.push_back(*c);
+  }
+  if (sources.empty()) return out;
+  const GeodesicField field = geodesic_field(floor.traversable, sources);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::isfinite(field.distance[i]) ? 1 : 0;
+  return out;
+}
+
+bool in_frustum(const Pose2& view, const MapOptions& maps, const Vec3& p, double max_range) {
+  const Vec3 q = p - Vec3{view.x, view.y, maps.scanner_height};
+  if (q.squared_norm() > max_range * max_range) return false;
+  const double c = std::cos(view.theta), s = std::sin(view.theta);
+  const double fwd = q.x * c + q.y * s;
+  if (fwd <= 1e-9) return false;
+  const double lateral = q.x * s - q.y * c;  // to the right
+  const double tan_h = 0.5 * maps.camera.width / maps.camera.fx, tan_v = 0.5 * maps.camera.height / maps.camera.fy;
+  return std::fabs(lateral) <= tan_h * fwd && std::fabs(q.z) <= tan_v * fwd;
+}
+
+ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> seeds, const ScanState& importance_state,
+                              const Grid2D<std::uint8_t>* reachable, const ViewSearchOptions& options) {
+  ViewSearchResult out;
+  const ScanState& state = *maps.state;
+  const ValidnessMap& val = *maps.validness;
+  const MapOptions& mo = maps.options;
+  const OccupancyMap& occ = state.occupancy();
+  const Traversability2D& floor = maps.floor;
+  const GridGeometry& geo = floor.geometry();
+  const double res = state.resolution();
+  const double hs = mo.scanner_height;
+  const int scanner_layer = voxel_coord(hs, occ.inv_resolution());
+
+  std::stable_sort(seeds.begin(), seeds.end(), [&](const SeedVoxel& a, const SeedVoxel& b) {
+    const int da = std::abs(a.voxel.z - scanner_layer), db = std::abs(b.voxel.z - scanner_layer);
+    return std::tie(b.priority, da) < std::tie(a.priority, db);
+  });
+
+  const double min_clear = options.clearance_factor * mo.robot_radius;
+  const double half_h = options.fov_margin * 0.5 * mo.camera.hfov();
+  const double half_v = options.fov_margin * 0.5 * mo.camera.vfov();
+  const double bin_width = kTwoPi / val.bins();
+  const int bin_reach = static_cast<int>(std::floor(half_h / bin_width));
+  // Admissible view cells, once.
+  std::vector<std::uint8_t> admissible(geo.size(), 0);
+  for (std::size_t i = 0; i < geo.size(); ++i) {
+    const Cell c = geo.cell_of_index(i);
+    admissible[i] = floor.clear(c, min_clear) && val.free(c) && (!reachable || (*reachable)[i]);
+  }
+
+  std::vector<Pose2> tried;  // every view chosen so far, kept or dropped: its frustum removes seeds
+  std::vector<Candidate> cands;
+  for (const SeedVoxel& seed : seeds) {
+    if (options.max_views && out.views.size() >= options.max_views) break;
+    if (options.max_heads && static_cast<std::size_t>(out.heads) >= options.max_heads) break;
+    const Vec3 hc = occ.center_of(seed.voxel);
+    bool covered = false;
+    for (const Pose2& t : tried) {
+      if (in_frustum(t, mo, hc, mo.d_max) &&
+          (!options.occlusion_aware || voxel_visible(occ, {t.x, t.y, hs}, seed.voxel))) {
+        covered = true;
+        break;
+      }
+    }
+    if (covered) {
+      ++out.covered;
+      continue;
+    }
+    ++out.heads;
+    // Ring of horizontal distances from which the head is in range and inside the vertical FOV.
+    const double dz = hc.z - hs;
+    if (std::fabs(dz) >= mo.d_max) {
+      ++out.no_view;
+      continue;
+    }
+    const double dh_max = std::sqrt(mo.d_max * mo.d_max - dz * dz);
+    const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)), std::fabs(dz) / std::tan(half_v));
+    if (dh_min > dh_max) {
+      ++out.no_view;
+      continue;
+    }
+    cands.clear();
+    const Cell lo = geo.world_to_cell({hc.x - dh_max, hc.y - dh_max});
+    const Cell hi = geo.world_to_cell({hc.x + dh_max, hc.y + dh_max});
+    for (int j = std::max(lo.iy, 0); j <= std::min(hi.iy, geo.height - 1); ++j) {
+      for (int i = std::max(lo.ix, 0); i <= std::min(hi.ix, geo.width - 1); ++i) {
+        const std::size_t ci = static_cast<std::size_t>(j) * geo.width + i;
+        if (!admissible[ci]) continue;
+        const Point2 p = geo.cell_center({i, j});
+        const double ddx = hc.x - p.x, ddy = hc.y - p.y;
+        const double dh = std::hypot(ddx, ddy);
+        if (dh < dh_min || dh > dh_max) continue;
+        const double bearing = std::atan2(ddy, ddx);
+        const int b0 = val.bin_of(bearing);
+        float best = -1.0f;
+        int best_bin = b0;
+        double best_off = 0.0;
+        for (int k = -bin_reach - 1; k <= bin_reach + 1; ++k) {
+          const int b = ((b0 + k) % val.bins() + val.bins()) % val.bins();
+          const double off = std::fabs(angle_diff(val.bin_yaw(b), bearing));
+          if (off > half_h) continue;
+          const float v = val.value({i, j}, b);
+          if (v > best || (v == best && off < best_off)) {
+            best = v;
+            best_bin = b;
+            best_off = off;
+          }
+        }
+        if (best < 0.0f) continue;
+        cands.push_back({best, std::fabs(std::hypot(dh, dz) - options.preferred_distance), ci, best_bin});
+      }
+    }
+    std::make_heap(cands.begin(), cands.end(), worse);
+    bool found = false;
+    Candidate pick{};
+    for (int n = 0; n < options.max_candidates && !cands.empty(); ++n) {
+      std::pop_heap(cands.begin(), cands.end(), worse);
+      const Candidate c = cands.back();
+      cands.pop_back();
+      const Point2 p = geo.cell_center(geo.cell_of_index(c.cell));
+      if (voxel_visible(occ, {p.x, p.y, hs}, seed.voxel)) {
+        pick = c;
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      ++out.no_view;
+      continue;
+    }
+    const Point2 p = geo.cell_center(geo.cell_of_index(pick.cell));
+    TaskView tv;
+    tv.view = Pose2{p.x, p.y, val.bin_yaw(pick.bin)};
+    tv.validness = pick.validness;
+    tv.target = hc;
+    tried.push_back(tv.view);
+    if (options.score) {
+      tv.importance = view_importance(importance_state, mo, tv.view, options.importance).importance;
+      if (!(tv.importance > options.threshold)) {
+        ++out.dropped;
+        continue;
+      }
+    }
+    out.views.push_back(tv);
+  }
+  (void)res;
+  return out;
+}
+
+}  // namespace omtscan

@@ -1,0 +1,118 @@
+// 2D projection, traversability, geodesics and eta on hand-made scenes with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "formulations/grid/geodesic.hpp"
+#include "scanner/traversability.hpp"
+#include "tests/scanner/synthetic_scene.hpp"
+
+namespace omtscan {
+namespace {
+
+using test::BoxWorld;
+
+// A 6 x 6 m room and a box obstacle 1.6 m high; every face sits mid-voxel (walls at -0.05 and
+// 6.05, obstacle at 2.45 and 3.55), so the occupied voxels are known exactly.
+class RoomWithObstacle : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    world.add_room(-0.05, -0.05, 6.05, 6.05);
+    world.boxes.push_back({{2.45, 2.45, 0.0}, {3.55, 3.55, 1.6}});
+    for (double x : {0.8, 3.0, 5.2})
+      for (double y : {0.8, 3.0, 5.2}) {
+        if (x == 3.0 && y == 3.0) continue;
+        for (const Pose2& p : test::turn_in_place({x, y}, 8)) state.integrate(world.render(p));
+      }
+    trav = Traversability2D::build(state, options);
+  }
+  Cell cell(Point2 p) const { return trav.geometry().world_to_cell(p); }
+  BoxWorld world;
+  ScanState state;
+  MapOptions options;
+  Traversability2D trav;
+};
+
+TEST_F(RoomWithObstacle, FloorStatesFromTheHeightBand) {
+  using F = FloorState;
+  auto at = [&](Point2 p) { return static_cast<F>(trav.floor[cell(p)]); };
+  EXPECT_EQ(at({2.45, 3.0}), F::kOccupied);  // obstacle face
+  EXPECT_EQ(at({3.55, 2.6}), F::kOccupied);
+  EXPECT_EQ(at({3.0, 3.0}), F::kUnknown);    // inside the box: never seen
+  EXPECT_EQ(at({1.55, 3.05}), F::kFree);
+  EXPECT_EQ(at({-0.05, 3.0}), F::kOccupied); // wall
+  EXPECT_EQ(at({-1.0, 3.0}), F::kUnknown);   // outside the room
+}
+
+TEST_F(RoomWithObstacle, InflationByTheRobotRadius) {
+  // Non-free cells at 24..35; cell centres within 0.18 m of them (one ring incl. diagonals) are
+  // blocked, the next ring (0.2 m) is traversable.
+  EXPECT_FALSE(trav.traversable[cell({2.35, 3.05})]);
+  EXPECT_TRUE(trav.traversable[cell({2.25, 3.05})]);
+  EXPECT_FALSE(trav.traversable[cell({2.35, 2.35})]);
+  EXPECT_TRUE(trav.traversable[cell({2.25, 2.25})]);
+  EXPECT_NEAR(trav.clearance[cell({2.25, 3.05})], 0.2, 1e-9);
+  EXPECT_FALSE(trav.traversable[cell({0.05, 3.05})]);  // wall at -0.05: clearance 0.1
+  EXPECT_TRUE(trav.traversable[cell({0.15, 3.05})]);   // clearance 0.2
+}
+
+TEST_F(RoomWithObstacle, GeodesicAroundTheObstacleMatchesHandComputation) {
+  // World cells (15, 29) -> (44, 29) around the blocked square 23..36 (both axes) on the
+  // 8-connected grid without corner cutting. Below is shorter (row 29 is nearer row 22 than 37):
+  // 7 diagonals to (22, 22), 15 straight along row 22 to (37, 22), 7 diagonals up: 15 + 14 sqrt 2.
+  const GeodesicOracle oracle(trav.traversable);
+  const Point2 a{1.55, 2.95}, b{4.45, 2.95};
+  const double expected = (15.0 + 14.0 * std::sqrt(2.0)) * 0.1;
+  EXPECT_NEAR(oracle.distance(a, b), expected, 0.1);
+  const std::vector<Point2> path = oracle.path(a, b);
+  ASSERT_GE(path.size(), 2u);
+  double len = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) len += distance(path[i - 1], path[i]);
+  EXPECT_NEAR(len, oracle.distance(a, b), 1e-9);
+  for (const Point2& p : path) {
+    EXPECT_TRUE(trav.traversable.value_at(p, 0)) << p.x << " " << p.y;
+    if (p.x > 2.3 && p.x < 3.7) {
+      EXPECT_LT(p.y, 2.3) << "goes around below: " << p.x << " " << p.y;
+    }
+  }
+  // Multi-source: the nearer of two sources wins.
+  const std::vector<Cell> sources{cell(a), cell({4.45, 2.05})};
+  const GeodesicField f = geodesic_field(trav.traversable, sources);
+  EXPECT_EQ(f.source[cell({1.65, 2.95})], 0);
+  EXPECT_EQ(f.source[cell({4.45, 2.25})], 1);
+}
+
+TEST(Eta, MatchesTheAnalyticDistanceToAWall) {
+  BoxWorld world;
+  world.boxes.push_back({{3.05, -3.0, 0.0}, {3.25, 3.0, 2.6}});  // surface at a cell centre
+  ScanState state;
+  for (double x : {0.0, 1.0, 2.0}) state.integrate(world.render({x, 0.0, 0.0}));
+  const Traversability2D t = Traversability2D::build(state, {});
+  for (double x : {1.0, 1.55, 2.2, 2.61, 2.95}) {
+    for (double y : {-0.4, 0.0, 0.33}) {
+      const FieldSample s = t.eta.sample({x, y});
+      EXPECT_NEAR(s.value, 3.05 - x, 1e-6) << x << " " << y;
+      EXPECT_NEAR(s.gradient.x, -1.0, 1e-6);
+      EXPECT_NEAR(s.gradient.y, 0.0, 1e-6);
+    }
+  }
+  EXPECT_NEAR(t.eta.value({3.05, 0.0}), 0.0, 1e-12);
+}
+
+TEST(Floor, FootprintsAreFreeAndLetTheRobotLeave) {
+  BoxWorld world;
+  world.add_room(0.0, 0.0, 4.0, 4.0);
+  ScanState state;
+  state.integrate(world.render({1.0, 2.0, 0.0}));  // looks along +x only
+  state.mark_footprint({1.0, 2.0}, 0.18);
+  const Traversability2D t = Traversability2D::build(state, {});
+  const Cell start = t.geometry().world_to_cell({1.0, 2.0});
+  EXPECT_EQ(t.floor[start], static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_EQ(t.floor[t.geometry().world_to_cell({0.95, 2.15})], static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_TRUE(t.traversable[start]);
+  const GeodesicOracle oracle(t.traversable);
+  EXPECT_LT(oracle.distance({1.0, 2.0}, {2.5, 2.0}), 1.6);
+}
+
+}  // namespace
+}  // namespace omtscan

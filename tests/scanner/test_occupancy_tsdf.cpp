@@ -1,0 +1,200 @@
+// Occupancy (OctoMap) and TSDF fusion on hand-made scenes with known answers.
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "scanner/scan_state.hpp"
+#include "scanner/voxel_raycast.hpp"
+#include "tests/scanner/synthetic_scene.hpp"
+
+namespace omtscan {
+namespace {
+
+using test::BoxWorld;
+
+TEST(VoxelGrid, GrowingKeepsValuesAndOutsideReadsDefault) {
+  DenseVoxels<int> g(-1);
+  g.ensure({{0, 0, 0}, {2, 2, 2}});
+  g.set({1, 1, 1}, 7);
+  g.set({0, 1, 0}, 3);
+  g.ensure({{-3, 0, -1}, {1, 5, 4}});
+  EXPECT_EQ(g.get({1, 1, 1}), 7);
+  EXPECT_EQ(g.get({0, 1, 0}), 3);
+  EXPECT_EQ(g.get({-3, 4, 3}), -1);
+  EXPECT_EQ(g.get({100, 0, 0}), -1);
+  EXPECT_EQ(g.box(), (VoxelBox{{-3, 0, -1}, {2, 5, 4}}));
+  for (std::size_t i = 0; i < g.box().size(); ++i) EXPECT_EQ(g.index(g.voxel_of_index(i)), i);
+}
+
+TEST(VoxelRaycast, VisitsExactlyThePiercedVoxelsInOrder) {
+  const Vec3 o{0.03, 0.07, 0.05}, d = Vec3{0.8, 0.5, -0.33}.normalized();
+  std::vector<VoxelIndex> seen;
+  std::vector<double> ts;
+  walk_voxels(o, d, 1.0, 0.1, [&](const VoxelIndex& v, double t) {
+    seen.push_back(v);
+    ts.push_back(t);
+    return true;
+  });
+  ASSERT_GE(seen.size(), 10u);
+  for (std::size_t k = 1; k < seen.size(); ++k) {
+    // 6-connected steps, increasing entry distance, and the entry point lies on the voxel.
+    const VoxelIndex a = seen[k - 1], b = seen[k];
+    EXPECT_EQ(std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z), 1);
+    EXPECT_GE(ts[k], ts[k - 1]);
+    const Vec3 mid = o + d * (ts[k] + 1e-9);
+    EXPECT_EQ(voxel_of(mid, 10.0), b);
+  }
+  // Every sample along the segment falls in a visited voxel.
+  for (double t = 0.0; t <= 1.0; t += 0.001) {
+    const VoxelIndex v = voxel_of(o + d * t, 10.0);
+    EXPECT_NE(std::find(seen.begin(), seen.end(), v), seen.end()) << t;
+  }
+}
+
+// A wall facing the camera at x = 2.05 (mid-voxel), scanned once from the origin.
+class WallScannedOnce : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    world.boxes.push_back({{2.05, -1.0, 0.5}, {2.25, 1.0, 1.7}});
+    frame = world.render({0.0, 0.0, 0.0});
+    change = state.integrate(frame);
+  }
+  BoxWorld world;
+  DepthFrame frame;
+  ScanState state;
+  MapChange change;
+};
+
+TEST_F(WallScannedOnce, WallOccupiedFrontFreeBehindUnknown) {
+  const OccupancyMap& m = state.occupancy();
+  for (double y = -0.35; y <= 0.35; y += 0.1) {
+    for (double z = 0.95; z <= 1.35; z += 0.1) {
+      const int iy = voxel_coord(y, 10.0), iz = voxel_coord(z, 10.0);
+      EXPECT_EQ(m.state({20, iy, iz}), VoxelState::kOccupied) << y << " " << z;
+      // In front, inside the field of view (1 m on), everything the rays crossed is free.
+      for (int x = 10; x <= 18; ++x) EXPECT_EQ(m.state({x, iy, iz}), VoxelState::kFree) << x << " " << y << " " << z;
+      for (int x = 21; x <= 40; ++x) EXPECT_EQ(m.state({x, iy, iz}), VoxelState::kUnknown) << x;
+    }
+  }
+  // Behind the camera nothing was seen.
+  EXPECT_EQ(m.state_at({-1.0, 0.0, 1.1}), VoxelState::kUnknown);
+  // Above the wall (no return) space is cleared up to 3 m depth along each ray, not beyond.
+  EXPECT_EQ(m.state_at({2.5, 0.0, 2.0}), VoxelState::kFree);
+  EXPECT_EQ(m.state_at({3.3, 0.0, 2.35}), VoxelState::kUnknown);
+  // Every state change is reported, once.
+  std::size_t known = m.count(VoxelState::kFree) + m.count(VoxelState::kOccupied);
+  EXPECT_EQ(change.occupancy.size(), known);
+  EXPECT_GT(state.surface_weight({20, 0, 11}), 0.0f);
+}
+
+TEST_F(WallScannedOnce, SecondIdenticalFrameChangesNoState) {
+  const MapChange again = state.integrate(frame);
+  EXPECT_TRUE(again.occupancy.empty());
+  EXPECT_FALSE(again.tsdf_blocks.empty());
+  EXPECT_FLOAT_EQ(state.surface_weight({20, 0, 11}), 2.0f);  // two observations, weight 1 each
+}
+
+TEST_F(WallScannedOnce, BinaryOctomapRoundTrips) {
+  const std::string bt = state.occupancy().to_bt();
+  ASSERT_EQ(bt.rfind("# Octomap OcTree binary file", 0), 0u);
+  octomap::OcTree tree(0.1);
+  std::istringstream in(bt);
+  ASSERT_TRUE(tree.readBinary(in));
+  EXPECT_DOUBLE_EQ(tree.getResolution(), 0.1);
+  const octomap::OcTreeNode* wall = tree.search(2.05, 0.05, 1.15);
+  ASSERT_NE(wall, nullptr);
+  EXPECT_TRUE(tree.isNodeOccupied(wall));
+  const octomap::OcTreeNode* air = tree.search(1.0, 0.05, 1.15);
+  ASSERT_NE(air, nullptr);
+  EXPECT_FALSE(tree.isNodeOccupied(air));
+  EXPECT_EQ(tree.search(3.0, 0.05, 1.15), nullptr);
+}
+
+TEST(Occupancy, RejectsImageOfTheWrongSize) {
+  ScanState state;
+  DepthFrame f;
+  f.depth.assign(10, 1.0f);
+  EXPECT_THROW(state.integrate(f), InvalidArgument);
+  OccupancyOptions bad;
+  bad.resolution = 0.0;
+  EXPECT_THROW(OccupancyMap{bad}, InvalidArgument);
+}
+
+TEST(Occupancy, ReturnsCloserThanMinRangeAreIgnored) {
+  BoxWorld world;
+  world.boxes.push_back({{0.1, -1.0, 0.0}, {0.3, 1.0, 2.0}});  // 0.1 m in front of the camera
+  ScanState state;
+  state.integrate(world.render({0.0, 0.0, 0.0}, 1.1, {}, 0.0, 3.0));  // render keeps them
+  EXPECT_EQ(state.occupancy().count(VoxelState::kOccupied), 0u);
+  EXPECT_EQ(state.occupancy().state_at({0.15, 0.0, 1.1}), VoxelState::kUnknown);
+}
+
+// The TSDF zero crossings of a plane lie on it within 1 cm (noise off), from several poses, for
+// a wall facing the camera and for one turned by 30 degrees.
+void expect_plane_surface(double yaw) {
+  BoxWorld world;
+  const double x_wall = 2.03;
+  world.boxes.push_back({{x_wall, -3.0, 0.0}, {x_wall + 0.2, 3.0, 2.6}, yaw, {x_wall, 0.0}});
+  ScanState state;
+  for (const Pose2& p : {Pose2{0.0, 0.0, 0.0}, Pose2{0.3, -0.5, 0.2}, Pose2{-0.2, 0.6, -0.25}, Pose2{0.8, 0.1, 0.05}}) {
+    state.integrate(world.render(p));
+  }
+  const Vec3 n{-std::cos(yaw), -std::sin(yaw), 0.0};  // plane normal towards the cameras
+  auto plane_distance = [&](const Vec3& p) { return (p - Vec3{x_wall, 0.0, 0.0}).dot(n); };
+  const std::vector<SurfacePoint> pts = state.tsdf().surface_points(1.0f);
+  ASSERT_GT(pts.size(), 2000u);
+  double worst = 0.0;
+  for (const SurfacePoint& sp : pts) {
+    worst = std::max(worst, std::fabs(plane_distance(sp.position)));
+    EXPECT_GT(sp.normal.dot(n), 0.95);
+  }
+  EXPECT_LT(worst, 0.01) << "yaw " << yaw;
+  const SurfaceMesh mesh = state.tsdf().mesh(1.0f);
+  ASSERT_GT(mesh.triangles.size(), 1000u);
+  for (const Vec3& v : mesh.vertices) EXPECT_LT(std::fabs(plane_distance(v)), 0.01);
+  for (const auto& t : mesh.triangles) {  // triangles face the cameras
+    const Vec3 tn = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    EXPECT_GT(tn.dot(n), 0.0);
+  }
+}
+
+TEST(Tsdf, HeadOnPlaneWithinOneCentimetre) { expect_plane_surface(0.0); }
+TEST(Tsdf, TurnedPlaneWithinOneCentimetre) { expect_plane_surface(kPi / 6); }
+
+TEST(Tsdf, DistanceAndGradientOfAPlane) {
+  BoxWorld world;
+  world.boxes.push_back({{2.0, -3.0, 0.0}, {2.2, 3.0, 2.6}});
+  ScanState state;
+  state.integrate(world.render({0.0, 0.0, 0.0}));
+  const TsdfVolume& t = state.tsdf();
+  const auto d = t.distance({1.93, 0.02, 1.12});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(*d, 0.07, 0.005);  // along the ray, nearly head-on
+  const auto g = t.gradient({1.97, 0.02, 1.12});
+  ASSERT_TRUE(g.has_value());
+  EXPECT_GT(-g->x, 0.95);
+  EXPECT_LT(std::hypot(g->y, g->z), 0.05);
+  EXPECT_FALSE(t.distance({1.0, 0.0, 1.1}).has_value());  // far in front: never updated
+  TsdfOptions bad;
+  bad.truncation = 0.01;
+  EXPECT_THROW(TsdfVolume{bad}, InvalidArgument);
+}
+
+TEST(ScanState, FootprintsMarkCellsAndGrowTheGrid) {
+  ScanState state;
+  state.mark_footprint({10.0, -4.0}, 0.18);
+  const GridGeometry g = state.floor_geometry();
+  EXPECT_GT(g.width, 0);
+  EXPECT_TRUE(state.footprint(100, -40));
+  EXPECT_TRUE(state.footprint(101, -40));   // centre 10.15 within 0.18
+  EXPECT_FALSE(state.footprint(102, -40));  // centre 10.25 is not
+  const std::vector<Point2> path{{10.0, -4.0}, {11.0, -4.0}};
+  state.mark_path(path, 0.18);
+  for (int x = 100; x <= 110; ++x) EXPECT_TRUE(state.footprint(x, -40)) << x;
+  EXPECT_THROW(state.mark_footprint({0.0, 0.0}, -1.0), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace omtscan

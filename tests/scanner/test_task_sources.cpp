@@ -1,0 +1,248 @@
+// Task sources: the contract every registered back-end keeps, task views into an unseen room,
+// frontier points, known-scene coverage, importance and the termination test.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "robots/sim/depth_camera.hpp"
+#include "robots/sim/scene_builtin.hpp"
+#include "scanner/importance.hpp"
+#include "scanner/planning_maps.hpp"
+#include "scanner/registries.hpp"
+#include "scanner/termination.hpp"
+#include "scanner/view_search.hpp"
+#include "scanner/voxel_raycast.hpp"
+#include "tests/scanner/synthetic_scene.hpp"
+
+namespace omtscan {
+namespace {
+
+using test::BoxWorld;
+
+// Room A [0, 5] x [0, 5] and room B [5.1, 10] x [0, 5], a door y in [2, 3] in the wall between.
+BoxWorld two_rooms() {
+  BoxWorld w;
+  w.add_room(-0.05, -0.05, 10.05, 5.05);
+  w.boxes.push_back({{5.05, -0.05, 0.0}, {5.15, 2.0, 2.6}});
+  w.boxes.push_back({{5.05, 3.0, 0.0}, {5.15, 5.05, 2.6}});
+  return w;
+}
+
+void scan_from(ScanMaps& maps, const BoxWorld& world, std::initializer_list<Point2> spots) {
+  for (const Point2& s : spots) {
+    maps.mark_footprint(s, 0.18);
+    for (const Pose2& p : test::turn_in_place(s, 8, 0.1)) maps.integrate(world.render(p));
+  }
+}
+
+class TwoRooms : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const BoxWorld world = two_rooms();
+    room_a = std::make_unique<ScanMaps>();
+    scan_from(*room_a, world, {{1.2, 1.2}, {1.2, 3.8}, {3.8, 1.2}, {3.8, 3.8}, {2.5, 2.5}});
+    both = std::make_unique<ScanMaps>();
+    scan_from(*both, world, {{1.2, 1.2}, {1.2, 3.8}, {3.8, 1.2}, {3.8, 3.8}, {2.5, 2.5}, {6.3, 1.2}, {6.3, 3.8},
+                             {8.8, 1.2}, {8.8, 3.8}, {7.5, 2.5}});
+  }
+  static void TearDownTestSuite() {
+    room_a.reset();
+    both.reset();
+  }
+  static std::unique_ptr<ScanMaps> room_a, both;
+  TaskContext context() const {
+    TaskContext c;
+    c.robots = {{2.5, 2.5, 0.0}};
+    return c;
+  }
+};
+std::unique_ptr<ScanMaps> TwoRooms::room_a, TwoRooms::both;
+
+TEST_F(TwoRooms, TaskViewsPointIntoTheUnseenRoom) {
+  const PlanningMaps maps = room_a->planning_maps();
+  auto source = task_source_registry().create("views");
+  const TaskSet set = source->extract(maps, context());
+  ASSERT_TRUE(set.summary.usable()) << set.summary.brief();
+  ASSERT_FALSE(set.tasks.empty());
+  EXPECT_LE(set.tasks.size(), 6u);  // kappa * R
+  int into_b = 0;
+  std::string listing;
+  for (const TaskView& t : set.tasks) {
+    listing += fmt::format("\n  view ({:.2f}, {:.2f}, {:.0f} deg) target ({:.2f}, {:.2f}, {:.2f}) importance {:.2f} validness {:.2f}",
+                           t.view.x, t.view.y, t.view.theta * 180 / kPi, t.target.x, t.target.y, t.target.z,
+                           t.importance, t.validness);
+    // Into room B: the target lies beyond the dividing wall, inside the view's frustum.
+    if (t.target.x > 5.15 && in_frustum(t.view, maps.options, t.target, 3.0)) ++into_b;
+  }
+  // Room A is scanned everywhere at scanner height, so the highest-priority heads lie in B.
+  EXPECT_GE(into_b, 4) << listing;
+  EXPECT_GT(set.tasks.front().target.x, 5.15) << listing;
+}
+
+TEST_F(TwoRooms, FrontierPointsFaceTheUnseenRoom) {
+  const PlanningMaps maps = room_a->planning_maps();
+  const TaskSet set = task_source_registry().create("frontier_points")->extract(maps, context());
+  ASSERT_FALSE(set.tasks.empty()) << set.summary.brief();
+  bool door = false;
+  for (const TaskView& t : set.tasks) {
+    door = door || (distance(t.view.position(), {5.1, 2.5}) < 2.0 && std::cos(t.view.theta) > 0.5);
+  }
+  EXPECT_TRUE(door);
+  // Goals are about `spacing` apart at least.
+  for (std::size_t i = 0; i < set.tasks.size(); ++i)
+    for (std::size_t j = i + 1; j < set.tasks.size(); ++j)
+      EXPECT_GT(distance(set.tasks[i].target.x == 0 ? Point2{} : Point2{set.tasks[i].target.x, set.tasks[i].target.y},
+                         Point2{set.tasks[j].target.x, set.tasks[j].target.y}),
+                0.25);
+}
+
+TEST_F(TwoRooms, KnownSceneViewsCoverTheReferenceSurfaces) {
+  const PlanningMaps ref = both->planning_maps();
+  const PlanningMaps now = room_a->planning_maps();
+  TaskContext c = context();
+  c.reference = &ref;
+  auto source = task_source_registry().create("known_scene");
+  const TaskSet first = source->extract(now, c);
+  ASSERT_FALSE(first.tasks.empty());
+  // All surfaces of the reference band are seen, unoccluded, by some cached view (the task list
+  // only holds those still worth it, so rebuild the full list with a zero threshold).
+  TaskContext all = c;
+  all.threshold = -1.0;
+  const TaskSet every = source->extract(now, all);
+  const std::vector<SeedVoxel> seeds = surface_seeds(*ref.state, 0.1, 1.5);
+  ASSERT_GT(seeds.size(), 1000u);
+  std::size_t covered = 0;
+  for (const SeedVoxel& s : seeds) {
+    const Vec3 p = ref.state->occupancy().center_of(s.voxel);
+    for (const TaskView& t : every.tasks) {
+      if (in_frustum(t.view, ref.options, p, ref.options.d_max) &&
+          voxel_visible(ref.state->occupancy(), {t.view.x, t.view.y, ref.options.scanner_height}, s.voxel)) {
+        ++covered;
+        break;
+      }
+    }
+  }
+  EXPECT_GT(static_cast<double>(covered) / seeds.size(), 0.95) << covered << " of " << seeds.size();
+  // Against the complete scan itself, little is left to gain.
+  const TaskSet done = source->extract(ref, c);
+  EXPECT_LT(done.tasks.size(), first.tasks.size());
+  TaskContext none = context();
+  EXPECT_THROW(source->extract(now, none), InvalidArgument);
+}
+
+// The contract every registered task source keeps.
+class TaskSourceContract : public TwoRooms, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(TaskSourceContract, TasksAreReachableWorthItAndDeterministic) {
+  const PlanningMaps ref = both->planning_maps();
+  const PlanningMaps maps = room_a->planning_maps();
+  TaskContext c = context();
+  c.reference = &ref;
+  const TaskSet a = task_source_registry().create(GetParam())->extract(maps, c);
+  const TaskSet b = task_source_registry().create(GetParam())->extract(maps, c);
+  EXPECT_EQ(a.summary.usable(), !a.tasks.empty()) << a.summary.brief();
+  EXPECT_EQ(a.summary.backend, GetParam());
+  ASSERT_FALSE(a.tasks.empty()) << a.summary.brief();
+  const Traversability2D& floor = GetParam() == "known_scene" ? ref.floor : maps.floor;
+  const Grid2D<std::uint8_t> reach = reachable_cells(floor, c.robots);
+  ASSERT_EQ(a.tasks.size(), b.tasks.size());
+  for (std::size_t i = 0; i < a.tasks.size(); ++i) {
+    const TaskView& t = a.tasks[i];
+    EXPECT_GT(t.importance, c.threshold);
+    EXPECT_TRUE(std::isfinite(t.view.theta));
+    const Cell cell = floor.geometry().world_to_cell(t.view.position());
+    ASSERT_TRUE(floor.geometry().in_bounds(cell));
+    EXPECT_TRUE(floor.traversable[cell]) << GetParam() << " task " << i;
+    EXPECT_TRUE(reach[cell]) << GetParam() << " task " << i;
+    EXPECT_EQ(t.view, b.tasks[i].view);
+    EXPECT_DOUBLE_EQ(t.importance, b.tasks[i].importance);
+  }
+  const TerminationCheck check = termination_test(a.tasks, floor, c.robots, c.threshold);
+  EXPECT_FALSE(check.terminate);
+  EXPECT_EQ(check.reachable_tasks, static_cast<int>(a.tasks.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, TaskSourceContract, ::testing::ValuesIn(task_source_registry().names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(TaskSourceRegistry, DeclaresTheDesignParameters) {
+  const FamilyInfo& f = task_source_registry().info();
+  const BackendInfo* views = f.find("views");
+  ASSERT_NE(views, nullptr);
+  ASSERT_NE(views->find("kappa"), nullptr);
+  EXPECT_EQ(std::get<std::int64_t>(views->find("kappa")->default_value), 6);
+  EXPECT_DOUBLE_EQ(std::get<double>(views->find("clearance_factor")->default_value), 1.5);
+  EXPECT_NE(f.find("frontier_points"), nullptr);
+  EXPECT_NE(f.find("known_scene"), nullptr);
+  EXPECT_THROW(task_source_registry().create("nope"), UnknownNameError);
+}
+
+TEST(Importance, CountsUnknownFullyAndScannedSurfacesByWeight) {
+  BoxWorld world;
+  world.boxes.push_back({{2.05, -4.0, 0.0}, {2.25, 4.0, 2.6}});
+  ScanState state;
+  const MapOptions o;
+  const Pose2 view{0.0, 0.0, 0.0};
+  const double unseen = view_importance(state, o, view).importance;
+  // Nothing known: every ray's first voxel in the band is unknown; in m^2 of voxel faces.
+  EXPECT_GT(unseen, 1.5);
+  state.integrate(world.render(view));
+  const ImportanceResult once = view_importance(state, o, view);
+  EXPECT_LT(once.importance, unseen);
+  EXPECT_GT(once.surface_voxels, 100);
+  state.integrate(world.render(view));
+  const ImportanceResult twice = view_importance(state, o, view);
+  // W = 1 -> 1/2 - 1/3; W = 2 -> 1/3 - 1/4 per wall voxel: gains shrink with every scan.
+  EXPECT_LT(twice.importance, once.importance);
+  EXPECT_DOUBLE_EQ(voxel_uncertainty(VoxelState::kUnknown, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(voxel_uncertainty(VoxelState::kFree, 5.0), 0.0);
+  EXPECT_DOUBLE_EQ(voxel_uncertainty(VoxelState::kOccupied, 3.0), 0.25);
+}
+
+// After the whole empty_square is scanned, no view is worth more than the threshold; before,
+// some are.
+TEST(Termination, EmptySquareScannedFromAFewPoses) {
+  const Scene scene = builtin_scene("empty_square");
+  sim::DepthCameraOptions co;
+  co.noise.enabled = false;
+  const sim::DepthCamera camera(scene, co);
+  ScanMaps maps;
+  auto capture = [&](Pose2 p) {
+    sim::CaptureRequest r;
+    r.pose = p;
+    maps.mark_footprint(p.position(), 0.18);
+    maps.integrate(camera.capture(r).frame);
+  };
+  TaskContext c;
+  c.robots = {{0.0, 0.0, 0.0}};
+  auto views = task_source_registry().create("views");
+  capture({0.0, 0.0, 0.0});
+  {
+    const PlanningMaps m = maps.planning_maps();
+    const TaskSet before = views->extract(m, c);
+    EXPECT_FALSE(before.tasks.empty()) << before.summary.brief();
+    EXPECT_FALSE(termination_test(before.tasks, m.floor, c.robots).terminate);
+  }
+  for (double x = -4.5; x <= 4.6; x += 1.5)
+    for (double y = -4.5; y <= 4.6; y += 1.5)
+      for (const Pose2& p : test::turn_in_place({x, y}, 7, 0.3 * (x + y))) capture(p);
+  const PlanningMaps m = maps.planning_maps();
+  const TaskSet after = views->extract(m, c);
+  EXPECT_TRUE(after.tasks.empty()) << after.summary.brief();
+  EXPECT_EQ(after.summary.status, SolveStatus::kNoSolution);
+  EXPECT_TRUE(termination_test(after.tasks, m.floor, c.robots).terminate);
+  // Not just the extracted heads: no clear pose in the room is worth a view.
+  double best = 0.0;
+  for (double x = -5.5; x <= 5.6; x += 0.5)
+    for (double y = -5.5; y <= 5.6; y += 0.5)
+      for (int k = 0; k < 8; ++k) {
+        if (!m.floor.clear(m.floor.geometry().world_to_cell({x, y}), 0.27)) continue;
+        best = std::max(best, view_importance(*m.state, m.options, {x, y, k * kPi / 4}).importance);
+      }
+  EXPECT_LE(best, 1.5);
+}
+
+}  // namespace
+}  // namespace omtscan
