@@ -15,6 +15,11 @@ namespace omtscan {
 
 namespace {
 
+// Sanity bounds that keep every cell index representable.
+constexpr double kMinResolution = 1e-4;
+constexpr double kMaxResolution = 100.0;
+constexpr double kMaxCoordinate = 1e6;
+
 class Reader {
  public:
   explicit Reader(std::string name) : name_(std::move(name)) {}
@@ -50,6 +55,15 @@ class Reader {
     return v;
   }
 
+  // [x, y, theta] with x and y within kMaxCoordinate of 0.
+  std::vector<double> position(const YAML::Node& n, const std::string& what) const {
+    std::vector<double> v = reals(n, 3, what);
+    if (std::abs(v[0]) > kMaxCoordinate || std::abs(v[1]) > kMaxCoordinate) {
+      fail(n, fmt::format("{}: x and y must be within {} m of 0", what, kMaxCoordinate));
+    }
+    return v;
+  }
+
   void check_keys(const YAML::Node& map, std::initializer_list<const char*> keys, const std::string& where) const {
     if (!map.IsMap()) fail(map, where + ": expected a mapping");
     for (const auto& kv : map) {
@@ -72,7 +86,12 @@ class Reader {
     const std::vector<double> origin = reals(require(grid, "origin", "grid"), 2, "grid.origin");
     const YAML::Node res_node = require(grid, "resolution", "grid");
     const double res = real(res_node, "grid.resolution");
-    if (!(res > 0.0)) fail(res_node, "grid.resolution: must be > 0");
+    if (!(res >= kMinResolution && res <= kMaxResolution)) {
+      fail(res_node, fmt::format("grid.resolution: must be in [{}, {}] m", kMinResolution, kMaxResolution));
+    }
+    for (double o : origin) {
+      if (std::abs(o) > kMaxCoordinate) fail(grid["origin"], fmt::format("grid.origin: must be within {} m of 0", kMaxCoordinate));
+    }
     const YAML::Node rows = require(grid, "rows", "grid");
     if (!rows.IsSequence() || rows.size() == 0) fail(rows, "grid.rows: expected a non-empty list of strings");
     const int height = static_cast<int>(rows.size());
@@ -107,7 +126,7 @@ class Reader {
       const std::string where = "robots[" + std::to_string(i) + "]";
       const YAML::Node r = robots[i];
       check_keys(r, {"pose", "speed"}, where);
-      const auto pose = reals(require(r, "pose", where), 3, where + ".pose");
+      const auto pose = position(require(r, "pose", where), where + ".pose");
       AssignmentRobot robot{{pose[0], pose[1], pose[2]}, 0.3};
       if (const YAML::Node s = r["speed"]) {
         robot.speed = real(s, where + ".speed");
@@ -122,7 +141,7 @@ class Reader {
       const std::string where = "tasks[" + std::to_string(i) + "]";
       const YAML::Node t = tasks[i];
       check_keys(t, {"view", "importance"}, where);
-      const auto view = reals(require(t, "view", where), 3, where + ".view");
+      const auto view = position(require(t, "view", where), where + ".view");
       AssignmentTask task{{view[0], view[1], view[2]}, 1.0};
       if (const YAML::Node s = t["importance"]) {
         task.importance = real(s, where + ".importance");

@@ -4,7 +4,7 @@
 //
 //   grid:
 //     origin: [0.0, 0.0]      # world position of the lower-left corner of cell (0, 0), metres
-//     resolution: 0.1         # cell edge, metres
+//     resolution: 0.1         # cell edge, metres, in [1e-4, 100]
 //     rows:                   # top row first (largest y); '.' free, '#' blocked; equal lengths
 //       - "........"
 //       - "..##...."
@@ -14,6 +14,7 @@
 //   tasks:
 //     - {view: [x, y, theta], importance: 2.0}  # importance optional (1)
 //   capacities: [6, 6]        # optional: overrides C_r = (K / R) * (v_r / v_max)
+// Coordinates (origin, poses, views) must lie within 1e6 m of 0.
 #pragma once
 
 #include <filesystem>

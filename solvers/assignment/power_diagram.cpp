@@ -8,6 +8,8 @@
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -238,7 +240,7 @@ AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) con
   };
 
   AssignmentResult result;
-  int it = 0;
+  int it = 0, solves = 0, polished = 0;
   bool all_converged = std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.converged; });
   while (!all_converged && it < options_.max_iterations) {
     ++it;
@@ -256,7 +258,9 @@ AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) con
       if (cell.empty() || count != c.quota) {  // no strict margin, or a disagreement at a boundary
         solve_weights(c, options_.max_weight_steps);
         cell = locate(count);
+        ++polished;
       }
+      ++solves;
       c.exact = count == c.quota;
       c.converged = cell == c.cell;
       c.cell = cell;
@@ -275,12 +279,14 @@ AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) con
   const bool exact = std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.exact; });
   result.assignment = Assignment::from_labels(labels(), R);
   result.respects_capacities = within_caps && exact;
+  const std::string weights = fmt::format("{} weight solves, {} needed the auction polish", solves, polished);
   if (all_converged && exact) {
-    result.summary = SolveSummary::success("", it);
+    result.summary = SolveSummary::success("", it, weights);
   } else {
     result.summary = SolveSummary::failure(
         "", SolveStatus::kApproximate,
-        !exact ? "some cell does not hold its quota (weight auction cap)" : "stopped at the iteration cap");
+        (!exact ? "some cell does not hold its quota (auction step cap); " : "stopped at the iteration cap; ") +
+            weights);
     result.summary.iterations = it;
   }
   return result;

@@ -32,7 +32,7 @@ const Registry<Assigner>& assigner_registry() {
     r.add({"power_diagram",
            "NoLloyd baseline: capacity-constrained centroidal power diagram (CGAL), Euclidean",
            {ParamSpec::integer("max_iterations", 50, 1, 10000, "cap on centroid iterations"),
-            ParamSpec::integer("max_weight_steps", 20000, 1, 10000000, "cap on auction steps per weight solve")}},
+            ParamSpec::integer("max_weight_steps", 20000, 1, 10000000, "cap on auction steps when the exact weights need polishing")}},
           [](const ParamSet& p) {
             PowerDiagramOptions o;
             o.max_iterations = static_cast<int>(p.get_int("max_iterations"));

@@ -100,6 +100,10 @@ TEST(AssignmentIo, ErrorsNameFileLineAndWhat) {
   EXPECT_THAT(e.what(), HasSubstr("missing key 'robots'"));
   e = parse_error(grid + "robots: []\ntasks: []\n");
   EXPECT_THAT(e.what(), HasSubstr("at least one robot"));
+  e = parse_error("grid: {origin: [0, 0], resolution: 0, rows: ['.']}\nrobots: [{pose: [0, 0, 0]}]\ntasks: []\n");
+  EXPECT_THAT(e.what(), HasSubstr("grid.resolution: must be in"));
+  e = parse_error(grid + "robots:\n  - {pose: [1e300, 1, 0]}\ntasks: []\n");
+  EXPECT_THAT(e.what(), HasSubstr("robots[0].pose: x and y must be within"));
   e = parse_error("grid: [unclosed\n");
   EXPECT_THAT(e.what(), HasSubstr("syntax error"));
   EXPECT_THROW(read_assignment_problem("/nonexistent/p.yaml"), InputError);

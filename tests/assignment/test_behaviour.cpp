@@ -146,6 +146,19 @@ TEST(LloydBehaviour, TimeStrategyGivesEveryRobotWork) {
   EXPECT_GT(energy_left_out, 0) << "energy leaves far tasks for a later interval";
 }
 
+TEST(PowerDiagramBehaviour, ExactWeightsMakeCellsHoldTheirQuotas) {
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    Scene s = test::random_room(seed, 4, 30);
+    s.problem.robots[0].speed = 0.6;  // quotas 2:1:1:1 -> 12, 6, 6, 6
+    const AssignmentResult r = run("power_diagram", s.problem);
+    test::ExpectValidAssignment(s.problem, r);
+    EXPECT_EQ(r.summary.status, SolveStatus::kSuccess) << r.summary.brief();
+    EXPECT_EQ(counts(r), (std::vector<std::size_t>{12, 6, 6, 6}));
+    EXPECT_NE(r.summary.message.find(", 0 needed the auction polish"), std::string::npos) << r.summary.message;
+    EXPECT_FALSE(r.respects_capacities) << "quotas 12 > ceil(C_0) = 8 are not within the capacities";
+  }
+}
+
 TEST(MinCostFlowBehaviour, CentroidIterationsNeverWorsenTheRobotCostSolution) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     Scene s = test::random_room(seed, 3, 18);

@@ -31,7 +31,7 @@ Scene small_instance(std::uint64_t seed, int robots, int tasks, bool mixed_speed
     const Point2 p = test::random_free_point(s.grid(), rng);
     s.robot(p.x, p.y, mixed_speeds ? (r == 0 ? 0.6 : 0.3) : 0.3);
   }
-  // Tasks in a few loose groups so that optima are not all ties.
+  // Tasks uniformly at random on free cells.
   for (int t = 0; t < tasks; ++t) {
     const Point2 p = test::random_free_point(s.grid(), rng);
     s.task(p.x, p.y);
@@ -84,7 +84,7 @@ Optimum brute_force(const AssignmentGeodesics& geo, bool allow_unassigned) {
 }
 
 struct Miss {
-  int instances = 0, optimal = 0;
+  int instances = 0, optimal = 0, partial = 0;
   double sum_gap = 0.0, max_gap = 0.0;
 };
 
@@ -119,22 +119,27 @@ TEST(Exactness, HeuristicsAgainstBruteForceOptimum) {
       const AssignmentResult r = assigner_registry().create(v.backend, v.params)->assign(s.problem);
       ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
       // Compare in the space the result lies in.
-      const double opt = r.assignment.unassigned.empty() ? partition.value : any.value;
+      const bool partial = !r.assignment.unassigned.empty();
+      const double opt = partial ? any.value : partition.value;
       const double got = r.objective.total();
       ASSERT_GE(got, opt - 1e-9) << v.label << " beat the brute-force optimum, seed " << seed;
       const double gap = (got - opt) / std::max(opt, 1e-9);
       Miss& m = miss[v.label];
       ++m.instances;
+      m.partial += partial ? 1 : 0;
       if (gap <= 1e-9) ++m.optimal;
       m.sum_gap += gap;
       m.max_gap = std::max(m.max_gap, gap);
     }
   }
-  std::printf("\n  OMT objective vs brute force over %d instances (<= 8 tasks, <= 3 robots)\n", instances);
-  std::printf("  %-26s %8s %10s %10s\n", "back-end", "optimal", "mean gap", "max gap");
+  std::printf("\n  OMT objective vs brute force over %d instances (<= 8 tasks, <= 3 robots; 1 in 4 with\n"
+              "  speeds 0.6/0.3). A result that assigns every task is compared with the best partition;\n"
+              "  one that leaves tasks out with the best assignment that may leave any task out.\n",
+              instances);
+  std::printf("  %-26s %8s %10s %10s %14s\n", "back-end", "optimal", "mean gap", "max gap", "left tasks out");
   for (const auto& [label, m] : miss) {
-    std::printf("  %-26s %3d/%-4d %9.1f%% %9.1f%%\n", label.c_str(), m.optimal, m.instances,
-                100.0 * m.sum_gap / m.instances, 100.0 * m.max_gap);
+    std::printf("  %-26s %3d/%-4d %9.1f%% %9.1f%% %8d/%d\n", label.c_str(), m.optimal, m.instances,
+                100.0 * m.sum_gap / m.instances, 100.0 * m.max_gap, m.partial, m.instances);
   }
   // Loose sanity only: the heuristics are near the optimum on average.
   for (const auto& [label, m] : miss) {

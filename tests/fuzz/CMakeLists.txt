@@ -18,3 +18,4 @@ endfunction()
 
 omtscan_fuzzer(fuzz_config SOURCES fuzz_config.cpp DEPS omtscan::core)
 omtscan_fuzzer(fuzz_tsplib SOURCES fuzz_tsplib.cpp DEPS omtscan::experiments)
+omtscan_fuzzer(fuzz_assignment_problem SOURCES fuzz_assignment_problem.cpp DEPS omtscan::experiments)

@@ -1,0 +1,16 @@
+grid:
+  origin: [0, 0]
+  resolution: 0.5
+  rows:
+    - "........"
+    - "..##...."
+    - "..##...."
+    - "........"
+robots:
+  - {pose: [0.3, 0.3, 0], speed: 0.3}
+  - {pose: [3.7, 1.8, 1.5], speed: 0.6}
+tasks:
+  - {view: [1.2, 0.4, 0], importance: 2}
+  - {view: [3.0, 0.3, 1], importance: 5}
+  - {view: [2.4, 1.9, -1]}
+  - {view: [0.2, 1.8, 3]}
