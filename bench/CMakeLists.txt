@@ -11,4 +11,5 @@ endfunction()
 
 omtscan_bench(bench_grid SOURCES bench_grid.cpp DEPS omtscan::formulations)
 omtscan_bench(bench_routing SOURCES bench_routing.cpp DEPS omtscan::experiments)
+omtscan_bench(bench_raycast SOURCES bench_raycast.cpp DEPS omtscan::robots_sim)
 omtscan_bench(bench_assignment SOURCES bench_assignment.cpp DEPS omtscan::solvers)

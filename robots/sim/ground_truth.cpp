@@ -12,6 +12,7 @@
 #include "core/log.hpp"
 #include "formulations/grid/distance_field.hpp"
 #include "formulations/grid/geodesic.hpp"
+#include "robots/sim/scene_plan.hpp"
 
 namespace omtscan::sim {
 namespace {
@@ -131,136 +132,38 @@ std::vector<double> surface_distances(const RayCaster& caster, std::span<const V
 void GroundTruthMapOptions::validate() const {
   require(resolution > 0.0 && std::isfinite(resolution), "GroundTruthMapOptions.resolution must be > 0");
   require(band_hi > band_lo, "GroundTruthMapOptions.band_hi must be > band_lo");
-  require(floor_tolerance >= 0.0, "GroundTruthMapOptions.floor_tolerance must be >= 0");
-  require(margin_cells >= 0, "GroundTruthMapOptions.margin_cells must be >= 0");
+  require(margin_m >= 0.0 && std::isfinite(margin_m), "GroundTruthMapOptions.margin_m must be >= 0");
 }
 
-namespace {
-
-struct Poly2 {
-  std::array<Point2, 6> v{};
-  int n = 0;
-};
-
-// Sutherland-Hodgman against one horizontal plane, keeping z >= h (above) or z <= h.
-int clip(const std::array<Vec3, 6>& in, int n, double h, bool above, std::array<Vec3, 6>& out) {
-  int m = 0;
-  for (int i = 0; i < n; ++i) {
-    const Vec3& a = in[i];
-    const Vec3& b = in[(i + 1) % n];
-    const double da = above ? a.z - h : h - a.z, db = above ? b.z - h : h - b.z;
-    if (da >= 0.0) out[m++] = a;
-    if ((da >= 0.0) != (db >= 0.0)) out[m++] = a + (b - a) * (da / (da - db));
-  }
-  return m;
-}
-
-// Separating-axis test of a convex (possibly degenerate) polygon against a closed square.
-bool overlaps(const Poly2& p, double x0, double y0, double x1, double y1) {
-  constexpr double kEps = 1e-9;
-  for (int i = 0; i < p.n; ++i) {
-    const Point2 e = p.v[(i + 1) % p.n] - p.v[i];
-    const Point2 axis{-e.y, e.x};
-    if (axis.squared_norm() < 1e-24) continue;
-    double plo = std::numeric_limits<double>::infinity(), phi = -plo;
-    for (int k = 0; k < p.n; ++k) {
-      const double d = axis.dot(p.v[k]);
-      plo = std::min(plo, d);
-      phi = std::max(phi, d);
-    }
-    const std::array<Point2, 4> box{{{x0, y0}, {x1, y0}, {x0, y1}, {x1, y1}}};
-    double blo = std::numeric_limits<double>::infinity(), bhi = -blo;
-    for (const Point2& c : box) {
-      const double d = axis.dot(c);
-      blo = std::min(blo, d);
-      bhi = std::max(bhi, d);
-    }
-    const double tol = kEps * std::sqrt(axis.squared_norm());
-    if (phi < blo - tol || bhi < plo - tol) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
-GroundTruthMap ground_truth_map(const Scene& scene, const RayCaster& caster,
-                                const GroundTruthMapOptions& o) {
+GroundTruthMap ground_truth_map(const Scene& scene, const GroundTruthMapOptions& o) {
   o.validate();
-  const TriangleMesh& m = caster.mesh();
-  const double res = o.resolution;
-  if (m.vertices.empty()) {
+  if (scene.mesh.vertices.empty()) {
     throw InvalidArgument("ground_truth_map: the scene '" + scene.name + "' has no geometry");
   }
-  double xlo = m.vertices[0].x, xhi = xlo, ylo = m.vertices[0].y, yhi = ylo;
-  for (const Vec3& v : m.vertices) {
-    xlo = std::min(xlo, v.x), xhi = std::max(xhi, v.x);
-    ylo = std::min(ylo, v.y), yhi = std::max(yhi, v.y);
+  PlanOptions po;
+  po.resolution = o.resolution;
+  po.band_low = o.band_lo;
+  po.band_high = o.band_hi;
+  po.margin_m = o.margin_m;
+  const ScenePlan plan = rasterize_plan(scene, po);
+  if (plan.floor_inferred) {
+    log::warn("scene '{}': too little floor geometry; the ground-truth map takes the inside of the "
+              "walls as floor", scene.name);
   }
-  GridGeometry g;
-  g.resolution = res;
-  g.origin = {(std::floor(xlo / res) - o.margin_cells) * res,
-              (std::floor(ylo / res) - o.margin_cells) * res};
-  g.width = static_cast<int>(std::ceil((xhi - g.origin.x) / res)) + o.margin_cells;
-  g.height = static_cast<int>(std::ceil((yhi - g.origin.y) / res)) + o.margin_cells;
-  GroundTruthMap map(g, static_cast<std::uint8_t>(MapCell::kOutside));
-
-  const double z_lo = scene.floor_z + o.band_lo, z_hi = scene.floor_z + o.band_hi;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    std::array<Vec3, 6> a{}, b{};
-    for (int k = 0; k < 3; ++k) a[k] = m.vertices[m.triangles[t][k]];
-    int n = clip(a, 3, z_lo, true, b);
-    if (n == 0) continue;
-    n = clip(b, n, z_hi, false, a);
-    if (n == 0) continue;
-    Poly2 p;
-    p.n = n;
-    double px0 = a[0].x, px1 = px0, py0 = a[0].y, py1 = py0;
-    for (int k = 0; k < n; ++k) {
-      p.v[k] = {a[k].x, a[k].y};
-      px0 = std::min(px0, a[k].x), px1 = std::max(px1, a[k].x);
-      py0 = std::min(py0, a[k].y), py1 = std::max(py1, a[k].y);
-    }
-    // Cells whose closed square meets the bounding box (a face on a cell border marks both).
-    const int ix0 = std::max(0, static_cast<int>(std::floor((px0 - g.origin.x) / res - 1e-9)));
-    const int ix1 = std::min(g.width - 1, static_cast<int>(std::floor((px1 - g.origin.x) / res + 1e-9)));
-    const int iy0 = std::max(0, static_cast<int>(std::floor((py0 - g.origin.y) / res - 1e-9)));
-    const int iy1 = std::min(g.height - 1, static_cast<int>(std::floor((py1 - g.origin.y) / res + 1e-9)));
-    for (int iy = iy0; iy <= iy1; ++iy) {
-      for (int ix = ix0; ix <= ix1; ++ix) {
-        const double x0 = g.origin.x + ix * res, y0 = g.origin.y + iy * res;
-        if (overlaps(p, x0, y0, x0 + res, y0 + res)) {
-          map[Cell{ix, iy}] = static_cast<std::uint8_t>(MapCell::kOccupied);
-        }
-      }
-    }
-  }
-
-  // Floor under each remaining cell centre: a face within floor_tolerance of floor_z below the
-  // bottom of the band.
-  const double down = o.band_lo + o.floor_tolerance;
-  std::size_t floor_cells = 0;
-  Grid2D<std::uint8_t> has_floor(g, 0);
-  tbb::parallel_for(0, g.height, [&](int iy) {
-    for (int ix = 0; ix < g.width; ++ix) {
-      const Cell c{ix, iy};
-      if (map[c] == static_cast<std::uint8_t>(MapCell::kOccupied)) continue;
-      const Point2 p = g.cell_center(c);
-      const RayHit hit = caster.cast({p.x, p.y, z_lo}, {0.0, 0.0, -1.0}, down);
-      if (hit.hit()) has_floor[c] = 1;
-    }
-  });
-  for (std::size_t i = 0; i < map.size(); ++i) floor_cells += has_floor[i];
-  const bool no_floor = floor_cells == 0;
-  if (no_floor) {
-    log::warn("scene '{}': no floor under any cell of the ground-truth map; treating every "
-              "unoccupied cell as free floor", scene.name);
-  }
+  GroundTruthMap map(plan.occupied.geometry(), static_cast<std::uint8_t>(MapCell::kOutside));
   for (std::size_t i = 0; i < map.size(); ++i) {
-    if (map[i] != static_cast<std::uint8_t>(MapCell::kOccupied) && (no_floor || has_floor[i])) {
+    if (plan.occupied[i] != 0) {
+      map[i] = static_cast<std::uint8_t>(MapCell::kOccupied);
+    } else if (plan.floor[i] != 0) {
       map[i] = static_cast<std::uint8_t>(MapCell::kFree);
     }
   }
   return map;
+}
+
+GroundTruthMap ground_truth_map(const Scene& scene, const RayCaster& /*caster*/,
+                                const GroundTruthMapOptions& o) {
+  return ground_truth_map(scene, o);
 }
 
 ReachableArea reachable_free_area(const GroundTruthMap& map, Point2 start, double robot_radius,

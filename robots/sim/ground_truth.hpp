@@ -74,19 +74,20 @@ enum class MapCell : std::uint8_t { kOutside = 0, kFree = 1, kOccupied = 2 };
 using GroundTruthMap = Grid2D<std::uint8_t>;
 
 struct GroundTruthMapOptions {
-  double resolution = 0.1;      // m
-  double band_lo = 0.1;         // m above floor_z: geometry in [band_lo, band_hi] is an obstacle
+  double resolution = 0.1;  // m
+  double band_lo = 0.1;     // m above floor_z: geometry in [band_lo, band_hi] is an obstacle
   double band_hi = 1.5;
-  double floor_tolerance = 0.1;  // m: a face within this of floor_z under a cell centre is floor
-  int margin_cells = 2;          // outside cells around the mesh bounds
+  double margin_m = 1.0;    // outside border around the mesh bounds
   void validate() const;
 };
 
-/// Occupied where any triangle, clipped to the height band, touches the cell (exact overlap of
-/// the clipped face's footprint with the cell square); free where the floor is under the cell
-/// centre; outside elsewhere. A mesh with no floor at all under any cell (a world whose ground
-/// plane was not loaded) gets every unoccupied cell free, with a warning. The grid is aligned to
-/// multiples of the resolution.
+/// The scene's floor plan (rasterize_plan in scene_plan.hpp, the one rasteriser of the band, so
+/// start points chosen on it are valid here): occupied where any triangle, clipped to the
+/// height band, overlaps the (half-open) cell; free where there is floor under the cell centre
+/// and nothing in the band; outside elsewhere. When a world has too little floor geometry (its
+/// ground plane was remote), the inside of the walls counts as floor, with a warning.
+GroundTruthMap ground_truth_map(const Scene& scene, const GroundTruthMapOptions& options = {});
+/// The same, for callers written against the first version (the caster is not used).
 GroundTruthMap ground_truth_map(const Scene& scene, const RayCaster& caster,
                                 const GroundTruthMapOptions& options = {});
 

@@ -6,17 +6,17 @@
 #include "core/error.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/ray_caster.hpp"
+#include "robots/sim/scene_builtin.hpp"
 #include "tests/sim/sensing_fixtures.hpp"
 
 namespace omtscan::sim {
 namespace {
 
-using test::box_room;
 using test::room_hit;
 
-// A 12 x 12 m empty room (the empty_square's size), walls at +-6 m.
+// builtin:empty_square: a 12 x 12 m room, inner wall faces at +-6 m, floor 0, ceiling 2.6 m.
 constexpr double kHalf = 6.0, kH = 2.6;
-Scene square() { return box_room(-kHalf, -kHalf, kHalf, kHalf, kH); }
+Scene square() { return empty_square_scene(); }
 
 DepthCameraOptions noise_off() {
   DepthCameraOptions o;

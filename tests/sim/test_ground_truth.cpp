@@ -127,7 +127,7 @@ struct MapWorld {
     test::add_box(scene.mesh, {0.5, 3.0, 1.6}, {1.5, 3.5, 1.8});       // shelf above the band
     test::add_box(scene.mesh, {4.0, 0.5, 0.0}, {5.0, 1.0, 0.05});      // rug below it
   }
-  GroundTruthMap map() const { return ground_truth_map(scene, RayCaster(scene.mesh)); }
+  GroundTruthMap map() const { return ground_truth_map(scene); }
 };
 
 int count(const GroundTruthMap& m, MapCell v) {
@@ -159,14 +159,13 @@ TEST(GroundTruthMap, OccupiedFreeOutsideOfAKnownRoom) {
 TEST(GroundTruthMap, ReachableAreaOfKnownRooms) {
   MapWorld w;
   const int free_cells = 59 * 39 - 121 - 9;
-  const RayCaster rc(w.scene.mesh);
-  const ReachableArea all = reachable_free_area(ground_truth_map(w.scene, rc), {1.0, 1.0});
+  const ReachableArea all = reachable_free_area(ground_truth_map(w.scene), {1.0, 1.0});
   ASSERT_TRUE(all.start_found);
   EXPECT_EQ(all.cells, static_cast<std::size_t>(free_cells));
   EXPECT_NEAR(all.area_m2, free_cells * 0.01, 1e-9);
   // At robot clearance the disc cannot reach into square corners and around the hanging box:
   // a little less, but nearly all of it.
-  const ReachableArea disc = reachable_free_area(ground_truth_map(w.scene, rc), {1.0, 1.0}, 0.18);
+  const ReachableArea disc = reachable_free_area(ground_truth_map(w.scene), {1.0, 1.0}, 0.18);
   EXPECT_LT(disc.cells, all.cells);
   EXPECT_GT(disc.cells, all.cells * 95 / 100);
 
@@ -174,7 +173,7 @@ TEST(GroundTruthMap, ReachableAreaOfKnownRooms) {
   Scene part = w.scene;
   test::add_quad(part.mesh, {4.05, 0.05, 0}, {4.05, 2.0, 0}, {4.05, 2.0, 2.6}, {4.05, 0.05, 2.6}, SurfaceLabel::kWall);
   test::add_quad(part.mesh, {4.05, 2.3, 0}, {4.05, 4.05, 0}, {4.05, 4.05, 2.6}, {4.05, 2.3, 2.6}, SurfaceLabel::kWall);
-  const GroundTruthMap pm = ground_truth_map(part, RayCaster(part.mesh));
+  const GroundTruthMap pm = ground_truth_map(part);
   const ReachableArea through = reachable_free_area(pm, {1.0, 1.0});
   const ReachableArea robot = reachable_free_area(pm, {1.0, 1.0}, 0.18);
   const int left = 39 * 39 - 121;  // x in [0.1, 4.0], cabinet included there
@@ -187,13 +186,14 @@ TEST(GroundTruthMap, ReachableAreaOfKnownRooms) {
   EXPECT_FALSE(reachable_free_area(pm, {-3.0, -3.0}).start_found);
 }
 
-TEST(GroundTruthMap, NoFloorMeansUnoccupiedIsFree) {
+TEST(GroundTruthMap, NoFloorGeometryMeansInsideTheWalls) {
   Scene s = test::box_room(0.05, 0.05, 2.05, 2.05);
   s.mesh.triangles.erase(s.mesh.triangles.begin(), s.mesh.triangles.begin() + 2);  // drop the floor
   s.mesh.labels.erase(s.mesh.labels.begin(), s.mesh.labels.begin() + 2);
-  const GroundTruthMap m = ground_truth_map(s, RayCaster(s.mesh));
-  EXPECT_EQ(count(m, MapCell::kOutside), 0);
-  EXPECT_EQ(reachable_free_area(m, {1.0, 1.0}).cells, 19u * 19u);  // enclosed by the walls
+  const GroundTruthMap m = ground_truth_map(s);
+  EXPECT_EQ(count(m, MapCell::kFree), 19 * 19);  // enclosed by the walls
+  EXPECT_EQ(static_cast<MapCell>(m.value_at({-0.5, 1.0}, 255)), MapCell::kOutside);
+  EXPECT_EQ(reachable_free_area(m, {1.0, 1.0}).cells, 19u * 19u);
 }
 
 TEST(MeshDiscCollider, DiscAgainstWallsAndFurniture) {
@@ -216,8 +216,8 @@ TEST(GroundTruth, RejectsBadOptions) {
   EXPECT_THROW(sample_surface(s, o, rng), InvalidArgument);
   GroundTruthMapOptions m;
   m.band_hi = 0.0;
-  EXPECT_THROW(ground_truth_map(s, RayCaster(s.mesh), m), InvalidArgument);
-  EXPECT_THROW(ground_truth_map(Scene{}, RayCaster(TriangleMesh{})), InvalidArgument);
+  EXPECT_THROW(ground_truth_map(s, m), InvalidArgument);
+  EXPECT_THROW(ground_truth_map(Scene{}), InvalidArgument);
 }
 
 }  // namespace

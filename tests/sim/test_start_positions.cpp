@@ -18,7 +18,7 @@ struct World {
   World() {
     test::add_box(scene.mesh, {1.6, 1.6, 0.0}, {2.0, 2.4, 0.9});  // next to the start point
     caster = std::make_shared<const RayCaster>(scene.mesh);
-    map = ground_truth_map(scene, *caster);
+    map = ground_truth_map(scene);
     collider = std::make_unique<MeshDiscCollider>(caster, scene.floor_z);
   }
 };
@@ -69,7 +69,7 @@ TEST(StartPositions, ClearErrorWhenImpossible) {
   Scene closet = test::box_room(0.05, 0.05, 0.55, 0.55);
   auto cc = std::make_shared<const RayCaster>(closet.mesh);
   const MeshDiscCollider ccol(cc, 0.0);
-  EXPECT_THROW(place_robots(1, {0.3, 0.3}, ground_truth_map(closet, *cc), ccol, o, rng), Error);
+  EXPECT_THROW(place_robots(1, {0.3, 0.3}, ground_truth_map(closet), ccol, o, rng), Error);
 }
 
 }  // namespace
