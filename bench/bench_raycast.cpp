@@ -28,8 +28,9 @@ std::filesystem::path shared_data() {
 }
 
 void add_box(TriangleMesh& m, Vec3 lo, Vec3 hi, SurfaceLabel label) {
-  const Vec3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
-                     {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  const Vec3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+                     {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
+                     {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
   const auto b = static_cast<std::uint32_t>(m.vertices.size());
   m.vertices.insert(m.vertices.end(), std::begin(c), std::end(c));
   const std::uint32_t f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
@@ -58,10 +59,11 @@ Scene synthetic_house() {
   Rng rng(1);
   while (s.mesh.triangles.size() < 135000) {
     const double x = rng.uniform(0.2, 18.6), y = rng.uniform(0.2, 10.6), z = rng.uniform(0.0, 2.3);
-    const double sx = rng.uniform(0.01, 0.08), sy = rng.uniform(0.01, 0.08), sz = rng.uniform(0.01, 0.3);
+    const double sx = rng.uniform(0.01, 0.08), sy = rng.uniform(0.01, 0.08),
+                 sz = rng.uniform(0.01, 0.3);
     // Clutter along the walls (shelves, objects), leaving the room centres open.
-    const bool near_wall = std::min({x, 19 - x, y, 11 - y, std::abs(x - 5), std::abs(x - 10),
-                                     std::abs(x - 14)}) < 0.6;
+    const bool near_wall =
+        std::min({x, 19 - x, y, 11 - y, std::abs(x - 5), std::abs(x - 10), std::abs(x - 14)}) < 0.6;
     if (!near_wall) continue;
     add_box(s.mesh, {x, y, z}, {x + sx, y + sy, z + sz}, SurfaceLabel::kFurniture);
   }
@@ -83,12 +85,14 @@ std::vector<Pose2> free_poses(const Scene& s, const std::shared_ptr<const RayCas
   const MeshDiscCollider collider(caster, s.floor_z);
   std::vector<Point2> cells;
   for (std::size_t i = 0; i < reach.centres.size(); ++i) {
-    if (reach.centres[i]) cells.push_back(map.geometry().cell_center(map.geometry().cell_of_index(i)));
+    if (reach.centres[i])
+      cells.push_back(map.geometry().cell_center(map.geometry().cell_of_index(i)));
   }
   Rng rng(7);
   std::vector<Pose2> out;
   for (int tries = 0; tries < 100000 && out.size() < 64 && !cells.empty(); ++tries) {
-    const Point2 p = cells[static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(cells.size()) - 1))];
+    const Point2 p = cells[static_cast<std::size_t>(
+        rng.integer(0, static_cast<std::int64_t>(cells.size()) - 1))];
     if (!collider.collides(p, 0.3)) out.push_back({p.x, p.y, rng.uniform(-kPi, kPi)});
   }
   return out;
@@ -138,7 +142,8 @@ void frame(benchmark::State& state, const std::string& which, int downsample, bo
     benchmark::DoNotOptimize(c.points.data());
   }
   const double rays = static_cast<double>(o.camera.sim_width() * o.camera.sim_height());
-  state.counters["rays_per_s"] = benchmark::Counter(rays * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] =
+      benchmark::Counter(rays * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["valid_frac"] = static_cast<double>(valid) / (rays * state.iterations());
   state.counters["triangles"] = static_cast<double>(w->caster->triangle_count());
 }
@@ -168,8 +173,8 @@ void rays_by_mode(benchmark::State& state, const std::string& which) {
     w->caster->cast(frames[i++ % frames.size()], hits, mode);
     benchmark::DoNotOptimize(hits.data());
   }
-  state.counters["rays_per_s"] =
-      benchmark::Counter(static_cast<double>(hits.size()) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] = benchmark::Counter(
+      static_cast<double>(hits.size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 
 // Ten robots capturing in the same step (TBB over images, all cores).
@@ -180,10 +185,12 @@ void capture_all(benchmark::State& state, const std::string& which) {
   o.noise.enabled = false;
   const DepthCamera cam(w->caster, w->scene.floor_z, o);
   std::vector<CaptureRequest> req;
-  for (int r = 0; r < 10; ++r) req.push_back({w->poses[r % w->poses.size()], r, 0.0, false, nullptr});
+  for (int r = 0; r < 10; ++r)
+    req.push_back({w->poses[r % w->poses.size()], r, 0.0, false, nullptr});
   for (auto _ : state) benchmark::DoNotOptimize(cam.capture_all(req).data());
-  state.counters["rays_per_s"] = benchmark::Counter(
-      10.0 * o.camera.sim_width() * o.camera.sim_height() * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] =
+      benchmark::Counter(10.0 * o.camera.sim_width() * o.camera.sim_height() * state.iterations(),
+                         benchmark::Counter::kIsRate);
 }
 
 void bvh_build(benchmark::State& state, const std::string& which) {
@@ -203,7 +210,8 @@ void nearest_point(benchmark::State& state, const std::string& which) {
   }
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(w->caster->nearest(pts[i++ % pts.size()]));
-  state.counters["queries_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["queries_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void register_all() {

@@ -15,7 +15,9 @@ constexpr int kTile = 4;  // 4 x 4 pixels = one 16-ray packet (two 8-ray, four 4
 
 // Rays reach a little past max_range so that the pixel shift of the noise model can still read
 // surfaces near the limit; the range limits are applied to the final depth.
-double cast_range(const DepthCameraOptions& o) { return o.max_range * 1.05 + 0.05; }
+double cast_range(const DepthCameraOptions& o) {
+  return o.max_range * 1.05 + 0.05;
+}
 
 DepthFrame frame_for(Pose2 pose, double height, const CameraModel& camera) {
   DepthFrame f;
@@ -81,7 +83,8 @@ std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double f
 
 void DepthCameraOptions::validate() const {
   camera.validate();
-  if (!std::isfinite(mount_height)) throw InvalidArgument("DepthCameraOptions.mount_height must be finite");
+  if (!std::isfinite(mount_height))
+    throw InvalidArgument("DepthCameraOptions.mount_height must be finite");
   if (!(min_range >= 0.0) || !std::isfinite(min_range)) {
     throw InvalidArgument("DepthCameraOptions.min_range must be finite and >= 0");
   }
@@ -138,8 +141,8 @@ DepthCapture DepthCamera::capture(const CaptureRequest& req) const {
       const double d = f.depth[static_cast<std::size_t>(v) * w + u];
       if (d == 0.0) continue;
       const double xc = (u + 0.5 - cx) / fx;  // as DepthFrame::point(u, v)
-      out.points.push_back({f.origin.x + d * (c + xc * sn), f.origin.y + d * (sn - xc * c),
-                            f.origin.z - d * yc});
+      out.points.push_back(
+          {f.origin.x + d * (c + xc * sn), f.origin.y + d * (sn - xc * c), f.origin.z - d * yc});
     }
   }
   return out;

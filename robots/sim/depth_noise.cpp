@@ -30,7 +30,9 @@ void DepthNoiseOptions::validate() const {
 namespace {
 
 // floor(x) for 0 <= x < 2^62 without a libm call (the hot loop runs it twice per pixel).
-double floor_nonneg(double x) { return static_cast<double>(static_cast<std::int64_t>(x)); }
+double floor_nonneg(double x) {
+  return static_cast<double>(static_cast<std::int64_t>(x));
+}
 constexpr double kMaxSteps = 4.0e18;
 
 // Steps 2 and 3 with the constants folded: with K = b f / step and C' = 35130 / 100,
@@ -80,7 +82,9 @@ double kinect_quantise(double z_m, double standard_normal, const DepthNoiseOptio
 
 namespace {
 
-bool has_return(float z) { return z > 0.0f && std::isfinite(z); }
+bool has_return(float z) {
+  return z > 0.0f && std::isfinite(z);
+}
 
 // Bilinear read at continuous pixel coordinates (pixel centres at integers). When a tap with
 // weight is a miss, mixing it in would invent a depth, so the nearest tap is used instead.
@@ -158,7 +162,9 @@ std::uint64_t NormalStream::next() {
   return r;
 }
 
-double NormalStream::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double NormalStream::uniform() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
 double NormalStream::operator()() {
   const ZigguratTables& z = tables();

@@ -47,7 +47,8 @@ void SurfaceSampleOptions::validate() const {
   require(horizontal_degrees >= 0.0 && horizontal_degrees < 90.0,
           "SurfaceSampleOptions.horizontal_degrees must be in [0, 90)");
   require(floor_band >= 0.0, "SurfaceSampleOptions.floor_band must be >= 0");
-  require(std::isfinite(ceiling_min_height), "SurfaceSampleOptions.ceiling_min_height must be finite");
+  require(std::isfinite(ceiling_min_height),
+          "SurfaceSampleOptions.ceiling_min_height must be finite");
 }
 
 double triangle_area(const TriangleMesh& m, std::size_t t) {
@@ -74,9 +75,14 @@ std::vector<bool> floor_ceiling_faces(const Scene& scene, const SurfaceSampleOpt
              z >= scene.floor_z + o.ceiling_min_height;
     };
     switch (o.floor_ceiling) {
-      case FloorCeilingRule::kKeep: break;
-      case FloorCeilingRule::kByLabel: out[t] = by_label; break;
-      case FloorCeilingRule::kByOrientation: out[t] = by_orientation(); break;
+      case FloorCeilingRule::kKeep:
+        break;
+      case FloorCeilingRule::kByLabel:
+        out[t] = by_label;
+        break;
+      case FloorCeilingRule::kByOrientation:
+        out[t] = by_orientation();
+        break;
       case FloorCeilingRule::kAuto:
         out[t] = by_label || (label == SurfaceLabel::kUnknown && by_orientation());
         break;
@@ -121,7 +127,8 @@ std::vector<double> surface_distances(const RayCaster& caster, std::span<const V
   std::vector<double> out(points.size(), max_distance);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      if (auto hit = caster.nearest(points[i], max_distance)) out[i] = std::min(hit->distance, max_distance);
+      if (auto hit = caster.nearest(points[i], max_distance))
+        out[i] = std::min(hit->distance, max_distance);
     }
   });
   return out;
@@ -130,9 +137,11 @@ std::vector<double> surface_distances(const RayCaster& caster, std::span<const V
 // ---- ground-truth 2D map -------------------------------------------------------------------
 
 void GroundTruthMapOptions::validate() const {
-  require(resolution > 0.0 && std::isfinite(resolution), "GroundTruthMapOptions.resolution must be > 0");
+  require(resolution > 0.0 && std::isfinite(resolution),
+          "GroundTruthMapOptions.resolution must be > 0");
   require(band_hi > band_lo, "GroundTruthMapOptions.band_hi must be > band_lo");
-  require(margin_m >= 0.0 && std::isfinite(margin_m), "GroundTruthMapOptions.margin_m must be >= 0");
+  require(margin_m >= 0.0 && std::isfinite(margin_m),
+          "GroundTruthMapOptions.margin_m must be >= 0");
 }
 
 GroundTruthMap ground_truth_map(const Scene& scene, const GroundTruthMapOptions& o) {
@@ -147,8 +156,10 @@ GroundTruthMap ground_truth_map(const Scene& scene, const GroundTruthMapOptions&
   po.margin_m = o.margin_m;
   const ScenePlan plan = rasterize_plan(scene, po);
   if (plan.floor_inferred) {
-    log::warn("scene '{}': too little floor geometry; the ground-truth map takes the inside of the "
-              "walls as floor", scene.name);
+    log::warn(
+        "scene '{}': too little floor geometry; the ground-truth map takes the inside of the "
+        "walls as floor",
+        scene.name);
   }
   GroundTruthMap map(plan.occupied.geometry(), static_cast<std::uint8_t>(MapCell::kOutside));
   for (std::size_t i = 0; i < map.size(); ++i) {

@@ -26,7 +26,8 @@ namespace omtscan::sim {
 enum class FloorCeilingRule : std::uint8_t {
   kKeep,           // keep every face
   kByLabel,        // faces labelled kFloor / kCeiling
-  kByOrientation,  // horizontal faces near the floor or above ceiling_min_height, whatever the label
+  kByOrientation,  // horizontal faces near the floor or above ceiling_min_height, whatever the
+                   // label
   kAuto,           // by label, and by orientation for faces labelled kUnknown (loaded meshes)
 };
 
@@ -42,7 +43,7 @@ struct SurfaceSampleOptions {
 
 struct SurfaceSample {
   Vec3 point{};
-  Vec3 normal{};    // unit, from the triangle's winding
+  Vec3 normal{};      // unit, from the triangle's winding
   double area = 0.0;  // surface area this sample stands for (m^2)
   std::uint32_t triangle = kNoTriangle;
 };
@@ -63,8 +64,9 @@ SurfaceSamples sample_surface(const Scene& scene, const SurfaceSampleOptions& op
 
 /// Distance from each point to the nearest point of the whole mesh (floor and ceiling included),
 /// min(distance, max_distance) where nothing is closer; in parallel.
-std::vector<double> surface_distances(const RayCaster& caster, std::span<const Vec3> points,
-                                      double max_distance = std::numeric_limits<double>::infinity());
+std::vector<double> surface_distances(
+    const RayCaster& caster, std::span<const Vec3> points,
+    double max_distance = std::numeric_limits<double>::infinity());
 
 // ---- ground-truth 2D map -------------------------------------------------------------------
 
@@ -77,7 +79,7 @@ struct GroundTruthMapOptions {
   double resolution = 0.1;  // m
   double band_lo = 0.1;     // m above floor_z: geometry in [band_lo, band_hi] is an obstacle
   double band_hi = 1.5;
-  double margin_m = 1.0;    // outside border around the mesh bounds
+  double margin_m = 1.0;  // outside border around the mesh bounds
   void validate() const;
 };
 
@@ -92,11 +94,11 @@ GroundTruthMap ground_truth_map(const Scene& scene, const RayCaster& caster,
                                 const GroundTruthMapOptions& options = {});
 
 struct ReachableArea {
-  bool start_found = false;         // a traversable cell within snap_radius of the start
-  double area_m2 = 0.0;             // free floor the robot (disc) can cover from the start
-  std::size_t cells = 0;            // cells of that area
-  Grid2D<std::uint8_t> covered;     // 1 on those cells
-  Grid2D<std::uint8_t> centres;     // 1 where the robot's centre can get to
+  bool start_found = false;      // a traversable cell within snap_radius of the start
+  double area_m2 = 0.0;          // free floor the robot (disc) can cover from the start
+  std::size_t cells = 0;         // cells of that area
+  Grid2D<std::uint8_t> covered;  // 1 on those cells
+  Grid2D<std::uint8_t> centres;  // 1 where the robot's centre can get to
 };
 
 /// Free floor reachable from `start` (geodesic_field over the free cells, 8-connected without
@@ -104,8 +106,8 @@ struct ReachableArea {
 /// robot_radius + resolution / 2 from any non-free cell centre, and the area is the free cells
 /// within that distance of a reachable centre (what the disc sweeps); with 0, plain
 /// connectivity of free cells.
-ReachableArea reachable_free_area(const GroundTruthMap& map, Point2 start, double robot_radius = 0.0,
-                                  double snap_radius = 0.5);
+ReachableArea reachable_free_area(const GroundTruthMap& map, Point2 start,
+                                  double robot_radius = 0.0, double snap_radius = 0.5);
 
 // ---- collisions ----------------------------------------------------------------------------
 

@@ -61,7 +61,9 @@ void PathFollower::follow(TimedPath path) {
   blocked_ = false;
 }
 
-void PathFollower::stop() { has_path_ = false; }
+void PathFollower::stop() {
+  has_path_ = false;
+}
 
 int PathFollower::next_task_view(int from) const {
   for (int i = std::max(from, 0); i < static_cast<int>(path_.samples.size()); ++i) {
@@ -74,7 +76,8 @@ int PathFollower::next_task_view(int from) const {
 static std::size_t segment_of(const std::vector<double>& times, double tau) {
   if (times.size() < 2) return 0;
   const auto it = std::upper_bound(times.begin(), times.end(), tau);
-  const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - times.begin() - 1, 0));
+  const std::size_t i =
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - times.begin() - 1, 0));
   return std::min(i, times.size() - 2);
 }
 
@@ -165,8 +168,9 @@ StepResult PathFollower::step() {
       const double target = yaw_at(tau_);
       const double diff = angle_diff(target, pose_.theta);
       const double max_turn = options_.max_yaw_rate * dt;
-      pose_.theta = std::abs(diff) <= max_turn ? wrap_angle(target)
-                                               : wrap_angle(pose_.theta + std::copysign(max_turn, diff));
+      pose_.theta = std::abs(diff) <= max_turn
+                        ? wrap_angle(target)
+                        : wrap_angle(pose_.theta + std::copysign(max_turn, diff));
       const bool yaw_settled =
           std::abs(angle_diff(target, pose_.theta)) <= options_.task_view_yaw_tolerance;
       if (pending_task_view_ >= 0 && tau_ >= times_[pending_task_view_] && yaw_settled) {

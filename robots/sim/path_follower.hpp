@@ -23,12 +23,12 @@
 namespace omtscan::sim {
 
 struct MotionOptions {
-  double speed = 0.3;                   // m/s (per robot)
-  double max_yaw_rate = 0.5 * kPi;      // rad/s of the camera (Turtlebot 2 turns faster)
-  double dt = 0.05;                     // s per simulation step
-  double radius = 0.18;                 // m, robot disc (Kobuki)
-  double trigger_distance = 0.2;        // m moved since the last frame
-  double trigger_angle = kPi / 3.0;     // rad turned since the last frame (60 deg)
+  double speed = 0.3;                     // m/s (per robot)
+  double max_yaw_rate = 0.5 * kPi;        // rad/s of the camera (Turtlebot 2 turns faster)
+  double dt = 0.05;                       // s per simulation step
+  double radius = 0.18;                   // m, robot disc (Kobuki)
+  double trigger_distance = 0.2;          // m moved since the last frame
+  double trigger_angle = kPi / 3.0;       // rad turned since the last frame (60 deg)
   double task_view_yaw_tolerance = 1e-6;  // rad; the yaw is snapped once within one step anyway
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
@@ -43,8 +43,8 @@ enum FrameReason : std::uint8_t {
 
 struct FrameTrigger {
   double t = 0.0;
-  Pose2 pose{};             // where the frame is taken (theta = camera yaw)
-  std::uint8_t reasons = 0;  // FrameReason bits
+  Pose2 pose{};               // where the frame is taken (theta = camera yaw)
+  std::uint8_t reasons = 0;   // FrameReason bits
   int task_view_sample = -1;  // index into the path's samples when reasons has kFrameTaskView
   bool at_task_view() const { return (reasons & kFrameTaskView) != 0; }
 };
@@ -107,7 +107,7 @@ class PathFollower {
   bool blocked_ = false;
 
   bool has_path_ = false;
-  TimedPath path_;               // as followed, with a lead-in sample first when lead_ == 1
+  TimedPath path_;  // as followed, with a lead-in sample first when lead_ == 1
   int lead_ = 0;
   std::vector<double> times_;    // sample times relative to the path start
   std::vector<double> lengths_;  // cumulative arc length

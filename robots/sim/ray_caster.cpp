@@ -17,7 +17,9 @@ namespace {
 constexpr int kActive = -1;
 constexpr int kInactive = 0;
 
-bool active(const Ray& r) { return r.max_distance >= 0.0; }
+bool active(const Ray& r) {
+  return r.max_distance >= 0.0;
+}
 
 float far_of(const Ray& r) {
   return std::isfinite(r.max_distance) ? static_cast<float>(r.max_distance)
@@ -191,9 +193,9 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayCasterOptions options)
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
         geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
-    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-        mesh.triangles.size()));
+    auto* ib = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), mesh.triangles.size()));
     impl_->check("allocating buffers");
     for (std::size_t i = 0; i < nv; ++i) {
       vb[3 * i + 0] = static_cast<float>(mesh.vertices[i].x);
@@ -216,8 +218,12 @@ RayCaster::~RayCaster() = default;
 RayCaster::RayCaster(RayCaster&&) noexcept = default;
 RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
-std::size_t RayCaster::triangle_count() const { return impl_->mesh.triangles.size(); }
-const TriangleMesh& RayCaster::mesh() const { return impl_->mesh; }
+std::size_t RayCaster::triangle_count() const {
+  return impl_->mesh.triangles.size();
+}
+const TriangleMesh& RayCaster::mesh() const {
+  return impl_->mesh;
+}
 
 RayHit RayCaster::cast(const Ray& ray) const {
   if (!active(ray)) return {};
@@ -368,8 +374,13 @@ double RayCaster::horizontal_clearance(Point2 centre, double z_lo, double z_hi,
     double z_lo, z_hi, half_h;
     double slack;
     double best;
-  } data{impl_.get(), centre, z_lo, z_hi, 0.5 * (z_hi - z_lo),
-         float_slack({centre.x, centre.y, 0.5 * (z_lo + z_hi)}), max_distance};
+  } data{impl_.get(),
+         centre,
+         z_lo,
+         z_hi,
+         0.5 * (z_hi - z_lo),
+         float_slack({centre.x, centre.y, 0.5 * (z_lo + z_hi)}),
+         max_distance};
   // A footprint within horizontal distance d of c lies within sqrt(d^2 + (h/2)^2) of the band's
   // middle point, so that sphere bounds the search (shrunk as closer footprints turn up).
   RTCPointQuery q;

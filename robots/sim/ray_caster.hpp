@@ -19,7 +19,7 @@ inline constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>:
 
 struct RayHit {
   double distance = std::numeric_limits<double>::infinity();  // along the ray, in |direction| units
-  std::uint32_t triangle = kNoTriangle;                        // index into the mesh's triangles
+  std::uint32_t triangle = kNoTriangle;                       // index into the mesh's triangles
   bool hit() const { return triangle != kNoTriangle; }
 };
 
@@ -70,8 +70,8 @@ class RayCaster {
   bool visible(const Vec3& a, const Vec3& b) const;
 
   /// The closest point of the mesh to p within max_distance (Embree point query), if any.
-  std::optional<SurfacePoint> nearest(const Vec3& p,
-                                      double max_distance = std::numeric_limits<double>::infinity()) const;
+  std::optional<SurfacePoint> nearest(
+      const Vec3& p, double max_distance = std::numeric_limits<double>::infinity()) const;
 
   /// Horizontal (xy) distance from `centre` to the part of the mesh inside the height band
   /// [z_lo, z_hi], capped at max_distance (returned when nothing is closer). Exact: triangles are
@@ -79,7 +79,7 @@ class RayCaster {
   /// on such a footprint.
   double horizontal_clearance(Point2 centre, double z_lo, double z_hi, double max_distance) const;
 
-  /// The mesh as Embree sees it (single-precision vertices), for callers that rasterise it.
+  /// The mesh the BVH was built from (a copy, in double precision).
   const TriangleMesh& mesh() const;
 
  private:

@@ -1,9 +1,9 @@
 #include "robots/sim/start_positions.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 
@@ -12,7 +12,8 @@ namespace omtscan::sim {
 void StartPlacementOptions::validate() const {
   auto positive = [](double v, const char* field) {
     if (!(v > 0.0) || !std::isfinite(v)) {
-      throw InvalidArgument(std::string("StartPlacementOptions.") + field + " must be finite and > 0");
+      throw InvalidArgument(std::string("StartPlacementOptions.") + field +
+                            " must be finite and > 0");
     }
   };
   positive(spread, "spread");
@@ -23,20 +24,23 @@ void StartPlacementOptions::validate() const {
   if (!(separation >= 0.0) || !std::isfinite(separation)) {
     throw InvalidArgument("StartPlacementOptions.separation must be finite and >= 0");
   }
-  if (attempts_per_robot < 1) throw InvalidArgument("StartPlacementOptions.attempts_per_robot must be >= 1");
+  if (attempts_per_robot < 1)
+    throw InvalidArgument("StartPlacementOptions.attempts_per_robot must be >= 1");
   if (restarts < 1) throw InvalidArgument("StartPlacementOptions.restarts must be >= 1");
 }
 
 std::vector<Pose2> place_robots(int count, Point2 start, const GroundTruthMap& map,
                                 const DiscCollider& collider, const StartPlacementOptions& o,
                                 Rng& rng) {
-  if (count < 1) throw InvalidArgument("place_robots: count must be >= 1, got " + std::to_string(count));
+  if (count < 1)
+    throw InvalidArgument("place_robots: count must be >= 1, got " + std::to_string(count));
   o.validate();
   const ReachableArea reach = reachable_free_area(map, start, o.robot_radius, o.spread);
   if (!reach.start_found) {
-    throw Error(fmt::format("cannot place robots: no free floor with {:.2f} m clearance within {:.2f} m "
-                            "of the start point ({:.2f}, {:.2f})",
-                            o.robot_radius, o.spread, start.x, start.y));
+    throw Error(
+        fmt::format("cannot place robots: no free floor with {:.2f} m clearance within {:.2f} m "
+                    "of the start point ({:.2f}, {:.2f})",
+                    o.robot_radius, o.spread, start.x, start.y));
   }
   const double min_gap = 2.0 * o.robot_radius + o.separation;
   std::size_t best = 0;
@@ -61,10 +65,10 @@ std::vector<Pose2> place_robots(int count, Point2 start, const GroundTruthMap& m
     if (static_cast<int>(placed.size()) == count) return placed;
     best = std::max(best, placed.size());
   }
-  throw Error(fmt::format("cannot place {} robots within {:.2f} m of ({:.2f}, {:.2f}) with {:.2f} m "
-                          "clearance and {:.2f} m apart: at most {} fitted in {} tries",
-                          count, o.spread, start.x, start.y, o.clearance_radius, min_gap, best,
-                          o.restarts));
+  throw Error(fmt::format(
+      "cannot place {} robots within {:.2f} m of ({:.2f}, {:.2f}) with {:.2f} m "
+      "clearance and {:.2f} m apart: at most {} fitted in {} tries",
+      count, o.spread, start.x, start.y, o.clearance_radius, min_gap, best, o.restarts));
 }
 
 }  // namespace omtscan::sim

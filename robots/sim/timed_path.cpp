@@ -11,7 +11,8 @@ void TimedPath::validate() const {
   if (samples.empty()) throw InvalidArgument("TimedPath.samples is empty");
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
-    if (!std::isfinite(s.t) || !std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) {
+    if (!std::isfinite(s.t) || !std::isfinite(s.x) || !std::isfinite(s.y) ||
+        !std::isfinite(s.yaw)) {
       throw InvalidArgument("TimedPath.samples[" + std::to_string(i) + "] is not finite");
     }
     if (i > 0 && !(s.t > samples[i - 1].t)) {

@@ -9,8 +9,8 @@
 namespace omtscan::sim {
 
 struct TimedPathSample {
-  double t = 0.0;    // seconds from the start of the path
-  double x = 0.0;    // metres, world frame
+  double t = 0.0;  // seconds from the start of the path
+  double x = 0.0;  // metres, world frame
   double y = 0.0;
   double yaw = 0.0;  // camera heading, radians
   bool task_view = false;

@@ -20,7 +20,8 @@ inline void add_quad(TriangleMesh& m, Vec3 a, Vec3 b, Vec3 c, Vec3 d, SurfaceLab
 }
 
 /// Solid axis-aligned box [lo, hi], outward faces.
-inline void add_box(TriangleMesh& m, Vec3 lo, Vec3 hi, SurfaceLabel label = SurfaceLabel::kFurniture) {
+inline void add_box(TriangleMesh& m, Vec3 lo, Vec3 hi,
+                    SurfaceLabel label = SurfaceLabel::kFurniture) {
   const double x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y, z1 = hi.z;
   add_quad(m, {x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {x1, y0, z0}, label);  // bottom
   add_quad(m, {x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}, label);  // top

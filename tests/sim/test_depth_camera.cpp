@@ -16,7 +16,9 @@ using test::room_hit;
 
 // builtin:empty_square: a 12 x 12 m room, inner wall faces at +-6 m, floor 0, ceiling 2.6 m.
 constexpr double kHalf = 6.0, kH = 2.6;
-Scene square() { return empty_square_scene(); }
+Scene square() {
+  return empty_square_scene();
+}
 
 DepthCameraOptions noise_off() {
   DepthCameraOptions o;
@@ -90,7 +92,7 @@ TEST(RayCaster, VisibilityAndNearestPoint) {
 
 TEST(RayCaster, HorizontalClearanceInHeightBand) {
   Scene s = square();
-  test::add_box(s.mesh, {1, -1, 0.7}, {2, 1, 0.8});  // a table top, no legs
+  test::add_box(s.mesh, {1, -1, 0.7}, {2, 1, 0.8});           // a table top, no legs
   test::add_box(s.mesh, {-3.5, 3.5, 1.6}, {-2.5, 4.0, 1.7});  // a shelf above the band
   const RayCaster rc(s.mesh);
   EXPECT_NEAR(rc.horizontal_clearance({0.5, 0.0}, 0.1, 1.5, 5.0), 0.5, 1e-9);
@@ -119,8 +121,8 @@ TEST(RayCaster, RejectsBadMeshes) {
 TEST(DepthCamera, MatchesAnalyticRoomWithinOneMillimetre) {
   const Scene s = square();
   const DepthCamera cam(s, noise_off());
-  const Pose2 poses[] = {{4.5, 0.0, 0.0},   {0.0, -4.8, -kPi / 2}, {4.0, 4.0, kPi / 4},
-                         {-5.0, 3.0, 2.5}, {0.0, 0.0, 1.0},        {5.5, -5.5, -0.3}};
+  const Pose2 poses[] = {{4.5, 0.0, 0.0},  {0.0, -4.8, -kPi / 2}, {4.0, 4.0, kPi / 4},
+                         {-5.0, 3.0, 2.5}, {0.0, 0.0, 1.0},       {5.5, -5.5, -0.3}};
   int checked = 0, valid = 0;
   for (const Pose2& pose : poses) {
     const DepthCapture c = cam.capture({pose, 0, 0.0, false, nullptr});
@@ -152,7 +154,7 @@ TEST(DepthCamera, MatchesAnalyticRoomWithinOneMillimetre) {
       EXPECT_LT(off, 1e-3);
     }
   }
-  EXPECT_GT(valid, 20000);          // walls and floor inside the range
+  EXPECT_GT(valid, 20000);           // walls and floor inside the range
   EXPECT_GT(checked - valid, 5000);  // and pixels beyond it
 }
 
@@ -169,10 +171,12 @@ TEST(DepthCamera, InvalidOutsideRange) {
   // From the centre of the 12 m room the walls are 6 m away: only floor pixels are in range.
   const DepthCapture mid = cam.capture({{0.0, 0.0, 0.3}, 0, 0.0, false, nullptr});
   for (int v = 0; v < 60; ++v) {
-    for (int u = 0; u < 160; ++u) EXPECT_EQ(mid.frame.depth[static_cast<std::size_t>(v) * 160 + u], 0.0f);
+    for (int u = 0; u < 160; ++u)
+      EXPECT_EQ(mid.frame.depth[static_cast<std::size_t>(v) * 160 + u], 0.0f);
   }
   int floor_valid = 0;
-  for (int u = 0; u < 160; ++u) floor_valid += mid.frame.depth[static_cast<std::size_t>(119) * 160 + u] > 0;
+  for (int u = 0; u < 160; ++u)
+    floor_valid += mid.frame.depth[static_cast<std::size_t>(119) * 160 + u] > 0;
   EXPECT_EQ(floor_valid, 160);
   // The clean depth keeps what lies beyond the range (just past 3 m) and +inf for misses.
   const auto clean = cam.clean_depth({0.0, 0.0, 0.0});
@@ -219,7 +223,8 @@ TEST(DepthCamera, CaptureAllEqualsOneByOne) {
   for (int i = 0; i < 6; ++i) streams.push_back(Rng(7).split("robot/" + std::to_string(i)));
   std::vector<Rng> copies = streams;
   std::vector<CaptureRequest> req;
-  for (int i = 0; i < 6; ++i) req.push_back({{-4.0 + 1.5 * i, 0.5 * i, 0.4 * i}, i, 1.0, false, &streams[i]});
+  for (int i = 0; i < 6; ++i)
+    req.push_back({{-4.0 + 1.5 * i, 0.5 * i, 0.4 * i}, i, 1.0, false, &streams[i]});
   const auto all = cam.capture_all(req);
   ASSERT_EQ(all.size(), 6u);
   for (int i = 0; i < 6; ++i) {

@@ -14,8 +14,12 @@ namespace {
 
 constexpr double kFx = 570.3;
 // Quantisation steps of the two stages (m) at depth z: Z^2 / (8 b f) and Z^2 * 100 / 35130.
-double disparity_step(double z) { return z * z / (kFx * 0.075 / 0.125); }
-double kinect_step(double z) { return z * z * 100.0 / 35130.0; }
+double disparity_step(double z) {
+  return z * z / (kFx * 0.075 / 0.125);
+}
+double kinect_step(double z) {
+  return z * z * 100.0 / 35130.0;
+}
 // Predicted spread: two independent uniform quantisation errors.
 double predicted_std(double z) {
   return std::sqrt((std::pow(disparity_step(z), 2) + std::pow(kinect_step(z), 2)) / 12.0);
@@ -65,7 +69,8 @@ TEST(DepthNoise, NormalStreamIsStandardNormal) {
 TEST(DepthNoise, QuantisationStaysWithinHalfAStep) {
   const DepthNoiseOptions o;
   for (double z = 0.2; z <= 3.2; z += 0.0137) {
-    EXPECT_LE(std::abs(quantise_disparity(z, kFx, o) - z), 0.5 * disparity_step(z) * 1.01 + 1e-9) << z;
+    EXPECT_LE(std::abs(quantise_disparity(z, kFx, o) - z), 0.5 * disparity_step(z) * 1.01 + 1e-9)
+        << z;
     EXPECT_LE(std::abs(kinect_quantise(z, 0.0, o) - z), 0.5 * kinect_step(z) * 1.01 + 1e-9) << z;
   }
   // A large draw moves the disparity by a whole step: the depth moves by about one step.
@@ -118,7 +123,8 @@ TEST(DepthNoise, ImageStatisticsFacingAWall) {
       for (int v = 6; v < 24; ++v) {  // the wall between floor and ceiling
         for (int u = 0; u < 40; ++u) {
           const std::size_t i = static_cast<std::size_t>(v) * 40 + u;
-          if (a.frame.depth[i] > 0 && b.frame.depth[i] > 0) err.push_back(b.frame.depth[i] - a.frame.depth[i]);
+          if (a.frame.depth[i] > 0 && b.frame.depth[i] > 0)
+            err.push_back(b.frame.depth[i] - a.frame.depth[i]);
         }
       }
     }
@@ -161,7 +167,8 @@ TEST(DepthNoise, PixelShiftBlursEdgesNotFlatWalls) {
   EXPECT_LT(changed, 400);  // only around the box's edge (column ~122)
   // The flat wall facing the camera (right of the box) is unchanged.
   for (int v = 0; v < 120; ++v) {
-    for (int u = 126; u < 160; ++u) EXPECT_NEAR(noisy[static_cast<std::size_t>(v) * 160 + u], 2.5, 1e-4);
+    for (int u = 126; u < 160; ++u)
+      EXPECT_NEAR(noisy[static_cast<std::size_t>(v) * 160 + u], 2.5, 1e-4);
   }
 }
 
@@ -169,7 +176,8 @@ TEST(DepthNoise, ImageModelIsTheComposedSteps) {
   // Without the random parts the image model is exactly step 3 after step 2, pixel by pixel.
   CameraModel cam;
   std::vector<float> img(160 * 120);
-  for (std::size_t i = 0; i < img.size(); ++i) img[i] = static_cast<float>(0.15 + 3.2 * i / img.size());
+  for (std::size_t i = 0; i < img.size(); ++i)
+    img[i] = static_cast<float>(0.15 + 3.2 * i / img.size());
   DepthNoiseOptions o;
   o.pixel_shift_sigma_px = 0.0;
   o.kinect_sigma = 0.0;

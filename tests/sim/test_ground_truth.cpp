@@ -33,13 +33,15 @@ TEST(SurfaceSamples, AreasSumToTheKeptSurface) {
   double sum = 0.0;
   for (const auto& p : by_label.samples) sum += p.area;
   EXPECT_NEAR(sum, by_label.total_area, 1e-9);
-  EXPECT_EQ(by_label.samples.size(), static_cast<std::size_t>(std::ceil(by_label.total_area * 100.0)));
+  EXPECT_EQ(by_label.samples.size(),
+            static_cast<std::size_t>(std::ceil(by_label.total_area * 100.0)));
   for (const auto& p : by_label.samples) {
     const SurfaceLabel l = s.mesh.labels[p.triangle];
     EXPECT_TRUE(l == SurfaceLabel::kWall || l == SurfaceLabel::kFurniture);
   }
   // Orientation also drops the cabinet's bottom (a horizontal face on the floor).
-  const SurfaceSamples by_orient = sample_surface(s, with_rule(FloorCeilingRule::kByOrientation), rng);
+  const SurfaceSamples by_orient =
+      sample_surface(s, with_rule(FloorCeilingRule::kByOrientation), rng);
   EXPECT_NEAR(by_orient.total_area, kWallArea + kCabinetArea - 1.0, 1e-9);
   // Keeping everything adds floor and ceiling.
   const SurfaceSamples all = sample_surface(s, with_rule(FloorCeilingRule::kKeep), rng);
@@ -60,7 +62,8 @@ TEST(SurfaceSamples, AreaUniformAndSeeded) {
   const SurfaceSamples sb = sample_surface(s, o, b);
   const SurfaceSamples sc = sample_surface(s, o, c);
   ASSERT_EQ(sa.samples.size(), sb.samples.size());
-  for (std::size_t i = 0; i < sa.samples.size(); ++i) EXPECT_EQ(sa.samples[i].point, sb.samples[i].point);
+  for (std::size_t i = 0; i < sa.samples.size(); ++i)
+    EXPECT_EQ(sa.samples[i].point, sb.samples[i].point);
   EXPECT_NE(sa.samples[0].point, sc.samples[0].point);
   // Each triangle gets its share of the samples (within one), and points lie on their triangle.
   std::vector<int> per_triangle(s.mesh.triangles.size(), 0);
@@ -87,10 +90,10 @@ TEST(SurfaceSamples, AreaUniformAndSeeded) {
 TEST(SurfaceDistances, KnownPoints) {
   const Scene s = furnished();
   const RayCaster rc(s.mesh);
-  const std::vector<Vec3> pts = {{3, 2, 1.3},    // above the cabinet's corner (3, 2, 0.8)
-                                 {1, 1, 1.0},    // 1 m from the wall x = 0, the wall y = 0, the floor
-                                 {4, 3, 0.0},    // on the floor
-                                 {-1, 2, 1.0},   // outside the room, 1 m from its wall
+  const std::vector<Vec3> pts = {{3, 2, 1.3},  // above the cabinet's corner (3, 2, 0.8)
+                                 {1, 1, 1.0},  // 1 m from the wall x = 0, the wall y = 0, the floor
+                                 {4, 3, 0.0},  // on the floor
+                                 {-1, 2, 1.0},      // outside the room, 1 m from its wall
                                  {2.5, 1.5, 0.9}};  // 0.1 m above the cabinet
   const auto d = surface_distances(rc, pts);
   EXPECT_NEAR(d[0], 0.5, 1e-9);
@@ -104,14 +107,15 @@ TEST(SurfaceDistances, KnownPoints) {
   // Many random points: the parallel batch equals one-by-one queries and brute force.
   Rng rng(2);
   std::vector<Vec3> many;
-  for (int i = 0; i < 500; ++i) many.push_back({rng.uniform(-1, 7), rng.uniform(-1, 5), rng.uniform(-0.5, 3)});
+  for (int i = 0; i < 500; ++i)
+    many.push_back({rng.uniform(-1, 7), rng.uniform(-1, 5), rng.uniform(-0.5, 3)});
   const auto batch = surface_distances(rc, many);
   for (std::size_t i = 0; i < many.size(); ++i) {
     double brute = 1e9;
     for (std::size_t t = 0; t < s.mesh.triangles.size(); ++t) {
       const auto& tri = s.mesh.triangles[t];
-      const Vec3 c = closest_point_on_triangle(many[i], s.mesh.vertices[tri[0]], s.mesh.vertices[tri[1]],
-                                               s.mesh.vertices[tri[2]]);
+      const Vec3 c = closest_point_on_triangle(many[i], s.mesh.vertices[tri[0]],
+                                               s.mesh.vertices[tri[1]], s.mesh.vertices[tri[2]]);
       brute = std::min(brute, (c - many[i]).norm());
     }
     EXPECT_NEAR(batch[i], brute, 1e-9);
@@ -122,10 +126,10 @@ TEST(SurfaceDistances, KnownPoints) {
 struct MapWorld {
   Scene scene = test::box_room(0.05, 0.05, 6.05, 4.05);
   MapWorld() {
-    test::add_box(scene.mesh, {2.05, 1.05, 0.0}, {3.05, 2.05, 0.8});   // cabinet: 11 x 11 cells
-    test::add_box(scene.mesh, {4.55, 3.05, 1.4}, {4.75, 3.25, 1.6});   // hangs into the band: 3 x 3
-    test::add_box(scene.mesh, {0.5, 3.0, 1.6}, {1.5, 3.5, 1.8});       // shelf above the band
-    test::add_box(scene.mesh, {4.0, 0.5, 0.0}, {5.0, 1.0, 0.05});      // rug below it
+    test::add_box(scene.mesh, {2.05, 1.05, 0.0}, {3.05, 2.05, 0.8});  // cabinet: 11 x 11 cells
+    test::add_box(scene.mesh, {4.55, 3.05, 1.4}, {4.75, 3.25, 1.6});  // hangs into the band: 3 x 3
+    test::add_box(scene.mesh, {0.5, 3.0, 1.6}, {1.5, 3.5, 1.8});      // shelf above the band
+    test::add_box(scene.mesh, {4.0, 0.5, 0.0}, {5.0, 1.0, 0.05});     // rug below it
   }
   GroundTruthMap map() const { return ground_truth_map(scene); }
 };
@@ -145,11 +149,11 @@ TEST(GroundTruthMap, OccupiedFreeOutsideOfAKnownRoom) {
   EXPECT_EQ(count(m, MapCell::kOccupied), 2 * 41 + 2 * 61 - 4 + 121 + 9);
   auto at = [&](double x, double y) { return static_cast<MapCell>(m.value_at({x, y}, 255)); };
   EXPECT_EQ(at(1.0, 1.0), MapCell::kFree);
-  EXPECT_EQ(at(2.5, 1.5), MapCell::kOccupied);  // cabinet
+  EXPECT_EQ(at(2.5, 1.5), MapCell::kOccupied);    // cabinet
   EXPECT_EQ(at(4.65, 3.15), MapCell::kOccupied);  // hanging box
-  EXPECT_EQ(at(1.0, 3.25), MapCell::kFree);     // under the shelf
-  EXPECT_EQ(at(4.5, 0.75), MapCell::kFree);     // on the rug
-  EXPECT_EQ(at(0.05, 2.0), MapCell::kOccupied);  // wall
+  EXPECT_EQ(at(1.0, 3.25), MapCell::kFree);       // under the shelf
+  EXPECT_EQ(at(4.5, 0.75), MapCell::kFree);       // on the rug
+  EXPECT_EQ(at(0.05, 2.0), MapCell::kOccupied);   // wall
   EXPECT_EQ(at(-0.1, 2.0), MapCell::kOutside);
   EXPECT_EQ(at(3.0, 4.2), MapCell::kOutside);
   // The grid is aligned to the resolution.
@@ -171,8 +175,10 @@ TEST(GroundTruthMap, ReachableAreaOfKnownRooms) {
 
   // A partition at x = 4.05 with a 0.3 m gap (y 2.0 .. 2.3): one free cell wide.
   Scene part = w.scene;
-  test::add_quad(part.mesh, {4.05, 0.05, 0}, {4.05, 2.0, 0}, {4.05, 2.0, 2.6}, {4.05, 0.05, 2.6}, SurfaceLabel::kWall);
-  test::add_quad(part.mesh, {4.05, 2.3, 0}, {4.05, 4.05, 0}, {4.05, 4.05, 2.6}, {4.05, 2.3, 2.6}, SurfaceLabel::kWall);
+  test::add_quad(part.mesh, {4.05, 0.05, 0}, {4.05, 2.0, 0}, {4.05, 2.0, 2.6}, {4.05, 0.05, 2.6},
+                 SurfaceLabel::kWall);
+  test::add_quad(part.mesh, {4.05, 2.3, 0}, {4.05, 4.05, 0}, {4.05, 4.05, 2.6}, {4.05, 2.3, 2.6},
+                 SurfaceLabel::kWall);
   const GroundTruthMap pm = ground_truth_map(part);
   const ReachableArea through = reachable_free_area(pm, {1.0, 1.0});
   const ReachableArea robot = reachable_free_area(pm, {1.0, 1.0}, 0.18);

@@ -144,7 +144,8 @@ TEST(PathFollower, FramesWhenMovedOrTurnedOrAtTaskViews) {
       ASSERT_TRUE(r.frame.has_value()) << "t = " << f.time();
       EXPECT_EQ(moved, (r.frame->reasons & kFrameMoved) != 0);
       EXPECT_EQ(turned, (r.frame->reasons & kFrameTurned) != 0);
-      EXPECT_LE(distance(p.position(), last.position()), o.trigger_distance + o.speed * o.dt + 1e-9);
+      EXPECT_LE(distance(p.position(), last.position()),
+                o.trigger_distance + o.speed * o.dt + 1e-9);
     } else if (r.frame) {
       // ... and otherwise only at a task view, there with the view's pose.
       ASSERT_TRUE(r.frame->at_task_view()) << "t = " << f.time();
@@ -175,7 +176,8 @@ TEST(PathFollower, WaitsAtATaskViewUntilTheCameraIsThere) {
   o.max_yaw_rate = 0.5;
   PathFollower f({0, 0, 0}, none, o);
   // The task view asks for +pi/2 at once at t = 0.05 then moves on; the robot must first turn.
-  f.follow(TimedPath{{{0.0, 0, 0, 0.0, false}, {0.05, 0, 0, kPi / 2, true}, {1.05, 0.3, 0, kPi / 2, false}}});
+  f.follow(TimedPath{
+      {{0.0, 0, 0, 0.0, false}, {0.05, 0, 0, kPi / 2, true}, {1.05, 0.3, 0, kPi / 2, false}}});
   std::optional<FrameTrigger> tv;
   while (!f.idle()) {
     const StepResult r = f.step();
@@ -232,7 +234,8 @@ TEST(PathFollower, RejectsBadPathsAndOptions) {
   NoObstacles none;
   PathFollower f({0, 0, 0}, none);
   EXPECT_THROW(f.follow(TimedPath{}), InvalidArgument);
-  EXPECT_THROW(f.follow(TimedPath{{{0.0, 0, 0, 0, false}, {0.0, 1, 0, 0, false}}}), InvalidArgument);
+  EXPECT_THROW(f.follow(TimedPath{{{0.0, 0, 0, 0, false}, {0.0, 1, 0, 0, false}}}),
+               InvalidArgument);
   EXPECT_THROW(f.follow(TimedPath{{{0.0, NAN, 0, 0, false}}}), InvalidArgument);
   MotionOptions o;
   o.dt = 0.0;
