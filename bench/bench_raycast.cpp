@@ -177,7 +177,8 @@ void rays_by_mode(benchmark::State& state, const std::string& which) {
       static_cast<double>(hits.size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 
-// Ten robots capturing in the same step (TBB over images, all cores).
+// Ten robots capturing in the same step: capture_all (TBB over images, all cores) against one
+// after the other.
 void capture_all(benchmark::State& state, const std::string& which) {
   World* w = require(state, which);
   if (!w) return;
@@ -187,7 +188,14 @@ void capture_all(benchmark::State& state, const std::string& which) {
   std::vector<CaptureRequest> req;
   for (int r = 0; r < 10; ++r)
     req.push_back({w->poses[r % w->poses.size()], r, 0.0, false, nullptr});
-  for (auto _ : state) benchmark::DoNotOptimize(cam.capture_all(req).data());
+  const bool parallel = state.range(0) != 0;
+  for (auto _ : state) {
+    if (parallel) {
+      benchmark::DoNotOptimize(cam.capture_all(req).data());
+    } else {
+      for (const CaptureRequest& r : req) benchmark::DoNotOptimize(cam.capture(r).points.data());
+    }
+  }
   state.counters["rays_per_s"] =
       benchmark::Counter(10.0 * o.camera.sim_width() * o.camera.sim_height() * state.iterations(),
                          benchmark::Counter::kIsRate);
@@ -226,7 +234,10 @@ void register_all() {
         ->ArgName("mode")  // 0 single, 1 packet4, 2 packet8, 3 packet16, 4 stream
         ->DenseRange(0, 4)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("capture_all_10_robots/" + which).c_str(), capture_all, which)
+    benchmark::RegisterBenchmark(("capture_10_robots/" + which).c_str(), capture_all, which)
+        ->ArgName("parallel")
+        ->Arg(0)
+        ->Arg(1)
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("bvh_build/" + which).c_str(), bvh_build, which)
