@@ -153,9 +153,8 @@ void merge_into(RawConfig& base, RawConfig overlay) {
       continue;
     }
     RawSection& b = it->second;
-    const bool backend_changes = sec.backend && b.backend && sec.backend->node.IsScalar() &&
-                                 b.backend->node.IsScalar() &&
-                                 sec.backend->node.Scalar() != b.backend->node.Scalar();
+    auto name_of = [](const RawValue& v) { return v.node.IsScalar() ? v.node.Scalar() : std::string("~"); };
+    const bool backend_changes = sec.backend && b.backend && name_of(*sec.backend) != name_of(*b.backend);
     if (backend_changes) {
       b = std::move(sec);  // another back-end: the base's parameters no longer apply
       continue;
@@ -283,7 +282,10 @@ RawConfig parse_overrides(const std::vector<std::string>& overrides) {
     RawValue v{value, where, where};
     if (key == "backend") {
       // An override of the back-end replaces the whole section, like a file would.
-      if (sec.backend && sec.backend->node.Scalar() != value.Scalar()) sec.keys.clear();
+      if (sec.backend && (!value.IsScalar() || !sec.backend->node.IsScalar() ||
+                          sec.backend->node.Scalar() != value.Scalar())) {
+        sec.keys.clear();
+      }
       sec.backend = v;
     } else {
       sec.keys[key] = v;
@@ -417,12 +419,15 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema, std::ve
     if (s.is_family) {
       std::string backend = s.default_backend;
       if (sec.backend) {
-        if (!sec.backend->node.IsScalar()) {
+        if (sec.backend->node.IsNull()) {
+          backend.clear();  // `backend: null` switches an optional family off
+        } else if (!sec.backend->node.IsScalar()) {
           throw ConfigError(sec.backend->value_loc, s.name + ".backend", "expected a back-end name");
+        } else {
+          backend = sec.backend->node.Scalar();
         }
-        backend = sec.backend->node.Scalar();
       }
-      if (backend.empty() || backend == "null") {
+      if (backend.empty()) {
         if (!sec.keys.empty()) {
           throw ConfigError(sec.keys.begin()->second.key_loc, s.name,
                             "keys given but no back-end chosen; valid: " + join_names(s.family.names()));

@@ -2,6 +2,9 @@ omtscan_library(experiments
   SOURCES
     assignment_io.cpp
     atomic_file.cpp
+    episode.cpp
+    episode_outputs.cpp
+    metrics.cpp
     run_spec.cpp
     runner.cpp
     slurm.cpp

@@ -12,8 +12,12 @@ namespace omtscan {
 namespace fs = std::filesystem;
 
 std::vector<std::string> RunSpec::scan_args(const fs::path& out_dir) const {
-  std::vector<std::string> a{"--scene", scene, "--method", method, "--robots", std::to_string(robots),
-                             "--seed", std::to_string(seed), "--out", out_dir.string()};
+  std::vector<std::string> a{"--scene", scene, "--method", method, "--seed", std::to_string(seed),
+                             "--out", out_dir.string()};
+  if (robots > 0) {
+    a.push_back("--robots");
+    a.push_back(std::to_string(robots));
+  }
   for (const auto& o : overrides) {
     a.push_back("--set");
     a.push_back(o);
@@ -50,7 +54,8 @@ ResolvedConfig resolve_run_config(const RunSpec& spec, const ConfigSchema& schem
                                   const std::vector<fs::path>& search_paths) {
   ConfigLoadOptions opts;
   opts.search_paths = search_paths;
-  opts.overrides = {"robots.count=" + std::to_string(spec.robots), "run.seed=" + std::to_string(spec.seed)};
+  opts.overrides = {"run.seed=" + std::to_string(spec.seed)};
+  if (spec.robots > 0) opts.overrides.push_back("robots.count=" + std::to_string(spec.robots));
   opts.overrides.insert(opts.overrides.end(), spec.overrides.begin(), spec.overrides.end());
   return load_config(find_method_file(spec.method, search_paths), schema, opts);
 }

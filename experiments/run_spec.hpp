@@ -16,7 +16,7 @@ namespace omtscan {
 struct RunSpec {
   std::string method;                  // preset name ("full") or a path to a YAML config
   std::string scene;                   // scene spec ("builtin:empty_square", a world path, ...)
-  int robots = 3;
+  int robots = 3;                      // 0: keep the method's robots.count
   std::uint64_t seed = 0;
   std::vector<std::string> overrides;  // "section.key=value"
   std::map<std::string, std::string> labels;  // grid values of this run, e.g. {"tasks.kappa": "4"}

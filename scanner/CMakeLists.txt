@@ -7,8 +7,10 @@ omtscan_library(scanner
     map_options.cpp
     occupancy_map.cpp
     planning_maps.cpp
+    planner.cpp
     register_task_sources.cpp
     run_config.cpp
+    scan_loop.cpp
     scan_state.cpp
     termination.cpp
     traversability.cpp

@@ -57,15 +57,20 @@ ConfigSchema run_config_schema() {
                  P::real("max_sim_time_s", 3600.0, 1.0, 1e7, "safety cap on simulated time, s"),
                  P::real("trigger_distance", 0.2, 0.0, 100.0, "capture a frame after moving this far, m"),
                  P::real("trigger_angle_deg", 60.0, 0.0, 360.0, "capture a frame after turning this far, deg"),
-                 P::real("dt", 0.05, 1e-3, 1.0, "simulation step, s")});
+                 P::real("dt", 0.05, 1e-3, 1.0, "simulation step, s"),
+                 P::boolean("initial_scan", true, "every robot turns 360 deg at its start before the first plan")});
+  s.add_section("path", "route sampling and smoothing energy",
+                {P::real("spacing", 0.1, 0.01, 2.0, "distance between route samples, m"),
+                 P::real("lambda", 10.0, 0.0, 1e6, "weight of the task anchors in the smoothing energy")});
   const FamilyInfo tasks = task_source_registry().info();
   const FamilyInfo assign = assigner_registry().info();
   const FamilyInfo route = sequencer_registry().info();
   const FamilyInfo dispatch = dispatcher_registry().info();
   const FamilyInfo smooth = smoother_registry().info();
   s.add_family("tasks", "task extraction", tasks, default_if_registered(tasks, "views"));
-  s.add_family("assignment", "assignment of tasks to robots", assign, default_if_registered(assign, "lloyd_capacity"));
-  s.add_family("routing", "order of each robot's tasks", route, default_if_registered(route, "christofides"));
+  // No defaults here: a method names either assignment + routing or one joint dispatcher.
+  s.add_family("assignment", "assignment of tasks to robots", assign, "");
+  s.add_family("routing", "order of each robot's tasks", route, "");
   s.add_family("dispatch", "joint assignment and routing (replaces assignment + routing)", dispatch, "");
   s.add_family("smoothing", "path optimisation", smooth, default_if_registered(smooth, "ipopt"));
   return s;

@@ -13,7 +13,8 @@ function(omtscan_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock
                         omtscan_warnings omtscan_sanitize)
-  target_compile_definitions(${name} PRIVATE OMTSCAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_compile_definitions(${name} PRIVATE OMTSCAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             OMTSCAN_SHARED_DATA_DEFAULT="${OMTSCAN_SHARED_DATA}")
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 60
@@ -24,11 +25,12 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(formulations)
-add_subdirectory(assignment)
 add_subdirectory(routing)
+add_subdirectory(assignment)
 add_subdirectory(sim)
 add_subdirectory(scanner)
 add_subdirectory(consumer)
 add_subdirectory(smoothing)
 add_subdirectory(experiments)
+add_subdirectory(integration)
 add_subdirectory(slurm)

@@ -13,6 +13,7 @@ omtscan_library(robots_sim
     scene_spec.cpp
     scene_world_loader.cpp
     sim_robot.cpp
+    sim_team.cpp
     start_positions.cpp
     timed_path.cpp
   PUBLIC_DEPS omtscan::scanner

@@ -11,7 +11,7 @@ namespace omtscan::test {
 
 inline std::filesystem::path shared_data_dir() {
   if (const char* env = std::getenv("OMTSCAN_SHARED_DATA"); env && *env) return env;
-  return std::filesystem::path(OMTSCAN_TEST_DATA_DIR) / ".." / ".." / ".." / "shared" / "data";
+  return OMTSCAN_SHARED_DATA_DEFAULT;  // the CMake cache entry OMTSCAN_SHARED_DATA
 }
 
 inline std::filesystem::path test_data_dir() { return OMTSCAN_TEST_DATA_DIR; }

@@ -1,0 +1,93 @@
+// `omtscan scan`: one simulated multi-robot scan of a scene with a method preset or config file.
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+
+#include "apps/commands.hpp"
+#include "core/log.hpp"
+#include "experiments/episode.hpp"
+#include "experiments/run_spec.hpp"
+#include "scanner/run_config.hpp"
+
+namespace omtscan::app {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted = true; }
+
+struct ScanArgs {
+  std::string scene = "builtin:suncg1_like";
+  std::string method = "full";
+  std::string config;
+  int robots = 0;
+  std::uint64_t seed = 0;
+  std::string out = "out/scan";
+  std::vector<std::string> overrides;
+  bool dump_intervals = false;
+  int stale_robot = -1;
+  double stale_after = 0.0;
+  std::vector<double> speeds;
+};
+
+void print_metrics(const EpisodeReport& r, const std::string& out) {
+  const EpisodeMetrics& m = r.metrics;
+  fmt::print("\n{:<28} {}\n", "termination", m.termination_reason);
+  fmt::print("{:<28} {:.1f} %  (with floor/ceiling {:.1f} %)\n", "completeness", m.completeness_pct, m.completeness_all_pct);
+  fmt::print("{:<28} {:.4f} m\n", "accuracy (mean distance)", m.accuracy_m);
+  fmt::print("{:<28} {:.1f} m  ({:.3f} m per m^2 of {:.1f} m^2)\n", "total energy", m.energy_m, m.energy_per_m2, m.area_m2);
+  fmt::print("{:<28} {:.3f}\n", "load balance (COV)", m.load_balance_cov);
+  fmt::print("{:<28} {}\n", "frames (redundancy)", m.frames);
+  fmt::print("{:<28} {}  (mean {:.1f} s each)\n", "intervals", m.intervals, m.interval_s_mean);
+  fmt::print("{:<28} {:.1f} ms mean, {:.1f} ms max\n", "planning time per interval", m.planning_ms_mean, m.planning_ms_max);
+  fmt::print("{:<28} {:.1f} s simulated, {:.1f} s wall\n", "time", m.sim_time_s, m.wall_time_s);
+  fmt::print("{:<28} {} collisions, {} fallbacks, {} stale robots\n", "faults", m.collisions, m.fallbacks, m.stale_events);
+  if (!out.empty()) fmt::print("\nresults in {}/ (run.json, paths.csv, map.bt, reconstruction.ply)\npaths picture: {}/paths.png\n", out, out);
+}
+
+}  // namespace
+
+void add_scan_command(CLI::App& app) {
+  auto a = std::make_shared<ScanArgs>();
+  auto* cmd = app.add_subcommand("scan", "run one simulated multi-robot scan and write its results");
+  cmd->add_option("--scene", a->scene, "scene spec: builtin:NAME, apartment:SEED:AREA, a mesh or a .world")->capture_default_str();
+  cmd->add_option("--method", a->method, "method preset (configs/methods/NAME.yaml)")->capture_default_str();
+  cmd->add_option("--config", a->config, "a config file instead of a preset")->check(CLI::ExistingFile);
+  cmd->add_option("--robots", a->robots, "number of robots (default: the config's robots.count)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--seed", a->seed, "seed of every random stream")->capture_default_str();
+  cmd->add_option("--out", a->out, "result folder")->capture_default_str();
+  cmd->add_option("--set", a->overrides, "override section.key=value (repeatable)");
+  cmd->add_flag("--dump-intervals", a->dump_intervals, "write per-interval maps, tasks and paths for the figures");
+  cmd->add_option("--stale-robot", a->stale_robot, "fault injection: this robot's pose stops updating")->group("");
+  cmd->add_option("--stale-after", a->stale_after, "... from this simulated time on, s")->group("");
+  cmd->add_option("--speeds", a->speeds, "per-robot speeds, m/s (heterogeneous team)")->delimiter(',');
+  cmd->callback([a] {
+    RunSpec spec;
+    spec.method = a->config.empty() ? a->method : a->config;
+    spec.scene = a->scene;
+    spec.robots = a->robots;
+    spec.seed = a->seed;
+    spec.overrides = a->overrides;
+    const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), config_search_paths());
+    EpisodeOptions opt;
+    opt.scene = a->scene;
+    opt.method = a->config.empty() ? a->method : std::filesystem::path(a->config).stem().string();
+    opt.out_dir = a->out;
+    opt.dump_intervals = a->dump_intervals;
+    opt.stale_robot = a->stale_robot;
+    opt.stale_after_s = a->stale_after;
+    opt.speeds = a->speeds;
+    opt.should_stop = [] { return g_interrupted.load(); };
+    std::signal(SIGINT, on_sigint);
+    std::signal(SIGTERM, on_sigint);
+    log::info("scan: {} on {} with {} robots, seed {} (config {})", opt.method, a->scene,
+              cfg.params("robots").get_int("count"), a->seed, cfg.hash());
+    const EpisodeReport r = run_episode(cfg, opt);
+    print_metrics(r, a->out);
+    if (g_interrupted) throw CLI::RuntimeError(130);
+  });
+}
+
+}  // namespace omtscan::app

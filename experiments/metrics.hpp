@@ -1,0 +1,46 @@
+// The paper's metrics (DESIGN section 7): reconstruction completeness and accuracy against the
+// ground truth, energy (path length), load balance, redundancy. Pure functions of their inputs.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace omtscan {
+
+namespace sim {
+struct SurfaceSamples;
+class RayCaster;
+}  // namespace sim
+
+struct ReconstructionQuality {
+  double completeness_pct = 0.0;      // area share of GT samples (floor/ceiling excluded) near the reconstruction
+  double completeness_all_pct = 0.0;  // the same with floor and ceiling
+  double accuracy_m = 0.0;            // mean distance from reconstructed points to the GT surface
+  std::size_t reconstructed_points = 0;
+};
+
+struct QualityOptions {
+  double inlier_distance = 0.15;  // a GT sample counts as scanned with a reconstructed point this close
+  double accuracy_cap = 1.0;      // distances are capped here so that stray points cannot dominate
+};
+
+/// Area-weighted completeness of both GT sample sets and the mean GT-surface distance of the points.
+ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable,
+                                             const sim::SurfaceSamples& gt_all,
+                                             std::span<const Vec3> reconstructed, const sim::RayCaster& caster,
+                                             const QualityOptions& options = {});
+
+/// Share (0..1) of area-weighted samples with a point within `distance` (uniform hash grid).
+double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points, double distance);
+
+struct EnergyMetrics {
+  double energy_m = 0.0;          // summed path length of all robots
+  double energy_per_m2 = 0.0;     // normalised by the scene's reachable floor area
+  double load_balance_cov = 0.0;  // std / mean of per-robot path lengths (0 when mean is 0)
+};
+
+EnergyMetrics energy_metrics(std::span<const double> per_robot_length_m, double area_m2);
+
+}  // namespace omtscan

@@ -1,0 +1,51 @@
+// The simulated team behind the scan loop's RobotTeam interface: SimRobots on one scene, stepped
+// together at the motion dt, frames ray-cast in parallel, collisions reported as events. A fault
+// can be injected (a robot whose pose stops updating) to exercise the loop's recovery.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "robots/sim/depth_camera.hpp"
+#include "robots/sim/ground_truth.hpp"
+#include "robots/sim/sim_robot.hpp"
+#include "robots/sim/timed_path.hpp"
+#include "scanner/robot.hpp"
+
+namespace omtscan::sim {
+
+struct SimTeamOptions {
+  MotionOptions motion{};              // speed, yaw rate, dt, radius, triggers (all robots)
+  std::vector<double> speeds;          // optional per-robot speeds (heterogeneous teams)
+  int stale_robot = -1;                // fault injection: this robot's pose stops updating ...
+  double stale_after_s = 0.0;          // ... from this time on (it also stops moving)
+};
+
+/// The loop's trajectory as the simulator's timed path (task points become task-view samples).
+TimedPath to_timed_path(const TimedTrajectory& trajectory);
+
+class SimTeam : public RobotTeam {
+ public:
+  /// `camera` and `collider` must outlive the team. `rng` seeds one noise stream per robot.
+  SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera, const DiscCollider& collider,
+          const SimTeamOptions& options, const Rng& rng);
+
+  int size() const override { return static_cast<int>(robots_.size()); }
+  RobotState state(int i) const override;
+  double now() const override { return now_; }
+  void follow(int i, const TimedTrajectory& plan) override;
+  void stop(int i) override;
+  TeamStep advance(double dt) override;
+
+  const SimRobot& robot(int i) const { return *robots_[static_cast<std::size_t>(i)]; }
+
+ private:
+  bool stale(int i) const { return i == options_.stale_robot && now_ >= options_.stale_after_s; }
+  SimTeamOptions options_;
+  std::vector<std::unique_ptr<SimRobot>> robots_;
+  std::vector<double> speeds_;
+  double now_ = 0.0;
+};
+
+}  // namespace omtscan::sim

@@ -1,0 +1,54 @@
+// What the scan loop drives: a team of robots, simulated (robots/sim) or real (robots/turtlebot).
+// The loop only sees poses, plans to follow, frames that arrive and events; time advances when the
+// loop asks the team to advance (a simulator steps, a ROS team waits).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "formulations/smoothing/camera_trajectory.hpp"
+#include "scanner/depth_frame.hpp"
+
+namespace omtscan {
+
+struct RobotState {
+  int id = 0;
+  Pose2 pose{};            // position and camera yaw (theta)
+  double odometer_m = 0.0;  // distance travelled so far
+  bool idle = true;         // no plan, or the plan is finished
+  bool responsive = true;   // pose updates arrive (false: stale, the loop stops and drops it)
+  double speed = 0.3;       // m/s
+  double radius = 0.18;     // m
+};
+
+struct RobotEvent {
+  enum class Kind { kCollision, kStale, kRecovered, kWarning };
+  Kind kind = Kind::kWarning;
+  int robot = -1;
+  double t = 0.0;
+  Point2 where{};
+  std::string what;
+};
+std::string to_string(RobotEvent::Kind k);
+
+struct TeamStep {
+  std::vector<DepthFrame> frames;  // captured since the last step, in capture order
+  std::vector<RobotEvent> events;
+};
+
+class RobotTeam {
+ public:
+  virtual ~RobotTeam() = default;
+  virtual int size() const = 0;
+  virtual RobotState state(int i) const = 0;
+  /// Simulated (or ROS) time now, s.
+  virtual double now() const = 0;
+  /// Replaces robot i's plan (the trajectory starts now).
+  virtual void follow(int i, const TimedTrajectory& plan) = 0;
+  virtual void stop(int i) = 0;
+  /// Lets `dt` seconds pass and returns what happened meanwhile.
+  virtual TeamStep advance(double dt) = 0;
+};
+
+}  // namespace omtscan

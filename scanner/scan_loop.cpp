@@ -1,0 +1,245 @@
+#include "scanner/scan_loop.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/log.hpp"
+#include "scanner/planning_maps.hpp"
+
+namespace omtscan {
+
+std::string to_string(Termination t) {
+  switch (t) {
+    case Termination::kNoTaskAboveThreshold: return "no task above threshold";
+    case Termination::kIntervalCap: return "interval cap";
+    case Termination::kTimeCap: return "simulated time cap";
+    case Termination::kNoActiveRobot: return "no active robot";
+    case Termination::kStopped: return "stopped";
+  }
+  return "?";
+}
+
+std::string to_string(RobotEvent::Kind k) {
+  switch (k) {
+    case RobotEvent::Kind::kCollision: return "collision";
+    case RobotEvent::Kind::kStale: return "stale";
+    case RobotEvent::Kind::kRecovered: return "recovered";
+    case RobotEvent::Kind::kWarning: return "warning";
+  }
+  return "?";
+}
+
+int EpisodeResult::collisions() const {
+  return static_cast<int>(std::count_if(events.begin(), events.end(),
+                                         [](const RobotEvent& e) { return e.kind == RobotEvent::Kind::kCollision; }));
+}
+
+TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
+  TimedTrajectory t;
+  const int steps = 12;  // 30 degrees per point: each turn between points is the short way
+  for (int k = 0; k <= steps; ++k) {
+    const double yaw = at.theta + kTwoPi * k / steps;
+    t.points.push_back({kTwoPi * k / steps / yaw_rate, at.x, at.y, yaw, -1});
+  }
+  return t;
+}
+
+ScanLoop::ScanLoop(const ResolvedConfig& config, RobotTeam& team, ScanMaps& maps, LoopObserver* observer,
+                   const PlanningMaps* reference)
+    : config_(config), team_(team), maps_(maps), observer_(observer), reference_(reference),
+      planner_(config, static_cast<std::uint64_t>(config.params("run").get_int("seed"))) {
+  const ParamSet& loop = config.params("loop");
+  horizon_s_ = loop.get_double("horizon_s");
+  max_sim_time_s_ = loop.get_double("max_sim_time_s");
+  max_intervals_ = static_cast<int>(loop.get_int("max_intervals"));
+  dt_ = loop.get_double("dt");
+  initial_scan_ = loop.get_bool("initial_scan");
+  radius_ = config.params("robots").get_double("radius");
+  yaw_rate_ = config.params("robots").get_double("max_yaw_rate_deg") * kPi / 180.0;
+}
+
+ScanLoop::~ScanLoop() = default;
+
+void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
+  for (DepthFrame& f : step.frames) {
+    maps_.integrate(f);
+    ++result.frames;
+    if (f.robot >= 0 && static_cast<std::size_t>(f.robot) < result.frames_per_robot.size()) {
+      ++result.frames_per_robot[static_cast<std::size_t>(f.robot)];
+    }
+  }
+  for (RobotEvent& e : step.events) {
+    if (e.kind == RobotEvent::Kind::kCollision) {
+      log::warn("robot {} collided at ({:.2f}, {:.2f}), t = {:.1f} s: {}", e.robot, e.where.x, e.where.y, e.t, e.what);
+    }
+    result.events.push_back(std::move(e));
+  }
+  // Known free: where the robots stand and drive (the camera cannot see the floor beside them).
+  const double now = team_.now();
+  for (int i = 0; i < team_.size(); ++i) {
+    const RobotState s = team_.state(i);
+    if (!s.responsive) continue;
+    const Point2 p = s.pose.position();
+    PathSample sample{now, i, s.pose.x, s.pose.y, s.pose.theta};
+    if (result.driven.empty() || distance(last_footprint_[static_cast<std::size_t>(i)], p) > 0.05) {
+      maps_.mark_footprint(p, s.radius);
+      last_footprint_[static_cast<std::size_t>(i)] = p;
+    }
+    result.driven.push_back(sample);
+  }
+}
+
+void ScanLoop::execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result) {
+  const double t0 = team_.now();
+  while (team_.now() - t0 < horizon - 1e-9) {
+    TeamStep step = team_.advance(dt_);
+    fuse(step, result);
+    bool any_finished = false, any_busy = false;
+    for (int i = 0; i < team_.size(); ++i) {
+      const RobotState s = team_.state(i);
+      if (!s.responsive && !stale_[static_cast<std::size_t>(i)]) {
+        stale_[static_cast<std::size_t>(i)] = true;
+        team_.stop(i);
+        result.events.push_back({RobotEvent::Kind::kStale, i, team_.now(), s.pose.position(),
+                                 "pose stopped updating; stopped and dropped from planning"});
+        log::warn("robot {} stopped reporting its pose; replanning without it", i);
+      } else if (s.responsive && stale_[static_cast<std::size_t>(i)]) {
+        stale_[static_cast<std::size_t>(i)] = false;
+        result.events.push_back({RobotEvent::Kind::kRecovered, i, team_.now(), s.pose.position(), "pose is back"});
+      }
+      if (!planned[static_cast<std::size_t>(i)] || stale_[static_cast<std::size_t>(i)]) continue;
+      if (s.idle) any_finished = true;
+      else any_busy = true;
+    }
+    if (any_finished || !any_busy) break;  // replan as soon as any robot has done its tasks
+    if (observer_ && observer_->should_stop()) break;
+  }
+}
+
+void ScanLoop::initial_scan(EpisodeResult& result) {
+  std::vector<bool> planned(static_cast<std::size_t>(team_.size()), false);
+  double longest = 0.0;
+  for (int i = 0; i < team_.size(); ++i) {
+    const RobotState s = team_.state(i);
+    if (!s.responsive) continue;
+    const TimedTrajectory t = turn_in_place(s.pose, yaw_rate_);
+    team_.follow(i, t);
+    planned[static_cast<std::size_t>(i)] = true;
+    longest = std::max(longest, t.duration());
+  }
+  // Everyone turns fully: run until all are idle (bounded by the turn time plus slack).
+  const double t0 = team_.now();
+  while (team_.now() - t0 < longest + 5.0) {
+    TeamStep step = team_.advance(dt_);
+    fuse(step, result);
+    bool busy = false;
+    for (int i = 0; i < team_.size(); ++i) busy = busy || (planned[static_cast<std::size_t>(i)] && !team_.state(i).idle);
+    if (!busy) break;
+  }
+}
+
+EpisodeResult ScanLoop::run() {
+  EpisodeResult result;
+  const std::size_t n = static_cast<std::size_t>(team_.size());
+  result.frames_per_robot.assign(n, 0);
+  last_footprint_.assign(n, Point2{1e18, 1e18});
+  stale_.assign(n, false);
+  // Every robot's start is known free, whatever the camera saw.
+  {
+    TeamStep none;
+    fuse(none, result);
+  }
+  if (initial_scan_) initial_scan(result);
+
+  for (int interval = 0;; ++interval) {
+    if (observer_ && observer_->should_stop()) {
+      result.termination = Termination::kStopped;
+      break;
+    }
+    if (interval >= max_intervals_) {
+      result.termination = Termination::kIntervalCap;
+      result.termination_detail = fmt::format("{} intervals", max_intervals_);
+      break;
+    }
+    if (team_.now() >= max_sim_time_s_) {
+      result.termination = Termination::kTimeCap;
+      result.termination_detail = fmt::format("{:.0f} s simulated", team_.now());
+      break;
+    }
+    std::vector<PlannerRobot> robots;
+    std::vector<int> team_index;
+    for (int i = 0; i < team_.size(); ++i) {
+      const RobotState s = team_.state(i);
+      if (!s.responsive || stale_[static_cast<std::size_t>(i)]) continue;
+      robots.push_back({i, s.pose, s.speed});
+      team_index.push_back(i);
+    }
+    if (robots.empty()) {
+      result.termination = Termination::kNoActiveRobot;
+      break;
+    }
+    IntervalRecord rec;
+    rec.index = interval;
+    rec.t_start = team_.now();
+    rec.active_robots = static_cast<int>(robots.size());
+    const auto t_maps = std::chrono::steady_clock::now();
+    const PlanningMaps maps = maps_.planning_maps();
+    const double maps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_maps).count();
+    IntervalPlan plan = planner_.plan(maps, robots, interval, reference_);
+    plan.times.maps_ms += maps_ms;
+    rec.tasks = static_cast<int>(plan.tasks.tasks.size());
+    rec.unreachable = plan.unreachable_tasks;
+    for (const auto& t : plan.tasks.tasks) rec.importance_sum += t.importance;
+    rec.tasks_per_robot.assign(n, 0);
+    std::vector<bool> planned(n, false);
+    for (const RobotPlan& p : plan.plans) {
+      const int i = team_index[static_cast<std::size_t>(p.robot)];
+      rec.tasks_per_robot[static_cast<std::size_t>(i)] = static_cast<int>(p.tasks.size());
+      rec.assigned += static_cast<int>(p.tasks.size());
+      planned[static_cast<std::size_t>(i)] = true;
+    }
+    rec.times = plan.times;
+    rec.fallbacks = plan.fallbacks;
+    rec.notes = plan.notes;
+    result.planning_time_ms += plan.times.total_ms();
+    if (observer_) observer_->on_plan(rec, plan, maps);
+    if (plan.plans.empty()) {
+      result.termination = Termination::kNoTaskAboveThreshold;
+      result.termination_detail = plan.no_tasks()
+          ? "no task view above the importance threshold"
+          : fmt::format("{} task views above the threshold, none reachable by a robot", plan.tasks.tasks.size());
+      rec.t_end = team_.now();
+      rec.frames_total = result.frames;
+      result.intervals.push_back(rec);
+      if (observer_) observer_->on_interval(rec);
+      break;
+    }
+    for (const RobotPlan& p : plan.plans) {
+      const int i = team_index[static_cast<std::size_t>(p.robot)];
+      team_.follow(i, p.smoothing.trajectory);
+      for (int t : p.tasks) result.dispatched.push_back({interval, i, plan.tasks.tasks[static_cast<std::size_t>(t)]});
+    }
+    for (int i = 0; i < team_.size(); ++i) {
+      if (!planned[static_cast<std::size_t>(i)]) team_.stop(i);  // robots without tasks wait
+    }
+    // Translate plan robot indices to team indices for the record kept with the result.
+    for (RobotPlan& p : plan.plans) p.robot = team_index[static_cast<std::size_t>(p.robot)];
+    for (int& r : plan.robot_of_task) {
+      if (r >= 0) r = team_index[static_cast<std::size_t>(r)];
+    }
+    execute(horizon_s_, planned, result);
+    rec.t_end = team_.now();
+    rec.frames_total = result.frames;
+    result.intervals.push_back(rec);
+    result.last_plan = std::move(plan);
+    if (observer_) observer_->on_interval(result.intervals.back());
+  }
+  for (int i = 0; i < team_.size(); ++i) team_.stop(i);
+  result.sim_time_s = team_.now();
+  return result;
+}
+
+}  // namespace omtscan

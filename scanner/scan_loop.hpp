@@ -1,0 +1,114 @@
+// The scan-and-plan loop (DESIGN section 2): an initial 360-degree turn of every robot, then
+// planning intervals — maps, tasks, dispatch, smoothing — each executed for at most the horizon or
+// until a robot finishes its tasks, frames fused as they arrive, until no reachable task is above
+// the threshold (or a safety cap ends the run with its reason). Works through RobotTeam only.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "scanner/planner.hpp"
+#include "scanner/robot.hpp"
+
+namespace omtscan {
+
+enum class Termination {
+  kNoTaskAboveThreshold,  // the normal end: nothing worth scanning that a robot can reach
+  kIntervalCap,
+  kTimeCap,
+  kNoActiveRobot,
+  kStopped,               // the observer asked to stop (SIGINT, ROS shutdown)
+};
+std::string to_string(Termination t);
+
+struct IntervalRecord {
+  int index = 0;
+  double t_start = 0.0;
+  double t_end = 0.0;
+  int active_robots = 0;
+  int tasks = 0;                // extracted
+  int assigned = 0;             // dispatched to a robot this interval
+  int unreachable = 0;
+  double importance_sum = 0.0;  // of the extracted tasks, m^2
+  std::vector<int> tasks_per_robot;
+  StageTimes times;             // planning time by stage (PT = times.total_ms())
+  int frames_total = 0;         // frames fused up to the end of this interval
+  std::vector<std::string> fallbacks;
+  std::vector<std::string> notes;
+};
+
+struct PathSample {
+  double t = 0.0;
+  int robot = 0;
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+struct DispatchedView {
+  int interval = 0;
+  int robot = 0;
+  TaskView view;
+};
+
+struct EpisodeResult {
+  Termination termination = Termination::kNoTaskAboveThreshold;
+  std::string termination_detail;
+  std::vector<IntervalRecord> intervals;
+  std::vector<RobotEvent> events;
+  std::vector<PathSample> driven;      // every robot's pose at every step it moved or turned
+  std::vector<int> frames_per_robot;
+  int frames = 0;
+  double sim_time_s = 0.0;
+  double planning_time_ms = 0.0;        // summed over intervals
+  IntervalPlan last_plan;               // the last non-empty plan (for pictures)
+  std::vector<DispatchedView> dispatched;  // every task view handed to a robot, by interval
+  int collisions() const;
+};
+
+/// Hooks for progress display, per-interval metrics, interval dumps and stopping.
+class LoopObserver {
+ public:
+  virtual ~LoopObserver() = default;
+  /// After planning interval `record.index` (before it is executed).
+  virtual void on_plan(const IntervalRecord& record, const IntervalPlan& plan, const PlanningMaps& maps) {
+    (void)record; (void)plan; (void)maps;
+  }
+  /// After the interval was executed (frames fused).
+  virtual void on_interval(const IntervalRecord& record) { (void)record; }
+  virtual bool should_stop() { return false; }
+};
+
+class ScanMaps;
+
+class ScanLoop {
+ public:
+  /// `reference`: the complete scene's maps for the known_scene task source (UB), else null.
+  ScanLoop(const ResolvedConfig& config, RobotTeam& team, ScanMaps& maps, LoopObserver* observer = nullptr,
+           const PlanningMaps* reference = nullptr);
+  ~ScanLoop();
+  EpisodeResult run();
+
+ private:
+  void execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result);
+  void fuse(TeamStep& step, EpisodeResult& result);
+  void initial_scan(EpisodeResult& result);
+
+  const ResolvedConfig& config_;
+  RobotTeam& team_;
+  ScanMaps& maps_;
+  LoopObserver* observer_;
+  const PlanningMaps* reference_;
+  Planner planner_;
+  double horizon_s_, max_sim_time_s_, dt_, radius_, yaw_rate_;
+  int max_intervals_;
+  bool initial_scan_;
+  std::vector<Point2> last_footprint_;
+  std::vector<bool> stale_;
+};
+
+/// A turn in place through 2 pi at the yaw-rate limit (the initial scan).
+TimedTrajectory turn_in_place(Pose2 at, double yaw_rate);
+
+}  // namespace omtscan

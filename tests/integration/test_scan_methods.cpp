@@ -1,0 +1,119 @@
+// Whole scans through the loop: every method preset on the two small hand-made scenes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "experiments/episode.hpp"
+#include "experiments/run_spec.hpp"
+#include "scanner/run_config.hpp"
+
+namespace omtscan {
+namespace {
+
+struct ScanCase {
+  std::string method;
+  std::string scene;
+  int robots;
+};
+
+std::string case_name(const ::testing::TestParamInfo<ScanCase>& info) {
+  std::string s = info.param.method + "_" + info.param.scene.substr(info.param.scene.find(':') + 1) + "_" +
+                  std::to_string(info.param.robots);
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+std::vector<std::filesystem::path> presets() { return {std::filesystem::path(OMTSCAN_CONFIG_DIR)}; }
+
+EpisodeReport run(const ScanCase& c, std::uint64_t seed) {
+  RunSpec spec{c.method, c.scene, c.robots, seed, {"loop.max_intervals=60"}, {}};
+  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
+  EpisodeOptions opt;
+  opt.scene = c.scene;
+  opt.method = c.method;
+  opt.progress = false;
+  return run_episode(cfg, opt);
+}
+
+class ScanMethods : public ::testing::TestWithParam<ScanCase> {};
+
+// Completeness floors measured over every preset (seed 1): empty_square 68-91 %, narrow_cross
+// 52-78 %. The corridors are 1.5 m wide with 2.6 m walls and the camera sits at 1.1 m with a 45 deg
+// vertical field of view, so the upper wall is out of sight from inside a corridor: lower floor.
+TEST_P(ScanMethods, TerminatesOnItsOwnWithoutCollisions) {
+  const ScanCase& c = GetParam();
+  const EpisodeReport r = run(c, 1);
+  EXPECT_EQ(r.metrics.termination_reason, "no task above threshold") << r.result.termination_detail;
+  EXPECT_EQ(r.metrics.collisions, 0);
+  const double floor = c.scene == "builtin:narrow_cross" ? 45.0 : 60.0;
+  EXPECT_GT(r.metrics.completeness_pct, floor);
+  EXPECT_LT(r.metrics.accuracy_m, 0.05);
+  EXPECT_GT(r.metrics.energy_m, 1.0);
+  EXPECT_EQ(r.path_lengths.size(), static_cast<std::size_t>(c.robots));
+  EXPECT_GT(r.metrics.intervals, 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EmptySquare, ScanMethods,
+    ::testing::Values(ScanCase{"full", "builtin:empty_square", 2}, ScanCase{"no_tv", "builtin:empty_square", 2},
+                      ScanCase{"no_tsp", "builtin:empty_square", 3}, ScanCase{"no_lloyd", "builtin:empty_square", 2},
+                      ScanCase{"no_refine", "builtin:empty_square", 3}, ScanCase{"no_po", "builtin:empty_square", 2},
+                      ScanCase{"grd", "builtin:empty_square", 4}, ScanCase{"seg", "builtin:empty_square", 2},
+                      ScanCase{"mtsp", "builtin:empty_square", 3}, ScanCase{"amtsp", "builtin:empty_square", 2},
+                      ScanCase{"ub", "builtin:empty_square", 2}),
+    case_name);
+
+INSTANTIATE_TEST_SUITE_P(
+    NarrowCross, ScanMethods,
+    ::testing::Values(ScanCase{"full", "builtin:narrow_cross", 3}, ScanCase{"no_tv", "builtin:narrow_cross", 2},
+                      ScanCase{"no_tsp", "builtin:narrow_cross", 2}, ScanCase{"no_lloyd", "builtin:narrow_cross", 4},
+                      ScanCase{"no_refine", "builtin:narrow_cross", 2}, ScanCase{"no_po", "builtin:narrow_cross", 3},
+                      ScanCase{"grd", "builtin:narrow_cross", 2}, ScanCase{"seg", "builtin:narrow_cross", 4},
+                      ScanCase{"mtsp", "builtin:narrow_cross", 2}, ScanCase{"amtsp", "builtin:narrow_cross", 3},
+                      ScanCase{"ub", "builtin:narrow_cross", 2}),
+    case_name);
+
+TEST(ScanReproducibility, SameSeedSameMetrics) {
+  const ScanCase c{"full", "builtin:narrow_cross", 2};
+  const EpisodeReport a = run(c, 5);
+  const EpisodeReport b = run(c, 5);
+  EXPECT_EQ(a.metrics.completeness_pct, b.metrics.completeness_pct);
+  EXPECT_EQ(a.metrics.accuracy_m, b.metrics.accuracy_m);
+  EXPECT_EQ(a.metrics.energy_m, b.metrics.energy_m);
+  EXPECT_EQ(a.metrics.frames, b.metrics.frames);
+  EXPECT_EQ(a.metrics.intervals, b.metrics.intervals);
+  EXPECT_EQ(a.path_lengths, b.path_lengths);
+  EXPECT_EQ(a.config_hash, b.config_hash);
+  const EpisodeReport c2 = run(c, 6);
+  EXPECT_NE(a.path_lengths, c2.path_lengths);
+}
+
+TEST(ScanFaults, StaleRobotIsDroppedAndTheOthersFinish) {
+  RunSpec spec{"full", "builtin:empty_square", 3, 2, {"loop.max_intervals=60"}, {}};
+  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
+  EpisodeOptions opt;
+  opt.scene = spec.scene;
+  opt.progress = false;
+  opt.stale_robot = 1;
+  opt.stale_after_s = 20.0;
+  const EpisodeReport r = run_episode(cfg, opt);
+  EXPECT_EQ(r.metrics.stale_events, 1);
+  EXPECT_EQ(r.metrics.termination_reason, "no task above threshold");
+  EXPECT_GT(r.metrics.completeness_pct, 60.0);
+  // The stale robot stopped early; the others kept driving.
+  EXPECT_LT(r.path_lengths[1], r.path_lengths[0]);
+  EXPECT_LT(r.path_lengths[1], r.path_lengths[2]);
+}
+
+TEST(ScanConfig, JointDispatcherPlusAssignerIsRejected) {
+  RunSpec spec{"full", "builtin:empty_square", 2, 1, {"dispatch.backend=genetic_mtsp"}, {}};
+  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
+  EpisodeOptions opt;
+  opt.scene = spec.scene;
+  EXPECT_THROW(run_episode(cfg, opt), ConfigError);
+}
+
+}  // namespace
+}  // namespace omtscan
