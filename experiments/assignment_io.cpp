@@ -67,7 +67,8 @@ class Reader {
   void check_keys(const YAML::Node& map, std::initializer_list<const char*> keys, const std::string& where) const {
     if (!map.IsMap()) fail(map, where + ": expected a mapping");
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(kv.first, where + ": keys must be plain words");
+      const std::string k = kv.first.Scalar();
       bool known = false;
       std::string valid;
       for (const char* key : keys) {
@@ -192,7 +193,11 @@ SavedAssignmentProblem parse_assignment_problem(const std::string& text, const s
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw InputError({name, 1, 1}, "expected a mapping with grid, robots and tasks");
-  return Reader(name).read(root);
+  try {
+    return Reader(name).read(root);
+  } catch (const YAML::Exception& e) {  // a shape the checks above did not foresee
+    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "unexpected structure: " + e.msg);
+  }
 }
 
 SavedAssignmentProblem read_assignment_problem(const std::filesystem::path& file) {

@@ -104,6 +104,8 @@ TEST(AssignmentIo, ErrorsNameFileLineAndWhat) {
   EXPECT_THAT(e.what(), HasSubstr("grid.resolution: must be in"));
   e = parse_error(grid + "robots:\n  - {pose: [1e300, 1, 0]}\ntasks: []\n");
   EXPECT_THAT(e.what(), HasSubstr("robots[0].pose: x and y must be within"));
+  e = parse_error(grid + "robots:\n  - {? [1, 2] : 3, pose: [1, 1, 0]}\ntasks: []\n");  // found by the fuzzer
+  EXPECT_THAT(e.what(), HasSubstr("keys must be plain words"));
   e = parse_error("grid: [unclosed\n");
   EXPECT_THAT(e.what(), HasSubstr("syntax error"));
   EXPECT_THROW(read_assignment_problem("/nonexistent/p.yaml"), InputError);
