@@ -60,14 +60,28 @@ double SmoothingEnergy::value(std::span<const Point2> path) const {
   return e;
 }
 
-double SmoothingEnergy::gradient(std::span<const Point2> path, std::span<Point2> grad) const {
+double SmoothingEnergy::value(std::span<const Point2> path, std::span<const double> eta) const {
+  assert(eta.size() == path.size());
+  double e = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    e += 2.0 * squared_distance(path[i], path[i + 1]) / (eta[i] + eta[i + 1]);
+  }
+  for (const SmoothingTask& t : tasks_) e += lambda_ * squared_distance(path[t.sample], t.anchor);
+  return e;
+}
+
+double SmoothingEnergy::gradient(std::span<const Point2> path, std::span<Point2> grad,
+                                 std::vector<double>* eta_out) const {
   assert(grad.size() == path.size());
+  if (eta_out) eta_out->resize(path.size());
   std::fill(grad.begin(), grad.end(), Point2{});
   double e = 0.0;
   if (path.empty()) return e;
   FieldSample a = eta(path[0]);
+  if (eta_out) (*eta_out)[0] = a.value;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const FieldSample b = eta(path[i + 1]);
+    if (eta_out) (*eta_out)[i + 1] = b.value;
     const SegmentTerm t(path[i], path[i + 1], a.value, b.value);
     e += t.e;
     // dq/dp_i = 2d, dq/dp_{i+1} = -2d, ds/dp = grad eta.

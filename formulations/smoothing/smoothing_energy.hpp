@@ -32,14 +32,19 @@ class SmoothingEnergy {
   explicit SmoothingEnergy(const SmoothingProblem& problem);
 
   double value(std::span<const Point2> path) const;
-  /// Fills grad (one entry per sample) and returns the value.
-  double gradient(std::span<const Point2> path, std::span<Point2> grad) const;
+  /// The value from already sampled floored eta values (eta[i] at path[i]).
+  double value(std::span<const Point2> path, std::span<const double> eta) const;
+  /// Fills grad (one entry per sample) and returns the value; with eta_out, also the floored eta
+  /// of each sample.
+  double gradient(std::span<const Point2> path, std::span<Point2> grad,
+                  std::vector<double>* eta_out = nullptr) const;
   /// The exact Hessian (bilinear eta: only d2 eta / dx dy is nonzero inside a cell).
   void hessian(std::span<const Point2> path, PathHessian& h) const;
   /// The segment weights 2 / (eta(p_i) + eta(p_{i+1})), one per segment (Gauss-Newton frozen weights).
   void segment_weights(std::span<const Point2> path, std::vector<double>& w) const;
   /// The floored eta sample the energy uses (zero derivatives where the floor binds).
   FieldSample eta(Point2 p) const;
+  double floor() const { return floor_; }
 
   double lambda() const { return lambda_; }
 

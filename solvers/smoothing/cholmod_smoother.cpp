@@ -26,6 +26,8 @@ class Cholmod {
   }
   ~Cholmod() {
     if (x_) cholmod_free_dense(&x_, &c_);
+    if (y_) cholmod_free_dense(&y_, &c_);
+    if (e_) cholmod_free_dense(&e_, &c_);
     if (b_) cholmod_free_dense(&b_, &c_);
     if (l_) cholmod_free_factor(&l_, &c_);
     if (a_) cholmod_free_sparse(&a_, &c_);
@@ -62,11 +64,8 @@ class Cholmod {
   }
   /// Numeric factorisation of the current values; false when not positive definite.
   bool factorize() { return cholmod_factorize(a_, l_, &c_) && c_.status == CHOLMOD_OK && l_->minor == a_->nrow; }
-  bool solve() {
-    if (x_) cholmod_free_dense(&x_, &c_);
-    x_ = cholmod_solve(CHOLMOD_A, l_, b_, &c_);
-    return x_ != nullptr;
-  }
+  /// Solves A X = B for both right-hand sides, reusing X and the workspaces across iterations.
+  bool solve() { return cholmod_solve2(CHOLMOD_A, l_, b_, nullptr, &x_, nullptr, &y_, &e_, &c_) && x_; }
 
   double* a_values() { return static_cast<double*>(a_->x); }
   const int* a_columns() const { return static_cast<const int*>(a_->p); }
@@ -79,7 +78,35 @@ class Cholmod {
   cholmod_factor* l_ = nullptr;
   cholmod_dense* b_ = nullptr;
   cholmod_dense* x_ = nullptr;
+  cholmod_dense* y_ = nullptr;
+  cholmod_dense* e_ = nullptr;
 };
+
+// Stiffness the frozen-weight Laplacian lacks: where eta is concave (near ridges between
+// obstacles) the energy's sideways curvature is -de/ds times eta's curvature, which for bilinear eta
+// sits in the kinks between patches. Estimated by second differences of the cell values around the
+// sample's cell, only its positive (convex) part, isotropic so the x and y systems stay identical.
+void kink_curvature(const SmoothingProblem& problem, const std::vector<Point2>& path,
+                    const std::vector<double>& w, std::vector<double>& kappa) {
+  const Grid2D<double>& v = problem.eta->grid();
+  const GridGeometry& g = v.geometry();
+  const double inv2 = 1.0 / (g.resolution * g.resolution);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    kappa[i] = 0.0;
+    const Cell c = g.world_to_cell(path[i]);
+    if (c.ix < 1 || c.iy < 1 || c.ix + 1 >= g.width || c.iy + 1 >= g.height) continue;
+    auto at = [&](int dx, int dy) { return v[Cell{c.ix + dx, c.iy + dy}]; };
+    const double hxx = (at(1, 0) - 2 * at(0, 0) + at(-1, 0)) * inv2;
+    const double hyy = (at(0, 1) - 2 * at(0, 0) + at(0, -1)) * inv2;
+    const double hxy = 0.25 * (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) * inv2;
+    const double lmin = 0.5 * (hxx + hyy) - std::sqrt(0.25 * (hxx - hyy) * (hxx - hyy) + hxy * hxy);
+    if (lmin >= 0.0) continue;
+    // Pull of the adjacent segments: -de/ds = 2 q / s^2 = q w^2 / 2.
+    double pull = 0.5 * squared_distance(path[i - 1], path[i]) * w[i - 1] * w[i - 1];
+    if (i + 1 < path.size()) pull += 0.5 * squared_distance(path[i], path[i + 1]) * w[i] * w[i];
+    kappa[i] = -pull * lmin;
+  }
+}
 
 }  // namespace
 
@@ -90,7 +117,8 @@ SmoothingResult CholmodSmoother::smooth(const SmoothingProblem& problem) const {
   const SmoothingEnergy energy(problem);
   const std::size_t n = problem.size();
   std::vector<Point2> grad(n), trial(n);
-  double e = energy.gradient(r.path, grad);
+  std::vector<double> eta, eta_trial;  // floored eta per sample, reused by weights and the energy
+  double e = energy.gradient(r.path, grad, &eta);
   r.energy_before = e;
   if (n <= 1) {
     r.energy_after = e;
@@ -107,18 +135,24 @@ SmoothingResult CholmodSmoother::smooth(const SmoothingProblem& problem) const {
     r.summary = SolveSummary::failure("cholmod", SolveStatus::kFailed, "CHOLMOD could not allocate or analyse");
     return r;
   }
-  std::vector<double> w;
+  std::vector<double> w, kappa(n, 0.0);
+  // Levenberg-Marquardt damping mu I on top of the frozen-weight Laplacian: the Laplacian is soft
+  // for smooth sideways bends, whose curvature comes from eta (and its kinks), so undamped steps
+  // overshoot sideways and the line search would shrink every step.
+  double mu = options_.initial_damping;
   int iterations = 0;
   bool converged = false;
   std::string stop = "iteration cap";
   for (; iterations < options_.max_iterations; ++iterations) {
     // Frozen weights: Hessian of sum w_i |p_i - p_{i+1}|^2 + lambda sum |p_t - p_t0|^2, per axis.
-    energy.segment_weights(r.path, w);
+    w.resize(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) w[i] = 2.0 / (eta[i] + eta[i + 1]);
+    if (options_.kink_curvature) kink_curvature(problem, r.path, w, kappa);
     double* ax = chol.a_values();
     const int* ap = chol.a_columns();
     for (std::size_t k = 0; k < nv; ++k) {
       const std::size_t i = k + 1;
-      ax[ap[k]] = 2.0 * w[i - 1] + (i + 1 < n ? 2.0 * w[i] : 0.0) + task_weight[i];
+      ax[ap[k]] = 2.0 * w[i - 1] + (i + 1 < n ? 2.0 * w[i] : 0.0) + task_weight[i] + mu + kappa[i];
       if (k + 1 < nv) ax[ap[k] + 1] = -2.0 * w[i];
     }
     if (!chol.factorize()) {
@@ -148,20 +182,26 @@ SmoothingResult CholmodSmoother::smooth(const SmoothingProblem& problem) const {
     // Armijo backtracking on the true energy (the projection is part of the trial step).
     double alpha = 1.0, e_trial = e;
     bool accepted = false;
-    for (int ls = 0; ls < 30 && !accepted; ++ls, alpha *= 0.5) {
+    int trials = 0;
+    for (; trials < 30 && !accepted; ++trials, alpha *= 0.5) {
       trial[0] = r.path[0];
       for (std::size_t k = 0; k < nv; ++k) trial[k + 1] = r.path[k + 1] + Point2{d[k], d[nv + k]} * alpha;
-      if (options_.project) smoothing_detail::project_clearance(problem, bound, trial);
-      e_trial = energy.value(trial);
+      if (options_.project) {
+        smoothing_detail::project_clearance(problem, bound, trial, &eta_trial);
+        e_trial = energy.value(trial, eta_trial);
+      } else {
+        e_trial = energy.value(trial);
+      }
       accepted = e_trial <= e + 1e-4 * alpha * slope;
     }
     if (!accepted) {
       stop = "line search stalled";
       break;
     }
+    mu = trials == 1 ? std::max(0.3 * mu, 1e-9) : mu * 4.0;
     const double decrease = e - e_trial;
     r.path.swap(trial);
-    e = energy.gradient(r.path, grad);
+    e = energy.gradient(r.path, grad, &eta);
     if (decrease <= options_.tolerance * std::max(1.0, std::abs(e))) {
       converged = true;
       stop = "energy converged";

@@ -2,8 +2,8 @@
 // eta_{i+1}); the frozen energy is quadratic with the SPD block matrix (2 L_w + 2 lambda T) (x) I_2
 // (L_w the weighted path Laplacian with p_0 fixed, T the task samples), factored by CHOLMOD with
 // the symbolic analysis done once per problem. The step solves that system against the exact
-// gradient (so the fixed point is a stationary point of the true energy), followed by an Armijo
-// line search; the clearance is kept by projecting samples uphill on eta.
+// gradient (so the fixed point is a stationary point of the true energy), with Levenberg-Marquardt
+// damping and an Armijo line search; the clearance is kept by projecting samples uphill on eta.
 #pragma once
 
 #include "solvers/smoothing/smoother.hpp"
@@ -12,8 +12,10 @@ namespace omtscan {
 
 struct CholmodSmootherOptions {
   int max_iterations = 100;
-  double tolerance = 1e-9;  // stop when the relative energy decrease falls below this
+  double tolerance = 1e-5;  // stop when an iteration lowers the energy by less than this (relative)
   bool project = true;      // project samples to eta(p_i) >= clearance + margin
+  double initial_damping = 1.0;  // Levenberg-Marquardt mu, adapted per iteration
+  bool kink_curvature = true;    // add eta's concavity (estimated across its kinks) to the metric
 };
 
 class CholmodSmoother final : public Smoother {

@@ -301,7 +301,10 @@ SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
   o.SetNumericValue("tol", options_.tolerance);
   o.SetStringValue("hessian_approximation", "exact");
   o.SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
-  o.SetIntegerValue("mumps_mem_percent", 5);  // MUMPS's default 1000 % workspace dominates small solves
+  // MUMPS defaults tuned for big systems: 1000 % extra workspace (allocated per factorisation)
+  // and an automatic ordering; the KKT system of a path is banded, AMD suffices.
+  o.SetIntegerValue("mumps_mem_percent", 5);
+  o.SetIntegerValue("mumps_pivot_order", 0);
   Ipopt::ApplicationReturnStatus status = app->Initialize("");  // "": read no options file
   if (status != Ipopt::Solve_Succeeded) {
     r.summary = SolveSummary::failure("ipopt", SolveStatus::kFailed, "Ipopt failed to initialise");

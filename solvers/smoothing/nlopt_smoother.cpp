@@ -77,6 +77,9 @@ SmoothingResult NloptSmoother::smooth(const SmoothingProblem& problem) const {
     opt.set_min_objective(objective, &ctx);
     opt.set_ftol_rel(options_.tolerance);
     opt.set_maxeval(options_.max_evaluations);
+    // NLopt's default L-BFGS memory is ~1.3M / n vectors (thousands here), which makes every
+    // iteration cost O(n * memory); a short history is the usual choice and far faster.
+    opt.set_vector_storage(static_cast<unsigned>(options_.memory));
     if (alg != nlopt::LD_LBFGS) {
       opt.add_inequality_mconstraint(clearance, &ctx, std::vector<double>(n / 2, 1e-8));
     }

@@ -53,9 +53,9 @@ const Registry<Smoother>& smoother_registry() {
             P::text("warm_start", "cholmod", {"cholmod", "route"},
                     "start from the route after cholmod_iterations Gauss-Newton steps, or from the raw route"),
             P::integer("cholmod_iterations", 30, 1, 100000, "Gauss-Newton steps of the cholmod warm start"),
-            P::integer("stall_iterations", 5, 0, 100000,
+            P::integer("stall_iterations", 3, 0, 100000,
                        "stop when the best energy improved by less than stall_tolerance over this many iterations (0: never)"),
-            P::real("stall_tolerance", 1e-6, 0.0, 1.0, "relative energy improvement that counts as progress")}},
+            P::real("stall_tolerance", 1e-5, 0.0, 1.0, "relative energy improvement that counts as progress")}},
           [](const ParamSet& p) {
             IpoptSmootherOptions o;
             o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
@@ -72,7 +72,8 @@ const Registry<Smoother>& smoother_registry() {
             P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
                     "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
             P::integer("max_evaluations", 3000, 1, 10000000, "cap on energy evaluations"),
-            P::real("tolerance", 1e-10, 0.0, 1.0, "relative energy change to stop at (ftol_rel)")}},
+            P::real("tolerance", 1e-8, 0.0, 1.0, "relative energy change to stop at (ftol_rel)"),
+            P::integer("memory", 10, 1, 1000, "L-BFGS / MMA / SLSQP vector storage")}},
           [](const ParamSet& p) {
             NloptSmootherOptions o;
             const std::string& a = p.get_string("algorithm");
@@ -80,19 +81,22 @@ const Registry<Smoother>& smoother_registry() {
                                                                           : NloptAlgorithm::kLbfgs;
             o.max_evaluations = static_cast<int>(p.get_int("max_evaluations"));
             o.tolerance = p.get_double("tolerance");
+            o.memory = static_cast<int>(p.get_int("memory"));
             return wrap("nlopt", std::make_unique<NloptSmoother>(o), p);
           });
     r.add({"cholmod",
            "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by projection",
            {fallback_param(), yaw_param(),
             P::integer("max_iterations", 100, 1, 100000, "Gauss-Newton iteration cap"),
-            P::real("tolerance", 1e-9, 0.0, 1.0, "relative energy decrease to stop at"),
-            P::boolean("project", true, "project samples to eta(p_i) >= robot radius + margin")}},
+            P::real("tolerance", 1e-5, 0.0, 1.0, "stop when an iteration lowers the energy by less than this (relative)"),
+            P::boolean("project", true, "project samples to eta(p_i) >= robot radius + margin"),
+            P::boolean("kink_curvature", true, "add eta's concavity across the bilinear kinks to the Gauss-Newton metric")}},
           [](const ParamSet& p) {
             CholmodSmootherOptions o;
             o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
             o.tolerance = p.get_double("tolerance");
             o.project = p.get_bool("project");
+            o.kink_curvature = p.get_bool("kink_curvature");
             return wrap("cholmod", std::make_unique<CholmodSmoother>(o), p);
           });
     r.add({"none", "NoPO ablation: the raw route; the camera turns in place at each task", {}},

@@ -33,13 +33,17 @@ std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem, co
 }
 
 bool project_clearance(const SmoothingProblem& problem, std::span<const double> bound,
-                       std::vector<Point2>& path) {
+                       std::vector<Point2>& path, std::vector<double>* eta_out) {
   const DistanceField& eta = *problem.eta;
   const double max_step = 0.5 * eta.grid().resolution();
+  if (eta_out) {
+    eta_out->resize(path.size());
+    if (!path.empty()) (*eta_out)[0] = std::max(eta.value(path[0]), problem.eta_floor);
+  }
   bool moved = false;
   for (std::size_t i = 1; i < path.size(); ++i) {
+    FieldSample s = eta.sample(path[i]);
     for (int k = 0; k < 4; ++k) {
-      const FieldSample s = eta.sample(path[i]);
       const double deficit = bound[i] - s.value;
       const double g2 = s.gradient.squared_norm();
       if (deficit <= 0.0 || g2 < 1e-12) break;
@@ -47,8 +51,10 @@ bool project_clearance(const SmoothingProblem& problem, std::span<const double> 
       const double len = step.norm();
       if (len > max_step) step = step * (max_step / len);
       path[i] += step;
+      s = eta.sample(path[i]);
       moved = true;
     }
+    if (eta_out) (*eta_out)[i] = std::max(s.value, problem.eta_floor);
   }
   return moved;
 }

@@ -21,8 +21,9 @@ void from_variables(std::span<const double> x, std::vector<Point2>& path);
 std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem, const std::string& backend);
 
 /// Moves each sample i >= 1 with eta(p_i) < bound[i] uphill along grad eta (a few Newton steps on
-/// the bilinear field, each at most half a cell). Returns whether any sample moved.
+/// the bilinear field, each at most half a cell). Returns whether any sample moved. With eta_out,
+/// also stores eta of every final sample (floored at problem.eta_floor; [0] included).
 bool project_clearance(const SmoothingProblem& problem, std::span<const double> bound,
-                       std::vector<Point2>& path);
+                       std::vector<Point2>& path, std::vector<double>* eta_out = nullptr);
 
 }  // namespace omtscan::smoothing_detail
