@@ -33,15 +33,16 @@ Rgb robot_colour(std::size_t r) {
 }
 constexpr Rgb kUnassigned{0.62, 0.62, 0.62};
 
-void draw_panels(const std::string& png, const SavedAssignmentProblem& saved, const AssignmentProblem& problem,
-                 const std::vector<Run>& runs) {
+void draw_panels(const std::string& png, const SavedAssignmentProblem& saved,
+                 const AssignmentProblem& problem, const std::vector<Run>& runs) {
   const GridGeometry& g = saved.grid.geometry();
   const double w = g.width * g.resolution, h = g.height * g.resolution;
   const double gap = 0.6, title = std::max(0.5, 0.06 * h);
   const int cols = std::min<int>(3, static_cast<int>(runs.size()));
   const int rows = (static_cast<int>(runs.size()) + cols - 1) / cols;
   const Point2 lo = g.origin;
-  const Point2 hi = g.origin + Point2{cols * w + (cols - 1) * gap, rows * (h + title) + (rows - 1) * gap};
+  const Point2 hi =
+      g.origin + Point2{cols * w + (cols - 1) * gap, rows * (h + title) + (rows - 1) * gap};
   TopView view(lo, hi, std::clamp(900.0 / std::max(w, h), 20.0, 120.0));
   const double dot = std::max(0.06, 0.012 * std::max(w, h));
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -61,10 +62,13 @@ void draw_panels(const std::string& png, const SavedAssignmentProblem& saved, co
     for (std::size_t t = 0; t < labels.size(); ++t) {
       if (labels[t] < 0) continue;
       const auto& c = r.objective.centroid_points[static_cast<std::size_t>(labels[t])];
-      if (c) view.draw_segment(at(problem.tasks[t].view.position()), at(*c), robot_colour(static_cast<std::size_t>(labels[t])), 0.02, 0.5);
+      if (c)
+        view.draw_segment(at(problem.tasks[t].view.position()), at(*c),
+                          robot_colour(static_cast<std::size_t>(labels[t])), 0.02, 0.5);
     }
     for (std::size_t t = 0; t < labels.size(); ++t) {
-      const Rgb col_t = labels[t] < 0 ? kUnassigned : robot_colour(static_cast<std::size_t>(labels[t]));
+      const Rgb col_t =
+          labels[t] < 0 ? kUnassigned : robot_colour(static_cast<std::size_t>(labels[t]));
       const Pose2& v = problem.tasks[t].view;
       view.draw_arrow(at(v.position()), v.theta, 2.2 * dot, col_t, 0.25 * dot);
       view.draw_circle(at(v.position()), dot, col_t, true);
@@ -81,17 +85,20 @@ void draw_panels(const std::string& png, const SavedAssignmentProblem& saved, co
     }
     for (std::size_t i = 0; i < problem.robots.size(); ++i) {
       view.draw_circle(at(problem.robots[i].pose.position()), 2.2 * dot, robot_colour(i), true);
-      view.draw_circle(at(problem.robots[i].pose.position()), 2.2 * dot, {0, 0, 0}, false, 0.3 * dot);
+      view.draw_circle(at(problem.robots[i].pose.position()), 2.2 * dot, {0, 0, 0}, false,
+                       0.3 * dot);
     }
     for (std::size_t i = 0; i < problem.robots.size(); ++i) {
-      view.draw_text(at(problem.robots[i].pose.position() + Point2{-0.8 * dot, -0.8 * dot}), std::to_string(i),
-                     {1, 1, 1}, 12.0);
+      view.draw_text(at(problem.robots[i].pose.position() + Point2{-0.8 * dot, -0.8 * dot}),
+                     std::to_string(i), {1, 1, 1}, 12.0);
     }
-    view.draw_text(at(g.origin + Point2{0.0, h + 0.25 * title}),
-                   fmt::format("{}  total {:.2f} (compact {:.2f}, approach {:.2f}, balance {:.2f})  unassigned {}",
-                               runs[k].backend, r.objective.total(), r.objective.compactness, r.objective.approach,
-                               r.objective.balance, r.assignment.unassigned.size()),
-                   {0, 0, 0}, 14.0);
+    view.draw_text(
+        at(g.origin + Point2{0.0, h + 0.25 * title}),
+        fmt::format(
+            "{}  total {:.2f} (compact {:.2f}, approach {:.2f}, balance {:.2f})  unassigned {}",
+            runs[k].backend, r.objective.total(), r.objective.compactness, r.objective.approach,
+            r.objective.balance, r.assignment.unassigned.size()),
+        {0, 0, 0}, 14.0);
   }
   view.write_png(png);
 }
@@ -105,18 +112,20 @@ void add_assign_command(CLI::App& app) {
   auto backends = std::make_shared<std::vector<std::string>>();
   cmd->add_option("problem", *file, "assignment problem (.yaml, .yml or .json)")->required();
   cmd->add_option("--png", *png, "write a top view of the clusters, one panel per back-end");
-  cmd->add_option("--backend", *backends, "back-end to run (repeatable; default: every registered one)");
+  cmd->add_option("--backend", *backends,
+                  "back-end to run (repeatable; default: every registered one)");
   cmd->callback([file, png, backends] {
     const SavedAssignmentProblem saved = read_assignment_problem(*file);
     const GeodesicOracle oracle(saved.grid, saved.snap_radius);
     const AssignmentProblem problem = saved.problem(oracle);
     std::vector<std::string> names = backends->empty() ? assigner_registry().names() : *backends;
     for (const auto& n : names) {
-      if (!assigner_registry().contains(n)) assigner_registry().create(n);  // throws, listing the valid names
+      if (!assigner_registry().contains(n))
+        assigner_registry().create(n);  // throws, listing the valid names
     }
     const GridGeometry& g = saved.grid.geometry();
-    fmt::print("problem: {} ({} x {} cells of {} m, {} robots, {} tasks)\n", *file, g.width, g.height,
-               g.resolution, problem.robots.size(), problem.tasks.size());
+    fmt::print("problem: {} ({} x {} cells of {} m, {} robots, {} tasks)\n", *file, g.width,
+               g.height, g.resolution, problem.robots.size(), problem.tasks.size());
     const std::vector<double> caps = problem.resolved_capacities();
     fmt::print("capacities C_r: {:.2f}\n", fmt::join(caps, ", "));
     // The geodesic fields are shared by every back-end (and by routing in the pipeline): compute
@@ -127,21 +136,23 @@ void add_assign_command(CLI::App& app) {
       const AssignmentGeodesics geo(problem);
       geo.prefetch_task_fields();
     }
-    fmt::print("geodesic fields ({} robots + {} tasks): {:.1f} ms\n\n", problem.robots.size(), problem.tasks.size(),
+    fmt::print("geodesic fields ({} robots + {} tasks): {:.1f} ms\n\n", problem.robots.size(),
+               problem.tasks.size(),
                std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    fmt::print("{:<17} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>5} {:>9}\n", "backend", "status", "compact",
-               "approach", "balance", "total", "assigned", "iter", "time ms");
+    fmt::print("{:<17} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>5} {:>9}\n", "backend", "status",
+               "compact", "approach", "balance", "total", "assigned", "iter", "time ms");
     std::vector<Run> runs;
     for (const auto& n : names) {
       const auto assigner = assigner_registry().create(n);
       t0 = Clock::now();
       AssignmentResult r = assigner->assign(problem);
       r.summary.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      fmt::print("{:<17} {:<12} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>4}/{:<4} {:>5} {:>9.2f}\n", n,
-                 to_string(r.summary.status), r.objective.compactness, r.objective.approach, r.objective.balance,
-                 r.objective.total(), r.assignment.assigned_count(), problem.tasks.size(), r.summary.iterations,
-                 r.summary.time_s * 1e3);
-      if (!r.summary.usable() && !r.summary.message.empty()) fmt::print("  {}\n", r.summary.message);
+      fmt::print("{:<17} {:<12} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>4}/{:<4} {:>5} {:>9.2f}\n",
+                 n, to_string(r.summary.status), r.objective.compactness, r.objective.approach,
+                 r.objective.balance, r.objective.total(), r.assignment.assigned_count(),
+                 problem.tasks.size(), r.summary.iterations, r.summary.time_s * 1e3);
+      if (!r.summary.usable() && !r.summary.message.empty())
+        fmt::print("  {}\n", r.summary.message);
       runs.push_back({n, std::move(r)});
     }
     if (!png->empty()) {

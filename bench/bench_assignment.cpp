@@ -30,12 +30,12 @@ TraversableGrid flat() {
   block(0, 98, 124, 99);
   block(0, 0, 1, 99);
   block(123, 0, 124, 99);
-  block(60, 0, 61, 39);    // vertical wall, doors at y 40..49 and 80..89
+  block(60, 0, 61, 39);  // vertical wall, doors at y 40..49 and 80..89
   block(60, 50, 61, 79);
-  block(2, 55, 24, 56);    // horizontal walls, doors at x 25..34 and 85..94
+  block(2, 55, 24, 56);  // horizontal walls, doors at x 25..34 and 85..94
   block(35, 55, 84, 56);
   block(95, 55, 122, 56);
-  block(20, 20, 35, 30);   // furniture
+  block(20, 20, 35, 30);  // furniture
   block(90, 70, 100, 85);
   return g;
 }
@@ -57,7 +57,8 @@ Instance make_instance(int tasks, int robots, std::uint64_t seed) {
   }
   while (static_cast<int>(in.problem.tasks.size()) < tasks) {
     const Point2 p{rng.uniform(0.0, 12.5), rng.uniform(0.0, 10.0)};
-    if (free_at(p)) in.problem.tasks.push_back({{p.x, p.y, rng.uniform(-kPi, kPi)}, rng.uniform(1.5, 10.0)});
+    if (free_at(p))
+      in.problem.tasks.push_back({{p.x, p.y, rng.uniform(-kPi, kPi)}, rng.uniform(1.5, 10.0)});
   }
   return in;
 }
@@ -84,7 +85,8 @@ const std::vector<Variant>& variants() {
 void run_backend(benchmark::State& state, const Variant& v, int tasks, int robots) {
   const Instance in = make_instance(tasks, robots, 42);
   AssignmentGeodesics(in.problem).prefetch_task_fields();  // warm the oracle
-  const double reference = assigner_registry().create("min_cost_flow")->assign(in.problem).objective.total();
+  const double reference =
+      assigner_registry().create("min_cost_flow")->assign(in.problem).objective.total();
   const auto assigner = assigner_registry().create(v.backend, v.params);
   AssignmentResult r;
   for (auto _ : state) {
@@ -122,8 +124,12 @@ BENCHMARK(BM_ColdLloyd)->Args({60, 10})->Args({120, 20})->Unit(benchmark::kMilli
 int main(int argc, char** argv) {
   for (const auto& [tasks, robots] : std::vector<std::pair<int, int>>{{60, 10}, {120, 20}}) {
     for (const Variant& v : variants()) {
-      benchmark::RegisterBenchmark(("BM_Assign/" + v.label + "/" + std::to_string(tasks) + "/" + std::to_string(robots)).c_str(),
-                                   [&v, tasks = tasks, robots = robots](benchmark::State& s) { run_backend(s, v, tasks, robots); })
+      benchmark::RegisterBenchmark(
+          ("BM_Assign/" + v.label + "/" + std::to_string(tasks) + "/" + std::to_string(robots))
+              .c_str(),
+          [&v, tasks = tasks, robots = robots](benchmark::State& s) {
+            run_backend(s, v, tasks, robots);
+          })
           ->Unit(benchmark::kMillisecond);
     }
   }

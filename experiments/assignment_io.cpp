@@ -51,7 +51,8 @@ class Reader {
       fail(n, what + ": expected a list of " + std::to_string(count) + " numbers");
     }
     std::vector<double> v;
-    for (std::size_t i = 0; i < count; ++i) v.push_back(real(n[i], what + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < count; ++i)
+      v.push_back(real(n[i], what + "[" + std::to_string(i) + "]"));
     return v;
   }
 
@@ -64,7 +65,8 @@ class Reader {
     return v;
   }
 
-  void check_keys(const YAML::Node& map, std::initializer_list<const char*> keys, const std::string& where) const {
+  void check_keys(const YAML::Node& map, std::initializer_list<const char*> keys,
+                  const std::string& where) const {
     if (!map.IsMap()) fail(map, where + ": expected a mapping");
     for (const auto& kv : map) {
       if (!kv.first.IsScalar()) fail(kv.first, where + ": keys must be plain words");
@@ -88,21 +90,27 @@ class Reader {
     const YAML::Node res_node = require(grid, "resolution", "grid");
     const double res = real(res_node, "grid.resolution");
     if (!(res >= kMinResolution && res <= kMaxResolution)) {
-      fail(res_node, fmt::format("grid.resolution: must be in [{}, {}] m", kMinResolution, kMaxResolution));
+      fail(res_node,
+           fmt::format("grid.resolution: must be in [{}, {}] m", kMinResolution, kMaxResolution));
     }
     for (double o : origin) {
-      if (std::abs(o) > kMaxCoordinate) fail(grid["origin"], fmt::format("grid.origin: must be within {} m of 0", kMaxCoordinate));
+      if (std::abs(o) > kMaxCoordinate)
+        fail(grid["origin"], fmt::format("grid.origin: must be within {} m of 0", kMaxCoordinate));
     }
     const YAML::Node rows = require(grid, "rows", "grid");
-    if (!rows.IsSequence() || rows.size() == 0) fail(rows, "grid.rows: expected a non-empty list of strings");
+    if (!rows.IsSequence() || rows.size() == 0)
+      fail(rows, "grid.rows: expected a non-empty list of strings");
     const int height = static_cast<int>(rows.size());
     int width = -1;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (!rows[i].IsScalar()) fail(rows[i], "grid.rows[" + std::to_string(i) + "]: expected a string");
+      if (!rows[i].IsScalar())
+        fail(rows[i], "grid.rows[" + std::to_string(i) + "]: expected a string");
       const int w = static_cast<int>(rows[i].Scalar().size());
       if (width < 0) width = w;
       if (w != width || w == 0) {
-        fail(rows[i], fmt::format("grid.rows[{}]: expected {} characters like the first row, got {}", i, width, w));
+        fail(rows[i],
+             fmt::format("grid.rows[{}]: expected {} characters like the first row, got {}", i,
+                         width, w));
       }
     }
     out.grid = TraversableGrid(GridGeometry{{origin[0], origin[1]}, res, width, height}, 0);
@@ -112,7 +120,9 @@ class Reader {
         const char ch = row[static_cast<std::size_t>(x)];
         if (ch != '.' && ch != '#') {
           fail(rows[static_cast<std::size_t>(i)],
-               fmt::format("grid.rows[{}]: character {} is '{}'; expected '.' (free) or '#' (blocked)", i, x + 1, ch));
+               fmt::format(
+                   "grid.rows[{}]: character {} is '{}'; expected '.' (free) or '#' (blocked)", i,
+                   x + 1, ch));
         }
         out.grid[Cell{x, height - 1 - i}] = ch == '.' ? 1 : 0;
       }
@@ -153,7 +163,8 @@ class Reader {
     if (const YAML::Node c = root["capacities"]) {
       out.capacities = reals(c, out.robots.size(), "capacities");
       for (std::size_t i = 0; i < out.capacities.size(); ++i) {
-        if (out.capacities[i] < 0.0) fail(c[i], "capacities[" + std::to_string(i) + "]: must be >= 0");
+        if (out.capacities[i] < 0.0)
+          fail(c[i], "capacities[" + std::to_string(i) + "]: must be >= 0");
       }
     }
     return out;
@@ -192,7 +203,8 @@ SavedAssignmentProblem parse_assignment_problem(const std::string& text, const s
   } catch (const YAML::ParserException& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw InputError({name, 1, 1}, "expected a mapping with grid, robots and tasks");
+  if (!root.IsMap())
+    throw InputError({name, 1, 1}, "expected a mapping with grid, robots and tasks");
   try {
     return Reader(name).read(root);
   } catch (const YAML::Exception& e) {  // a shape the checks above did not foresee
@@ -215,16 +227,19 @@ SavedAssignmentProblem read_assignment_problem(const std::filesystem::path& file
 std::string format_assignment_problem_yaml(const SavedAssignmentProblem& p) {
   const GridGeometry& g = p.grid.geometry();
   std::string s = "# omtscan assignment problem\n";
-  s += fmt::format("grid:\n  origin: [{}, {}]\n  resolution: {}\n  rows:\n", g.origin.x, g.origin.y, g.resolution);
+  s += fmt::format("grid:\n  origin: [{}, {}]\n  resolution: {}\n  rows:\n", g.origin.x, g.origin.y,
+                   g.resolution);
   for (const std::string& row : grid_rows(p.grid)) s += fmt::format("    - \"{}\"\n", row);
   s += fmt::format("snap_radius: {}\n", p.snap_radius);
   s += "robots:\n";
   for (const auto& r : p.robots) {
-    s += fmt::format("  - {{pose: [{}, {}, {}], speed: {}}}\n", r.pose.x, r.pose.y, r.pose.theta, r.speed);
+    s += fmt::format("  - {{pose: [{}, {}, {}], speed: {}}}\n", r.pose.x, r.pose.y, r.pose.theta,
+                     r.speed);
   }
   s += p.tasks.empty() ? "tasks: []\n" : "tasks:\n";
   for (const auto& t : p.tasks) {
-    s += fmt::format("  - {{view: [{}, {}, {}], importance: {}}}\n", t.view.x, t.view.y, t.view.theta, t.importance);
+    s += fmt::format("  - {{view: [{}, {}, {}], importance: {}}}\n", t.view.x, t.view.y,
+                     t.view.theta, t.importance);
   }
   if (!p.capacities.empty()) s += fmt::format("capacities: [{}]\n", fmt::join(p.capacities, ", "));
   return s;
@@ -238,10 +253,12 @@ std::string format_assignment_problem_json(const SavedAssignmentProblem& p) {
   j["grid"]["rows"] = grid_rows(p.grid);
   j["snap_radius"] = p.snap_radius;
   j["robots"] = nlohmann::ordered_json::array();
-  for (const auto& r : p.robots) j["robots"].push_back({{"pose", {r.pose.x, r.pose.y, r.pose.theta}}, {"speed", r.speed}});
+  for (const auto& r : p.robots)
+    j["robots"].push_back({{"pose", {r.pose.x, r.pose.y, r.pose.theta}}, {"speed", r.speed}});
   j["tasks"] = nlohmann::ordered_json::array();
   for (const auto& t : p.tasks) {
-    j["tasks"].push_back({{"view", {t.view.x, t.view.y, t.view.theta}}, {"importance", t.importance}});
+    j["tasks"].push_back(
+        {{"view", {t.view.x, t.view.y, t.view.theta}}, {"importance", t.importance}});
   }
   if (!p.capacities.empty()) j["capacities"] = p.capacities;
   return j.dump(2) + "\n";
@@ -254,7 +271,8 @@ void write_assignment_problem(const std::filesystem::path& file, const SavedAssi
   } else if (ext == ".yaml" || ext == ".yml") {
     write_file_atomic(file, format_assignment_problem_yaml(p));
   } else {
-    throw Error("write_assignment_problem: " + file.string() + ": expected a .yaml, .yml or .json name");
+    throw Error("write_assignment_problem: " + file.string() +
+                ": expected a .yaml, .yml or .json name");
   }
 }
 

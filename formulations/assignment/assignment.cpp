@@ -32,7 +32,8 @@ std::vector<int> Assignment::labels(std::size_t tasks) const {
   std::vector<int> out(tasks, -1);
   for (std::size_t r = 0; r < tasks_of_robot.size(); ++r) {
     for (int t : tasks_of_robot[r]) {
-      if (t >= 0 && static_cast<std::size_t>(t) < tasks) out[static_cast<std::size_t>(t)] = static_cast<int>(r);
+      if (t >= 0 && static_cast<std::size_t>(t) < tasks)
+        out[static_cast<std::size_t>(t)] = static_cast<int>(r);
     }
   }
   return out;
@@ -54,7 +55,8 @@ std::string check_partition(const Assignment& a, std::size_t robots, std::size_t
     if (t < 0 || static_cast<std::size_t>(t) >= tasks) {
       return where + " holds task " + std::to_string(t) + " outside 0.." + std::to_string(tasks);
     }
-    if (seen[static_cast<std::size_t>(t)]++ != 0) return "task " + std::to_string(t) + " appears twice";
+    if (seen[static_cast<std::size_t>(t)]++ != 0)
+      return "task " + std::to_string(t) + " appears twice";
     return {};
   };
   for (std::size_t r = 0; r < robots; ++r) {

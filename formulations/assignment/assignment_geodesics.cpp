@@ -9,7 +9,8 @@
 namespace omtscan {
 
 AssignmentGeodesics::AssignmentGeodesics(const AssignmentProblem& problem) : problem_(&problem) {
-  if (problem.geodesic == nullptr) throw InvalidArgument("AssignmentGeodesics: problem.geodesic is null");
+  if (problem.geodesic == nullptr)
+    throw InvalidArgument("AssignmentGeodesics: problem.geodesic is null");
   capacities_ = problem.resolved_capacities();
   const GeodesicOracle& oracle = *problem.geodesic;
   robot_cells_.reserve(problem.robots.size());

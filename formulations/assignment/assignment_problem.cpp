@@ -51,7 +51,8 @@ void AssignmentProblem::validate() const {
   }
 }
 
-std::vector<double> speed_capacities(const std::vector<AssignmentRobot>& robots, std::size_t tasks) {
+std::vector<double> speed_capacities(const std::vector<AssignmentRobot>& robots,
+                                     std::size_t tasks) {
   std::vector<double> c;
   if (robots.empty()) return c;
   double v_max = 0.0;

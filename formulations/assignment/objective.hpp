@@ -21,7 +21,7 @@ struct ObjectiveTerms {
   double compactness = 0.0;
   double approach = 0.0;
   double balance = 0.0;
-  std::vector<std::optional<Cell>> centroids;  // per robot; nullopt for an empty set
+  std::vector<std::optional<Cell>> centroids;          // per robot; nullopt for an empty set
   std::vector<std::optional<Point2>> centroid_points;  // the same cells' centres, in metres
   std::vector<double> per_robot;  // robot r's share of total(): its three terms summed
 

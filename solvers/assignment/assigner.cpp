@@ -19,7 +19,8 @@ AssignmentResult Assigner::assign(const AssignmentProblem& problem) const {
   const AssignmentGeodesics geo(problem);
   AssignmentResult result = solve(geo);
   result.summary.backend = backend;
-  if (const std::string e = check_partition(result.assignment, geo.robots(), geo.tasks()); !e.empty()) {
+  if (const std::string e = check_partition(result.assignment, geo.robots(), geo.tasks());
+      !e.empty()) {
     // A back-end bug; report it rather than hand a broken partition downstream.
     AssignmentResult broken;
     broken.assignment = Assignment::empty(geo.robots(), geo.tasks());

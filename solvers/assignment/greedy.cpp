@@ -54,7 +54,8 @@ AssignmentResult GreedyAssigner::solve(const AssignmentGeodesics& geo) const {
   result.assignment = Assignment::from_labels(label, R);
   result.respects_capacities = true;
   for (std::size_t r = 0; r < R; ++r) {
-    if (static_cast<int>(result.assignment.tasks_of_robot[r].size()) > capacity_limit(geo.capacities()[r])) {
+    if (static_cast<int>(result.assignment.tasks_of_robot[r].size()) >
+        capacity_limit(geo.capacities()[r])) {
       result.respects_capacities = false;
     }
   }

@@ -14,8 +14,8 @@ std::vector<int> hungarian(const std::vector<double>& cost, int rows, int cols) 
                           std::to_string(cols));
   }
   if (cost.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols)) {
-    throw InvalidArgument("hungarian: cost has " + std::to_string(cost.size()) + " entries, expected " +
-                          std::to_string(rows * cols));
+    throw InvalidArgument("hungarian: cost has " + std::to_string(cost.size()) +
+                          " entries, expected " + std::to_string(rows * cols));
   }
   for (double c : cost) {
     if (!std::isfinite(c)) throw InvalidArgument("hungarian: every cost must be finite");

@@ -23,7 +23,8 @@ LloydCapacityAssigner::LloydCapacityAssigner(LloydCapacityOptions options) : opt
   if (!(options_.delta >= 0.0) || !std::isfinite(options_.delta)) {
     throw InvalidArgument("lloyd_capacity: delta must be finite and >= 0");
   }
-  if (options_.max_iterations < 1) throw InvalidArgument("lloyd_capacity: max_iterations must be >= 1");
+  if (options_.max_iterations < 1)
+    throw InvalidArgument("lloyd_capacity: max_iterations must be >= 1");
 }
 
 namespace {
@@ -31,8 +32,8 @@ namespace {
 constexpr double kGainEps = 1e-12;
 
 struct Cluster {
-  int robot = -1;                        // seeding robot; -1 for a refinement seed
-  const Grid2D<double>* reach = nullptr; // where its centre may go (seed's connected space)
+  int robot = -1;                         // seeding robot; -1 for a refinement seed
+  const Grid2D<double>* reach = nullptr;  // where its centre may go (seed's connected space)
   std::optional<Cell> centre;
   int capacity = 0;
 };
@@ -80,7 +81,8 @@ class LloydRun {
         done = true;
         break;
       }
-      if (clusters_.size() + seeds.size() > geo_.robots() + participants_.size()) break;  // no room left
+      if (clusters_.size() + seeds.size() > geo_.robots() + participants_.size())
+        break;  // no room left
       for (int t : seeds) {
         clusters_.push_back({-1, &geo_.task_field(static_cast<std::size_t>(t)),
                              geo_.task_cell(static_cast<std::size_t>(t)), seed_capacity_});
@@ -130,7 +132,9 @@ class LloydRun {
       for (std::size_t c = 0; c < C; ++c) d_[static_cast<std::size_t>(t) * C + c] = dist(t, c);
     }
   }
-  double D(int t, std::size_t c) const { return d_[static_cast<std::size_t>(t) * clusters_.size() + c]; }
+  double D(int t, std::size_t c) const {
+    return d_[static_cast<std::size_t>(t) * clusters_.size() + c];
+  }
 
   void assign_step() {
     fill_distances();
@@ -148,7 +152,9 @@ class LloydRun {
     auto take = [&](bool robots_first) {
       for (const auto& [d, t, c] : pairs) {
         if (robots_first && (c >= static_cast<int>(geo_.robots()) || d > keep_radius_)) continue;
-        if (owner_[static_cast<std::size_t>(t)] != -1 || load_[static_cast<std::size_t>(c)] >= clusters_[static_cast<std::size_t>(c)].capacity) continue;
+        if (owner_[static_cast<std::size_t>(t)] != -1 ||
+            load_[static_cast<std::size_t>(c)] >= clusters_[static_cast<std::size_t>(c)].capacity)
+          continue;
         owner_[static_cast<std::size_t>(t)] = c;
         ++load_[static_cast<std::size_t>(c)];
       }
@@ -162,7 +168,8 @@ class LloydRun {
       if (owner_[static_cast<std::size_t>(t)] != -1) continue;
       int best = -1;
       for (std::size_t c = 0; c < C; ++c) {
-        if (std::isfinite(D(t, c)) && (best < 0 || D(t, c) < D(t, static_cast<std::size_t>(best)))) best = static_cast<int>(c);
+        if (std::isfinite(D(t, c)) && (best < 0 || D(t, c) < D(t, static_cast<std::size_t>(best))))
+          best = static_cast<int>(c);
       }
       owner_[static_cast<std::size_t>(t)] = best;  // over capacity: refinement will split it
       ++load_[static_cast<std::size_t>(best)];
@@ -183,7 +190,8 @@ class LloydRun {
         const bool pinned = i < geo_.robots() && D(t, i) <= keep_radius_;
         for (std::size_t j = 0; j < C; ++j) {
           if (pinned && j >= geo_.robots()) continue;
-          if (j != i && load_[j] < clusters_[j].capacity && D(t, j) < D(t, best) - kGainEps) best = j;
+          if (j != i && load_[j] < clusters_[j].capacity && D(t, j) < D(t, best) - kGainEps)
+            best = j;
         }
         if (best != i) {
           owner_[static_cast<std::size_t>(t)] = static_cast<int>(best);
@@ -194,7 +202,8 @@ class LloydRun {
       }
       // Pairwise swaps: pair the tasks of i that most want j with those of j that most want i.
       std::vector<std::vector<int>> members(C);
-      for (int t : participants_) members[static_cast<std::size_t>(owner_[static_cast<std::size_t>(t)])].push_back(t);
+      for (int t : participants_)
+        members[static_cast<std::size_t>(owner_[static_cast<std::size_t>(t)])].push_back(t);
       std::vector<std::pair<double, int>> a, b;
       for (std::size_t i = 0; i < C; ++i) {
         for (std::size_t j = i + 1; j < C; ++j) {
@@ -271,7 +280,8 @@ class LloydRun {
     return seeds;
   }
 
-  // Energy caps are ceil(C_r); only a leftover task (too little capacity, no refinement) breaks one.
+  // Energy caps are ceil(C_r); only a leftover task (too little capacity, no refinement) breaks
+  // one.
   bool within_capacity() const {
     const auto m = members();
     for (std::size_t c = 0; c < geo_.robots(); ++c) {
@@ -296,13 +306,15 @@ class LloydRun {
     const auto m = members();
     const auto& C = geo_.capacities();
     auto pair_cost = [&](int r, int c) {
-      const double dev = static_cast<double>(m[static_cast<std::size_t>(c)].size()) - C[static_cast<std::size_t>(r)];
+      const double dev = static_cast<double>(m[static_cast<std::size_t>(c)].size()) -
+                         C[static_cast<std::size_t>(r)];
       if (m[static_cast<std::size_t>(c)].empty()) return dev * dev;
       const auto& w = clusters_[static_cast<std::size_t>(c)].centre;
       if (!w) return kUnreachable;
       const double approach = geo_.robot_to_cell(static_cast<std::size_t>(r), *w);
       // A cluster never moves to a robot it would overload (energy caps are hard).
-      if (r != c && static_cast<int>(m[static_cast<std::size_t>(c)].size()) > clusters_[static_cast<std::size_t>(r)].capacity) {
+      if (r != c && static_cast<int>(m[static_cast<std::size_t>(c)].size()) >
+                        clusters_[static_cast<std::size_t>(r)].capacity) {
         return kUnreachable;
       }
       return approach + dev * dev;
@@ -325,12 +337,14 @@ class LloydRun {
         if (!std::isfinite(v)) v = big;
       const std::vector<int> h = hungarian(cost, R, R);
       double matched = 0.0;
-      for (int r = 0; r < R; ++r) matched += cost[static_cast<std::size_t>(r) * R + h[static_cast<std::size_t>(r)]];
+      for (int r = 0; r < R; ++r)
+        matched += cost[static_cast<std::size_t>(r) * R + h[static_cast<std::size_t>(r)]];
       if (matched < identity - 1e-9) match = h;
     }
     std::vector<int> labels(geo_.tasks(), -1);
     for (int r = 0; r < R; ++r) {
-      for (int t : m[static_cast<std::size_t>(match[static_cast<std::size_t>(r)])]) labels[static_cast<std::size_t>(t)] = r;
+      for (int t : m[static_cast<std::size_t>(match[static_cast<std::size_t>(r)])])
+        labels[static_cast<std::size_t>(t)] = r;
     }
     return Assignment::from_labels(labels, geo_.robots());
   }

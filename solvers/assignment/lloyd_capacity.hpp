@@ -32,10 +32,10 @@ enum class LloydStrategy { kEnergy, kTime };
 const EnumNames<LloydStrategy>& lloyd_strategy_names();
 
 struct LloydCapacityOptions {
-  double delta = 1.0;         // m; refinement distance
-  bool refine = true;         // false = the NoRefine ablation
+  double delta = 1.0;  // m; refinement distance
+  bool refine = true;  // false = the NoRefine ablation
   LloydStrategy strategy = LloydStrategy::kEnergy;
-  int max_iterations = 100;   // Lloyd iterations over all refinement rounds
+  int max_iterations = 100;  // Lloyd iterations over all refinement rounds
 };
 
 class LloydCapacityAssigner final : public Assigner {

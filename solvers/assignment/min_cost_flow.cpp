@@ -8,8 +8,8 @@
 namespace omtscan {
 
 const EnumNames<FlowCost>& flow_cost_names() {
-  static const EnumNames<FlowCost> names("min_cost_flow cost",
-                                         {{FlowCost::kRobot, "robot"}, {FlowCost::kCentroid, "centroid"}});
+  static const EnumNames<FlowCost> names(
+      "min_cost_flow cost", {{FlowCost::kRobot, "robot"}, {FlowCost::kCentroid, "centroid"}});
   return names;
 }
 
@@ -24,14 +24,16 @@ TransportProblem assignment_transport_problem(const AssignmentGeodesics& geo,
     const bool at_centre = r < centres.size() && centres[r].has_value();
     for (std::size_t t = 0; t < geo.tasks(); ++t) {
       if (!geo.reachable(r, t)) continue;
-      p.cost[r * geo.tasks() + t] = at_centre ? geo.task_to_cell(t, *centres[r]) : geo.robot_task(r, t);
+      p.cost[r * geo.tasks() + t] =
+          at_centre ? geo.task_to_cell(t, *centres[r]) : geo.robot_task(r, t);
     }
   }
   return p;
 }
 
 MinCostFlowAssigner::MinCostFlowAssigner(MinCostFlowOptions options) : options_(options) {
-  if (options_.max_iterations < 1) throw InvalidArgument("min_cost_flow: max_iterations must be >= 1");
+  if (options_.max_iterations < 1)
+    throw InvalidArgument("min_cost_flow: max_iterations must be >= 1");
 }
 
 AssignmentResult MinCostFlowAssigner::solve(const AssignmentGeodesics& geo) const {
@@ -49,7 +51,8 @@ AssignmentResult MinCostFlowAssigner::solve(const AssignmentGeodesics& geo) cons
     const TransportSolution sol = solve_transport(tp);
     if (!sol.optimal) {
       best.assignment = Assignment::empty(geo.robots(), geo.tasks());
-      best.summary = SolveSummary::failure("", SolveStatus::kFailed, "network simplex did not find an optimum");
+      best.summary = SolveSummary::failure("", SolveStatus::kFailed,
+                                           "network simplex did not find an optimum");
       return best;
     }
     const Assignment a = Assignment::from_labels(sol.robot_of_task, geo.robots());
@@ -70,7 +73,8 @@ AssignmentResult MinCostFlowAssigner::solve(const AssignmentGeodesics& geo) cons
   best.objective_history = options_.cost == FlowCost::kRobot ? std::vector<double>{} : history;
   best.respects_capacities = true;
   best.summary = repeated ? SolveSummary::success("", it)
-                          : SolveSummary::failure("", SolveStatus::kApproximate, "stopped at the iteration cap");
+                          : SolveSummary::failure("", SolveStatus::kApproximate,
+                                                  "stopped at the iteration cap");
   best.summary.iterations = it;
   return best;
 }

@@ -7,7 +7,6 @@
 #include <CGAL/Regular_triangulation_vertex_base_2.h>
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -24,8 +23,9 @@ namespace omtscan {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel,
-                                                        CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
+using Vb =
+    CGAL::Triangulation_vertex_base_with_info_2<int, Kernel,
+                                                CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
 using Fb = CGAL::Regular_triangulation_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Regular = CGAL::Regular_triangulation_2<Kernel, Tds>;
@@ -35,8 +35,10 @@ using BPoint = Kernel::Point_2;
 // Vogel spiral: distinct, deterministic, sub-millimetre offsets.
 Point2 spiral(std::size_t i, std::size_t n, double radius) {
   const double golden = kPi * (3.0 - std::sqrt(5.0));
-  const double rho = radius * std::sqrt((static_cast<double>(i) + 0.5) / static_cast<double>(std::max<std::size_t>(n, 1)));
-  return {rho * std::cos(golden * static_cast<double>(i)), rho * std::sin(golden * static_cast<double>(i))};
+  const double rho = radius * std::sqrt((static_cast<double>(i) + 0.5) /
+                                        static_cast<double>(std::max<std::size_t>(n, 1)));
+  return {rho * std::cos(golden * static_cast<double>(i)),
+          rho * std::sin(golden * static_cast<double>(i))};
 }
 
 constexpr double kTaskJitter = 1e-4;  // m
@@ -50,9 +52,9 @@ struct Component {
   std::vector<Point2> points;
   std::vector<Point2> sites;
   std::vector<double> weight;
-  std::vector<int> cell;    // per local task: local robot
+  std::vector<int> cell;  // per local task: local robot
   bool converged = false;
-  bool exact = true;        // cells hold exactly their quotas
+  bool exact = true;  // cells hold exactly their quotas
 };
 
 double power(const Component& c, std::size_t i, std::size_t p) {
@@ -98,8 +100,10 @@ bool solve_weights(Component& c, int max_steps) {
     }
     std::sort(margin.begin(), margin.end());
     const int q = c.quota[worst];
-    c.weight[worst] = q == 0 ? margin.front() - 1e-6 * (1.0 + std::abs(margin.front()))
-                             : 0.5 * (margin[static_cast<std::size_t>(q - 1)] + margin[static_cast<std::size_t>(q)]);
+    c.weight[worst] =
+        q == 0
+            ? margin.front() - 1e-6 * (1.0 + std::abs(margin.front()))
+            : 0.5 * (margin[static_cast<std::size_t>(q - 1)] + margin[static_cast<std::size_t>(q)]);
   }
 }
 
@@ -117,7 +121,8 @@ bool exact_weights(Component& c) {
   tp.tasks = static_cast<int>(N);
   tp.cost.resize(M * N);
   for (std::size_t i = 0; i < M; ++i)
-    for (std::size_t p = 0; p < N; ++p) tp.cost[i * N + p] = squared_distance(c.points[p], c.sites[i]);
+    for (std::size_t p = 0; p < N; ++p)
+      tp.cost[i * N + p] = squared_distance(c.points[p], c.sites[i]);
   tp.capacity = c.quota;
   const TransportSolution sol = solve_transport(tp);
   if (!sol.optimal) return false;
@@ -138,7 +143,8 @@ bool exact_weights(Component& c) {
     for (std::size_t u = 0; u < M; ++u) {
       if (!std::isfinite(F[(k - 1) * M + u])) continue;
       for (std::size_t v = 0; v < M; ++v) {
-        if (std::isfinite(d[u * M + v])) F[k * M + v] = std::min(F[k * M + v], F[(k - 1) * M + u] + d[u * M + v]);
+        if (std::isfinite(d[u * M + v]))
+          F[k * M + v] = std::min(F[k * M + v], F[(k - 1) * M + u] + d[u * M + v]);
       }
     }
   double lambda = inf;
@@ -146,7 +152,8 @@ bool exact_weights(Component& c) {
     if (!std::isfinite(F[M * M + v])) continue;
     double worst = -inf;
     for (std::size_t k = 0; k < M; ++k) {
-      if (std::isfinite(F[k * M + v])) worst = std::max(worst, (F[M * M + v] - F[k * M + v]) / static_cast<double>(M - k));
+      if (std::isfinite(F[k * M + v]))
+        worst = std::max(worst, (F[M * M + v] - F[k * M + v]) / static_cast<double>(M - k));
     }
     lambda = std::min(lambda, worst);
   }
@@ -185,8 +192,10 @@ std::vector<int> locate_cells(const Component& c) {
 }  // namespace
 
 PowerDiagramAssigner::PowerDiagramAssigner(PowerDiagramOptions options) : options_(options) {
-  if (options_.max_iterations < 1) throw InvalidArgument("power_diagram: max_iterations must be >= 1");
-  if (options_.max_weight_steps < 1) throw InvalidArgument("power_diagram: max_weight_steps must be >= 1");
+  if (options_.max_iterations < 1)
+    throw InvalidArgument("power_diagram: max_iterations must be >= 1");
+  if (options_.max_weight_steps < 1)
+    throw InvalidArgument("power_diagram: max_weight_steps must be >= 1");
 }
 
 AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) const {
@@ -213,7 +222,8 @@ AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) con
     for (int r : c.robots) w.push_back(geo.capacities()[static_cast<std::size_t>(r)]);
     c.quota = proportional_quotas(w, static_cast<int>(c.tasks.size()));
     for (std::size_t i = 0; i < c.robots.size(); ++i) {
-      if (c.quota[i] > capacity_limit(geo.capacities()[static_cast<std::size_t>(c.robots[i])])) within_caps = false;
+      if (c.quota[i] > capacity_limit(geo.capacities()[static_cast<std::size_t>(c.robots[i])]))
+        within_caps = false;
       c.sites.push_back(geo.robot_position(static_cast<std::size_t>(c.robots[i])) +
                         spiral(static_cast<std::size_t>(c.robots[i]), R, kSiteJitter));
     }
@@ -233,7 +243,8 @@ AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) con
     std::vector<int> l(K, -1);
     for (const Component& c : comps) {
       for (std::size_t p = 0; p < c.tasks.size(); ++p) {
-        if (c.cell[p] >= 0) l[static_cast<std::size_t>(c.tasks[p])] = c.robots[static_cast<std::size_t>(c.cell[p])];
+        if (c.cell[p] >= 0)
+          l[static_cast<std::size_t>(c.tasks[p])] = c.robots[static_cast<std::size_t>(c.cell[p])];
       }
     }
     return l;
@@ -241,7 +252,8 @@ AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) con
 
   AssignmentResult result;
   int it = 0, solves = 0, polished = 0;
-  bool all_converged = std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.converged; });
+  bool all_converged =
+      std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.converged; });
   while (!all_converged && it < options_.max_iterations) {
     ++it;
     for (Component& c : comps) {
@@ -273,20 +285,25 @@ AssignmentResult PowerDiagramAssigner::solve(const AssignmentGeodesics& geo) con
                      spiral(static_cast<std::size_t>(c.robots[i]), R, kSiteJitter);
       }
     }
-    result.objective_history.push_back(evaluate_objective(geo, Assignment::from_labels(labels(), R)).total());
-    all_converged = std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.converged; });
+    result.objective_history.push_back(
+        evaluate_objective(geo, Assignment::from_labels(labels(), R)).total());
+    all_converged =
+        std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.converged; });
   }
-  const bool exact = std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.exact; });
+  const bool exact =
+      std::all_of(comps.begin(), comps.end(), [](const Component& c) { return c.exact; });
   result.assignment = Assignment::from_labels(labels(), R);
   result.respects_capacities = within_caps && exact;
-  const std::string weights = fmt::format("{} weight solves, {} needed the auction polish", solves, polished);
+  const std::string weights =
+      fmt::format("{} weight solves, {} needed the auction polish", solves, polished);
   if (all_converged && exact) {
     result.summary = SolveSummary::success("", it, weights);
   } else {
-    result.summary = SolveSummary::failure(
-        "", SolveStatus::kApproximate,
-        (!exact ? "some cell does not hold its quota (auction step cap); " : "stopped at the iteration cap; ") +
-            weights);
+    result.summary =
+        SolveSummary::failure("", SolveStatus::kApproximate,
+                              (!exact ? "some cell does not hold its quota (auction step cap); "
+                                      : "stopped at the iteration cap; ") +
+                                  weights);
     result.summary.iterations = it;
   }
   return result;

@@ -23,9 +23,8 @@ std::vector<int> proportional_quotas(const std::vector<double>& weights, int tot
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return share[a] - q[a] > share[b] - q[b];
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return share[a] - q[a] > share[b] - q[b]; });
   for (std::size_t k = 0; given < total; k = (k + 1) % n, ++given) ++q[order[k]];
   while (given > total) {  // only if rounding overshot (shares within 1e-9 of an integer)
     auto it = std::max_element(q.begin(), q.end());

@@ -21,9 +21,11 @@ void TransportProblem::validate() const {
         std::to_string(cost.size()));
   }
   for (std::size_t i = 0; i < cost.size(); ++i) {
-    if (std::isnan(cost[i]) || cost[i] < 0.0) bad("cost[" + std::to_string(i) + "] must be >= 0 or infinite");
+    if (std::isnan(cost[i]) || cost[i] < 0.0)
+      bad("cost[" + std::to_string(i) + "] must be >= 0 or infinite");
   }
-  if (capacity.size() != static_cast<std::size_t>(robots)) bad("capacity must hold one value per robot");
+  if (capacity.size() != static_cast<std::size_t>(robots))
+    bad("capacity must hold one value per robot");
   for (std::size_t r = 0; r < capacity.size(); ++r) {
     if (capacity[r] < 0) bad("capacity[" + std::to_string(r) + "] must be >= 0");
   }
@@ -54,7 +56,8 @@ double transport_cost(const TransportProblem& p, const std::vector<int>& robot_o
       total += skip;
       continue;
     }
-    if (r >= p.robots || ++load[static_cast<std::size_t>(r)] > p.capacity[static_cast<std::size_t>(r)]) {
+    if (r >= p.robots ||
+        ++load[static_cast<std::size_t>(r)] > p.capacity[static_cast<std::size_t>(r)]) {
       return kUnreachable;
     }
     total += p.cost_of(r, t);
@@ -101,7 +104,8 @@ TransportSolution solve_transport(const TransportProblem& p) {
     for (int r = 0; r < p.robots; ++r) {
       const double c = p.cost_of(r, t);
       if (!std::isfinite(c) || p.capacity[static_cast<std::size_t>(r)] == 0) continue;
-      const Graph::Arc a = g.addArc(task_node[static_cast<std::size_t>(t)], robot_node[static_cast<std::size_t>(r)]);
+      const Graph::Arc a =
+          g.addArc(task_node[static_cast<std::size_t>(t)], robot_node[static_cast<std::size_t>(r)]);
       upper[a] = 1;
       cost[a] = to_int(c);
       pairs.push_back({a, r, t});

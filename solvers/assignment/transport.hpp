@@ -10,17 +10,19 @@ namespace omtscan {
 struct TransportProblem {
   int robots = 0;
   int tasks = 0;
-  std::vector<double> cost;    // robots x tasks, row-major; kUnreachable forbids the pair
-  std::vector<int> capacity;   // per robot, >= 0
+  std::vector<double> cost;   // robots x tasks, row-major; kUnreachable forbids the pair
+  std::vector<int> capacity;  // per robot, >= 0
   /// Cost of leaving one task unassigned; a negative value means default_unassigned_cost().
   double unassigned_cost = -1.0;
 
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
-  double cost_of(int robot, int task) const { return cost[static_cast<std::size_t>(robot) * tasks + task]; }
-  /// 1 + the sum over tasks of their largest finite cost: larger than any saving from leaving a task
-  /// out, so the optimum assigns as many tasks as the capacities and reachability allow and, among
-  /// those, the cheapest.
+  double cost_of(int robot, int task) const {
+    return cost[static_cast<std::size_t>(robot) * tasks + task];
+  }
+  /// 1 + the sum over tasks of their largest finite cost: larger than any saving from leaving a
+  /// task out, so the optimum assigns as many tasks as the capacities and reachability allow and,
+  /// among those, the cheapest.
   double default_unassigned_cost() const;
   double effective_unassigned_cost() const {
     return unassigned_cost < 0.0 ? default_unassigned_cost() : unassigned_cost;

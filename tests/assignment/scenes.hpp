@@ -35,7 +35,9 @@ struct Scene {
 
 /// An open w x h metre room of 0.1 m cells (all free).
 inline TraversableGrid open_room(double w, double h, double res = 0.1) {
-  return TraversableGrid(GridGeometry{{0, 0}, res, static_cast<int>(w / res + 0.5), static_cast<int>(h / res + 0.5)}, 1);
+  return TraversableGrid(
+      GridGeometry{{0, 0}, res, static_cast<int>(w / res + 0.5), static_cast<int>(h / res + 0.5)},
+      1);
 }
 
 /// Blocks the cells whose centres lie in [x0, x1] x [y0, y1].
@@ -51,7 +53,8 @@ inline void block(TraversableGrid& g, double x0, double y0, double x1, double y1
 /// A uniformly random free point of the grid (cell centre), from rng.
 inline Point2 random_free_point(const TraversableGrid& g, Rng& rng) {
   while (true) {
-    const Cell c{static_cast<int>(rng.integer(0, g.width() - 1)), static_cast<int>(rng.integer(0, g.height() - 1))};
+    const Cell c{static_cast<int>(rng.integer(0, g.width() - 1)),
+                 static_cast<int>(rng.integer(0, g.height() - 1))};
     if (g[c] != 0) return g.geometry().cell_center(c);
   }
 }

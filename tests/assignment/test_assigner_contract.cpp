@@ -31,7 +31,9 @@ std::vector<Case> all_cases() {
   return cases;
 }
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.label;
+}
 
 class AssignerContract : public ::testing::TestWithParam<Case> {
  protected:
@@ -42,7 +44,8 @@ class AssignerContract : public ::testing::TestWithParam<Case> {
 };
 
 TEST(AssignerRegistry, HoldsEveryBackendOfTheDesign) {
-  for (const char* name : {"lloyd_capacity", "power_diagram", "greedy", "voronoi_segments", "min_cost_flow"}) {
+  for (const char* name :
+       {"lloyd_capacity", "power_diagram", "greedy", "voronoi_segments", "min_cost_flow"}) {
     EXPECT_TRUE(assigner_registry().contains(name)) << name;
   }
 }
@@ -66,7 +69,8 @@ TEST_P(AssignerContract, Deterministic) {
 }
 
 TEST_P(AssignerContract, UnreachableComponentsGiveNothing) {
-  // A full wall at x = 3 splits the room; a sealed box in the right half holds a task nobody reaches.
+  // A full wall at x = 3 splits the room; a sealed box in the right half holds a task nobody
+  // reaches.
   TraversableGrid g = test::open_room(6.0, 4.0);
   test::block(g, 3.0, 0.0, 3.1, 4.0);
   test::block(g, 4.5, 2.5, 5.5, 2.6);  // walls one cell thick around (4.6..5.4) x (2.6..3.5)
@@ -77,14 +81,16 @@ TEST_P(AssignerContract, UnreachableComponentsGiveNothing) {
   s.robot(0.5, 0.5).robot(0.7, 0.5).robot(5.5, 0.5);
   for (int i = 0; i < 6; ++i) s.task(0.5 + 0.4 * i, 1.5 + 0.3 * (i % 2));  // left
   for (int i = 0; i < 5; ++i) s.task(3.5 + 0.4 * i, 1.0 + 0.2 * (i % 2));  // right
-  s.task(5.0, 3.0);  // inside the sealed box
+  s.task(5.0, 3.0);                                                        // inside the sealed box
   const AssignmentResult r = run(s.problem);
   test::ExpectValidAssignment(s.problem, r);
   const std::vector<int> labels = r.assignment.labels(s.problem.tasks.size());
   EXPECT_EQ(labels.back(), -1) << "the sealed task must stay unassigned";
-  for (int t = 0; t < 6; ++t) EXPECT_NE(labels[static_cast<std::size_t>(t)], 2) << "robot 2 cannot reach the left";
+  for (int t = 0; t < 6; ++t)
+    EXPECT_NE(labels[static_cast<std::size_t>(t)], 2) << "robot 2 cannot reach the left";
   for (int t = 6; t < 11; ++t) {
-    EXPECT_TRUE(labels[static_cast<std::size_t>(t)] == 2 || labels[static_cast<std::size_t>(t)] == -1);
+    EXPECT_TRUE(labels[static_cast<std::size_t>(t)] == 2 ||
+                labels[static_cast<std::size_t>(t)] == -1);
   }
 }
 
@@ -139,9 +145,9 @@ TEST_P(AssignerContract, RobotAndTaskOffTheFreeSpace) {
   TraversableGrid g = test::open_room(5.0, 4.0);
   test::block(g, 2.0, 1.0, 3.5, 3.0);  // a big block: the oracle snaps only within 0.5 m
   Scene s(std::move(g));
-  s.robot(0.5, 0.5).robot(2.75, 2.0);   // robot 1 stands deep inside the block
+  s.robot(0.5, 0.5).robot(2.75, 2.0);  // robot 1 stands deep inside the block
   for (int i = 0; i < 5; ++i) s.task(0.5 + 0.3 * i, 3.5);
-  s.task(2.75, 2.0);                     // so does this task
+  s.task(2.75, 2.0);  // so does this task
   const AssignmentResult r = run(s.problem);
   test::ExpectValidAssignment(s.problem, r);
   EXPECT_TRUE(r.assignment.tasks_of_robot[1].empty());

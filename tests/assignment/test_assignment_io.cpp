@@ -1,9 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <filesystem>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -47,7 +46,8 @@ void expect_same(const SavedAssignmentProblem& a, const SavedAssignmentProblem& 
 }
 
 TEST(AssignmentIo, YamlAndJsonRoundTripExactly) {
-  const fs::path dir = fs::temp_directory_path() / ("omtscan_assignment_io_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("omtscan_assignment_io_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   SavedAssignmentProblem p = sample();
   for (bool with_caps : {false, true}) {
@@ -63,7 +63,9 @@ TEST(AssignmentIo, YamlAndJsonRoundTripExactly) {
 
 TEST(AssignmentIo, RowsAreTopFirst) {
   const SavedAssignmentProblem p = parse_assignment_problem(
-      "grid: {origin: [0, 0], resolution: 1, rows: ['#..', '...']}\nrobots: [{pose: [0.5, 0.5, 0]}]\ntasks: []\n", "t");
+      "grid: {origin: [0, 0], resolution: 1, rows: ['#..', '...']}\nrobots: [{pose: [0.5, 0.5, "
+      "0]}]\ntasks: []\n",
+      "t");
   EXPECT_EQ((p.grid[Cell{0, 1}]), 0);  // top-left '#'
   EXPECT_EQ((p.grid[Cell{0, 0}]), 1);
   EXPECT_EQ(p.robots[0].speed, 0.3);
@@ -92,19 +94,25 @@ TEST(AssignmentIo, ErrorsNameFileLineAndWhat) {
   EXPECT_THAT(e.what(), HasSubstr("tasks[0].view[1]"));
   e = parse_error(grid + "robots:\n  - {pose: [1, 1, 0]}\ntasks: []\ncolour: red\n");
   EXPECT_THAT(e.what(), HasSubstr("unknown key 'colour'"));
-  e = parse_error("grid:\n  origin: [0, 0]\n  resolution: 0.5\n  rows: ['....', '...']\nrobots: []\ntasks: []\n");
+  e = parse_error(
+      "grid:\n  origin: [0, 0]\n  resolution: 0.5\n  rows: ['....', '...']\nrobots: []\ntasks: "
+      "[]\n");
   EXPECT_THAT(e.what(), HasSubstr("grid.rows[1]: expected 4 characters"));
-  e = parse_error("grid:\n  origin: [0, 0]\n  resolution: 0.5\n  rows: ['..x.']\nrobots: []\ntasks: []\n");
+  e = parse_error(
+      "grid:\n  origin: [0, 0]\n  resolution: 0.5\n  rows: ['..x.']\nrobots: []\ntasks: []\n");
   EXPECT_THAT(e.what(), HasSubstr("'x'"));
   e = parse_error(grid + "tasks: []\n");
   EXPECT_THAT(e.what(), HasSubstr("missing key 'robots'"));
   e = parse_error(grid + "robots: []\ntasks: []\n");
   EXPECT_THAT(e.what(), HasSubstr("at least one robot"));
-  e = parse_error("grid: {origin: [0, 0], resolution: 0, rows: ['.']}\nrobots: [{pose: [0, 0, 0]}]\ntasks: []\n");
+  e = parse_error(
+      "grid: {origin: [0, 0], resolution: 0, rows: ['.']}\nrobots: [{pose: [0, 0, 0]}]\ntasks: "
+      "[]\n");
   EXPECT_THAT(e.what(), HasSubstr("grid.resolution: must be in"));
   e = parse_error(grid + "robots:\n  - {pose: [1e300, 1, 0]}\ntasks: []\n");
   EXPECT_THAT(e.what(), HasSubstr("robots[0].pose: x and y must be within"));
-  e = parse_error(grid + "robots:\n  - {? [1, 2] : 3, pose: [1, 1, 0]}\ntasks: []\n");  // found by the fuzzer
+  e = parse_error(
+      grid + "robots:\n  - {? [1, 2] : 3, pose: [1, 1, 0]}\ntasks: []\n");  // found by the fuzzer
   EXPECT_THAT(e.what(), HasSubstr("keys must be plain words"));
   e = parse_error("grid: [unclosed\n");
   EXPECT_THAT(e.what(), HasSubstr("syntax error"));
@@ -113,7 +121,8 @@ TEST(AssignmentIo, ErrorsNameFileLineAndWhat) {
 }
 
 TEST(AssignmentIo, ShippedExampleSolvesWithEveryBackend) {
-  const SavedAssignmentProblem saved = read_assignment_problem(test::test_data_dir() / "example_problem.yaml");
+  const SavedAssignmentProblem saved =
+      read_assignment_problem(test::test_data_dir() / "example_problem.yaml");
   EXPECT_EQ(saved.robots.size(), 3u);
   EXPECT_EQ(saved.tasks.size(), 20u);
   const GeodesicOracle oracle(saved.grid, saved.snap_radius);

@@ -16,7 +16,8 @@ namespace {
 
 using test::Scene;
 
-AssignmentResult run(const std::string& backend, const AssignmentProblem& p, const ParamSet& params = {}) {
+AssignmentResult run(const std::string& backend, const AssignmentProblem& p,
+                     const ParamSet& params = {}) {
   return assigner_registry().create(backend, params)->assign(p);
 }
 
@@ -50,7 +51,8 @@ TEST(LloydBehaviour, RefinementLeavesStraysOutAndKeepsClustersCompact) {
     EXPECT_EQ(set.size(), 4u) << "robot " << robot << " takes one group";
     ASSERT_TRUE(r.objective.centroids[robot].has_value());
     for (int t : set) {
-      EXPECT_LE(geo.task_to_cell(static_cast<std::size_t>(t), *r.objective.centroids[robot]), 1.0 + 1e-9);
+      EXPECT_LE(geo.task_to_cell(static_cast<std::size_t>(t), *r.objective.centroids[robot]),
+                1.0 + 1e-9);
     }
   }
   // NoRefine puts the strays into robot clusters: less compact.
@@ -72,7 +74,8 @@ TEST(LloydBehaviour, EveryRobotClusterWithinDeltaOfItsCentre) {
       for (std::size_t robot = 0; robot < 4; ++robot) {
         for (int t : r.assignment.tasks_of_robot[robot]) {
           ++assigned;
-          EXPECT_LE(geo.task_to_cell(static_cast<std::size_t>(t), *r.objective.centroids[robot]), delta + 1e-9)
+          EXPECT_LE(geo.task_to_cell(static_cast<std::size_t>(t), *r.objective.centroids[robot]),
+                    delta + 1e-9)
               << "seed " << seed << " delta " << delta;
         }
       }
@@ -91,7 +94,8 @@ TEST(LloydBehaviour, ReportsIterationsAndObjectivePerIteration) {
   // The robot matching only ever lowers approach + balance of the last iterate.
   EXPECT_LE(r.objective.total(), r.objective_history.back() + 1e-9);
   // A cap of one iteration is reported as such.
-  const AssignmentResult capped = run("lloyd_capacity", s.problem, {{"max_iterations", std::int64_t{1}}});
+  const AssignmentResult capped =
+      run("lloyd_capacity", s.problem, {{"max_iterations", std::int64_t{1}}});
   EXPECT_EQ(capped.summary.status, SolveStatus::kApproximate);
   EXPECT_EQ(capped.summary.iterations, 1);
   test::ExpectValidPartition(s.problem, capped);
@@ -101,7 +105,8 @@ TEST(AssignmentBehaviour, EqualSpeedsBalanceCounts) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     Scene s = test::random_room(seed, 4, 24);  // C_r = 6
     const std::vector<std::size_t> six(4, 6);
-    EXPECT_EQ(counts(run("lloyd_capacity", s.problem, {{"refine", false}})), six) << "seed " << seed;
+    EXPECT_EQ(counts(run("lloyd_capacity", s.problem, {{"refine", false}})), six)
+        << "seed " << seed;
     EXPECT_EQ(counts(run("lloyd_capacity", s.problem, {{"delta", 100.0}})), six) << "seed " << seed;
     EXPECT_EQ(counts(run("lloyd_capacity", s.problem, {{"strategy", std::string("time")}})), six);
     EXPECT_EQ(counts(run("min_cost_flow", s.problem)), six);
@@ -136,7 +141,8 @@ TEST(LloydBehaviour, TimeStrategyGivesEveryRobotWork) {
   int energy_left_out = 0;
   for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
     Scene s = test::random_room(seed, 5, 20);
-    const AssignmentResult time = run("lloyd_capacity", s.problem, {{"strategy", std::string("time")}});
+    const AssignmentResult time =
+        run("lloyd_capacity", s.problem, {{"strategy", std::string("time")}});
     test::ExpectValidAssignment(s.problem, time);
     EXPECT_TRUE(time.assignment.unassigned.empty()) << "time assigns every reachable task";
     for (std::size_t n : counts(time)) EXPECT_GE(n, 1u) << "seed " << seed;
@@ -154,15 +160,18 @@ TEST(PowerDiagramBehaviour, ExactWeightsMakeCellsHoldTheirQuotas) {
     test::ExpectValidAssignment(s.problem, r);
     EXPECT_EQ(r.summary.status, SolveStatus::kSuccess) << r.summary.brief();
     EXPECT_EQ(counts(r), (std::vector<std::size_t>{12, 6, 6, 6}));
-    EXPECT_NE(r.summary.message.find(", 0 needed the auction polish"), std::string::npos) << r.summary.message;
-    EXPECT_FALSE(r.respects_capacities) << "quotas 12 > ceil(C_0) = 8 are not within the capacities";
+    EXPECT_NE(r.summary.message.find(", 0 needed the auction polish"), std::string::npos)
+        << r.summary.message;
+    EXPECT_FALSE(r.respects_capacities)
+        << "quotas 12 > ceil(C_0) = 8 are not within the capacities";
   }
 }
 
 TEST(MinCostFlowBehaviour, CentroidIterationsNeverWorsenTheRobotCostSolution) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     Scene s = test::random_room(seed, 3, 18);
-    const AssignmentResult robot = run("min_cost_flow", s.problem, {{"cost", std::string("robot")}});
+    const AssignmentResult robot =
+        run("min_cost_flow", s.problem, {{"cost", std::string("robot")}});
     const AssignmentResult centroid = run("min_cost_flow", s.problem);
     EXPECT_LE(centroid.objective.total(), robot.objective.total() + 1e-9);
     EXPECT_EQ(centroid.objective_history.front(), robot.objective.total());
@@ -192,8 +201,10 @@ TEST(VoronoiSegmentsBehaviour, EachTaskGoesToItsGeodesicallyNearestRobot) {
     for (std::size_t t = 0; t < labels.size(); ++t) {
       ASSERT_GE(labels[t], 0);
       const Point2 p = s.problem.tasks[t].view.position();
-      const double mine = s.oracle->distance(s.problem.robots[static_cast<std::size_t>(labels[t])].pose.position(), p);
-      for (const auto& robot : s.problem.robots) EXPECT_LE(mine, s.oracle->distance(robot.pose.position(), p) + 1e-9);
+      const double mine = s.oracle->distance(
+          s.problem.robots[static_cast<std::size_t>(labels[t])].pose.position(), p);
+      for (const auto& robot : s.problem.robots)
+        EXPECT_LE(mine, s.oracle->distance(robot.pose.position(), p) + 1e-9);
     }
   }
 }
@@ -218,7 +229,8 @@ TEST(Hungarian, MatchesBruteForcePermutations) {
     double best = INFINITY;
     do {
       double sum = 0.0;
-      for (int r = 0; r < rows; ++r) sum += cost[static_cast<std::size_t>(r * cols + perm[static_cast<std::size_t>(r)])];
+      for (int r = 0; r < rows; ++r)
+        sum += cost[static_cast<std::size_t>(r * cols + perm[static_cast<std::size_t>(r)])];
       best = std::min(best, sum);
     } while (std::next_permutation(perm.begin(), perm.end()));
     EXPECT_DOUBLE_EQ(got_sum, best) << "case " << k;
@@ -245,7 +257,8 @@ TEST(ProportionalQuotas, SumAndProportion) {
       if (total >= static_cast<int>(w.size())) {
         EXPECT_GE(q[i], 1);
       }
-      EXPECT_LE(std::abs(q[i] - total * w[i] / sum), static_cast<double>(w.size())) << "far from its share";
+      EXPECT_LE(std::abs(q[i] - total * w[i] / sum), static_cast<double>(w.size()))
+          << "far from its share";
     }
   }
 }

@@ -56,7 +56,8 @@ Optimum brute_force(const AssignmentGeodesics& geo, bool allow_unassigned) {
       for (int t = 0; t < K; ++t)
         if (m >> t & 1) labels[static_cast<std::size_t>(t)] = r;
       cost[static_cast<std::size_t>(r) * subsets + m] =
-          evaluate_objective(geo, Assignment::from_labels(labels, geo.robots())).per_robot[static_cast<std::size_t>(r)];
+          evaluate_objective(geo, Assignment::from_labels(labels, geo.robots()))
+              .per_robot[static_cast<std::size_t>(r)];
     }
   }
   const int base = allow_unassigned ? R + 1 : R;
@@ -69,7 +70,8 @@ Optimum brute_force(const AssignmentGeodesics& geo, bool allow_unassigned) {
       if (d < R) mask[static_cast<std::size_t>(d)] |= std::size_t{1} << t;
     }
     double v = 0.0;
-    for (int r = 0; r < R; ++r) v += cost[static_cast<std::size_t>(r) * subsets + mask[static_cast<std::size_t>(r)]];
+    for (int r = 0; r < R; ++r)
+      v += cost[static_cast<std::size_t>(r) * subsets + mask[static_cast<std::size_t>(r)]];
     if (v < best.value) {
       best.value = v;
       best.labels.assign(digit.begin(), digit.end());
@@ -77,7 +79,8 @@ Optimum brute_force(const AssignmentGeodesics& geo, bool allow_unassigned) {
         if (l == R) l = -1;
     }
     int t = 0;
-    while (t < K && ++digit[static_cast<std::size_t>(t)] == base) digit[static_cast<std::size_t>(t++)] = 0;
+    while (t < K && ++digit[static_cast<std::size_t>(t)] == base)
+      digit[static_cast<std::size_t>(t++)] = 0;
     if (t == K) break;
   }
   return best;
@@ -112,8 +115,9 @@ TEST(Exactness, HeuristicsAgainstBruteForceOptimum) {
     ASSERT_TRUE(std::isfinite(partition.value));
     ASSERT_LE(any.value, partition.value + 1e-12);
     // The separable sum the brute force uses is the evaluator's total.
-    ASSERT_NEAR(evaluate_objective(geo, Assignment::from_labels(partition.labels, geo.robots())).total(),
-                partition.value, 1e-9);
+    ASSERT_NEAR(
+        evaluate_objective(geo, Assignment::from_labels(partition.labels, geo.robots())).total(),
+        partition.value, 1e-9);
     ++instances;
     for (const Variant& v : variants) {
       const AssignmentResult r = assigner_registry().create(v.backend, v.params)->assign(s.problem);
@@ -132,11 +136,13 @@ TEST(Exactness, HeuristicsAgainstBruteForceOptimum) {
       m.max_gap = std::max(m.max_gap, gap);
     }
   }
-  std::printf("\n  OMT objective vs brute force over %d instances (<= 8 tasks, <= 3 robots; 1 in 4 with\n"
-              "  speeds 0.6/0.3). A result that assigns every task is compared with the best partition;\n"
-              "  one that leaves tasks out with the best assignment that may leave any task out.\n",
-              instances);
-  std::printf("  %-26s %8s %10s %10s %14s\n", "back-end", "optimal", "mean gap", "max gap", "left tasks out");
+  std::printf(
+      "\n  OMT objective vs brute force over %d instances (<= 8 tasks, <= 3 robots; 1 in 4 with\n"
+      "  speeds 0.6/0.3). A result that assigns every task is compared with the best partition;\n"
+      "  one that leaves tasks out with the best assignment that may leave any task out.\n",
+      instances);
+  std::printf("  %-26s %8s %10s %10s %14s\n", "back-end", "optimal", "mean gap", "max gap",
+              "left tasks out");
   for (const auto& [label, m] : miss) {
     std::printf("  %-26s %3d/%-4d %9.1f%% %9.1f%% %8d/%d\n", label.c_str(), m.optimal, m.instances,
                 100.0 * m.sum_gap / m.instances, 100.0 * m.max_gap, m.partial, m.instances);
@@ -155,7 +161,8 @@ double brute_force_transport(const TransportProblem& p) {
   while (true) {
     best = std::min(best, transport_cost(p, digit));
     int t = 0;
-    while (t < p.tasks && ++digit[static_cast<std::size_t>(t)] == p.robots) digit[static_cast<std::size_t>(t++)] = -1;
+    while (t < p.tasks && ++digit[static_cast<std::size_t>(t)] == p.robots)
+      digit[static_cast<std::size_t>(t++)] = -1;
     if (t == p.tasks) break;
   }
   return best;
@@ -172,8 +179,9 @@ TEST(Exactness, MinCostFlowEqualsBruteForceOnItsLinearProblem) {
     const TransportSolution sol = solve_transport(tp);
     ASSERT_TRUE(sol.optimal);
     EXPECT_NEAR(sol.cost, want, 1e-5 * tasks) << "seed " << seed;
-    const AssignmentResult r =
-        assigner_registry().create("min_cost_flow", {{"cost", std::string("robot")}})->assign(s.problem);
+    const AssignmentResult r = assigner_registry()
+                                   .create("min_cost_flow", {{"cost", std::string("robot")}})
+                                   ->assign(s.problem);
     ASSERT_TRUE(r.linear_optimum.has_value());
     EXPECT_NEAR(*r.linear_optimum, want, 1e-5 * tasks) << "seed " << seed;
     EXPECT_EQ(r.assignment.labels(geo.tasks()), sol.robot_of_task);
@@ -187,7 +195,8 @@ TEST(Exactness, TransportEqualsBruteForceOnRandomMatrices) {
     TransportProblem p;
     p.robots = static_cast<int>(rng.integer(1, 3));
     p.tasks = static_cast<int>(rng.integer(0, 7));
-    for (int i = 0; i < p.robots * p.tasks; ++i) p.cost.push_back(rng.bernoulli(0.2) ? kUnreachable : rng.uniform(0.0, 10.0));
+    for (int i = 0; i < p.robots * p.tasks; ++i)
+      p.cost.push_back(rng.bernoulli(0.2) ? kUnreachable : rng.uniform(0.0, 10.0));
     for (int r = 0; r < p.robots; ++r) p.capacity.push_back(static_cast<int>(rng.integer(0, 4)));
     p.unassigned_cost = rng.bernoulli(0.5) ? -1.0 : rng.uniform(0.0, 8.0);
     const double want = brute_force_transport(p);

@@ -121,7 +121,8 @@ TEST(Objective, CentroidInAWallSnapsToTheRobotsSide) {
 }
 
 TEST(Objective, CentroidStaysInTheRobotsComponent) {
-  // A full wall: the robot's component is the left half; its (impossible) task set's mean lies right.
+  // A full wall: the robot's component is the left half; its (impossible) task set's mean lies
+  // right.
   TraversableGrid g(GridGeometry{{0, 0}, 1.0, 11, 5}, 1);
   for (int y = 0; y < 5; ++y) g[Cell{5, y}] = 0;
   Scene s(std::move(g));
@@ -161,7 +162,8 @@ TEST(NearestFiniteCell, MatchesABruteForceSearch) {
     }
     ASSERT_EQ(got, want) << p.x << ", " << p.y;
   }
-  EXPECT_FALSE(nearest_finite_cell(Grid2D<double>(GridGeometry{{0, 0}, 1.0, 3, 3}, kUnreachable), {1, 1}));
+  EXPECT_FALSE(
+      nearest_finite_cell(Grid2D<double>(GridGeometry{{0, 0}, 1.0, 3, 3}, kUnreachable), {1, 1}));
 }
 
 }  // namespace

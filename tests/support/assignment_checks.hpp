@@ -36,8 +36,8 @@ inline void ExpectWithinCapacities(const AssignmentProblem& p, const AssignmentR
 inline void ExpectOnlyReachable(const AssignmentProblem& p, const AssignmentResult& r) {
   for (std::size_t i = 0; i < r.assignment.tasks_of_robot.size(); ++i) {
     for (int t : r.assignment.tasks_of_robot[i]) {
-      EXPECT_TRUE(std::isfinite(p.geodesic->distance(p.robots[i].pose.position(),
-                                                     p.tasks[static_cast<std::size_t>(t)].view.position())))
+      EXPECT_TRUE(std::isfinite(p.geodesic->distance(
+          p.robots[i].pose.position(), p.tasks[static_cast<std::size_t>(t)].view.position())))
           << r.summary.brief() << ": robot " << i << " got unreachable task " << t;
     }
   }
