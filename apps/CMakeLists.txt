@@ -6,6 +6,7 @@ omtscan_executable(omtscan
     cmd_list.cpp
     cmd_scan.cpp
     cmd_scene.cpp
+    cmd_smooth_demo.cpp
     cmd_tsp.cpp
     main.cpp
   DEPS omtscan::experiments CLI11::CLI11)

@@ -15,6 +15,7 @@ void add_tsp_command(CLI::App& app);
 void add_scene_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
+void add_smooth_demo_command(CLI::App& app);
 
 /// Folders searched for `base:` presets: $OMTSCAN_CONFIG_DIR, the source tree's configs/, the
 /// installed share/omtscan/configs.
