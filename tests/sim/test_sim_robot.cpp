@@ -56,6 +56,19 @@ TEST(SimRobot, DrivingIntoTheCabinetIsReportedAndFramesAreCaptured) {
   }
 }
 
+TEST(SimRobot, DrivingIntoAWallIsReported) {
+  World w;
+  SimRobot robot(0, {5.0, 0.5, 0.0}, *w.camera, *w.collider, Rng(2));
+  robot.follow(line({5.0, 0.5}, {5.0, -1.0}, 0.3, -kPi / 2));  // through the wall y = 0
+  for (int i = 0; i < 200; ++i) {
+    robot.advance();
+    EXPECT_GE(robot.pose().y - 0.18, -1e-9);
+  }
+  ASSERT_EQ(robot.collisions().size(), 1u);
+  EXPECT_LT(robot.collisions()[0].attempted.y, 0.18);
+  EXPECT_TRUE(robot.blocked());
+}
+
 TEST(SimRobot, StepAllIsDeterministicAndMatchesOneByOne) {
   World w;
   auto make = [&](int i) {
