@@ -253,7 +253,7 @@ void RayCaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, RayQuery
     case RayQueryMode::kPacket4:
       for (std::size_t i = 0; i < n; i += 4) {
         RTCRayHit4 p;
-        std::array<int, 4> valid{};
+        alignas(16) std::array<int, 4> valid{};
         const std::size_t m = std::min<std::size_t>(4, n - i);
         fill_packet<4>(p, valid, rays.subspan(i, m));
         rtcIntersect4(valid.data(), impl_->scene, &ctx, &p);
