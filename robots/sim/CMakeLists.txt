@@ -4,7 +4,9 @@ omtscan_library(robots_sim
     depth_noise.cpp
     ground_truth.cpp
     mesh_builder.cpp
+    obj_reader.cpp
     path_follower.cpp
+    ply_reader.cpp
     ray_caster.cpp
     scene_builtin.cpp
     scene_mesh_loader.cpp

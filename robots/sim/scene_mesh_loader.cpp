@@ -10,11 +10,15 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <map>
 
 #include "core/error.hpp"
 #include "core/param.hpp"
 #include "robots/sim/mesh_builder.hpp"
+#include "robots/sim/obj_reader.hpp"
+#include "robots/sim/ply_reader.hpp"
 
 namespace omtscan {
 
@@ -95,9 +99,38 @@ struct Collector {
   }
 };
 
+// Up axis, scale and sanity checks, the same for every format.
+TriangleMesh finish(TriangleMesh mesh, std::string_view ext, const MeshImportOptions& o, const std::string& name) {
+  const bool y_up = o.up == UpAxis::kY || (o.up == UpAxis::kAuto && (ext == "gltf" || ext == "glb"));
+  Affine3 xf = Affine3::scale({o.scale, o.scale, o.scale});
+  if (y_up) {
+    Affine3 r;
+    r.linear = {1, 0, 0, 0, 0, -1, 0, 1, 0};  // (x, y, z) -> (x, -z, y)
+    xf = xf * r;
+  }
+  transform_mesh(mesh, xf);
+  mesh.labels.resize(mesh.triangles.size(), SurfaceLabel::kUnknown);
+  // Non-finite corners are an error: they would poison every later stage.
+  std::size_t bad = 0;
+  for (const auto& t : mesh.triangles)
+    for (std::uint32_t i : t) {
+      const Vec3& p = mesh.vertices[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        ++bad;
+        break;
+      }
+    }
+  if (bad > 0) throw InputError({name}, fmt::format("{} triangles have non-finite coordinates", bad));
+  if (mesh.triangles.empty()) throw InputError({name}, "mesh has no triangles");
+  return mesh;
+}
+
+void check_scale(const MeshImportOptions& o) {
+  if (!(o.scale > 0) || !std::isfinite(o.scale)) throw InvalidArgument("mesh import: scale must be positive");
+}
+
 TriangleMesh convert(const aiScene* scene, std::string_view ext, const MeshImportOptions& o,
                      const std::string& name) {
-  if (!(o.scale > 0) || !std::isfinite(o.scale)) throw InvalidArgument("mesh import: scale must be positive");
   Collector c{scene, o.submesh, {}, false};
   if (scene->mRootNode) c.node(scene->mRootNode, Affine3::identity(), 0, false);
   if (!o.submesh.empty() && !c.matched_any) {
@@ -108,31 +141,28 @@ TriangleMesh convert(const aiScene* scene, std::string_view ext, const MeshImpor
     const Bounds3 b = mesh_bounds(mesh);
     transform_mesh(mesh, Affine3::translate((b.lo + b.hi) * -0.5));
   }
-  const bool y_up = o.up == UpAxis::kY || (o.up == UpAxis::kAuto && (ext == "gltf" || ext == "glb"));
-  Affine3 xf = Affine3::scale({o.scale, o.scale, o.scale});
-  if (y_up) {
-    Affine3 r;
-    r.linear = {1, 0, 0, 0, 0, -1, 0, 1, 0};  // (x, y, z) -> (x, -z, y)
-    xf = xf * r;
-  }
-  transform_mesh(mesh, xf);
   mesh.labels.assign(mesh.triangles.size(), SurfaceLabel::kUnknown);
-  // Non-finite corners are an error: they would poison every later stage.
-  std::size_t keep = 0;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    bool finite = true;
-    for (std::uint32_t i : mesh.triangles[t]) {
-      const Vec3& p = mesh.vertices[i];
-      finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  return finish(std::move(mesh), ext, o, name);
+}
+
+// PLY and OBJ go through omtscan's own strict readers (assimp 5.2 hangs or crashes on some
+// malformed files of both); the rest through assimp.
+bool own_reader(std::string_view ext) { return ext == "ply" || ext == "obj"; }
+
+TriangleMesh read_own(std::span<const std::uint8_t> data, std::string_view ext, const MeshImportOptions& o,
+                      const std::string& name) {
+  TriangleMesh mesh;
+  if (ext == "ply") {
+    if (!o.submesh.empty()) throw InputError({name}, "PLY files have no submeshes ('" + o.submesh + "' asked for)");
+    mesh = read_ply(data, name);
+  } else {
+    mesh = read_obj(data, name, o.submesh);
+    if (!o.submesh.empty() && o.center_submesh && !mesh.empty()) {
+      const Bounds3 b = mesh_bounds(mesh);
+      transform_mesh(mesh, Affine3::translate((b.lo + b.hi) * -0.5));
     }
-    if (finite) mesh.triangles[keep++] = mesh.triangles[t];
   }
-  if (keep != mesh.triangles.size()) {
-    throw InputError({name}, fmt::format("{} triangles have non-finite coordinates", mesh.triangles.size() - keep));
-  }
-  mesh.labels.resize(keep);
-  if (mesh.triangles.empty()) throw InputError({name}, "mesh has no triangles");
-  return mesh;
+  return finish(std::move(mesh), ext, o, name);
 }
 
 void check_extension(const std::string& ext, const std::string& name) {
@@ -168,6 +198,13 @@ TriangleMesh import_mesh_file(const std::filesystem::path& path, const MeshImpor
   check_extension(ext, name);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError({name}, "mesh file not found");
+  check_scale(options);
+  if (own_reader(ext)) {
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw InputError({name}, "cannot read mesh file");
+    return read_own(bytes, ext, options, name);
+  }
   Assimp::Importer imp;
   configure(imp);
   const aiScene* scene = imp.ReadFile(name, import_flags());
@@ -180,6 +217,8 @@ TriangleMesh import_mesh_memory(std::span<const std::uint8_t> data, std::string_
   const std::string ext = lower(extension);
   check_extension(ext, std::string(name));
   if (data.empty()) throw InputError({std::string(name)}, "mesh data is empty");
+  check_scale(options);
+  if (own_reader(ext)) return read_own(data, ext, options, std::string(name));
   Assimp::Importer imp;
   configure(imp);
   const aiScene* scene = imp.ReadFileFromMemory(data.data(), data.size(), import_flags(), ext.c_str());

@@ -1,7 +1,8 @@
-// Mesh files through assimp: OBJ, PLY, DAE (any case, e.g. ".DAE"), GLB/GLTF, STL. Node
-// transforms are applied, units are the file's (COLLADA <unit> is honoured), and the up axis is
-// chosen by the caller: COLLADA's declared up_axis is ignored, as Gazebo does, because real files
-// (the Turtlebot3 arena) declare Y_UP while their nodes already place them z-up.
+// Mesh files: OBJ and PLY (omtscan's own readers) and, through assimp, DAE (any case, e.g.
+// ".DAE"), GLB/GLTF and STL. Node transforms are applied, units are the file's (COLLADA <unit> is
+// honoured), and the up axis is chosen by the caller: COLLADA's declared up_axis is ignored, as
+// Gazebo does, because real files (the Turtlebot3 arena) declare Y_UP while their nodes already
+// place them z-up.
 #pragma once
 
 #include <cstdint>
@@ -32,8 +33,11 @@ struct MeshImportOptions {
 const std::vector<std::string>& mesh_file_extensions();
 bool is_mesh_file(const std::filesystem::path& path);
 
-/// The triangles of a mesh file (labels kUnknown). Throws InputError naming the file when it is
-/// missing, unreadable, of an unsupported type, or has no triangles.
+/// The triangles of a mesh file: labels kUnknown, except where the file carries omtscan's labels
+/// (a PLY "label" face property, OBJ groups named after labels, as mesh_file_bytes writes them).
+/// PLY and OBJ go through omtscan's own strict readers (ply_reader.hpp, obj_reader.hpp), the rest
+/// through assimp. Throws InputError naming the file when it is missing, unreadable, of an
+/// unsupported type, or has no triangles.
 TriangleMesh import_mesh_file(const std::filesystem::path& path, const MeshImportOptions& options = {});
 
 /// The same from bytes in memory; `extension` (e.g. "ply", "obj") picks the format and `name`

@@ -16,7 +16,7 @@ namespace omtscan {
 namespace {
 
 constexpr double kFloorTolerance = 0.05;        // metres: floor triangles within this of floor_z
-constexpr double kMaxPlanCells = 40e6;          // 630 m x 630 m at 0.1 m
+constexpr double kMaxPlanCells = 10e6;          // 316 m x 316 m at 0.1 m
 constexpr double kMinFloorCoverage = 0.3;       // floor geometry under less of the inside: infer
 constexpr double kGapClose = 0.75;              // metres: wall gaps up to 1.5 m are closed
 

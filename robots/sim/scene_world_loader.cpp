@@ -275,7 +275,9 @@ class WorldReader {
         case sdf::GeometryType::BOX: {
           const auto s = g->BoxShape()->Size();
           const Vec3 h{s.X() / 2, s.Y() / 2, s.Z() / 2};
-          if (!(h.x > 0 && h.y > 0 && h.z > 0)) throw InvalidArgument("box size must be positive");
+          if (!(h.x > 0 && h.y > 0 && h.z > 0) || !std::isfinite(h.x + h.y + h.z)) {
+            throw InvalidArgument("box size must be positive and finite");
+          }
           append_box(out.mesh, h * -1.0, h, SurfaceLabel::kUnknown, xf);
           return;
         }
@@ -294,14 +296,18 @@ class WorldReader {
         }
         case sdf::GeometryType::ELLIPSOID: {
           const auto r = g->EllipsoidShape()->Radii();
-          if (!(r.X() > 0 && r.Y() > 0 && r.Z() > 0)) throw InvalidArgument("ellipsoid radii must be positive");
+          if (!(r.X() > 0 && r.Y() > 0 && r.Z() > 0) || !std::isfinite(r.X() + r.Y() + r.Z())) {
+            throw InvalidArgument("ellipsoid radii must be positive and finite");
+          }
           append_sphere(out.mesh, 1.0, SurfaceLabel::kUnknown, xf * Affine3::scale({r.X(), r.Y(), r.Z()}));
           return;
         }
         case sdf::GeometryType::PLANE: {
           const auto n = g->PlaneShape()->Normal();
           const auto s = g->PlaneShape()->Size();
-          if (!(s.X() > 0 && s.Y() > 0)) throw InvalidArgument("plane size must be positive");
+          if (!(s.X() > 0 && s.Y() > 0) || !std::isfinite(s.X() + s.Y())) {
+            throw InvalidArgument("plane size must be positive and finite");
+          }
           out.planes.push_back({xf, {n.X(), n.Y(), n.Z()}, s.X(), s.Y()});
           return;
         }
@@ -469,7 +475,11 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
     sdf::Console::Instance()->SetQuiet(true);
     sdf::ParserConfig config;
     config.SetFindCallback([&](const std::string& uri) { return reader.find_include(uri); });
-    errors = load(root, config);
+    try {
+      errors = load(root, config);
+    } catch (const std::exception& e) {  // libsdformat's own assertions and parse exceptions
+      throw InputError({name}, std::string("cannot read SDF: ") + e.what());
+    }
   }
   const sdf::World* world = root.WorldCount() > 0 ? root.WorldByIndex(0) : nullptr;
   const sdf::Model* top_model = root.Model();
@@ -507,7 +517,15 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
     ModelGeometry g;
     g.name = m.Name();
     reader.walk_model(m, Affine3::identity(), g, 0);
-    if (!g.empty()) items.push_back(std::move(g));
+    if (g.empty()) return;
+    bool finite = true;
+    for (const Vec3& p : g.mesh.vertices) finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    for (const PlaneItem& p : g.planes) finite = finite && std::isfinite(p.xf.apply({0, 0, 0}).norm()) && std::isfinite(p.normal.norm());
+    if (!finite) {
+      warn.add(fmt::format("model '{}' has non-finite poses or sizes: skipped", g.name));
+      return;
+    }
+    items.push_back(std::move(g));
   };
   if (world) {
     if (root.WorldCount() > 1) warn.add(fmt::format("{} worlds in the file; only the first is used", root.WorldCount()));
@@ -528,7 +546,11 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
     throw InputError({name}, fmt::format("no geometry to load ({} warnings{})", report.warnings.size(),
                                          report.warnings.empty() ? "" : ", first: " + report.warnings.front()));
   }
-  validate_mesh(scene.mesh);
+  try {
+    validate_mesh(scene.mesh);
+  } catch (const InvalidArgument& e) {
+    throw InputError({name}, e.what());
+  }
   if (options.floor_z) {
     scene.floor_z = *options.floor_z;
   } else {

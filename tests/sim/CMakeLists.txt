@@ -10,6 +10,8 @@ omtscan_test(test_sensing
 omtscan_test(test_scenes
   SOURCES
     test_mesh_builder.cpp
+    test_obj_reader.cpp
+    test_ply_reader.cpp
     test_scene_builtin.cpp
     test_scene_mesh_loader.cpp
     test_scene_plan.cpp
