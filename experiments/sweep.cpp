@@ -3,8 +3,12 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "core/param.hpp"
@@ -60,12 +64,71 @@ void for_each_key(const YAML::Node& map, const std::string& file, const std::str
   throw ConfigError(where(file, key), k, "unknown key; valid: " + join_names(valid));
 }
 
-SweepProfile parse_profile(const YAML::Node& node, const std::string& file, const std::string& pname) {
+std::string read_text(const fs::path& file, const char* what) {
+  std::ifstream in(file);
+  if (!in) throw InputError({file.string()}, std::string("cannot open ") + what);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+  }
+}
+
+// What the scene specs of one sweep file are resolved against.
+struct SceneContext {
+  fs::path shared_data;
+  std::vector<fs::path> benchmark_dirs;
+  fs::path base;  // folder of the sweep file (benchmark:FILE.yaml is relative to it)
+};
+
+SceneContext scene_context(const SweepLoadOptions& o, const std::string& file) {
+  SceneContext c;
+  c.shared_data = o.shared_data.empty() ? default_shared_data() : o.shared_data;
+  c.benchmark_dirs = o.benchmark_dirs.empty() ? default_benchmark_dirs(file) : o.benchmark_dirs;
+  c.base = fs::path(file).parent_path();
+  return c;
+}
+
+constexpr std::string_view kBenchmarkPrefix = "benchmark:";
+
+// The scenes of a profile: benchmark:NAME expanded, shared data resolved, duplicates dropped.
+std::vector<std::string> expand_scenes(const YAML::Node& v, const std::string& file,
+                                       const std::string& key, const SceneContext& ctx) {
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  auto add = [&](std::string s) {
+    if (seen.insert(s).second) out.push_back(std::move(s));
+  };
+  for (const auto& spec : scalars(v, file, key)) {
+    if (!spec.starts_with(kBenchmarkPrefix)) {
+      add(resolve_scene_spec(spec, ctx.shared_data));
+      continue;
+    }
+    const std::string name = spec.substr(kBenchmarkPrefix.size());
+    fs::path bfile;
+    try {
+      bfile = find_benchmark(name, ctx.benchmark_dirs, ctx.base);
+    } catch (const UnknownNameError& e) {
+      throw ConfigError(where(file, v), key, e.what());
+    }
+    for (auto& s : load_benchmark(bfile, ctx.shared_data).scenes) add(std::move(s));
+  }
+  return out;
+}
+
+SweepProfile parse_profile(const YAML::Node& node, const std::string& file,
+                           const std::string& pname, const SceneContext& ctx) {
   SweepProfile p;
   for_each_key(node, file, pname, [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
     const std::string full = pname + "." + k;
     if (k == "methods") p.methods = scalars(v, file, full);
-    else if (k == "scenes") p.scenes = scalars(v, file, full);
+    else if (k == "scenes") p.scenes = expand_scenes(v, file, full, ctx);
     else if (k == "robots") {
       for (const auto& s : scalars(v, file, full)) {
         const int r = std::atoi(s.c_str());
@@ -108,7 +171,7 @@ SweepProfile parse_profile(const YAML::Node& node, const std::string& file, cons
   return p;
 }
 
-SweepConfig parse(const YAML::Node& root, const std::string& file) {
+SweepConfig parse(const YAML::Node& root, const std::string& file, const SceneContext& ctx) {
   SweepConfig s;
   if (!root.IsMap()) throw ConfigError(where(file, root), "", "a sweep must be a mapping");
   for_each_key(root, file, "", [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
@@ -117,7 +180,7 @@ SweepConfig parse(const YAML::Node& root, const std::string& file) {
     else if (k == "keep_paths") s.keep_paths = v.as<bool>(true);
     else if (k == "profiles") {
       for_each_key(v, file, k, [&](const std::string& pk, const YAML::Node&, const YAML::Node& pv) {
-        s.profiles[pk] = parse_profile(pv, file, pk);
+        s.profiles[pk] = parse_profile(pv, file, pk, ctx);
       });
     } else if (k == "slurm") {
       for_each_key(v, file, k, [&](const std::string& sk, const YAML::Node& skey, const YAML::Node& sv) {
@@ -141,26 +204,115 @@ SweepConfig parse(const YAML::Node& root, const std::string& file) {
 
 }  // namespace
 
-SweepConfig load_sweep_text(const std::string& text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+fs::path default_shared_data() {
+  if (const char* env = std::getenv("OMTSCAN_SHARED_DATA"); env && *env) return env;
+  return OMTSCAN_SHARED_DATA_DEFAULT;
+}
+
+std::vector<fs::path> default_benchmark_dirs(const fs::path& sweep_file) {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("OMTSCAN_BENCHMARK_DIR"); env && *env) dirs.emplace_back(env);
+  const fs::path base = sweep_file.parent_path();
+  dirs.push_back(base.empty() ? fs::path("../benchmarks") : base / ".." / "benchmarks");
+  dirs.push_back(base / "benchmarks");
+  dirs.emplace_back(OMTSCAN_SOURCE_BENCHMARK_DIR);
+  dirs.emplace_back(OMTSCAN_INSTALL_BENCHMARK_DIR);
+  return dirs;
+}
+
+std::string resolve_scene_spec(const std::string& spec, const fs::path& shared_data) {
+  static constexpr std::string_view kShared = "shared:";
+  static constexpr std::string_view kVar = "${OMTSCAN_SHARED_DATA}";
+  const std::string root = fs::absolute(shared_data).lexically_normal().string();
+  std::string s = spec;
+  if (s.starts_with(kShared)) {
+    std::string rel = s.substr(kShared.size());
+    while (rel.starts_with('/')) rel.erase(0, 1);
+    return (fs::path(root) / rel).lexically_normal().string();
   }
+  if (s.find(kVar) == std::string::npos) return s;
+  for (std::size_t at; (at = s.find(kVar)) != std::string::npos;) s.replace(at, kVar.size(), root);
+  return fs::path(s).lexically_normal().string();
+}
+
+Benchmark load_benchmark(const fs::path& file, const fs::path& shared_data) {
+  const std::string name = file.string();
+  const YAML::Node root = load_yaml(read_text(file, "benchmark file"), name);
+  const fs::path data = shared_data.empty() ? default_shared_data() : shared_data;
+  Benchmark b;
   try {
-    return parse(root, name);
+    for_each_key(root, name, "",
+                 [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
+                   if (k == "name")
+                     b.name = scalar(v, name, k);
+                   else if (k == "description")
+                     b.description = scalar(v, name, k);
+                   else if (k == "scenes") {
+                     for (const auto& spec : scalars(v, name, k)) {
+                       if (spec.starts_with(kBenchmarkPrefix)) {
+                         throw ConfigError(
+                             where(name, v), k,
+                             "a benchmark lists scenes, not other benchmarks ('" + spec + "')");
+                       }
+                       b.scenes.push_back(resolve_scene_spec(spec, data));
+                     }
+                   } else {
+                     unknown_key(name, key, k, {"name", "description", "scenes"});
+                   }
+                 });
+  } catch (const YAML::Exception& e) {
+    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (b.scenes.empty())
+    throw ConfigError(where(name, root), "scenes", "a benchmark needs at least one scene");
+  if (b.name.empty()) b.name = file.stem().string();
+  return b;
+}
+
+fs::path find_benchmark(const std::string& name, const std::vector<fs::path>& dirs,
+                        const fs::path& base) {
+  if (name.ends_with(".yaml") || name.ends_with(".yml")) {
+    const fs::path p = fs::path(name).is_absolute() || base.empty() ? fs::path(name) : base / name;
+    if (fs::is_regular_file(p)) return p;
+    throw UnknownNameError("benchmark file not found: " + p.string());
+  }
+  if (!name.empty() && name.find('/') == std::string::npos) {
+    for (const auto& dir : dirs) {
+      for (const std::string& f : {name + ".yaml", "benchmark-" + name + ".yaml"}) {
+        if (fs::is_regular_file(dir / f)) return dir / f;
+      }
+    }
+  }
+  throw UnknownNameError(
+      fmt::format("unknown benchmark '{}'; valid: {}", name, join_names(benchmark_names(dirs))));
+}
+
+std::vector<std::string> benchmark_names(const std::vector<fs::path>& dirs) {
+  std::set<std::string> names;
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      if (e.path().extension() != ".yaml") continue;
+      std::string stem = e.path().stem().string();
+      if (stem.starts_with("benchmark-")) stem.erase(0, std::string_view("benchmark-").size());
+      names.insert(stem);
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
+SweepConfig load_sweep_text(const std::string& text, const std::string& name,
+                            const SweepLoadOptions& options) {
+  const YAML::Node root = load_yaml(text, name);
+  try {
+    return parse(root, name, scene_context(options, name));
   } catch (const YAML::Exception& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, e.msg);
   }
 }
 
-SweepConfig load_sweep(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, "cannot open sweep file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return load_sweep_text(buf.str(), file.string());
+SweepConfig load_sweep(const fs::path& file, const SweepLoadOptions& options) {
+  return load_sweep_text(read_text(file, "sweep file"), file.string(), options);
 }
 
 std::vector<RunSpec> expand_sweep(const SweepConfig& sweep, const std::string& profile) {

@@ -41,9 +41,50 @@ struct SweepConfig {
   bool keep_paths = true;      // keep paths.csv / paths.png of each run
 };
 
+/// How the scene specs of a sweep file are resolved. Besides plain specs (builtin:NAME,
+/// apartment:SEED:AREA, a mesh or world path), a sweep may list
+///   shared:REL                     -> <shared data>/REL (the Gazebo worlds, ...)
+///   ${OMTSCAN_SHARED_DATA}/REL     -> the same, anywhere in a spec
+///   benchmark:NAME                 -> every scene of the benchmark set NAME
+///   (experiments/benchmarks)
+struct SweepLoadOptions {
+  std::filesystem::path shared_data;                  // empty: default_shared_data()
+  std::vector<std::filesystem::path> benchmark_dirs;  // empty: default_benchmark_dirs(sweep file)
+};
+
+/// $OMTSCAN_SHARED_DATA, else the build's OMTSCAN_SHARED_DATA (../shared/data from the project
+/// root).
+std::filesystem::path default_shared_data();
+/// Where benchmark:NAME is looked up: $OMTSCAN_BENCHMARK_DIR, <sweep dir>/../benchmarks,
+/// <sweep dir>/benchmarks, the source tree's and the installed experiments/benchmarks.
+std::vector<std::filesystem::path> default_benchmark_dirs(const std::filesystem::path& sweep_file);
+
+/// A scene spec with `shared:` and `${OMTSCAN_SHARED_DATA}` expanded to `shared_data` (made
+/// absolute and normal); any other spec is returned unchanged.
+std::string resolve_scene_spec(const std::string& spec, const std::filesystem::path& shared_data);
+
+/// A named list of scenes (experiments/benchmarks/*.yaml: name, description, scenes).
+struct Benchmark {
+  std::string name;
+  std::string description;
+  std::vector<std::string> scenes;  // resolved (shared: expanded)
+};
+/// Reads a benchmark file. Throws InputError / ConfigError naming the file, line and key.
+Benchmark load_benchmark(const std::filesystem::path& file,
+                         const std::filesystem::path& shared_data = {});
+/// The file of benchmark:NAME: NAME.yaml or benchmark-NAME.yaml in the first folder that has it;
+/// NAME itself when it ends in .yaml (relative to `base`). Throws UnknownNameError listing the
+/// sets.
+std::filesystem::path find_benchmark(const std::string& name,
+                                     const std::vector<std::filesystem::path>& dirs,
+                                     const std::filesystem::path& base = {});
+/// Names of the benchmark sets in the folders ("80", "quick" for benchmark-80.yaml, ...), sorted.
+std::vector<std::string> benchmark_names(const std::vector<std::filesystem::path>& dirs);
+
 /// Reads a sweep file. Throws InputError / ConfigError naming the file, line and key.
-SweepConfig load_sweep(const std::filesystem::path& file);
-SweepConfig load_sweep_text(const std::string& text, const std::string& name);
+SweepConfig load_sweep(const std::filesystem::path& file, const SweepLoadOptions& options = {});
+SweepConfig load_sweep_text(const std::string& text, const std::string& name,
+                            const SweepLoadOptions& options = {});
 
 /// Every run of a profile, in a fixed order (method, scene, robots, grid, seed). Throws
 /// UnknownNameError for a missing profile, listing the profiles.

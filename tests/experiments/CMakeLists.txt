@@ -12,3 +12,9 @@ target_compile_definitions(test_runner PRIVATE
   OMTSCAN_FAKE_SCAN="$<TARGET_FILE:fake_scan>"
   OMTSCAN_FAKE_SCAN_WRAPPER="${CMAKE_CURRENT_BINARY_DIR}/fake_scan_wrapper.sh"
   OMTSCAN_PROGRAM="$<TARGET_FILE:omtscan>")
+
+omtscan_test(test_sweep_scenes
+  SOURCES
+    test_sweep_scenes.cpp
+  DEPS omtscan::experiments)
+target_compile_definitions(test_sweep_scenes PRIVATE OMTSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
