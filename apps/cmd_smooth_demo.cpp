@@ -29,7 +29,8 @@ struct SmoothDemoOptions {
 
 void run_smooth_demo(const SmoothDemoOptions& o) {
   const auto smoother = smoother_registry().create(o.backend);  // unknown: lists the valid names
-  const std::vector<SmoothingScene> scenes{corridor_turn_scene({0.0, 0.0}), two_boxes_scene({7.5, 0.0})};
+  const std::vector<SmoothingScene> scenes{corridor_turn_scene({0.0, 0.0}),
+                                           two_boxes_scene({7.5, 0.0})};
   TopView view({-0.5, -1.4}, {14.6, 7.3}, 60.0, 0.2);
   view.fill_background({1, 1, 1});
   const Rgb raw_colour{0.85, 0.15, 0.1}, smooth_colour{0.1, 0.35, 0.95}, yaw_colour{0.1, 0.1, 0.1};
@@ -62,23 +63,28 @@ void run_smooth_demo(const SmoothDemoOptions& o) {
                    fmt::format("{} ({}): energy {:.3f} -> {:.3f}", scene.name, r.summary.backend,
                                r.energy_before, r.energy_after),
                    {0, 0, 0}, 14.0);
-    view.draw_text(lo + Point2{0.1, -0.7},
-                   fmt::format("max curvature {:.1f} -> {:.1f} 1/m, min clearance {:.2f} -> {:.2f} m", curv_raw,
-                               curv, clr_raw, r.min_clearance),
-                   {0, 0, 0}, 14.0);
-    fmt::print("{}: {} | samples {} | energy {:.4f} -> {:.4f} | max curvature {:.2f} -> {:.2f} 1/m | "
-               "min clearance {:.3f} -> {:.3f} m | repaired {} | trajectory {:.1f} s\n",
-               scene.name, r.summary.brief(), p.size(), r.energy_before, r.energy_after, curv_raw, curv,
-               clr_raw, r.min_clearance, r.repaired_samples, r.trajectory.duration());
+    view.draw_text(
+        lo + Point2{0.1, -0.7},
+        fmt::format("max curvature {:.1f} -> {:.1f} 1/m, min clearance {:.2f} -> {:.2f} m",
+                    curv_raw, curv, clr_raw, r.min_clearance),
+        {0, 0, 0}, 14.0);
+    fmt::print(
+        "{}: {} | samples {} | energy {:.4f} -> {:.4f} | max curvature {:.2f} -> {:.2f} 1/m | "
+        "min clearance {:.3f} -> {:.3f} m | repaired {} | trajectory {:.1f} s\n",
+        scene.name, r.summary.brief(), p.size(), r.energy_before, r.energy_after, curv_raw, curv,
+        clr_raw, r.min_clearance, r.repaired_samples, r.trajectory.duration());
   }
-  view.draw_text_px(12, 20,
-                    fmt::format("red: raw grid route   blue: {} smoothed path   black arrows: camera yaw every {:g} s",
-                                o.backend, o.yaw_every_s),
-                    {0, 0, 0}, 14.0);
-  view.draw_text_px(12, 40,
-                    "orange: task views   green circle: robot (radius)   background: eta, 0 (black) to 1 m "
-                    "(yellow); grey: closer than the robot radius",
-                    {0, 0, 0}, 14.0);
+  view.draw_text_px(
+      12, 20,
+      fmt::format(
+          "red: raw grid route   blue: {} smoothed path   black arrows: camera yaw every {:g} s",
+          o.backend, o.yaw_every_s),
+      {0, 0, 0}, 14.0);
+  view.draw_text_px(
+      12, 40,
+      "orange: task views   green circle: robot (radius)   background: eta, 0 (black) to 1 m "
+      "(yellow); grey: closer than the robot radius",
+      {0, 0, 0}, 14.0);
   view.write_png(o.png);
   fmt::print("wrote {}\n", o.png);
 }
@@ -87,7 +93,8 @@ void run_smooth_demo(const SmoothDemoOptions& o) {
 
 void add_smooth_demo_command(CLI::App& app) {
   auto opts = std::make_shared<SmoothDemoOptions>();
-  auto* cmd = app.add_subcommand("smooth-demo", "picture of raw vs smoothed paths on two small scenes");
+  auto* cmd =
+      app.add_subcommand("smooth-demo", "picture of raw vs smoothed paths on two small scenes");
   cmd->add_option("png", opts->png, "output PNG")->required();
   cmd->add_option("--backend", opts->backend, "smoother back-end (omtscan list shows them)");
   cmd->add_option("--yaw-every", opts->yaw_every_s, "draw the camera yaw every this many seconds")

@@ -45,13 +45,21 @@ void smooth_all(benchmark::State& state, const std::string& name, const omtscan:
   state.counters["fallbacks"] = fallbacks;
 }
 
-void BM_Smooth10Robots_ipopt(benchmark::State& s) { smooth_all(s, "ipopt", {}); }
+void BM_Smooth10Robots_ipopt(benchmark::State& s) {
+  smooth_all(s, "ipopt", {});
+}
 void BM_Smooth10Robots_ipopt_from_route(benchmark::State& s) {
   smooth_all(s, "ipopt", {{"warm_start", std::string("route")}});
 }
-void BM_Smooth10Robots_nlopt(benchmark::State& s) { smooth_all(s, "nlopt", {}); }
-void BM_Smooth10Robots_cholmod(benchmark::State& s) { smooth_all(s, "cholmod", {}); }
-void BM_Smooth10Robots_none(benchmark::State& s) { smooth_all(s, "none", {}); }
+void BM_Smooth10Robots_nlopt(benchmark::State& s) {
+  smooth_all(s, "nlopt", {});
+}
+void BM_Smooth10Robots_cholmod(benchmark::State& s) {
+  smooth_all(s, "cholmod", {});
+}
+void BM_Smooth10Robots_none(benchmark::State& s) {
+  smooth_all(s, "none", {});
+}
 
 BENCHMARK(BM_Smooth10Robots_ipopt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smooth10Robots_ipopt_from_route)->Unit(benchmark::kMillisecond)->Iterations(2);

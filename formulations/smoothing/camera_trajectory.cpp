@@ -19,8 +19,10 @@ const EnumNames<YawInterpolation>& yaw_interpolation_names() {
 
 TrajectoryPoint TimedTrajectory::at(double t) const {
   if (points.empty()) return {};
-  if (t <= points.front().t) return {points.front().t, points.front().x, points.front().y, points.front().yaw, -1};
-  if (t >= points.back().t) return {points.back().t, points.back().x, points.back().y, points.back().yaw, -1};
+  if (t <= points.front().t)
+    return {points.front().t, points.front().x, points.front().y, points.front().yaw, -1};
+  if (t >= points.back().t)
+    return {points.back().t, points.back().x, points.back().y, points.back().yaw, -1};
   const auto it = std::upper_bound(points.begin(), points.end(), t,
                                    [](double v, const TrajectoryPoint& p) { return v < p.t; });
   const TrajectoryPoint& b = *it;
@@ -82,23 +84,28 @@ struct Stretch {
   }
 };
 
-void check_options(std::span<const Point2> path, std::span<const SmoothingTask> tasks, double start_yaw,
-                   const CameraOptions& o) {
+void check_options(std::span<const Point2> path, std::span<const SmoothingTask> tasks,
+                   double start_yaw, const CameraOptions& o) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(o.speed)) throw InvalidArgument(fmt::format("CameraOptions.speed: must be > 0, got {}", o.speed));
+  if (!positive(o.speed))
+    throw InvalidArgument(fmt::format("CameraOptions.speed: must be > 0, got {}", o.speed));
   if (!positive(o.max_yaw_rate)) {
-    throw InvalidArgument(fmt::format("CameraOptions.max_yaw_rate: must be > 0, got {}", o.max_yaw_rate));
+    throw InvalidArgument(
+        fmt::format("CameraOptions.max_yaw_rate: must be > 0, got {}", o.max_yaw_rate));
   }
   if (!positive(o.max_time_step)) {
-    throw InvalidArgument(fmt::format("CameraOptions.max_time_step: must be > 0, got {}", o.max_time_step));
+    throw InvalidArgument(
+        fmt::format("CameraOptions.max_time_step: must be > 0, got {}", o.max_time_step));
   }
-  if (!std::isfinite(start_yaw)) throw InvalidArgument("plan_camera_trajectory: start_yaw is not finite");
+  if (!std::isfinite(start_yaw))
+    throw InvalidArgument("plan_camera_trajectory: start_yaw is not finite");
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     if (tasks[k].sample >= path.size() || (k > 0 && tasks[k].sample < tasks[k - 1].sample) ||
         !std::isfinite(tasks[k].theta)) {
-      throw InvalidArgument(fmt::format("plan_camera_trajectory: task {} (sample {}) is out of order or "
-                                        "beyond the path's {} samples",
-                                        k, tasks[k].sample, path.size()));
+      throw InvalidArgument(
+          fmt::format("plan_camera_trajectory: task {} (sample {}) is out of order or "
+                      "beyond the path's {} samples",
+                      k, tasks[k].sample, path.size()));
     }
   }
 }
@@ -113,7 +120,8 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
   if (path.empty()) return out;
   const double rate = options.max_yaw_rate;
   std::vector<double> arc(path.size(), 0.0);
-  for (std::size_t i = 1; i < path.size(); ++i) arc[i] = arc[i - 1] + distance(path[i - 1], path[i]);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    arc[i] = arc[i - 1] + distance(path[i - 1], path[i]);
 
   // Keys: the start and each task, yaw unwrapped along the sequence; a task that needs neither
   // distance nor turning from the previous key merges into it.
@@ -153,7 +161,8 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
         s.total = s.drive = std::max(base, turn);
         break;
       case YawInterpolation::kHermite:
-        s.total = s.drive = std::max(base, 1.5 * turn);  // 1.5: peak of a Hermite with zero tangents
+        s.total = s.drive =
+            std::max(base, 1.5 * turn);  // 1.5: peak of a Hermite with zero tangents
         break;
     }
   }
@@ -165,8 +174,10 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
       std::vector<double> t(nk, 0.0);
       for (std::size_t j = 0; j + 1 < nk; ++j) t[j + 1] = t[j] + st[j].total;
       std::vector<double> m(nk, 0.0);  // the camera starts and ends at rest
-      for (std::size_t j = 1; j + 1 < nk; ++j) m[j] = (keys[j + 1].yaw - keys[j - 1].yaw) / (t[j + 1] - t[j - 1]);
-      for (std::size_t j = 0; j + 1 < nk; ++j) st[j].h = {keys[j].yaw, keys[j + 1].yaw, m[j], m[j + 1], st[j].total};
+      for (std::size_t j = 1; j + 1 < nk; ++j)
+        m[j] = (keys[j + 1].yaw - keys[j - 1].yaw) / (t[j + 1] - t[j - 1]);
+      for (std::size_t j = 0; j + 1 < nk; ++j)
+        st[j].h = {keys[j].yaw, keys[j + 1].yaw, m[j], m[j + 1], st[j].total};
     };
     bool ok = false;
     for (int iter = 0; iter < 200 && !ok; ++iter) {
@@ -182,14 +193,16 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
     }
     if (!ok) {
       // Secant slopes of at most rate / 4 bound the Hermite rate by 3.5 / 4 of the limit.
-      for (Stretch& s : st) s.total = s.drive = std::max(s.total, 4.0 * std::abs(s.yaw1 - s.yaw0) / rate);
+      for (Stretch& s : st)
+        s.total = s.drive = std::max(s.total, 4.0 * std::abs(s.yaw1 - s.yaw0) / rate);
     }
     set_tangents();
   }
 
   // Emit: every path sample, the end of each drive, and extra points every max_time_step.
   auto emit = [&](double t, Point2 p, double yaw, int task) {
-    if (!out.points.empty() && t <= out.points.back().t + 1e-12 && distance(p, {out.points.back().x, out.points.back().y}) < 1e-12) {
+    if (!out.points.empty() && t <= out.points.back().t + 1e-12 &&
+        distance(p, {out.points.back().x, out.points.back().y}) < 1e-12) {
       TrajectoryPoint& last = out.points.back();
       last.yaw = yaw;
       if (task >= 0) last.task = task;
@@ -223,7 +236,8 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
     events.push_back({s.total, kNone});
     double prev = 0.0;
     for (const auto& [tau, sample] : events) {
-      const int extra = static_cast<int>(std::ceil((tau - prev) / options.max_time_step - 1e-9)) - 1;
+      const int extra =
+          static_cast<int>(std::ceil((tau - prev) / options.max_time_step - 1e-9)) - 1;
       for (int e = 1; e <= extra; ++e) {
         const double te = prev + (tau - prev) * e / (extra + 1);
         emit(t0 + te, position(te), s.yaw(te), -1);

@@ -23,11 +23,11 @@ struct CameraOptions {
   double speed = 0.3;             // robot speed, m/s
   double max_yaw_rate = kPi / 2;  // rad/s
   YawInterpolation interpolation = YawInterpolation::kHermite;
-  double max_time_step = 0.1;     // extra points so consecutive points are at most this far apart, s
+  double max_time_step = 0.1;  // extra points so consecutive points are at most this far apart, s
 };
 
 struct TrajectoryPoint {
-  double t = 0.0;    // s from the start
+  double t = 0.0;  // s from the start
   double x = 0.0;
   double y = 0.0;
   double yaw = 0.0;  // unwrapped (continuous); wrap_angle(yaw) is the heading

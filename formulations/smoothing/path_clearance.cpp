@@ -2,11 +2,17 @@
 
 #include <algorithm>
 
+#include "core/error.hpp"
+
 namespace omtscan {
 
 ClearanceChecker::ClearanceChecker(const DistanceField& eta, double clearance,
-                                   std::span<const Point2> raw_route)
-    : eta_(eta), clearance_(clearance) {
+                                   std::span<const Point2> raw_route,
+                                   const Grid2D<std::uint8_t>* traversable)
+    : eta_(eta), traversable_(traversable), clearance_(clearance) {
+  if (traversable_ && !(traversable_->geometry() == eta_.grid().geometry())) {
+    throw InvalidArgument("ClearanceChecker: traversable and eta grids differ in geometry");
+  }
   const GridGeometry& g = eta_.grid().geometry();
   auto add = [&](Cell c) {
     if (g.in_bounds(c)) route_cells_.push_back(g.index(c));
@@ -23,12 +29,13 @@ ClearanceChecker::ClearanceChecker(const DistanceField& eta, double clearance,
 bool ClearanceChecker::cell_allowed(Cell c) const {
   const Grid2D<double>& grid = eta_.grid();
   if (!grid.in_bounds(c)) return false;
-  if (grid[c] >= clearance_) return true;
+  if (grid[c] >= clearance_ && (!traversable_ || (*traversable_)[c])) return true;
   return std::binary_search(route_cells_.begin(), route_cells_.end(), grid.geometry().index(c));
 }
 
 bool ClearanceChecker::segment_allowed(Point2 a, Point2 b) const {
-  return for_each_cell_on_segment(eta_.grid().geometry(), a, b, [this](Cell c) { return cell_allowed(c); });
+  return for_each_cell_on_segment(eta_.grid().geometry(), a, b,
+                                  [this](Cell c) { return cell_allowed(c); });
 }
 
 bool ClearanceChecker::path_allowed(std::span<const Point2> path) const {

@@ -1,11 +1,13 @@
 // The safety rule every smoother's output obeys: the path (its samples and the straight segments
-// between them) never enters a cell whose eta is below the clearance (the robot radius). Cells the
-// raw route itself passes through are accepted: the route was planned on the traversable grid, and
-// the robot must be able to drive it (it may start next to a wall).
+// between them) never enters a cell whose eta is below the clearance (the robot radius), nor, when
+// a traversable mask is given, a cell outside it (unknown space is far from obstacles but not
+// safe). Cells the raw route itself passes through are accepted: the route was planned on the
+// traversable grid, and the robot must be able to drive it (it may start next to a wall).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -23,11 +25,15 @@ bool for_each_cell_on_segment(const GridGeometry& g, Point2 a, Point2 b, Visit&&
 
 class ClearanceChecker {
  public:
-  /// Keeps a reference to eta: it must outlive the checker.
-  ClearanceChecker(const DistanceField& eta, double clearance, std::span<const Point2> raw_route);
+  /// Keeps references to eta and traversable (optional, same geometry as eta): they must outlive
+  /// the checker.
+  ClearanceChecker(const DistanceField& eta, double clearance, std::span<const Point2> raw_route,
+                   const Grid2D<std::uint8_t>* traversable = nullptr);
 
   bool cell_allowed(Cell c) const;
-  bool point_allowed(Point2 p) const { return cell_allowed(eta_.grid().geometry().world_to_cell(p)); }
+  bool point_allowed(Point2 p) const {
+    return cell_allowed(eta_.grid().geometry().world_to_cell(p));
+  }
   bool segment_allowed(Point2 a, Point2 b) const;
   /// True when every sample and every segment is allowed.
   bool path_allowed(std::span<const Point2> path) const;
@@ -35,13 +41,15 @@ class ClearanceChecker {
 
  private:
   const DistanceField& eta_;
+  const Grid2D<std::uint8_t>* traversable_;
   double clearance_;
   std::vector<std::size_t> route_cells_;  // sorted cell indices of the raw route
 };
 
 /// Pulls offending samples back towards the raw route (p_i <- raw_i + a_i (p_i - raw_i), a_i
 /// halved each round, then 0) until path_allowed holds; the raw route is always allowed, so this
-/// terminates with a safe path. raw and path must have the same size. Returns how many samples moved.
+/// terminates with a safe path. raw and path must have the same size. Returns how many samples
+/// moved.
 std::size_t enforce_clearance(const ClearanceChecker& checker, std::span<const Point2> raw,
                               std::vector<Point2>& path);
 

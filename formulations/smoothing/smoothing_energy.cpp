@@ -39,7 +39,10 @@ void add_outer(Mat2& m, double a, Point2 u, Point2 v) {
 }  // namespace
 
 SmoothingEnergy::SmoothingEnergy(const SmoothingProblem& problem)
-    : field_(*problem.eta), tasks_(problem.tasks), lambda_(problem.lambda), floor_(problem.eta_floor) {}
+    : field_(*problem.eta),
+      tasks_(problem.tasks),
+      lambda_(problem.lambda),
+      floor_(problem.eta_floor) {}
 
 FieldSample SmoothingEnergy::eta(Point2 p) const {
   FieldSample s = field_.sample(p);
@@ -107,7 +110,7 @@ void SmoothingEnergy::hessian(std::span<const Point2> path, PathHessian& h) cons
     const FieldSample b = eta(path[i + 1]);
     const SegmentTerm t(path[i], path[i + 1], a.value, b.value);
     const Point2 dqa = t.d * 2.0, dqb = t.d * -2.0;  // dq/dp_i, dq/dp_{i+1}
-    const Point2 ga = a.gradient, gb = b.gradient;    // ds/dp_i, ds/dp_{i+1}
+    const Point2 ga = a.gradient, gb = b.gradient;   // ds/dp_i, ds/dp_{i+1}
     // H = de_dq d2q + d2e_dqds (dq ds^T + ds dq^T) + d2e_ds2 ds ds^T + de_ds d2s, blockwise;
     // d2q = [2I -2I; -2I 2I], d2s = diag([0 c; c 0]) with c = d2 eta / dx dy.
     Mat2& hii = h.diagonal[i];
@@ -129,7 +132,8 @@ void SmoothingEnergy::hessian(std::span<const Point2> path, PathHessian& h) cons
     add_outer(hij, t.d2e_ds2, ga, gb);
     a = b;
   }
-  for (const SmoothingTask& t : tasks_) add(h.diagonal[t.sample], 2.0 * lambda_, 0.0, 0.0, 2.0 * lambda_);
+  for (const SmoothingTask& t : tasks_)
+    add(h.diagonal[t.sample], 2.0 * lambda_, 0.0, 0.0, 2.0 * lambda_);
 }
 
 void SmoothingEnergy::segment_weights(std::span<const Point2> path, std::vector<double>& w) const {

@@ -40,7 +40,8 @@ class SmoothingEnergy {
                   std::vector<double>* eta_out = nullptr) const;
   /// The exact Hessian (bilinear eta: only d2 eta / dx dy is nonzero inside a cell).
   void hessian(std::span<const Point2> path, PathHessian& h) const;
-  /// The segment weights 2 / (eta(p_i) + eta(p_{i+1})), one per segment (Gauss-Newton frozen weights).
+  /// The segment weights 2 / (eta(p_i) + eta(p_{i+1})), one per segment (Gauss-Newton frozen
+  /// weights).
   void segment_weights(std::span<const Point2> path, std::vector<double>& w) const;
   /// The floored eta sample the energy uses (zero derivatives where the floor binds).
   FieldSample eta(Point2 p) const;

@@ -11,18 +11,22 @@ namespace omtscan {
 
 namespace {
 
-bool finite(Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finite(Point2 p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 [[noreturn]] void broken(const std::string& field, const std::string& why) {
   throw InvalidArgument("SmoothingProblem." + field + ": " + why);
 }
 
 void require_positive(double v, const char* field) {
-  if (!(std::isfinite(v) && v > 0.0)) broken(field, fmt::format("must be finite and > 0, got {}", v));
+  if (!(std::isfinite(v) && v > 0.0))
+    broken(field, fmt::format("must be finite and > 0, got {}", v));
 }
 
 void require_non_negative(double v, const char* field) {
-  if (!(std::isfinite(v) && v >= 0.0)) broken(field, fmt::format("must be finite and >= 0, got {}", v));
+  if (!(std::isfinite(v) && v >= 0.0))
+    broken(field, fmt::format("must be finite and >= 0, got {}", v));
 }
 
 }  // namespace
@@ -40,13 +44,17 @@ void SmoothingProblem::validate() const {
     }
     if (k > 0 && t.sample < tasks[k - 1].sample) {
       broken(fmt::format("tasks[{}].sample", k),
-             fmt::format("{} comes before the previous task's sample {}", t.sample, tasks[k - 1].sample));
+             fmt::format("{} comes before the previous task's sample {}", t.sample,
+                         tasks[k - 1].sample));
     }
     if (!finite(t.anchor)) broken(fmt::format("tasks[{}].anchor", k), "is not finite");
     if (!std::isfinite(t.theta)) broken(fmt::format("tasks[{}].theta", k), "is not finite");
   }
   if (!eta) broken("eta", "is missing");
   if (eta->grid().width() == 0 || eta->grid().height() == 0) broken("eta", "has an empty grid");
+  if (traversable && !(traversable->geometry() == eta->grid().geometry())) {
+    broken("traversable", "must have the same grid geometry as eta");
+  }
   require_non_negative(lambda, "lambda");
   require_positive(eta_floor, "eta_floor");
   require_non_negative(clearance, "clearance");
@@ -61,11 +69,13 @@ std::vector<Point2> resample_polyline(std::span<const Point2> line, double spaci
   std::vector<Point2> out;
   if (line.empty()) return out;
   std::vector<double> cum(line.size(), 0.0);
-  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + distance(line[i - 1], line[i]);
+  for (std::size_t i = 1; i < line.size(); ++i)
+    cum[i] = cum[i - 1] + distance(line[i - 1], line[i]);
   const double length = cum.back();
   out.push_back(line.front());
   if (!(length > 0.0)) return out;
-  const auto pieces = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(length / spacing)));
+  const auto pieces =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(length / spacing)));
   std::size_t seg = 1;
   for (std::size_t j = 1; j < pieces; ++j) {
     const double s = length * static_cast<double>(j) / static_cast<double>(pieces);
@@ -83,7 +93,8 @@ SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pos
                                          std::shared_ptr<const DistanceField> eta,
                                          const SmoothingSettings& settings) {
   if (!eta) throw InvalidArgument("build_smoothing_problem: eta is missing");
-  if (!(settings.spacing > 0.0)) throw InvalidArgument("build_smoothing_problem: spacing must be > 0");
+  if (!(settings.spacing > 0.0))
+    throw InvalidArgument("build_smoothing_problem: spacing must be > 0");
   SmoothingProblem p;
   p.lambda = settings.lambda;
   p.eta_floor = settings.eta_floor;
@@ -92,6 +103,11 @@ SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pos
   p.speed = settings.speed;
   p.max_yaw_rate = settings.max_yaw_rate;
   p.start_yaw = robot.theta;
+  if (settings.traversable) {
+    p.traversable = settings.traversable;
+  } else if (oracle.grid().geometry() == eta->grid().geometry()) {
+    p.traversable = std::make_shared<const TraversableGrid>(oracle.grid());
+  }
   p.eta = std::move(eta);
   p.polyline.push_back(robot.position());
   Point2 from = robot.position();
@@ -99,9 +115,10 @@ SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pos
     const Point2 to = views[k].position();
     std::vector<Point2> leg = oracle.path(from, to);
     if (leg.empty()) {
-      throw InvalidArgument(fmt::format(
-          "build_smoothing_problem: view {} at ({:.3f}, {:.3f}) is unreachable from ({:.3f}, {:.3f})", k,
-          to.x, to.y, from.x, from.y));
+      throw InvalidArgument(
+          fmt::format("build_smoothing_problem: view {} at ({:.3f}, {:.3f}) is unreachable from "
+                      "({:.3f}, {:.3f})",
+                      k, to.x, to.y, from.x, from.y));
     }
     // The grid path joins cell centres; the exact start and view positions close it.
     leg.insert(leg.begin(), from);
@@ -119,7 +136,8 @@ SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pos
 std::vector<double> clearance_bounds(const SmoothingProblem& problem) {
   std::vector<double> b(problem.size());
   const double want = problem.clearance + problem.clearance_margin;
-  for (std::size_t i = 0; i < b.size(); ++i) b[i] = std::min(want, problem.eta->value(problem.polyline[i]));
+  for (std::size_t i = 0; i < b.size(); ++i)
+    b[i] = std::min(want, problem.eta->value(problem.polyline[i]));
   return b;
 }
 

@@ -30,30 +30,38 @@ struct SmoothingProblem {
   std::vector<SmoothingTask> tasks;
   /// Outside distance field eta (metres to the nearest occupied cell), bilinear.
   std::shared_ptr<const DistanceField> eta;
-  double lambda = 10.0;          // weight of sum |p_t - p_t0|^2
-  double eta_floor = 0.01;       // eta below this counts as this (keeps 1/eta finite), m
-  double clearance = 0.18;       // robot radius: no cell with eta below it may be entered, m
+  /// Optional: the traversable grid the route was planned on (1 = the robot may be there), on the
+  /// same geometry as eta. With it, a cell must be traversable as well as clear (unknown space has
+  /// a large eta but is not safe to enter).
+  std::shared_ptr<const TraversableGrid> traversable;
+  double lambda = 10.0;     // weight of sum |p_t - p_t0|^2
+  double eta_floor = 0.01;  // eta below this counts as this (keeps 1/eta finite), m
+  double clearance = 0.18;  // robot radius: no cell with eta below it may be entered, m
   /// Extra distance the continuous constraint eta(p_i) >= clearance + margin asks for, so that the
   /// cell containing p_i (whose centre is up to 0.71 cells away) also has eta >= clearance.
   double clearance_margin = 0.09;
-  double speed = 0.3;            // robot speed for the time parameterisation, m/s
-  double max_yaw_rate = kPi / 2; // camera yaw-rate limit, rad/s
-  double start_yaw = 0.0;        // camera yaw at p_0, rad
+  double speed = 0.3;             // robot speed for the time parameterisation, m/s
+  double max_yaw_rate = kPi / 2;  // camera yaw-rate limit, rad/s
+  double start_yaw = 0.0;         // camera yaw at p_0, rad
 
   std::size_t size() const { return polyline.size(); }
-  /// Throws InvalidArgument naming the first broken field ("SmoothingProblem.tasks[2].sample: ...").
+  /// Throws InvalidArgument naming the first broken field ("SmoothingProblem.tasks[2].sample:
+  /// ...").
   void validate() const;
 };
 
 /// How build_smoothing_problem samples the route and fills the problem's scalars.
 struct SmoothingSettings {
-  double spacing = 0.1;      // target distance between samples, m
+  double spacing = 0.1;  // target distance between samples, m
   double lambda = 10.0;
   double eta_floor = 0.01;
   double clearance = 0.18;
   std::optional<double> clearance_margin;  // default 0.9 eta cells
   double speed = 0.3;
   double max_yaw_rate = kPi / 2;
+  /// The traversable mask for the problem (share one among robots); when null, a copy of the
+  /// oracle's grid is used if its geometry matches eta's.
+  std::shared_ptr<const TraversableGrid> traversable;
 };
 
 /// The route robot -> views[0] -> views[1] -> ... as concatenated grid shortest paths

@@ -31,8 +31,12 @@ Grid2D<std::uint8_t> carve(Point2 lo, Point2 hi, double res, const std::vector<B
   return occ;
 }
 
-Box shifted(Box b, Point2 o) { return {b.x0 + o.x, b.y0 + o.y, b.x1 + o.x, b.y1 + o.y}; }
-Pose2 shifted(Pose2 p, Point2 o) { return {p.x + o.x, p.y + o.y, p.theta}; }
+Box shifted(Box b, Point2 o) {
+  return {b.x0 + o.x, b.y0 + o.y, b.x1 + o.x, b.y1 + o.y};
+}
+Pose2 shifted(Pose2 p, Point2 o) {
+  return {p.x + o.x, p.y + o.y, p.theta};
+}
 
 }  // namespace
 
@@ -47,6 +51,7 @@ void finish_scene(SmoothingScene& s, double inflation) {
     free[i] = eta->grid()[i] >= s.settings.clearance + inflation ? 1 : 0;
   }
   s.eta = std::move(eta);
+  s.settings.traversable = std::make_shared<const TraversableGrid>(free);  // shared by the robots
   s.oracle = std::make_shared<GeodesicOracle>(std::move(free));
 }
 
@@ -65,8 +70,9 @@ SmoothingScene corridor_turn_scene(Point2 o) {
 SmoothingScene two_boxes_scene(Point2 o) {
   SmoothingScene s;
   s.name = "two_boxes";
-  s.occupied = carve(Point2{-0.5, -0.5} + o, Point2{6.5, 4.5} + o, 0.1, {shifted({0.0, 0.0, 6.0, 4.0}, o)},
-                     {shifted({2.5, -1.0, 3.5, 1.55}, o), shifted({2.5, 2.45, 3.5, 5.0}, o)});
+  s.occupied =
+      carve(Point2{-0.5, -0.5} + o, Point2{6.5, 4.5} + o, 0.1, {shifted({0.0, 0.0, 6.0, 4.0}, o)},
+            {shifted({2.5, -1.0, 3.5, 1.55}, o), shifted({2.5, 2.45, 3.5, 5.0}, o)});
   s.robots = {shifted(Pose2{1.0, 0.7, 0.5}, o)};
   s.views = {{shifted(Pose2{5.0, 3.3, 2.0}, o)}};
   finish_scene(s);
@@ -76,8 +82,8 @@ SmoothingScene two_boxes_scene(Point2 o) {
 SmoothingScene open_room_scene(Point2 o) {
   SmoothingScene s;
   s.name = "open_room";
-  s.occupied = carve(Point2{-0.5, -0.5} + o, Point2{8.5, 6.5} + o, 0.1, {shifted({0.0, 0.0, 8.0, 6.0}, o)},
-                     {shifted({3.5, 2.5, 4.5, 3.5}, o)});
+  s.occupied = carve(Point2{-0.5, -0.5} + o, Point2{8.5, 6.5} + o, 0.1,
+                     {shifted({0.0, 0.0, 8.0, 6.0}, o)}, {shifted({3.5, 2.5, 4.5, 3.5}, o)});
   s.robots = {shifted(Pose2{1.2, 1.2, 0.0}, o)};
   s.views = {{shifted(Pose2{6.8, 1.5, 1.0}, o), shifted(Pose2{6.5, 4.8, 3.0}, o),
               shifted(Pose2{1.5, 4.8, -2.0}, o)}};
@@ -101,7 +107,8 @@ SmoothingScene random_room_scene(std::uint64_t seed, int robots, std::size_t sam
   const GridGeometry& g = free.geometry();
   auto random_free_point = [&](double min_eta) {
     for (;;) {
-      const Cell c{static_cast<int>(rng.integer(0, g.width - 1)), static_cast<int>(rng.integer(0, g.height - 1))};
+      const Cell c{static_cast<int>(rng.integer(0, g.width - 1)),
+                   static_cast<int>(rng.integer(0, g.height - 1))};
       if (free[c] && s.eta->grid()[c] >= min_eta) return g.cell_center(c);
     }
   };

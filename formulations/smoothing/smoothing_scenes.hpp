@@ -22,15 +22,16 @@ struct SmoothingScene {
   std::shared_ptr<const DistanceField> eta;  // distance to obstacles
   /// Traversable = eta >= radius + inflation (inflation keeps the grid route's own cells clear).
   std::shared_ptr<const GeodesicOracle> oracle;
-  std::vector<Pose2> robots;               // one problem per robot
-  std::vector<std::vector<Pose2>> views;   // views[r]: robot r's tasks in route order
+  std::vector<Pose2> robots;              // one problem per robot
+  std::vector<std::vector<Pose2>> views;  // views[r]: robot r's tasks in route order
   SmoothingSettings settings;
 
   /// The smoothing problem of robot r.
   SmoothingProblem problem(std::size_t r = 0) const;
 };
 
-/// Builds eta and the oracle of a scene from its occupancy (traversable: eta >= radius + inflation).
+/// Builds eta and the oracle of a scene from its occupancy (traversable: eta >= radius +
+/// inflation).
 void finish_scene(SmoothingScene& scene, double inflation = 0.15);
 
 /// L-shaped corridor, 1.2 m wide, 90-degree turn; one robot, three views. `origin` shifts it.

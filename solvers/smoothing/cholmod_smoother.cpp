@@ -36,7 +36,8 @@ class Cholmod {
   Cholmod(const Cholmod&) = delete;
   Cholmod& operator=(const Cholmod&) = delete;
 
-  /// The lower triangle (stype -1) of an n x n tridiagonal matrix, pattern filled; values set later.
+  /// The lower triangle (stype -1) of an n x n tridiagonal matrix, pattern filled; values set
+  /// later.
   bool allocate_tridiagonal(std::size_t n) {
     a_ = cholmod_allocate_sparse(n, n, 2 * n - 1, 1, 1, -1, CHOLMOD_REAL, &c_);
     b_ = cholmod_allocate_dense(n, 2, n, CHOLMOD_REAL, &c_);
@@ -63,9 +64,13 @@ class Cholmod {
     return l_ != nullptr;
   }
   /// Numeric factorisation of the current values; false when not positive definite.
-  bool factorize() { return cholmod_factorize(a_, l_, &c_) && c_.status == CHOLMOD_OK && l_->minor == a_->nrow; }
+  bool factorize() {
+    return cholmod_factorize(a_, l_, &c_) && c_.status == CHOLMOD_OK && l_->minor == a_->nrow;
+  }
   /// Solves A X = B for both right-hand sides, reusing X and the workspaces across iterations.
-  bool solve() { return cholmod_solve2(CHOLMOD_A, l_, b_, nullptr, &x_, nullptr, &y_, &e_, &c_) && x_; }
+  bool solve() {
+    return cholmod_solve2(CHOLMOD_A, l_, b_, nullptr, &x_, nullptr, &y_, &e_, &c_) && x_;
+  }
 
   double* a_values() { return static_cast<double*>(a_->x); }
   const int* a_columns() const { return static_cast<const int*>(a_->p); }
@@ -83,9 +88,10 @@ class Cholmod {
 };
 
 // Stiffness the frozen-weight Laplacian lacks: where eta is concave (near ridges between
-// obstacles) the energy's sideways curvature is -de/ds times eta's curvature, which for bilinear eta
-// sits in the kinks between patches. Estimated by second differences of the cell values around the
-// sample's cell, only its positive (convex) part, isotropic so the x and y systems stay identical.
+// obstacles) the energy's sideways curvature is -de/ds times eta's curvature, which for bilinear
+// eta sits in the kinks between patches. Estimated by second differences of the cell values around
+// the sample's cell, only its positive (convex) part, isotropic so the x and y systems stay
+// identical.
 void kink_curvature(const SmoothingProblem& problem, const std::vector<Point2>& path,
                     const std::vector<double>& w, std::vector<double>& kappa) {
   const Grid2D<double>& v = problem.eta->grid();
@@ -132,7 +138,8 @@ SmoothingResult CholmodSmoother::smooth(const SmoothingProblem& problem) const {
 
   Cholmod chol;
   if (!chol.allocate_tridiagonal(nv) || !chol.analyze()) {
-    r.summary = SolveSummary::failure("cholmod", SolveStatus::kFailed, "CHOLMOD could not allocate or analyse");
+    r.summary = SolveSummary::failure("cholmod", SolveStatus::kFailed,
+                                      "CHOLMOD could not allocate or analyse");
     return r;
   }
   std::vector<double> w, kappa(n, 0.0);
@@ -185,7 +192,8 @@ SmoothingResult CholmodSmoother::smooth(const SmoothingProblem& problem) const {
     int trials = 0;
     for (; trials < 30 && !accepted; ++trials, alpha *= 0.5) {
       trial[0] = r.path[0];
-      for (std::size_t k = 0; k < nv; ++k) trial[k + 1] = r.path[k + 1] + Point2{d[k], d[nv + k]} * alpha;
+      for (std::size_t k = 0; k < nv; ++k)
+        trial[k + 1] = r.path[k + 1] + Point2{d[k], d[nv + k]} * alpha;
       if (options_.project) {
         smoothing_detail::project_clearance(problem, bound, trial, &eta_trial);
         e_trial = energy.value(trial, eta_trial);

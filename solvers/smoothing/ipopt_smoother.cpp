@@ -1,11 +1,10 @@
 #include "solvers/smoothing/ipopt_smoother.hpp"
 
+#include <fmt/format.h>
+
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
-
-#include <fmt/format.h>
-
 #include <limits>
 #include <mutex>
 
@@ -53,12 +52,14 @@ class SmoothingNlp final : public Ipopt::TNLP {
     n = 2 * free;
     m = constraints_ ? free : 0;
     nnz_jac_g = 2 * m;
-    nnz_h_lag = 3 * free + 4 * (free - 1);  // lower triangles of diagonal blocks + off-diagonal blocks
+    nnz_h_lag =
+        3 * free + 4 * (free - 1);  // lower triangles of diagonal blocks + off-diagonal blocks
     index_style = C_STYLE;
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
     for (Index j = 0; j < n; ++j) {
       x_l[j] = -kInfinity;
       x_u[j] = kInfinity;
@@ -94,8 +95,8 @@ class SmoothingNlp final : public Ipopt::TNLP {
   // Stops (User_Requested_Stop) once the best feasible energy has not improved by more than
   // stall_tolerance (relative) for stall_iterations iterations: the gradient of a C0-gradient
   // energy need not vanish at its minimum, so Ipopt's own KKT test may never fire.
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number,
-                             Number, Number, Number, Index, const Ipopt::IpoptData*,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     if (best_energy_ < reference_energy_ * (1.0 - stall_tolerance_)) {
       reference_energy_ = best_energy_;
@@ -117,7 +118,8 @@ class SmoothingNlp final : public Ipopt::TNLP {
 
   bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
     load(x);
-    for (Index k = 0; k < m; ++k) g[k] = problem_.eta->value(path_[static_cast<std::size_t>(k) + 1]);
+    for (Index k = 0; k < m; ++k)
+      g[k] = problem_.eta->value(path_[static_cast<std::size_t>(k) + 1]);
     return true;
   }
 
@@ -245,18 +247,30 @@ SolveStatus status_of(Ipopt::ApplicationReturnStatus s) {
 
 const char* status_name(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "solve succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "solved to acceptable level";
-    case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction becomes too small";
-    case Ipopt::Diverging_Iterates: return "diverging iterates";
-    case Ipopt::User_Requested_Stop: return "user requested stop";
-    case Ipopt::Feasible_Point_Found: return "feasible point found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "maximum iterations exceeded";
-    case Ipopt::Restoration_Failed: return "restoration failed";
-    case Ipopt::Error_In_Step_Computation: return "error in step computation";
-    case Ipopt::Invalid_Number_Detected: return "invalid number detected";
-    default: return "error";
+    case Ipopt::Solve_Succeeded:
+      return "solve succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "infeasible problem detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "search direction becomes too small";
+    case Ipopt::Diverging_Iterates:
+      return "diverging iterates";
+    case Ipopt::User_Requested_Stop:
+      return "user requested stop";
+    case Ipopt::Feasible_Point_Found:
+      return "feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "maximum iterations exceeded";
+    case Ipopt::Restoration_Failed:
+      return "restoration failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "error in step computation";
+    case Ipopt::Invalid_Number_Detected:
+      return "invalid number detected";
+    default:
+      return "error";
   }
 }
 
@@ -314,12 +328,14 @@ SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
     std::lock_guard lock(ipopt_mutex());
     status = app->OptimizeTNLP(tnlp);
   }
-  const int iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
+  const int iterations =
+      Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   SolveStatus s = status_of(status);
   std::string what = fmt::format("Ipopt: {} ({})", status_name(status), start_note);
   if (status == Ipopt::User_Requested_Stop && nlp->stalled()) {
     s = SolveStatus::kSuccess;
-    what = fmt::format("Ipopt: energy stalled for {} iterations ({})", options_.stall_iterations, start_note);
+    what = fmt::format("Ipopt: energy stalled for {} iterations ({})", options_.stall_iterations,
+                       start_note);
   }
   r.path = nlp->solution();
   r.energy_after = SmoothingEnergy(problem).value(r.path);

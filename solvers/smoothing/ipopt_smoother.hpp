@@ -16,18 +16,18 @@ namespace omtscan {
 enum class IpoptWarmStart { kRoute, kCholmod };
 
 struct IpoptSmootherOptions {
-  int max_iterations = 200;        // Ipopt max_iter; no wall-clock limit
-  double tolerance = 1e-7;         // Ipopt tol
+  int max_iterations = 200;  // Ipopt max_iter; no wall-clock limit
+  double tolerance = 1e-7;   // Ipopt tol
   bool clearance_constraints = true;
   /// Stop once the best feasible energy improved by less than stall_tolerance (relative) over
   /// this many iterations (0: never); the best feasible iterate is returned either way.
   int stall_iterations = 3;
   double stall_tolerance = 1e-5;
-  bool adaptive_mu = true;         // Ipopt mu_strategy adaptive (else monotone)
+  bool adaptive_mu = true;  // Ipopt mu_strategy adaptive (else monotone)
   /// kCholmod: the route after a few frozen-weight Gauss-Newton steps (see the note above);
   /// kRoute: the raw route itself.
   IpoptWarmStart warm_start = IpoptWarmStart::kCholmod;
-  int cholmod_iterations = 30;     // Gauss-Newton iterations of the cholmod warm start
+  int cholmod_iterations = 30;  // Gauss-Newton iterations of the cholmod warm start
 };
 
 class IpoptSmoother final : public Smoother {

@@ -85,21 +85,24 @@ SmoothingResult NloptSmoother::smooth(const SmoothingProblem& problem) const {
     }
     double f = 0.0;
     const nlopt::result res = opt.optimize(x, f);
-    status = res == nlopt::MAXEVAL_REACHED || res == nlopt::MAXTIME_REACHED ? SolveStatus::kApproximate
-                                                                           : SolveStatus::kSuccess;
+    status = res == nlopt::MAXEVAL_REACHED || res == nlopt::MAXTIME_REACHED
+                 ? SolveStatus::kApproximate
+                 : SolveStatus::kSuccess;
     what = fmt::format("NLopt {} result {}", opt.get_algorithm_name(), static_cast<int>(res));
   } catch (const nlopt::roundoff_limited&) {
     // x holds the best point found; L-BFGS often ends this way on the kinks of bilinear eta.
     status = SolveStatus::kApproximate;
     what = "NLopt: roundoff limited";
   } catch (const std::exception& e) {
-    r.summary = SolveSummary::failure("nlopt", SolveStatus::kFailed, std::string("NLopt: ") + e.what());
+    r.summary =
+        SolveSummary::failure("nlopt", SolveStatus::kFailed, std::string("NLopt: ") + e.what());
     return r;
   }
   smoothing_detail::from_variables(x, r.path);
   r.energy_after = energy.value(r.path);
-  r.summary = status == SolveStatus::kSuccess ? SolveSummary::success("nlopt", ctx.evaluations, what)
-                                              : SolveSummary::failure("nlopt", status, what);
+  r.summary = status == SolveStatus::kSuccess
+                  ? SolveSummary::success("nlopt", ctx.evaluations, what)
+                  : SolveSummary::failure("nlopt", status, what);
   r.summary.iterations = ctx.evaluations;
   return r;
 }

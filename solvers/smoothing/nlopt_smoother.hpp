@@ -11,8 +11,8 @@ enum class NloptAlgorithm { kLbfgs, kMma, kSlsqp };
 struct NloptSmootherOptions {
   NloptAlgorithm algorithm = NloptAlgorithm::kLbfgs;
   int max_evaluations = 3000;
-  double tolerance = 1e-8;   // relative change of the energy (ftol_rel)
-  int memory = 10;           // L-BFGS / MMA-SLSQP vector storage
+  double tolerance = 1e-8;  // relative change of the energy (ftol_rel)
+  int memory = 10;          // L-BFGS / MMA-SLSQP vector storage
 };
 
 class NloptSmoother final : public Smoother {

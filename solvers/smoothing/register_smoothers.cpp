@@ -19,7 +19,8 @@ namespace {
 using P = ParamSpec;
 
 P fallback_param() {
-  return P::boolean("fallback", true, "on failure fall back to cholmod, then none (recorded in the summary)");
+  return P::boolean("fallback", true,
+                    "on failure fall back to cholmod, then none (recorded in the summary)");
 }
 
 P yaw_param() {
@@ -35,8 +36,8 @@ std::unique_ptr<Smoother> wrap(const std::string& name, std::unique_ptr<Smoother
     if (name != "cholmod") chain.push_back({"cholmod", std::make_unique<CholmodSmoother>()});
     chain.push_back({"none", std::make_unique<NoneSmoother>()});
   }
-  return std::make_unique<SafeSmoother>(std::move(chain),
-                                        yaw_interpolation_names().parse(p.get_string("yaw_interpolation")));
+  return std::make_unique<SafeSmoother>(
+      std::move(chain), yaw_interpolation_names().parse(p.get_string("yaw_interpolation")));
 }
 
 }  // namespace
@@ -44,30 +45,38 @@ std::unique_ptr<Smoother> wrap(const std::string& name, std::unique_ptr<Smoother
 const Registry<Smoother>& smoother_registry() {
   static const Registry<Smoother> registry = [] {
     Registry<Smoother> r("smoother", "path optimisation of a route");
-    r.add({"ipopt",
-           "Ipopt interior point on the smoothing energy, exact sparse Hessian, clearance constraints",
-           {fallback_param(), yaw_param(),
-            P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
-            P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
-            P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
-            P::text("warm_start", "cholmod", {"cholmod", "route"},
-                    "start from the route after cholmod_iterations Gauss-Newton steps, or from the raw route"),
-            P::integer("cholmod_iterations", 30, 1, 100000, "Gauss-Newton steps of the cholmod warm start"),
-            P::integer("stall_iterations", 3, 0, 100000,
-                       "stop when the best energy improved by less than stall_tolerance over this many iterations (0: never)"),
-            P::real("stall_tolerance", 1e-5, 0.0, 1.0, "relative energy improvement that counts as progress")}},
-          [](const ParamSet& p) {
-            IpoptSmootherOptions o;
-            o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
-            o.tolerance = p.get_double("tolerance");
-            o.clearance_constraints = p.get_bool("clearance_constraints");
-            o.warm_start = p.get_string("warm_start") == "route" ? IpoptWarmStart::kRoute : IpoptWarmStart::kCholmod;
-            o.cholmod_iterations = static_cast<int>(p.get_int("cholmod_iterations"));
-            o.stall_iterations = static_cast<int>(p.get_int("stall_iterations"));
-            o.stall_tolerance = p.get_double("stall_tolerance");
-            return wrap("ipopt", std::make_unique<IpoptSmoother>(o), p);
-          });
-    r.add({"nlopt", "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
+    r.add(
+        {"ipopt",
+         "Ipopt interior point on the smoothing energy, exact sparse Hessian, clearance "
+         "constraints",
+         {fallback_param(), yaw_param(),
+          P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
+          P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
+          P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
+          P::text("warm_start", "cholmod", {"cholmod", "route"},
+                  "start from the route after cholmod_iterations Gauss-Newton steps, or from the "
+                  "raw route"),
+          P::integer("cholmod_iterations", 30, 1, 100000,
+                     "Gauss-Newton steps of the cholmod warm start"),
+          P::integer("stall_iterations", 3, 0, 100000,
+                     "stop when the best energy improved by less than stall_tolerance over this "
+                     "many iterations (0: never)"),
+          P::real("stall_tolerance", 1e-5, 0.0, 1.0,
+                  "relative energy improvement that counts as progress")}},
+        [](const ParamSet& p) {
+          IpoptSmootherOptions o;
+          o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+          o.tolerance = p.get_double("tolerance");
+          o.clearance_constraints = p.get_bool("clearance_constraints");
+          o.warm_start = p.get_string("warm_start") == "route" ? IpoptWarmStart::kRoute
+                                                               : IpoptWarmStart::kCholmod;
+          o.cholmod_iterations = static_cast<int>(p.get_int("cholmod_iterations"));
+          o.stall_iterations = static_cast<int>(p.get_int("stall_iterations"));
+          o.stall_tolerance = p.get_double("stall_tolerance");
+          return wrap("ipopt", std::make_unique<IpoptSmoother>(o), p);
+        });
+    r.add({"nlopt",
+           "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
            {fallback_param(), yaw_param(),
             P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
                     "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
@@ -77,28 +86,33 @@ const Registry<Smoother>& smoother_registry() {
           [](const ParamSet& p) {
             NloptSmootherOptions o;
             const std::string& a = p.get_string("algorithm");
-            o.algorithm = a == "mma" ? NloptAlgorithm::kMma : a == "slsqp" ? NloptAlgorithm::kSlsqp
-                                                                          : NloptAlgorithm::kLbfgs;
+            o.algorithm = a == "mma"     ? NloptAlgorithm::kMma
+                          : a == "slsqp" ? NloptAlgorithm::kSlsqp
+                                         : NloptAlgorithm::kLbfgs;
             o.max_evaluations = static_cast<int>(p.get_int("max_evaluations"));
             o.tolerance = p.get_double("tolerance");
             o.memory = static_cast<int>(p.get_int("memory"));
             return wrap("nlopt", std::make_unique<NloptSmoother>(o), p);
           });
-    r.add({"cholmod",
-           "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by projection",
-           {fallback_param(), yaw_param(),
-            P::integer("max_iterations", 100, 1, 100000, "Gauss-Newton iteration cap"),
-            P::real("tolerance", 1e-5, 0.0, 1.0, "stop when an iteration lowers the energy by less than this (relative)"),
-            P::boolean("project", true, "project samples to eta(p_i) >= robot radius + margin"),
-            P::boolean("kink_curvature", true, "add eta's concavity across the bilinear kinks to the Gauss-Newton metric")}},
-          [](const ParamSet& p) {
-            CholmodSmootherOptions o;
-            o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
-            o.tolerance = p.get_double("tolerance");
-            o.project = p.get_bool("project");
-            o.kink_curvature = p.get_bool("kink_curvature");
-            return wrap("cholmod", std::make_unique<CholmodSmoother>(o), p);
-          });
+    r.add(
+        {"cholmod",
+         "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by "
+         "projection",
+         {fallback_param(), yaw_param(),
+          P::integer("max_iterations", 100, 1, 100000, "Gauss-Newton iteration cap"),
+          P::real("tolerance", 1e-5, 0.0, 1.0,
+                  "stop when an iteration lowers the energy by less than this (relative)"),
+          P::boolean("project", true, "project samples to eta(p_i) >= robot radius + margin"),
+          P::boolean("kink_curvature", true,
+                     "add eta's concavity across the bilinear kinks to the Gauss-Newton metric")}},
+        [](const ParamSet& p) {
+          CholmodSmootherOptions o;
+          o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+          o.tolerance = p.get_double("tolerance");
+          o.project = p.get_bool("project");
+          o.kink_curvature = p.get_bool("kink_curvature");
+          return wrap("cholmod", std::make_unique<CholmodSmoother>(o), p);
+        });
     r.add({"none", "NoPO ablation: the raw route; the camera turns in place at each task", {}},
           [](const ParamSet&) {
             std::vector<NamedSmoother> chain;

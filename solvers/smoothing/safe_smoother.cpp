@@ -29,7 +29,7 @@ SmoothingResult SafeSmoother::smooth(const SmoothingProblem& problem) const {
   const std::vector<Point2>& raw = problem.polyline;
   const SmoothingEnergy energy(problem);
   const double e0 = energy.value(raw);
-  const ClearanceChecker checker(*problem.eta, problem.clearance, raw);
+  const ClearanceChecker checker(*problem.eta, problem.clearance, raw, problem.traversable.get());
 
   SmoothingResult out;
   bool found = false;
@@ -44,8 +44,9 @@ SmoothingResult SafeSmoother::smooth(const SmoothingProblem& problem) const {
       why = fmt::format("{}: threw: {}", name, e.what());
     }
     if (why.empty()) {
-      const bool finite = std::all_of(r.path.begin(), r.path.end(),
-                                      [](Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+      const bool finite = std::all_of(r.path.begin(), r.path.end(), [](Point2 p) {
+        return std::isfinite(p.x) && std::isfinite(p.y);
+      });
       if (!r.summary.usable()) {
         why = r.summary.brief();
       } else if (r.path.size() != raw.size()) {

@@ -15,14 +15,14 @@
 namespace omtscan {
 
 struct SmoothingResult {
-  std::vector<Point2> path;       // same sample count as the problem's polyline; path[0] = robot
-  double energy_before = 0.0;     // of the raw route
-  double energy_after = 0.0;      // of `path`
-  double min_clearance = 0.0;     // smallest eta over the samples, m
+  std::vector<Point2> path;          // same sample count as the problem's polyline; path[0] = robot
+  double energy_before = 0.0;        // of the raw route
+  double energy_after = 0.0;         // of `path`
+  double min_clearance = 0.0;        // smallest eta over the samples, m
   std::size_t repaired_samples = 0;  // samples pulled back towards the route by the safety pass
-  bool turn_in_place = false;     // NoPO: the camera turns in place at each task
-  TimedTrajectory trajectory;     // filled by the registered (wrapped) smoothers
-  SolveSummary summary;           // backend after any fallback; fallback_from names the first choice
+  bool turn_in_place = false;        // NoPO: the camera turns in place at each task
+  TimedTrajectory trajectory;        // filled by the registered (wrapped) smoothers
+  SolveSummary summary;  // backend after any fallback; fallback_from names the first choice
 };
 
 class Smoother {

@@ -21,7 +21,8 @@ void from_variables(std::span<const double> x, std::vector<Point2>& path) {
   for (std::size_t i = 1; i < path.size(); ++i) path[i] = {x[2 * (i - 1)], x[2 * (i - 1) + 1]};
 }
 
-std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem, const std::string& backend) {
+std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem,
+                                             const std::string& backend) {
   try {
     problem.validate();
   } catch (const InvalidArgument& e) {

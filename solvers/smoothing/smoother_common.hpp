@@ -18,7 +18,8 @@ std::vector<double> to_variables(std::span<const Point2> path);
 void from_variables(std::span<const double> x, std::vector<Point2>& path);
 
 /// Empty when the problem is valid, else a result with SolveStatus::kInvalidInput and the message.
-std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem, const std::string& backend);
+std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem,
+                                             const std::string& backend);
 
 /// Moves each sample i >= 1 with eta(p_i) < bound[i] uphill along grad eta (a few Newton steps on
 /// the bilinear field, each at most half a cell). Returns whether any sample moved. With eta_out,

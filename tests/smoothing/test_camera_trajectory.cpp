@@ -58,7 +58,8 @@ TEST_P(CameraTrajectoryTest, ContinuousAcrossPlusMinusPi) {
   const TimedTrajectory t = plan_camera_trajectory(path, tasks, kPi - 0.05, o);
   test::ExpectValidTrajectory(t, path, tasks, o.speed, o.max_yaw_rate);
   for (const TrajectoryPoint& q : t.points) {
-    EXPECT_GT(std::cos(q.yaw), 0.9 * std::cos(kPi - 0.05) - 0.2) << "swung the long way at t = " << q.t;
+    EXPECT_GT(std::cos(q.yaw), 0.9 * std::cos(kPi - 0.05) - 0.2)
+        << "swung the long way at t = " << q.t;
   }
   for (std::size_t i = 1; i < t.points.size(); ++i) {
     EXPECT_LT(std::abs(t.points[i].yaw - t.points[i - 1].yaw), 0.2) << "jump at point " << i;
@@ -113,12 +114,14 @@ TEST_P(CameraTrajectoryTest, SlowsTheBaseWhereTheRateLimitBinds) {
 
 TEST_P(CameraTrajectoryTest, TurnsInPlaceAtTheStartAndBetweenCoincidentTasks) {
   const std::vector<Point2> path = straight(11);
-  const std::vector<SmoothingTask> tasks{{0, path[0], 1.5}, {10, path[10], -2.0}, {10, path[10], 2.0}};
+  const std::vector<SmoothingTask> tasks{
+      {0, path[0], 1.5}, {10, path[10], -2.0}, {10, path[10], 2.0}};
   const CameraOptions o = options();
   const TimedTrajectory t = plan_camera_trajectory(path, tasks, -1.0, o);
   test::ExpectValidTrajectory(t, path, tasks, o.speed, o.max_yaw_rate);
   // The turn at the start and the one between the coincident tasks have no distance to hide in.
-  EXPECT_GE(t.duration(), 1.0 / o.speed + (2.5 + std::abs(angle_diff(2.0, -2.0))) / o.max_yaw_rate - 1e-9);
+  EXPECT_GE(t.duration(),
+            1.0 / o.speed + (2.5 + std::abs(angle_diff(2.0, -2.0))) / o.max_yaw_rate - 1e-9);
 }
 
 TEST_P(CameraTrajectoryTest, WithoutTasksTheBaseDrivesAtFullSpeed) {
@@ -136,12 +139,15 @@ TEST_P(CameraTrajectoryTest, WithoutTasksTheBaseDrivesAtFullSpeed) {
 INSTANTIATE_TEST_SUITE_P(Modes, CameraTrajectoryTest,
                          ::testing::Values(YawInterpolation::kHermite, YawInterpolation::kLinear,
                                            YawInterpolation::kTurnInPlace),
-                         [](const auto& info) { return yaw_interpolation_names().name(info.param); });
+                         [](const auto& info) {
+                           return yaw_interpolation_names().name(info.param);
+                         });
 
 TEST(CameraTrajectory, HermiteIsSmootherThanLinear) {
   // The Hermite yaw rate changes continuously at interior keys; linear jumps there.
   const std::vector<Point2> path = straight(61);
-  const std::vector<SmoothingTask> tasks{{20, path[20], 1.0}, {40, path[40], -0.5}, {60, path[60], 0.8}};
+  const std::vector<SmoothingTask> tasks{
+      {20, path[20], 1.0}, {40, path[40], -0.5}, {60, path[60], 0.8}};
   CameraOptions o;
   auto rate_jump_at = [&](const TimedTrajectory& t, int task) {
     for (std::size_t i = 1; i + 1 < t.points.size(); ++i) {

@@ -17,7 +17,8 @@ TEST(SegmentCells, ContainsEveryCellADenseSamplingFinds) {
   const GridGeometry g{{-0.3, 0.2}, 0.1, 40, 40};
   for (int trial = 0; trial < 300; ++trial) {
     const Point2 a{rng.uniform(-0.2, 3.5), rng.uniform(0.3, 4.0)};
-    const Point2 b = trial % 3 == 0 ? a + Point2{0.3, 0.3} : Point2{rng.uniform(-0.2, 3.5), rng.uniform(0.3, 4.0)};
+    const Point2 b = trial % 3 == 0 ? a + Point2{0.3, 0.3}
+                                    : Point2{rng.uniform(-0.2, 3.5), rng.uniform(0.3, 4.0)};
     std::set<std::pair<int, int>> visited;
     for_each_cell_on_segment(g, a, b, [&](Cell c) {
       visited.insert({c.ix, c.iy});
@@ -25,13 +26,15 @@ TEST(SegmentCells, ContainsEveryCellADenseSamplingFinds) {
     });
     for (int k = 0; k <= 2000; ++k) {
       const Cell c = g.world_to_cell(a + (b - a) * (k / 2000.0));
-      EXPECT_TRUE(visited.count({c.ix, c.iy})) << "trial " << trial << " misses (" << c.ix << ", " << c.iy << ")";
+      EXPECT_TRUE(visited.count({c.ix, c.iy}))
+          << "trial " << trial << " misses (" << c.ix << ", " << c.iy << ")";
     }
     // And no far-away cell: each visited cell lies within one cell diagonal of the segment.
     for (const auto& [x, y] : visited) {
       const Point2 c = g.cell_center({x, y});
       const Point2 d = b - a;
-      const double u = d.squared_norm() > 0 ? std::clamp((c - a).dot(d) / d.squared_norm(), 0.0, 1.0) : 0.0;
+      const double u =
+          d.squared_norm() > 0 ? std::clamp((c - a).dot(d) / d.squared_norm(), 0.0, 1.0) : 0.0;
       EXPECT_LE(distance(c, a + d * u), 0.1 * 0.7072);
     }
   }
@@ -40,7 +43,8 @@ TEST(SegmentCells, ContainsEveryCellADenseSamplingFinds) {
 TEST(SegmentCells, StopsWhenTheVisitorSaysSo) {
   const GridGeometry g{{0, 0}, 0.1, 20, 20};
   int count = 0;
-  EXPECT_FALSE(for_each_cell_on_segment(g, {0.05, 0.05}, {1.55, 0.05}, [&](Cell) { return ++count < 3; }));
+  EXPECT_FALSE(
+      for_each_cell_on_segment(g, {0.05, 0.05}, {1.55, 0.05}, [&](Cell) { return ++count < 3; }));
   EXPECT_EQ(count, 3);
 }
 
@@ -56,11 +60,13 @@ TEST(ClearanceChecker, RawRouteIsAlwaysAllowed) {
 TEST(EnforceClearance, PullsAPathThroughAnObstacleBackToSafety) {
   const SmoothingScene scene = corridor_turn_scene();
   const SmoothingProblem p = scene.problem();
-  const ClearanceChecker checker(*p.eta, p.clearance, p.polyline);
-  // A straight line from start to goal (through the solid block inside the L), sampled like the route.
+  const ClearanceChecker checker(*p.eta, p.clearance, p.polyline, p.traversable.get());
+  // A straight line from start to goal (through the solid block inside the L), sampled like the
+  // route.
   std::vector<Point2> path(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    path[i] = p.polyline.front() + (p.polyline.back() - p.polyline.front()) * (double(i) / (p.size() - 1));
+    path[i] = p.polyline.front() +
+              (p.polyline.back() - p.polyline.front()) * (double(i) / (p.size() - 1));
   }
   ASSERT_FALSE(checker.path_allowed(path));
   const std::size_t moved = enforce_clearance(checker, p.polyline, path);

@@ -116,11 +116,13 @@ TEST_P(SmootherContract, DeclaresTheFallbackParameter) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registered, SmootherContract, ::testing::ValuesIn(smoother_registry().names()),
+INSTANTIATE_TEST_SUITE_P(Registered, SmootherContract,
+                         ::testing::ValuesIn(smoother_registry().names()),
                          [](const auto& info) { return info.param; });
 
 TEST(SmootherRegistry, HasTheFourBackends) {
-  for (const char* name : {"ipopt", "nlopt", "cholmod", "none"}) EXPECT_TRUE(smoother_registry().contains(name)) << name;
+  for (const char* name : {"ipopt", "nlopt", "cholmod", "none"})
+    EXPECT_TRUE(smoother_registry().contains(name)) << name;
   EXPECT_THROW(smoother_registry().create("bogus"), UnknownNameError);
 }
 
@@ -142,17 +144,20 @@ TEST(SmootherCrossCheck, IpoptNloptCholmodAgreeWithinOnePercent) {
     }
     const double lo = std::min({e["ipopt"], e["nlopt"], e["cholmod"]});
     const double hi = std::max({e["ipopt"], e["nlopt"], e["cholmod"]});
-    EXPECT_LE(hi, 1.01 * lo) << "ipopt " << e["ipopt"] << ", nlopt " << e["nlopt"] << ", cholmod " << e["cholmod"];
+    EXPECT_LE(hi, 1.01 * lo) << "ipopt " << e["ipopt"] << ", nlopt " << e["nlopt"] << ", cholmod "
+                             << e["cholmod"];
   }
 }
 
 TEST(SmootherCrossCheck, IpoptFromTheRawRouteLandsNearTheOthers) {
   // Independent of the cholmod warm start: Ipopt from the raw route stalls on the kinks of the
   // bilinear field a little above the others' minimum (measured 0.1 - 1.3 %), never above 2 %.
-  for (const SmoothingScene& scene : {open_room_scene(), corridor_turn_scene(), two_boxes_scene()}) {
+  for (const SmoothingScene& scene :
+       {open_room_scene(), corridor_turn_scene(), two_boxes_scene()}) {
     SCOPED_TRACE(scene.name);
     const SmoothingProblem p = scene.problem();
-    const ParamSet route{{"warm_start", std::string("route")}, {"stall_iterations", std::int64_t{30}},
+    const ParamSet route{{"warm_start", std::string("route")},
+                         {"stall_iterations", std::int64_t{30}},
                          {"fallback", false}};
     const SmoothingResult ipopt = smoother_registry().create("ipopt", route)->smooth(p);
     const SmoothingResult nlopt = smoother_registry().create("nlopt")->smooth(p);
@@ -167,7 +172,8 @@ TEST(SmootherCrossCheck, ConstrainedNloptVariantsKeepClearanceToo) {
   const SmoothingProblem p = two_boxes_scene().problem();
   for (const char* alg : {"mma", "slsqp"}) {
     SCOPED_TRACE(alg);
-    const SmoothingResult r = smoother_registry().create("nlopt", ParamSet{{"algorithm", std::string(alg)}})->smooth(p);
+    const SmoothingResult r =
+        smoother_registry().create("nlopt", ParamSet{{"algorithm", std::string(alg)}})->smooth(p);
     ExpectValidSmoothing(p, r, true);
     EXPECT_EQ(r.summary.backend, "nlopt") << r.summary.brief();
   }
@@ -187,16 +193,23 @@ class FailingSmoother final : public Smoother {
 
 class ThrowingSmoother final : public Smoother {
  public:
-  SmoothingResult smooth(const SmoothingProblem&) const override { throw std::runtime_error("boom"); }
+  SmoothingResult smooth(const SmoothingProblem&) const override {
+    throw std::runtime_error("boom");
+  }
 };
 
-// A good smoother's result with a stretch of samples pushed 0.6 m sideways into the walls.
-class ReckLessSmoother final : public Smoother {
+// The raw route with its samples slid alternately 3 cm forwards and backwards along it: about as
+// safe as the route (it stays on or next to it) but with a clearly higher energy (uneven spacing).
+class WorseSmoother final : public Smoother {
  public:
   SmoothingResult smooth(const SmoothingProblem& p) const override {
-    SmoothingResult r = smoother_registry().create("cholmod", ParamSet{{"fallback", false}})->smooth(p);
-    for (std::size_t i = 10; i < 16 && i < r.path.size(); ++i) r.path[i] += Point2{0.0, 0.6};
-    r.summary = SolveSummary::success("reckless");
+    SmoothingResult r;
+    r.path = p.polyline;
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+      const Point2 towards = (i % 2 == 0 ? p.polyline[i + 1] : p.polyline[i - 1]) - p.polyline[i];
+      if (towards.norm() > 0.05) r.path[i] += towards * (0.03 / towards.norm());
+    }
+    r.summary = SolveSummary::success("worse");
     return r;
   }
 };
@@ -206,7 +219,8 @@ TEST(SafeSmoother, FallsBackAndRecordsIt) {
   std::vector<NamedSmoother> chain;
   chain.push_back({"ipopt", std::make_unique<FailingSmoother>()});
   chain.push_back({"thrower", std::make_unique<ThrowingSmoother>()});
-  chain.push_back({"cholmod", smoother_registry().create("cholmod", ParamSet{{"fallback", false}})});
+  chain.push_back(
+      {"cholmod", smoother_registry().create("cholmod", ParamSet{{"fallback", false}})});
   chain.push_back({"none", std::make_unique<NoneSmoother>()});
   const SafeSmoother safe(std::move(chain), YawInterpolation::kHermite);
   const SmoothingResult r = safe.smooth(p);
@@ -248,22 +262,48 @@ TEST(SafeSmoother, RepairsAPathThatEntersTooCloseCells) {
   EXPECT_LT(r.energy_after, r.energy_before);
 }
 
-TEST(SafeSmoother, APathMadeWorseByTheRepairFallsBack) {
+TEST_P(SmootherContract, StaysOutOfUntraversableCellsEvenFarFromObstacles) {
+  // Mark the upper half of the gap between the boxes as not traversable (as unknown space would
+  // be): eta there is large, so only the mask keeps the smoothed path out.
+  const SmoothingScene scene = two_boxes_scene();
+  SmoothingProblem p = scene.problem();
+  auto mask = std::make_shared<TraversableGrid>(*p.traversable);
+  const GridGeometry& g = mask->geometry();
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const Point2 c = g.cell_center({x, y});
+      if (c.x > 2.5 && c.x < 3.5 && c.y > 1.95) (*mask)[Cell{x, y}] = 0;
+    }
+  }
+  const SmoothingResult unmasked = make()->smooth(p);
+  p.traversable = mask;
+  if (optimises()) {
+    ASSERT_FALSE(test::StrictlyClear(p, unmasked.path)) << "the scene must tempt the smoother";
+  }
+  const SmoothingResult r = make()->smooth(p);
+  ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
+  const ClearanceChecker checker(*p.eta, p.clearance, p.polyline, p.traversable.get());
+  EXPECT_TRUE(checker.path_allowed(r.path));
+  EXPECT_TRUE(test::StrictlyClear(p, r.path));  // the raw route avoids the marked cells here
+  EXPECT_LE(r.energy_after, r.energy_before);
+}
+
+TEST(SafeSmoother, AResultWorseThanTheRouteFallsBack) {
   const SmoothingProblem p = corridor_turn_scene().problem();
-  ASSERT_FALSE(test::StrictlyClear(p, ReckLessSmoother().smooth(p).path)) << "the double must cut into walls";
   std::vector<NamedSmoother> chain;
-  chain.push_back({"reckless", std::make_unique<ReckLessSmoother>()});
+  chain.push_back({"worse", std::make_unique<WorseSmoother>()});
   chain.push_back({"none", std::make_unique<NoneSmoother>()});
   const SmoothingResult r = SafeSmoother(std::move(chain), YawInterpolation::kHermite).smooth(p);
   ExpectValidSmoothing(p, r, false);
   EXPECT_EQ(r.summary.backend, "none");
-  EXPECT_EQ(r.summary.fallback_from, "reckless");
+  EXPECT_EQ(r.summary.fallback_from, "worse");
   EXPECT_NE(r.summary.message.find("raised the energy"), std::string::npos) << r.summary.message;
 }
 
 TEST(SafeSmoother, IpoptWithACapOfOneIterationStillReturnsASafePath) {
   const SmoothingProblem p = two_boxes_scene().problem();
-  const SmoothingResult r = smoother_registry().create("ipopt", ParamSet{{"max_iterations", std::int64_t{1}}})->smooth(p);
+  const SmoothingResult r =
+      smoother_registry().create("ipopt", ParamSet{{"max_iterations", std::int64_t{1}}})->smooth(p);
   ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
   EXPECT_LE(r.energy_after, r.energy_before);
   EXPECT_TRUE(test::StrictlyClear(p, r.path)) << r.summary.brief();

@@ -27,7 +27,8 @@ SmoothingProblem random_problem(std::uint64_t seed, std::size_t n) {
     q.y = std::clamp(q.y, -0.3, 1.8);
   }
   for (std::size_t i = 2; i < n; i += 3) {
-    p.tasks.push_back({i, p.polyline[i] + Point2{rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)},
+    p.tasks.push_back({i,
+                       p.polyline[i] + Point2{rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)},
                        rng.uniform(-kPi, kPi)});
   }
   p.lambda = 10.0;
@@ -52,9 +53,11 @@ TEST(SmoothingEnergy, GradientMatchesFiniteDifferences) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       for (int c = 0; c < 2; ++c) {
         const double fd = (energy.value(perturbed(p.polyline, i, c, h)) -
-                           energy.value(perturbed(p.polyline, i, c, -h))) / (2 * h);
+                           energy.value(perturbed(p.polyline, i, c, -h))) /
+                          (2 * h);
         const double an = c == 0 ? grad[i].x : grad[i].y;
-        EXPECT_NEAR(an, fd, 1e-5 * (1.0 + std::abs(fd))) << "seed " << seed << " sample " << i << " coord " << c;
+        EXPECT_NEAR(an, fd, 1e-5 * (1.0 + std::abs(fd)))
+            << "seed " << seed << " sample " << i << " coord " << c;
       }
     }
   }
@@ -105,7 +108,8 @@ TEST(SmoothingEnergy, MatchesTheFormulaTermByTerm) {
     const double b = std::max(p.eta->value(p.polyline[i + 1]), p.eta_floor);
     e += 2.0 / (a + b) * squared_distance(p.polyline[i], p.polyline[i + 1]);
   }
-  for (const SmoothingTask& t : p.tasks) e += p.lambda * squared_distance(p.polyline[t.sample], t.anchor);
+  for (const SmoothingTask& t : p.tasks)
+    e += p.lambda * squared_distance(p.polyline[t.sample], t.anchor);
   EXPECT_NEAR(energy.value(p.polyline), e, 1e-12 * e);
   std::vector<double> w;
   energy.segment_weights(p.polyline, w);
@@ -122,7 +126,8 @@ TEST(SmoothingEnergy, FloorKeepsTheWeightFiniteOnObstacles) {
   EXPECT_NEAR(energy.value(p.polyline), 2.0 / 0.04 * 0.04, 1e-12);
   std::vector<Point2> g(2);
   energy.gradient(p.polyline, g);
-  EXPECT_NEAR(g[0].x, -2.0 / 0.04 * 2 * 0.2, 1e-9);  // only the length term: eta is flat at the floor
+  EXPECT_NEAR(g[0].x, -2.0 / 0.04 * 2 * 0.2,
+              1e-9);  // only the length term: eta is flat at the floor
   EXPECT_NEAR(g[0].y, 0.0, 1e-12);
 }
 

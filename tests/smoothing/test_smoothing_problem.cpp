@@ -57,7 +57,8 @@ TEST(BuildSmoothingProblem, TaskPointsAreSamplesAndSpacingIsUniform) {
 TEST(BuildSmoothingProblem, UnreachableViewIsAnError) {
   const SmoothingScene scene = two_boxes_scene();
   const std::vector<Pose2> views{{3.0, 0.5, 0.0}};  // inside a box
-  EXPECT_THROW(build_smoothing_problem(scene.robots[0], views, *scene.oracle, scene.eta), InvalidArgument);
+  EXPECT_THROW(build_smoothing_problem(scene.robots[0], views, *scene.oracle, scene.eta),
+               InvalidArgument);
 }
 
 TEST(SmoothingProblem, ValidateNamesTheBrokenField) {
