@@ -6,4 +6,5 @@ include(routing/sources.cmake)
 include(smoothing/sources.cmake)
 omtscan_library(formulations
   SOURCES ${OMTSCAN_FORMULATIONS_SOURCES}
-  PUBLIC_DEPS omtscan::core Eigen3::Eigen)
+  PUBLIC_DEPS omtscan::core Eigen3::Eigen
+  PRIVATE_DEPS TBB::tbb)

@@ -109,6 +109,13 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
 
   t0 = Clock::now();
   GeodesicOracle oracle(maps.floor.traversable, settings_.snap_radius);
+  {
+    // Every stage below reads fields from the robots and the tasks: compute them all at once.
+    std::vector<Point2> sites;
+    for (const auto& r : robots) sites.push_back(r.pose.position());
+    for (const auto& t : out.tasks.tasks) sites.push_back(t.view.position());
+    oracle.prefetch(sites);
+  }
   std::vector<int> task_ids;
   for (std::size_t k = 0; k < n; ++k) {
     const Point2 p = out.tasks.tasks[k].view.position();

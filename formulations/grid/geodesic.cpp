@@ -1,5 +1,8 @@
 #include "formulations/grid/geodesic.hpp"
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <queue>
@@ -24,35 +27,55 @@ bool step_allowed(const TraversableGrid& g, Cell c, int k) {
 GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> sources) {
   const GridGeometry& geo = free.geometry();
   GeodesicField f{Grid2D<double>(geo, kUnreachable), Grid2D<std::int32_t>(geo, -1)};
+  const int w = geo.width, h = geo.height;
+  const std::uint8_t* open_cell = free.data().data();
+  double* dist = f.distance.data().data();
+  std::int32_t* label = f.source.data().data();
   using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  std::vector<Item> heap;
+  heap.reserve(geo.size() / 4 + 16);
+  auto push = [&heap](double d, std::size_t i) {
+    heap.emplace_back(d, i);
+    std::push_heap(heap.begin(), heap.end(), std::greater<>());
+  };
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const Cell c = sources[s];
     if (!open(free, c)) continue;
     const std::size_t i = geo.index(c);
-    if (f.distance[i] == 0.0) continue;  // duplicate source: first one wins
-    f.distance[i] = 0.0;
-    f.source[i] = static_cast<std::int32_t>(s);
-    queue.emplace(0.0, i);
+    if (dist[i] == 0.0) continue;  // duplicate source: first one wins
+    dist[i] = 0.0;
+    label[i] = static_cast<std::int32_t>(s);
+    push(0.0, i);
   }
-  const double h = geo.resolution;
-  const double step[8] = {h, h, h, h, h * std::sqrt(2.0), h * std::sqrt(2.0), h * std::sqrt(2.0), h * std::sqrt(2.0)};
-  while (!queue.empty()) {
-    auto [d, i] = queue.top();
-    queue.pop();
-    if (d > f.distance[i]) continue;
-    const Cell c = geo.cell_of_index(i);
-    for (int k = 0; k < 8; ++k) {
-      const Cell n{c.ix + kDx[k], c.iy + kDy[k]};
-      if (!open(free, n) || !step_allowed(free, c, k)) continue;
-      const std::size_t j = geo.index(n);
-      const double nd = d + step[k];
-      if (nd < f.distance[j]) {
-        f.distance[j] = nd;
-        f.source[j] = f.source[i];
-        queue.emplace(nd, j);
+  const double hs = geo.resolution, hd = geo.resolution * std::sqrt(2.0);
+  const std::ptrdiff_t W = w;
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    const auto [d, i] = heap.back();
+    heap.pop_back();
+    if (d > dist[i]) continue;
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+    const bool xl = x > 0, xr = x + 1 < w, yd = y > 0, yu = y + 1 < h;
+    const std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(i);
+    // Orthogonal neighbours, and whether they are open (diagonals may not cut a blocked corner).
+    const bool ol = xl && open_cell[ii - 1], orr = xr && open_cell[ii + 1];
+    const bool od = yd && open_cell[ii - W], ou = yu && open_cell[ii + W];
+    auto relax = [&](std::ptrdiff_t j, double step) {
+      const double nd = d + step;
+      if (nd < dist[j]) {
+        dist[j] = nd;
+        label[j] = label[i];
+        push(nd, static_cast<std::size_t>(j));
       }
-    }
+    };
+    if (ol) relax(ii - 1, hs);
+    if (orr) relax(ii + 1, hs);
+    if (od) relax(ii - W, hs);
+    if (ou) relax(ii + W, hs);
+    if (ol && od && open_cell[ii - W - 1]) relax(ii - W - 1, hd);
+    if (orr && od && open_cell[ii - W + 1]) relax(ii - W + 1, hd);
+    if (ol && ou && open_cell[ii + W - 1]) relax(ii + W - 1, hd);
+    if (orr && ou && open_cell[ii + W + 1]) relax(ii + W + 1, hd);
   }
   return f;
 }
@@ -109,14 +132,31 @@ GeodesicOracle::GeodesicOracle(TraversableGrid free, double snap_radius_m)
 
 const Grid2D<double>* GeodesicOracle::field_for(Cell c) const {
   const std::size_t key = free_.geometry().index(c);
-  std::lock_guard lock(mutex_);
-  auto it = cache_.find(key);
-  if (it != cache_.end()) return it->second.get();
+  {
+    std::lock_guard lock(mutex_);
+    auto it = cache_.find(key);
+    if (it != cache_.end()) return it->second.get();
+  }
+  // Computed outside the lock so that several threads can fill the cache at once.
   const Cell sources[1] = {c};
   auto field = std::make_unique<Grid2D<double>>(geodesic_field(free_, sources).distance);
-  const Grid2D<double>* ptr = field.get();
-  cache_.emplace(key, std::move(field));
-  return ptr;
+  std::lock_guard lock(mutex_);
+  auto [it, inserted] = cache_.emplace(key, std::move(field));
+  return it->second.get();  // another thread's identical field when it won the race
+}
+
+void GeodesicOracle::prefetch(std::span<const Point2> points) const {
+  std::vector<Cell> missing;
+  {
+    std::lock_guard lock(mutex_);
+    for (const Point2& p : points) {
+      const auto c = snap(p);
+      if (c && !cache_.count(free_.geometry().index(*c))) missing.push_back(*c);
+    }
+  }
+  std::sort(missing.begin(), missing.end(), [](Cell a, Cell b) { return a.iy != b.iy ? a.iy < b.iy : a.ix < b.ix; });
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t i) { field_for(missing[i]); });
 }
 
 double GeodesicOracle::distance(Point2 a, Point2 b) const {
@@ -127,6 +167,7 @@ double GeodesicOracle::distance(Point2 a, Point2 b) const {
 }
 
 std::vector<double> GeodesicOracle::matrix(std::span<const Point2> points) const {
+  prefetch(points);
   const std::size_t n = points.size();
   std::vector<double> m(n * n, kUnreachable);
   std::vector<std::optional<Cell>> cells(n);

@@ -57,6 +57,8 @@ class GeodesicOracle {
   std::vector<Point2> path(Point2 a, Point2 b) const;
   /// The whole distance field from one point (cached).
   const Grid2D<double>& field_from(Point2 a) const;
+  /// Computes the fields of all these points that are not cached yet, in parallel (TBB).
+  void prefetch(std::span<const Point2> points) const;
 
  private:
   const Grid2D<double>* field_for(Cell c) const;
