@@ -1,5 +1,6 @@
 # Shared target settings: C++20, warnings, sanitizers, include root, alias under omtscan::.
 include_guard(GLOBAL)
+include(GNUInstallDirs)  # CMAKE_INSTALL_INCLUDEDIR is used by every library target below
 
 add_library(omtscan_warnings INTERFACE)
 target_compile_options(omtscan_warnings INTERFACE

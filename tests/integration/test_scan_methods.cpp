@@ -17,6 +17,9 @@ struct ScanCase {
   int robots;
 };
 
+// Readable parameters in test output and ctest names.
+void PrintTo(const ScanCase& c, std::ostream* os) { *os << c.method << " on " << c.scene << ", " << c.robots << " robots"; }
+
 std::string case_name(const ::testing::TestParamInfo<ScanCase>& info) {
   std::string s = info.param.method + "_" + info.param.scene.substr(info.param.scene.find(':') + 1) + "_" +
                   std::to_string(info.param.robots);
