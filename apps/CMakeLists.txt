@@ -4,6 +4,7 @@ omtscan_executable(omtscan
     cmd_config.cpp
     cmd_experiment.cpp
     cmd_list.cpp
+    cmd_plan_once.cpp
     cmd_scan.cpp
     cmd_scene.cpp
     cmd_smooth_demo.cpp

@@ -16,6 +16,7 @@ void add_scene_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_smooth_demo_command(CLI::App& app);
+void add_plan_once_command(CLI::App& app);
 
 /// Folders searched for `base:` presets: $OMTSCAN_CONFIG_DIR, the source tree's configs/, the
 /// installed share/omtscan/configs.

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   omtscan::app::add_experiment_command(app);
   omtscan::app::add_scan_command(app);
   omtscan::app::add_smooth_demo_command(app);
+  omtscan::app::add_plan_once_command(app);
 
   try {
     app.parse(argc, argv);

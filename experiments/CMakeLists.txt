@@ -5,6 +5,7 @@ omtscan_library(experiments
     episode.cpp
     episode_outputs.cpp
     metrics.cpp
+    ply_writer.cpp
     run_spec.cpp
     runner.cpp
     slurm.cpp

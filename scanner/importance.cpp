@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "scanner/voxel_raycast.hpp"
@@ -79,6 +80,8 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
                                  const ImportanceOptions& options) {
   ImportanceResult out;
   const OccupancyMap& occ = state.occupancy();
+  const DenseVoxels<std::uint8_t>& grid = occ.states();
+  const VoxelBox& box = grid.box();
   const double res = occ.resolution(), inv = occ.inv_resolution();
   const int z_lo = voxel_coord(options.count_z_min + 1e-9, inv), z_hi = voxel_coord(options.count_z_max - 1e-9, inv);
   const CameraModel& cam = maps.camera;
@@ -86,6 +89,10 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
   const double c = std::cos(view.theta), s = std::sin(view.theta);
   const Vec3 origin{view.x, view.y, maps.scanner_height};
   const VoxelIndex start = occ.index_of(origin);
+  constexpr auto kFree = static_cast<std::uint8_t>(VoxelState::kFree);
+  constexpr auto kOcc = static_cast<std::uint8_t>(VoxelState::kOccupied);
+  const std::ptrdiff_t strides[3] = {1, grid.stride_y(), grid.stride_z()};
+  const int lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
   thread_local KeySet seen;
   seen.clear();
   std::vector<VoxelIndex> surfaces;
@@ -97,22 +104,57 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
       const Vec3 r{c + xc * s, s - xc * c, -yc};
       const double rn = r.norm();
       const double min_t = maps.min_range * rn, max_t = maps.max_range * rn;
+      const double d[3] = {r.x / rn, r.y / rn, r.z / rn}, o[3] = {origin.x, origin.y, origin.z};
       ++out.rays;
-      walk_voxels(origin, r / rn, max_t, res, [&](const VoxelIndex& vx, double t) {
-        if (vx == start) return true;
-        const VoxelState st = occ.state(vx);
-        if (st == VoxelState::kFree) return true;
-        const bool counted = t >= min_t && vx.z >= z_lo && vx.z <= z_hi;
-        if (st == VoxelState::kUnknown) {
+      // 3D DDA (as walk_voxels) with integer coordinates and the linear index side by side.
+      int idx[3] = {start.x, start.y, start.z}, step[3];
+      double t_max[3], t_delta[3];
+      for (int a = 0; a < 3; ++a) {
+        if (d[a] > 1e-12) {
+          step[a] = 1;
+          t_max[a] = ((idx[a] + 1) * res - o[a]) / d[a];
+          t_delta[a] = res / d[a];
+        } else if (d[a] < -1e-12) {
+          step[a] = -1;
+          t_max[a] = (idx[a] * res - o[a]) / d[a];
+          t_delta[a] = -res / d[a];
+        } else {
+          step[a] = 0;
+          t_max[a] = t_delta[a] = std::numeric_limits<double>::infinity();
+        }
+      }
+      bool inside = box.contains(start);
+      std::size_t li = inside ? grid.index(start) : 0;
+      while (true) {
+        const int a01 = t_max[1] < t_max[0] ? 1 : 0;
+        const int a = t_max[2] < t_max[a01] ? 2 : a01;
+        const double t = t_max[a];
+        if (t > max_t) break;
+        idx[a] += step[a];
+        t_max[a] += t_delta[a];
+        // Above or below the band and moving away from it: nothing more can count.
+        if ((idx[2] > z_hi && step[2] >= 0) || (idx[2] < z_lo && step[2] <= 0)) break;
+        const bool was_inside = inside;
+        inside = idx[0] >= lo[0] && idx[1] >= lo[1] && idx[2] >= lo[2] && idx[0] < hi[0] && idx[1] < hi[1] &&
+                 idx[2] < hi[2];
+        if (inside) {
+          li = was_inside ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(li) + step[a] * strides[a])
+                          : grid.index({idx[0], idx[1], idx[2]});
+        }
+        const std::uint8_t st = inside ? grid[li] : std::uint8_t{0};
+        if (st == kFree) continue;
+        const bool counted = t >= min_t && idx[2] >= z_lo && idx[2] <= z_hi;
+        const VoxelIndex vx{idx[0], idx[1], idx[2]};
+        if (st != kOcc) {  // unknown (or outside every observation)
           if (counted && seen.insert(pack_key(vx))) {
             sum += 1.0;
             ++out.unknown_voxels;
           }
-          return true;
+          continue;
         }
         if (counted && seen.insert(pack_key(vx))) surfaces.push_back(vx);
-        return false;  // occupied: the ray ends here
-      });
+        break;  // occupied: the ray ends here
+      }
     }
   }
   const double wobs = options.observation_weight;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -19,14 +20,6 @@ octomap::OcTreeKey to_key(const VoxelIndex& v) {
                             static_cast<octomap::key_type>(v.y + kKeyOffset),
                             static_cast<octomap::key_type>(v.z + kKeyOffset));
 }
-VoxelIndex from_key(const octomap::OcTreeKey& k) {
-  return {static_cast<int>(k[0]) - kKeyOffset, static_cast<int>(k[1]) - kKeyOffset,
-          static_cast<int>(k[2]) - kKeyOffset};
-}
-octomap::point3d to_point(const Vec3& p) {
-  return octomap::point3d(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
-}
-
 void require(bool ok, const char* what) {
   if (!ok) throw InvalidArgument(std::string("OccupancyOptions: ") + what);
 }
@@ -53,8 +46,8 @@ struct OccupancyMap::Impl {
     tree.setOccupancyThres(o.occupancy_threshold);
   }
   octomap::OcTree tree;
-  octomap::KeyRay ray;
   std::vector<VoxelIndex> occupied, free;
+  std::vector<std::size_t> free_linear;
 };
 
 OccupancyMap::OccupancyMap(OccupancyOptions options)
@@ -133,19 +126,61 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
     stamps_[i] = occ_stamp;
     impl_->occupied.push_back(v);
   }
+  // The voxels from the origin's up to (excluding) the end point's: the traversal of
+  // octomap::OcTreeBaseImpl::computeRayKeys (Amanatides & Woo), run on the dense mirror in double
+  // precision with linear indices.
+  const VoxelIndex vo = index_of(origin);
+  const std::ptrdiff_t stride[3] = {1, stamps_.stride_y(), stamps_.stride_z()};
+  const std::size_t io = stamps_.index(vo);
+  const double res = options_.resolution;
+  std::vector<std::size_t>& free_lin = impl_->free_linear;
+  free_lin.clear();
+  auto visit = [&](std::size_t i) {
+    std::uint32_t& st = stamps_[i];
+    if (st == occ_stamp || st == free_stamp) return;
+    st = free_stamp;
+    free_lin.push_back(i);
+  };
   auto trace = [&](const Vec3& end) {
-    if (!impl_->tree.computeRayKeys(to_point(origin), to_point(end), impl_->ray)) return;
-    for (const octomap::OcTreeKey& k : impl_->ray) {
-      const VoxelIndex v = from_key(k);
-      if (!stamps_.contains(v)) continue;  // float rounding at the box edge; cannot happen inside
-      const std::size_t i = stamps_.index(v);
-      if (stamps_[i] == occ_stamp || stamps_[i] == free_stamp) continue;
-      stamps_[i] = free_stamp;
-      impl_->free.push_back(v);
+    const VoxelIndex ve = index_of(end);
+    if (ve == vo) return;
+    const Vec3 d = end - origin;
+    const double len = d.norm();
+    const double dir[3] = {d.x / len, d.y / len, d.z / len};
+    const double o[3] = {origin.x, origin.y, origin.z};
+    const int idx[3] = {vo.x, vo.y, vo.z};
+    std::ptrdiff_t step[3];
+    double t_max[3], t_delta[3];
+    for (int a = 0; a < 3; ++a) {
+      if (dir[a] > 0.0) {
+        step[a] = stride[a];
+        t_max[a] = ((idx[a] + 1) * res - o[a]) / dir[a];
+        t_delta[a] = res / dir[a];
+      } else if (dir[a] < 0.0) {
+        step[a] = -stride[a];
+        t_max[a] = (idx[a] * res - o[a]) / dir[a];
+        t_delta[a] = -res / dir[a];
+      } else {
+        step[a] = 0;
+        t_max[a] = t_delta[a] = std::numeric_limits<double>::infinity();
+      }
+    }
+    const std::size_t iend = stamps_.index(ve);
+    std::size_t i = io;
+    visit(i);
+    while (true) {
+      const int a01 = t_max[1] < t_max[0] ? 1 : 0;  // written to compile to conditional moves
+      const int a = t_max[2] < t_max[a01] ? 2 : a01;
+      if (t_max[a] > len) break;  // the end point lies in the current voxel (rounding)
+      i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step[a]);
+      t_max[a] += t_delta[a];
+      if (i == iend) break;
+      visit(i);
     }
   };
   for (const Vec3& p : hits) trace(p);
   for (const Vec3& p : clears) trace(p);
+  for (std::size_t i : free_lin) impl_->free.push_back(stamps_.voxel_of_index(i));
 
   // Lazy updates: inner nodes are not needed (queries use the mirror; .bt export writes leaves).
   auto apply = [&](const std::vector<VoxelIndex>& voxels, bool occupied) {

@@ -56,6 +56,8 @@ class ValidnessMap {
   bool free(Cell c) const { return geom_.in_bounds(c) && free_[geom_.index(c)] != 0; }
   /// Validness in [0, 1]; 0 off free cells.
   float value(Cell c, int bin) const { return free(c) ? value_[slot(c, bin)] : 0.0f; }
+  /// value() by linear cell index, without the bounds and free checks (hot loops).
+  float value_unchecked(std::size_t cell, int bin) const { return value_[cell * bins() + bin]; }
   /// Distance (m) at which the ray stopped: entry into the first non-free voxel, or d_inf.
   float hit_distance(Cell c, int bin) const { return free(c) ? hit_[slot(c, bin)] : 0.0f; }
   /// One bin over the grid (0 off free cells), for pictures.

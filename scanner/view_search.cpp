@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <unordered_set>
 
 #include "formulations/grid/geodesic.hpp"
 #include "scanner/voxel_raycast.hpp"
@@ -125,7 +126,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
   const double half_h = options.fov_margin * 0.5 * mo.camera.hfov();
   const double half_v = options.fov_margin * 0.5 * mo.camera.vfov();
   const double bin_width = kTwoPi / val.bins();
-  const int bin_reach = static_cast<int>(std::floor(half_h / bin_width));
+  const int bin_reach = static_cast<int>(std::floor(half_h / bin_width)) + 1;
+  const int nbins = val.bins();
   // Admissible view cells, once.
   std::vector<std::uint8_t> admissible(geo.size(), 0);
   for (std::size_t i = 0; i < geo.size(); ++i) {
@@ -134,10 +136,28 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
   }
 
   std::vector<Pose2> tried;  // every view chosen so far, kept or dropped: its frustum removes seeds
+  // Heads without a view suppress the seeds next to them (their neighbours almost always fail
+  // the same way, and each failure costs a full candidate search).
+  std::unordered_set<std::uint64_t> failed;
+  auto key = [](const VoxelIndex& v) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.x) & 0x1fffff) << 42) |
+           (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.y) & 0x1fffff) << 21) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.z) & 0x1fffff);
+  };
+  auto fail = [&](const VoxelIndex& v) {
+    ++out.no_view;
+    for (int dz = -options.failure_radius; dz <= options.failure_radius; ++dz)
+      for (int dy = -options.failure_radius; dy <= options.failure_radius; ++dy)
+        for (int dx = -options.failure_radius; dx <= options.failure_radius; ++dx) failed.insert(key(v + VoxelIndex{dx, dy, dz}));
+  };
   std::vector<Candidate> cands;
   for (const SeedVoxel& seed : seeds) {
     if (options.max_views && out.views.size() >= options.max_views) break;
     if (options.max_heads && static_cast<std::size_t>(out.heads) >= options.max_heads) break;
+    if (failed.count(key(seed.voxel))) {
+      ++out.suppressed;
+      continue;
+    }
     const Vec3 hc = occ.center_of(seed.voxel);
     bool covered = false;
     for (const Pose2& t : tried) {
@@ -155,13 +175,13 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     // Ring of horizontal distances from which the head is in range and inside the vertical FOV.
     const double dz = hc.z - hs;
     if (std::fabs(dz) >= mo.d_max) {
-      ++out.no_view;
+      fail(seed.voxel);
       continue;
     }
     const double dh_max = std::sqrt(mo.d_max * mo.d_max - dz * dz);
     const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)), std::fabs(dz) / std::tan(half_v));
     if (dh_min > dh_max) {
-      ++out.no_view;
+      fail(seed.voxel);
       continue;
     }
     cands.clear();
@@ -173,18 +193,19 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
         if (!admissible[ci]) continue;
         const Point2 p = geo.cell_center({i, j});
         const double ddx = hc.x - p.x, ddy = hc.y - p.y;
-        const double dh = std::hypot(ddx, ddy);
-        if (dh < dh_min || dh > dh_max) continue;
+        const double dh2 = ddx * ddx + ddy * ddy;
+        if (dh2 < dh_min * dh_min || dh2 > dh_max * dh_max) continue;
         const double bearing = std::atan2(ddy, ddx);
         const int b0 = val.bin_of(bearing);
+        const double off0 = angle_diff(b0 * bin_width, bearing);  // |off0| <= half a bin
         float best = -1.0f;
         int best_bin = b0;
         double best_off = 0.0;
-        for (int k = -bin_reach - 1; k <= bin_reach + 1; ++k) {
-          const int b = ((b0 + k) % val.bins() + val.bins()) % val.bins();
-          const double off = std::fabs(angle_diff(val.bin_yaw(b), bearing));
+        for (int k = -bin_reach; k <= bin_reach; ++k) {
+          const double off = std::fabs(off0 + k * bin_width);
           if (off > half_h) continue;
-          const float v = val.value({i, j}, b);
+          const int b = b0 + k < 0 ? b0 + k + nbins : (b0 + k >= nbins ? b0 + k - nbins : b0 + k);
+          const float v = val.value_unchecked(ci, b);
           if (v > best || (v == best && off < best_off)) {
             best = v;
             best_bin = b;
@@ -192,7 +213,7 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
           }
         }
         if (best < 0.0f) continue;
-        cands.push_back({best, std::fabs(std::hypot(dh, dz) - options.preferred_distance), ci, best_bin});
+        cands.push_back({best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, best_bin});
       }
     }
     std::make_heap(cands.begin(), cands.end(), worse);
@@ -210,7 +231,7 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       }
     }
     if (!found) {
-      ++out.no_view;
+      fail(seed.voxel);
       continue;
     }
     const Point2 p = geo.cell_center(geo.cell_of_index(pick.cell));

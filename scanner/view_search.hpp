@@ -39,6 +39,7 @@ struct ViewSearchOptions {
   double preferred_distance = 1.5; // tie-break among equally valid views: 3D distance to the head
   double fov_margin = 0.8;         // heads must lie within this share of the half fields of view
   int max_candidates = 64;         // visibility checks per head before it is given up
+  int failure_radius = 1;          // a head without a view suppresses seeds this many voxels around it
   std::size_t max_heads = 4000;    // heads examined at most; 0 = no cap
   bool occlusion_aware = true;     // frustum removal only removes seeds the view sees
   bool score = true;               // compute importance and drop views at or below threshold
@@ -52,6 +53,7 @@ struct ViewSearchResult {
   int no_view = 0;   // heads without any admissible, unoccluded view
   int dropped = 0;   // views found but at or below the importance threshold
   int covered = 0;   // seeds removed by an earlier view's frustum
+  int suppressed = 0; // seeds next to a head without a view
 };
 
 /// Runs the extraction on `maps` (seeds are sorted here). `importance_state` scores the views
