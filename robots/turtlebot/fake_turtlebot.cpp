@@ -1,0 +1,343 @@
+// omtscan_fake_turtlebot: one simulated Turtlebot behind the topics a real one has, so the whole
+// ROS path runs on one machine. Loads the scene like `omtscan scan` does (same seed: same start
+// poses), drives a FakeBase from cmd_vel and the camera pan from camera_yaw/command, and publishes
+// TF (map -> base -> camera link -> optical frame), odometry in the map frame, the bumper, and
+// organised PointCloud2 depth clouds ray-cast with the simulator's depth camera (noise included).
+// One fake (~publish_clock) publishes /clock at ~clock_rate times real time; every fake runs on
+// that clock (use_sim_time). Topic and frame names come from the same deployment file as
+// omtscan_ros, with {ns} = ~robot.
+//
+// Private parameters: ~robot (namespace, e.g. tb0), ~index (its start among ~robots placed by
+// ~seed on ~scene, as the simulator places them; or ~start_x/~start_y/~start_yaw), ~method,
+// ~config, ~config_dir, ~publish_clock, ~clock_rate, ~clock_step, ~physics_rate_hz,
+// ~cloud_rate_hz, ~max_range (raw camera range; omtscan_ros keeps up to sensor.max_range),
+// ~stop_pose_after_s (fault injection: no TF/odometry from this sim time on, < 0: never),
+// ~report (JSON written at exit: collisions, distance, counts).
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <nlohmann/json.hpp>
+#include <ros/ros.h>
+#include <ros/callback_queue.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Float64.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/rng.hpp"
+#include "experiments/atomic_file.hpp"
+#include "experiments/episode.hpp"
+#include "experiments/run_spec.hpp"
+#include "robots/sim/depth_camera.hpp"
+#include "robots/turtlebot/fake_base.hpp"
+#include "robots/turtlebot/turtlebot_config.hpp"
+#include "scanner/run_config.hpp"
+
+#ifndef OMTSCAN_SOURCE_CONFIG_DIR
+#define OMTSCAN_SOURCE_CONFIG_DIR ""
+#endif
+#ifndef OMTSCAN_TURTLEBOT_CONFIG
+#define OMTSCAN_TURTLEBOT_CONFIG ""
+#endif
+
+namespace {
+
+using namespace omtscan;
+using namespace omtscan::turtlebot;
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+geometry_msgs::Quaternion yaw_q(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, ros::Time t, double x,
+                                          double y, double z, geometry_msgs::Quaternion q) {
+  geometry_msgs::TransformStamped m;
+  m.header.frame_id = parent;
+  m.header.stamp = t;
+  m.child_frame_id = child;
+  m.transform.translation.x = x;
+  m.transform.translation.y = y;
+  m.transform.translation.z = z;
+  m.transform.rotation = q;
+  return m;
+}
+
+// An organised cloud in the optical frame (x right, y down, z forward); NaN where nothing returned.
+sensor_msgs::PointCloud2 to_cloud(const DepthFrame& f, const std::string& frame, ros::Time stamp) {
+  sensor_msgs::PointCloud2 c;
+  c.header.frame_id = frame;
+  c.header.stamp = stamp;
+  c.width = static_cast<std::uint32_t>(f.width());
+  c.height = static_cast<std::uint32_t>(f.height());
+  c.is_bigendian = false;
+  c.is_dense = false;
+  c.point_step = 12;
+  c.row_step = c.point_step * c.width;
+  for (int k = 0; k < 3; ++k) {
+    sensor_msgs::PointField pf;
+    pf.name = std::string(1, "xyz"[k]);
+    pf.offset = static_cast<std::uint32_t>(4 * k);
+    pf.datatype = sensor_msgs::PointField::FLOAT32;
+    pf.count = 1;
+    c.fields.push_back(pf);
+  }
+  c.data.resize(static_cast<std::size_t>(c.row_step) * c.height);
+  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy(), cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
+  float* out = reinterpret_cast<float*>(c.data.data());
+  for (int v = 0; v < f.height(); ++v) {
+    for (int u = 0; u < f.width(); ++u, out += 3) {
+      const float d = f.depth[static_cast<std::size_t>(v) * f.width() + u];
+      if (!(d > 0.0f)) {
+        out[0] = out[1] = out[2] = std::numeric_limits<float>::quiet_NaN();
+        continue;
+      }
+      out[0] = static_cast<float>((u + 0.5 - cx) / fx * d);
+      out[1] = static_cast<float>((v + 0.5 - cy) / fy * d);
+      out[2] = d;
+    }
+  }
+  return c;
+}
+
+std::vector<std::filesystem::path> search_paths(const std::string& extra) {
+  std::vector<std::filesystem::path> p;
+  if (!extra.empty()) p.emplace_back(extra);
+  if (const char* env = std::getenv("OMTSCAN_CONFIG_DIR"); env && *env) p.emplace_back(env);
+  if (*OMTSCAN_SOURCE_CONFIG_DIR && std::filesystem::is_directory(OMTSCAN_SOURCE_CONFIG_DIR)) {
+    p.emplace_back(OMTSCAN_SOURCE_CONFIG_DIR);
+  }
+  return p;
+}
+
+int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  const std::string robot = pnh.param<std::string>("robot", "tb0");
+  const int index = pnh.param("index", 0);
+  const int robots = pnh.param("robots", 1);
+  const int seed = pnh.param("seed", 0);
+  const std::string scene_spec = pnh.param<std::string>("scene", "builtin:empty_square");
+  const std::string method = pnh.param<std::string>("method", "full");
+  const std::string config_file = pnh.param<std::string>("config", OMTSCAN_TURTLEBOT_CONFIG);
+  const bool publish_clock = pnh.param("publish_clock", false);
+  const double clock_rate = pnh.param("clock_rate", 4.0);
+  const double clock_step = pnh.param("clock_step", 0.01);
+  const double physics_rate = pnh.param("physics_rate_hz", 40.0);
+  const double cloud_rate = pnh.param("cloud_rate_hz", 5.0);
+  const double max_range = pnh.param("max_range", 6.0);
+  const double stop_pose_after = pnh.param("stop_pose_after_s", -1.0);
+  const std::string report = pnh.param<std::string>("report", "");
+  if (clock_rate <= 0 || clock_step <= 0 || physics_rate <= 0 || cloud_rate <= 0) {
+    throw InvalidArgument("clock_rate, clock_step, physics_rate_hz and cloud_rate_hz must be positive");
+  }
+
+  // Topics and frames: the deployment file, with this robot as the only namespace.
+  const TurtlebotConfig tc = load_turtlebot_config(config_file, {fmt::format("team.namespaces=[{}]", robot)});
+  RunSpec spec;
+  spec.method = method;
+  spec.scene = scene_spec;
+  spec.robots = std::max(1, robots);
+  spec.seed = static_cast<std::uint64_t>(std::max(0, seed));
+  spec.overrides = tc.run_config_overrides();
+  spec.overrides.erase(spec.overrides.begin());  // robots.count is the team's, not this namespace list's
+  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), search_paths(pnh.param<std::string>("config_dir", "")));
+  EpisodeWorld world = load_episode_world(cfg, scene_spec, false);
+  Pose2 start = world.starts.at(static_cast<std::size_t>(std::clamp(index, 0, robots - 1)));
+  start.x = pnh.param("start_x", start.x);
+  start.y = pnh.param("start_y", start.y);
+  start.theta = pnh.param("start_yaw", start.theta);
+
+  sim::DepthCameraOptions co = world.camera;
+  co.max_range = max_range;
+  const sim::DepthCamera camera(world.caster, world.scene.floor_z, co);
+  Rng noise = Rng(static_cast<std::uint64_t>(std::max(0, seed))).split("fake/" + robot + "/noise");
+  FakeBaseOptions bo;
+  bo.radius = tc.radius;
+  bo.pan = tc.camera == CameraMount::kPan;
+  FakeBase base(start, *world.collider, bo);
+  std::mutex mu;
+
+  const std::string map_frame = tc.frame(tc.map_frame, 0), base_frame = tc.frame(tc.base_frame, 0);
+  const std::string optical_frame = tc.frame(tc.camera_frame, 0);
+  const std::string link_frame = optical_frame + "_link";  // the pan unit's body frame (x forward)
+  ROS_INFO("fake %s: %s, start (%.2f, %.2f, %.2f), frames %s -> %s -> %s", robot.c_str(), world.scene.name.c_str(),
+           start.x, start.y, start.theta, map_frame.c_str(), base_frame.c_str(), optical_frame.c_str());
+
+  // The clock (one fake only), from a wall-paced thread.
+  std::thread clock_thread;
+  if (publish_clock) {
+    clock_thread = std::thread([&nh, clock_rate, clock_step] {
+      ros::Publisher pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+      const ros::WallTime w0 = ros::WallTime::now();
+      double t = 1.0;  // time 0 means "no time yet" to ROS
+      for (long k = 0; !g_stop && ros::ok(); ++k) {
+        rosgraph_msgs::Clock c;
+        c.clock = ros::Time(t + k * clock_step);
+        pub.publish(c);
+        const ros::WallTime next = w0 + ros::WallDuration((k + 1) * clock_step / clock_rate);
+        const ros::WallDuration wait = next - ros::WallTime::now();
+        if (wait > ros::WallDuration(0)) wait.sleep();
+      }
+    });
+  }
+
+  tf2_ros::TransformBroadcaster tf;
+  tf2_ros::StaticTransformBroadcaster static_tf;
+  static_tf.sendTransform(transform(link_frame, optical_frame, ros::Time(0), 0, 0, 0, [] {
+    geometry_msgs::Quaternion q;  // body (x forward, z up) -> optical (z forward, y down)
+    q.x = -0.5, q.y = 0.5, q.z = -0.5, q.w = 0.5;
+    return q;
+  }()));
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>(tc.resolve(tc.topics.odometry, 0), 5);
+  ros::Publisher cloud_pub = nh.advertise<sensor_msgs::PointCloud2>(tc.resolve(tc.topics.cloud, 0), 1);
+  ros::Publisher bumper_pub;
+  if (!tc.topics.bumper.empty()) bumper_pub = nh.advertise<std_msgs::Bool>(tc.resolve(tc.topics.bumper, 0), 5, true);
+  ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>(
+      tc.resolve(tc.topics.cmd_vel, 0), 5,
+      [&](const geometry_msgs::Twist::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mu);
+        base.command(m->linear.x, m->angular.z, ros::Time::now().toSec());
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  ros::Subscriber pan_sub = nh.subscribe<std_msgs::Float64>(tc.resolve(tc.topics.camera_yaw, 0), 5,
+                                                            [&](const std_msgs::Float64::ConstPtr& m) {
+                                                              std::lock_guard<std::mutex> lock(mu);
+                                                              if (std::isfinite(m->data)) base.pan_command(m->data);
+                                                            });
+
+  // Wait for the clock (this fake's own, or another's).
+  while (!g_stop && ros::ok() && (!ros::Time::isValid() || ros::Time::now().isZero())) {
+    ros::WallDuration(0.01).sleep();
+  }
+  const double t_start = ros::Time::now().toSec();
+  double last_physics = t_start, pose_until = t_start;
+  long clouds = 0, poses = 0;
+  bool last_bumper = false;
+  if (bumper_pub) {
+    std_msgs::Bool b;
+    b.data = false;
+    bumper_pub.publish(b);
+  }
+
+  ros::Timer physics = nh.createTimer(ros::Duration(1.0 / physics_rate), [&](const ros::TimerEvent&) {
+    const ros::Time now = ros::Time::now();
+    Pose2 p;
+    double pan = 0.0;
+    bool bump = false;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      // Two timer events within one clock tick (the clock comes in steps): one TF per stamp.
+      if (now.toSec() <= last_physics) return;
+      const double dt = std::clamp(now.toSec() - last_physics, 0.0, 0.1);
+      last_physics = now.toSec();
+      if (base.step(dt, now.toSec())) {
+        ROS_WARN("fake %s: collision at (%.2f, %.2f): move refused", robot.c_str(), base.pose().x, base.pose().y);
+      }
+      p = base.pose();
+      pan = base.pan();
+      bump = base.bumper();
+    }
+    const bool publish_pose = stop_pose_after < 0 || now.toSec() - t_start < stop_pose_after;
+    std::vector<geometry_msgs::TransformStamped> ts;
+    if (publish_pose) ts.push_back(transform(map_frame, base_frame, now, p.x, p.y, 0.0, yaw_q(p.theta)));
+    ts.push_back(transform(base_frame, link_frame, now, 0.0, 0.0, tc.mount_height, yaw_q(pan)));
+    tf.sendTransform(ts);
+    if (publish_pose) {
+      nav_msgs::Odometry o;
+      o.header.frame_id = map_frame;
+      o.header.stamp = now;
+      o.child_frame_id = base_frame;
+      o.pose.pose.position.x = p.x;
+      o.pose.pose.position.y = p.y;
+      o.pose.pose.orientation = yaw_q(p.theta);
+      odom_pub.publish(o);
+      ++poses;
+      pose_until = now.toSec();
+    } else if (poses > 0 && pose_until > 0) {
+      static bool said = false;
+      if (!said) ROS_WARN("fake %s: fault injection: no more poses from t = %.1f s", robot.c_str(), pose_until);
+      said = true;
+    }
+    if (bumper_pub && bump != last_bumper) {
+      std_msgs::Bool b;
+      b.data = bump;
+      bumper_pub.publish(b);
+      last_bumper = bump;
+    }
+  });
+
+  ros::Timer capture = nh.createTimer(ros::Duration(1.0 / cloud_rate), [&](const ros::TimerEvent&) {
+    if (cloud_pub.getNumSubscribers() == 0) return;
+    Pose2 cam;
+    ros::Time stamp;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      cam = {base.pose().x, base.pose().y, base.camera_yaw()};
+      stamp = ros::Time(last_physics);  // the pose of the last TF sent
+    }
+    sim::CaptureRequest req;
+    req.pose = cam;
+    req.stamp_s = stamp.toSec();
+    req.rng = &noise;
+    const sim::DepthCapture c = camera.capture(req);
+    cloud_pub.publish(to_cloud(c.frame, optical_frame, stamp));
+    ++clouds;
+  });
+
+  while (!g_stop && ros::ok()) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+  physics.stop();
+  capture.stop();
+  if (clock_thread.joinable()) clock_thread.join();
+
+  const Pose2 end = base.pose();
+  ROS_INFO("fake %s: %d collisions, %.1f m driven, %ld clouds, poses until t = %.1f s", robot.c_str(),
+           base.collisions(), base.odometer(), clouds, pose_until - t_start);
+  if (!report.empty()) {
+    nlohmann::json j{{"robot", robot},
+                     {"collisions", base.collisions()},
+                     {"odometer_m", base.odometer()},
+                     {"clouds", clouds},
+                     {"pose_messages", poses},
+                     {"poses_until_s", pose_until - t_start},
+                     {"sim_time_s", ros::Time::now().toSec() - t_start},
+                     {"start", {start.x, start.y, start.theta}},
+                     {"end", {end.x, end.y, end.theta}}};
+    write_file_atomic(report, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "omtscan_fake_turtlebot", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  omtscan::init_logging(omtscan::Verbosity::kQuiet);
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  int code = 1;
+  try {
+    code = run(nh, pnh);
+  } catch (const std::exception& e) {
+    ROS_FATAL("omtscan_fake_turtlebot: %s", e.what());
+  }
+  ros::shutdown();
+  return code;
+}

@@ -1,0 +1,83 @@
+// One Turtlebot behind ROS topics (see turtlebot_team.hpp). Pose: TF map -> base (latest) or
+// nav_msgs/Odometry, through a PoseFilter (NaN and jumps rejected with a warning); the camera
+// heading from TF map -> camera frame. Clouds: transformed with TF at their stamp, kept when the
+// fusion trigger fires (moved / turned since the last frame, or at a task view), re-projected into
+// the camera model. Control: a timer at follower.control_rate_hz publishes the tracker's command,
+// or zero while the pose is stale. Callbacks run on ROS spinner threads; every public method is
+// thread-safe. Internal header: includes ROS.
+#pragma once
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Bool.h>
+#include <tf2_ros/buffer.h>
+
+#include "robots/turtlebot/pose_filter.hpp"
+#include "robots/turtlebot/trajectory_tracker.hpp"
+#include "robots/turtlebot/turtlebot_team.hpp"
+
+namespace omtscan::turtlebot {
+
+class TurtlebotRobot {
+ public:
+  /// `t0`: ROS time (s) that team time 0 stands for. Cloud callbacks go to `cloud_queue`.
+  TurtlebotRobot(int id, const TeamOptions& options, ros::NodeHandle& nh, tf2_ros::Buffer& tf,
+                 ros::CallbackQueue* cloud_queue, double t0);
+
+  const std::string& name() const { return name_; }
+  RobotState state(double now) const;  // team time
+  bool has_pose() const;
+  void follow(const TimedTrajectory& plan, double now);
+  void stop();
+  /// The loop let `dt` of the plan's schedule pass (team time `now`).
+  void advance_schedule(double dt, double now);
+  /// Moves the frames and events gathered since the last call into `out`.
+  void drain(TeamStep& out);
+  RobotCounters counters() const;
+
+ private:
+  void on_control(const ros::TimerEvent& e);
+  void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
+  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  void on_bumper(const std_msgs::Bool::ConstPtr& msg);
+  void offer_pose(double stamp, Pose2 base, std::optional<double> camera_yaw);  // holds mu_
+  void publish_stop();
+  void warn(const std::string& what);  // holds mu_: throttled log line and a recorded event
+  double rel(const ros::Time& t) const { return t.toSec() - t0_; }
+
+  int id_;
+  std::string name_;
+  TeamOptions options_;
+  tf2_ros::Buffer& tf_;
+  double t0_;
+  std::string map_frame_, base_frame_, camera_frame_;
+  ros::Publisher cmd_pub_, pan_pub_, path_pub_, goal_pub_;
+  ros::Subscriber odom_sub_, cloud_sub_, bumper_sub_;
+  ros::Timer control_timer_;
+
+  mutable std::mutex mu_;
+  PoseFilter filter_;
+  TrajectoryTracker tracker_;
+  double camera_yaw_ = 0.0;          // camera heading at the accepted pose
+  double camera_rel_ = 0.0;          // camera heading relative to the base (last seen)
+  double last_offered_ = -1e18;      // stamp of the last pose offered
+  bool was_stale_ = true;
+  bool bumper_ = false;
+  std::optional<Pose2> last_frame_;  // camera pose (x, y, yaw) of the last fused frame
+  std::optional<TrackerGoal> last_goal_;
+  std::vector<DepthFrame> frames_;
+  std::vector<RobotEvent> events_;
+  RobotCounters counters_;
+  int warnings_recorded_ = 0;
+  double last_warn_wall_ = -1e18;
+  std::string last_warning_;
+};
+
+}  // namespace omtscan::turtlebot
