@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,7 +37,9 @@ void run_smooth_demo(const SmoothDemoOptions& o) {
   const Rgb raw_colour{0.85, 0.15, 0.1}, smooth_colour{0.1, 0.35, 0.95}, yaw_colour{0.1, 0.1, 0.1};
   for (const SmoothingScene& scene : scenes) {
     const SmoothingProblem p = scene.problem();
-    const SmoothingResult r = smoother->smooth(p);
+    const auto t0 = std::chrono::steady_clock::now();
+    SmoothingResult r = smoother->smooth(p);
+    r.summary.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // eta in the background (capped at 1 m), obstacles black, cells closer than the radius grey.
     view.draw_grid(scene.eta->grid(), [&](double eta) -> std::optional<Rgb> {
       if (eta <= 0.0) return Rgb{0, 0, 0};

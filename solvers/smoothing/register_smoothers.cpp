@@ -3,6 +3,7 @@
 // obstacle, and with `fallback: true` a failed solve falls back ipopt -> cholmod -> none (nlopt ->
 // cholmod -> none), recorded in the summary.
 #include <memory>
+#include <string>
 
 #include "solvers/registries.hpp"
 #include "solvers/smoothing/cholmod_smoother.hpp"
@@ -18,9 +19,9 @@ namespace {
 
 using P = ParamSpec;
 
-P fallback_param() {
+P fallback_param(const char* chain) {
   return P::boolean("fallback", true,
-                    "on failure fall back to cholmod, then none (recorded in the summary)");
+                    std::string("on failure fall back to ") + chain + " (recorded in the summary)");
 }
 
 P yaw_param() {
@@ -49,7 +50,7 @@ const Registry<Smoother>& smoother_registry() {
         {"ipopt",
          "Ipopt interior point on the smoothing energy, exact sparse Hessian, clearance "
          "constraints",
-         {fallback_param(), yaw_param(),
+         {fallback_param("cholmod, then none"), yaw_param(),
           P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
           P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
           P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
@@ -77,7 +78,7 @@ const Registry<Smoother>& smoother_registry() {
         });
     r.add({"nlopt",
            "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
-           {fallback_param(), yaw_param(),
+           {fallback_param("cholmod, then none"), yaw_param(),
             P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
                     "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
             P::integer("max_evaluations", 3000, 1, 10000000, "cap on energy evaluations"),
@@ -98,7 +99,7 @@ const Registry<Smoother>& smoother_registry() {
         {"cholmod",
          "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by "
          "projection",
-         {fallback_param(), yaw_param(),
+         {fallback_param("none"), yaw_param(),
           P::integer("max_iterations", 100, 1, 100000, "Gauss-Newton iteration cap"),
           P::real("tolerance", 1e-5, 0.0, 1.0,
                   "stop when an iteration lowers the energy by less than this (relative)"),
