@@ -1,5 +1,7 @@
 #include "solvers/routing/hungarian.hpp"
 
+#include "solvers/assignment/hungarian.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -8,56 +10,7 @@ namespace omtscan::routing_detail {
 
 std::vector<int> min_cost_assignment(int rows, int cols, const std::vector<double>& cost) {
   if (rows == 0) return {};
-  const double inf = std::numeric_limits<double>::infinity();
-  // 1-based arrays as in the classic formulation; column 0 is a virtual start.
-  std::vector<double> u(static_cast<std::size_t>(rows) + 1, 0.0),
-      v(static_cast<std::size_t>(cols) + 1, 0.0);
-  std::vector<int> p(static_cast<std::size_t>(cols) + 1, 0),
-      way(static_cast<std::size_t>(cols) + 1, 0);
-  auto a = [&](int i, int j) { return cost[static_cast<std::size_t>(i - 1) * cols + (j - 1)]; };
-  for (int i = 1; i <= rows; ++i) {
-    p[0] = i;
-    int j0 = 0;
-    std::vector<double> minv(static_cast<std::size_t>(cols) + 1, inf);
-    std::vector<char> used(static_cast<std::size_t>(cols) + 1, 0);
-    do {
-      used[j0] = 1;
-      const int i0 = p[j0];
-      double delta = inf;
-      int j1 = 0;
-      for (int j = 1; j <= cols; ++j) {
-        if (used[j]) continue;
-        const double cur = a(i0, j) - u[i0] - v[j];
-        if (cur < minv[j]) {
-          minv[j] = cur;
-          way[j] = j0;
-        }
-        if (minv[j] < delta) {
-          delta = minv[j];
-          j1 = j;
-        }
-      }
-      for (int j = 0; j <= cols; ++j) {
-        if (used[j]) {
-          u[p[j]] += delta;
-          v[j] -= delta;
-        } else {
-          minv[j] -= delta;
-        }
-      }
-      j0 = j1;
-    } while (p[j0] != 0);
-    do {
-      const int j1 = way[j0];
-      p[j0] = p[j1];
-      j0 = j1;
-    } while (j0 != 0);
-  }
-  std::vector<int> col_of(static_cast<std::size_t>(rows), -1);
-  for (int j = 1; j <= cols; ++j) {
-    if (p[j] != 0) col_of[p[j] - 1] = j - 1;
-  }
-  return col_of;
+  return hungarian(cost, rows, cols);  // the one Kuhn-Munkres implementation (solvers/assignment)
 }
 
 std::vector<int> bottleneck_assignment(int rows, int cols, const std::vector<double>& cost) {

@@ -1,4 +1,5 @@
-// Internal: the assignment problem (Hungarian method, Kuhn-Munkres with potentials), O(n^2 m).
+// Internal: assignment problems for the dispatchers. min_cost_assignment forwards to the shared
+// Kuhn-Munkres in solvers/assignment/hungarian.hpp; the bottleneck (min-max) variant is routing's own.
 #pragma once
 
 #include <vector>
