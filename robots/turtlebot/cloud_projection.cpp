@@ -29,6 +29,23 @@ RigidTransform RigidTransform::from_quaternion(double x, double y, double z, dou
   return T;
 }
 
+std::vector<float> optical_points(const DepthFrame& f) {
+  const int w = f.width(), h = f.height();
+  std::vector<float> out(static_cast<std::size_t>(w) * h * 3, std::numeric_limits<float>::quiet_NaN());
+  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy(), cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      const float d = f.depth[i];
+      if (!(d > 0.0f) || !std::isfinite(d)) continue;
+      out[3 * i] = static_cast<float>((u + 0.5 - cx) / fx * d);
+      out[3 * i + 1] = static_cast<float>((v + 0.5 - cy) / fy * d);
+      out[3 * i + 2] = d;
+    }
+  }
+  return out;
+}
+
 double optical_heading(const RigidTransform& T) { return std::atan2(T.r[1][2], T.r[0][2]); }
 
 namespace {

@@ -15,6 +15,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/vec3.hpp"
 #include "scanner/camera_model.hpp"
@@ -64,6 +65,11 @@ struct ProjectionResult {
   std::size_t finite = 0;           // finite points in the cloud
   std::size_t used = 0;             // ... that landed in the image
 };
+
+/// The organised cloud of a depth image in its camera's optical frame (x right, y down, z forward):
+/// x, y, z per pixel, row-major, NaN where the image has no return. The inverse of project_cloud
+/// for a camera at the frame's pose (the fake Turtlebot publishes these).
+std::vector<float> optical_points(const DepthFrame& frame);
 
 /// The heading of the optical axis (camera z) of `camera_to_world`, rad.
 double optical_heading(const RigidTransform& camera_to_world);

@@ -16,10 +16,12 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <cstring>
 #include <csignal>
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <geometry_msgs/Twist.h>
@@ -41,6 +43,7 @@
 #include "experiments/episode.hpp"
 #include "experiments/run_spec.hpp"
 #include "robots/sim/depth_camera.hpp"
+#include "robots/turtlebot/cloud_projection.hpp"
 #include "robots/turtlebot/fake_base.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
 #include "scanner/run_config.hpp"
@@ -99,21 +102,9 @@ sensor_msgs::PointCloud2 to_cloud(const DepthFrame& f, const std::string& frame,
     pf.count = 1;
     c.fields.push_back(pf);
   }
-  c.data.resize(static_cast<std::size_t>(c.row_step) * c.height);
-  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy(), cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
-  float* out = reinterpret_cast<float*>(c.data.data());
-  for (int v = 0; v < f.height(); ++v) {
-    for (int u = 0; u < f.width(); ++u, out += 3) {
-      const float d = f.depth[static_cast<std::size_t>(v) * f.width() + u];
-      if (!(d > 0.0f)) {
-        out[0] = out[1] = out[2] = std::numeric_limits<float>::quiet_NaN();
-        continue;
-      }
-      out[0] = static_cast<float>((u + 0.5 - cx) / fx * d);
-      out[1] = static_cast<float>((v + 0.5 - cy) / fy * d);
-      out[2] = d;
-    }
-  }
+  const std::vector<float> xyz = optical_points(f);
+  c.data.resize(xyz.size() * sizeof(float));
+  std::memcpy(c.data.data(), xyz.data(), c.data.size());
   return c;
 }
 
@@ -228,6 +219,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const double t_start = ros::Time::now().toSec();
   double last_physics = t_start, pose_until = t_start;
   long clouds = 0, poses = 0;
+  std::optional<Pose2> fault_pose;  // where the robot was when its pose stopped
   bool last_bumper = false;
   if (bumper_pub) {
     std_msgs::Bool b;
@@ -269,10 +261,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       odom_pub.publish(o);
       ++poses;
       pose_until = now.toSec();
-    } else if (poses > 0 && pose_until > 0) {
-      static bool said = false;
-      if (!said) ROS_WARN("fake %s: fault injection: no more poses from t = %.1f s", robot.c_str(), pose_until);
-      said = true;
+    } else if (!fault_pose) {
+      fault_pose = p;
+      ROS_WARN("fake %s: fault injection: no more poses from t = %.1f s", robot.c_str(), pose_until - t_start);
     }
     if (bumper_pub && bump != last_bumper) {
       std_msgs::Bool b;
@@ -318,6 +309,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                      {"sim_time_s", ros::Time::now().toSec() - t_start},
                      {"start", {start.x, start.y, start.theta}},
                      {"end", {end.x, end.y, end.theta}}};
+    if (fault_pose) j["pose_at_fault"] = {fault_pose->x, fault_pose->y, fault_pose->theta};
     write_file_atomic(report, j.dump(2) + "\n");
   }
   return 0;

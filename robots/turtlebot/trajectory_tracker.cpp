@@ -125,9 +125,12 @@ TrackerCommand TrajectoryTracker::command(const Pose2& base, double camera_yaw) 
   c.pan = options_.camera == CameraMount::kPan ? angle_diff(camera_yaw, base.theta) : 0.0;  // hold
   if (!active_) return c;
   const double wmax = options_.max_angular_speed;
+  if (options_.control == ControlMode::kMoveBase) {  // move_base drives; the camera looks as the goal will
+    if (options_.camera == CameraMount::kPan) c.pan = angle_diff(goal()->pose.theta, base.theta);
+    return c;
+  }
   const double yaw = waiting_ ? trajectory_.points[static_cast<std::size_t>(pending_)].yaw : yaw_at(tau_);
   if (options_.camera == CameraMount::kPan) c.pan = angle_diff(yaw, base.theta);
-  if (options_.control == ControlMode::kMoveBase) return c;  // move_base drives
 
   const double look_t = std::min(tau_ + options_.lookahead_m / options_.speed, limit_time());
   const TrajectoryPoint target = trajectory_.at(look_t);
@@ -142,7 +145,8 @@ TrackerCommand TrajectoryTracker::command(const Pose2& base, double camera_yaw) 
     c.w = std::clamp(options_.angular_gain * alpha, -wmax, wmax);
     return c;
   }
-  double v = std::max(0.05, options_.speed * std::min(1.0, d / options_.lookahead_m));
+  // Full speed until half a lookahead from a stop point, then slowing (never crawling) to it.
+  double v = std::max(0.1, options_.speed * std::min(1.0, 2.0 * d / options_.lookahead_m));
   v = std::min(v, options_.speed);
   double w = v * 2.0 * std::sin(alpha) / d;  // pure-pursuit curvature times speed
   if (std::abs(w) > wmax) {

@@ -1,0 +1,174 @@
+#!/usr/bin/env bash
+# End-to-end tests over a real roscore: fake Turtlebots on builtin:empty_square at accelerated
+# simulated time (/clock from the fakes), scanned by omtscan_ros with the `full` method.
+#   test_ros_scan.sh MODE OMTSCAN NODE_BIN_DIR
+# MODE scan:   3 robots scan until the scan ends on its own; no collisions, run.json written,
+#              completeness within 5 points of `omtscan scan` with the same robots and seed.
+# MODE fault:  tb1 stops publishing its pose after 30 s; it is stopped and left out of planning,
+#              the other two finish the scan.
+# MODE sigint: SIGINT to omtscan_ros mid-scan; it stops the robots and writes what it has
+#              (run.interrupted.json, map.bt, reconstruction.ply), never run.json.
+# Starts its own roscore on 127.0.0.1 (port 11400 + pid % 1000) with its own ROS_HOME and
+# ROS_LOG_DIR, and stops every process it started, by PID, whatever happens.
+set -euo pipefail
+mode=$1 omtscan=$2 bin_dir=$3
+pkg_path=$(cd "$bin_dir/../.." && pwd)
+py=/usr/bin/python3
+work=$(mktemp -d /tmp/omtscan-ros-$mode.XXXXXX)
+port=$((11400 + $$ % 1000))
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
+export ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/log ROS_PACKAGE_PATH=$pkg_path
+unset ROS_NAMESPACE
+mkdir -p "$ROS_HOME" "$ROS_LOG_DIR"
+
+core_pid="" launch_pid="" core_children=() children=()
+stop_pid() {  # SIGINT, then SIGTERM, then SIGKILL; by PID only
+  local pid=$1 i
+  kill -0 "$pid" 2>/dev/null || return 0
+  kill -INT "$pid" 2>/dev/null || true
+  for i in $(seq 150); do kill -0 "$pid" 2>/dev/null || return 0; sleep 0.2; done
+  kill -TERM "$pid" 2>/dev/null || true
+  for i in $(seq 25); do kill -0 "$pid" 2>/dev/null || return 0; sleep 0.2; done
+  kill -KILL "$pid" 2>/dev/null || true
+}
+children_of() { pgrep -P "$1" 2>/dev/null || true; }  # to check at the end that they are gone
+cleanup() {
+  local status=$? left=()
+  [ -n "$launch_pid" ] && stop_pid "$launch_pid"
+  for c in "${children[@]}"; do kill -0 "$c" 2>/dev/null && { left+=("$c"); stop_pid "$c"; }; done
+  [ -n "$core_pid" ] && stop_pid "$core_pid"
+  for c in "${core_children[@]}"; do kill -0 "$c" 2>/dev/null && { left+=("$c"); stop_pid "$c"; }; done
+  if [ ${#left[@]} -gt 0 ]; then echo "stopped leftover processes: ${left[*]}" >&2; status=1; fi
+  if [ $status -eq 0 ]; then rm -rf "$work"; else echo "kept $work for inspection" >&2; fi
+  exit $status
+}
+trap cleanup EXIT
+
+roscore -p "$port" > "$work/roscore.log" 2>&1 &
+core_pid=$!
+for i in $(seq 150); do
+  rosparam get /rosdistro > /dev/null 2>&1 && break
+  kill -0 "$core_pid" 2>/dev/null || { cat "$work/roscore.log" >&2; echo "roscore died" >&2; exit 1; }
+  sleep 0.2
+done
+rosparam get /rosdistro > /dev/null || { echo "no master on port $port" >&2; exit 1; }
+core_children=($(children_of "$core_pid"))
+
+robots=3 seed=1 extra=()
+case $mode in
+  scan) ;;
+  fault) extra=(fault_robot:=1 fault_after:=30) ;;
+  sigint) robots=2 seed=2 ;;
+  *) echo "unknown mode $mode" >&2; exit 2 ;;
+esac
+
+if [ "$mode" = scan ]; then  # the same scan in the simulator, for comparison
+  "$omtscan" scan --scene builtin:empty_square --method full --robots $robots --seed $seed --out "$work/sim" \
+    > "$work/sim.log" 2>&1
+fi
+
+roslaunch omtscan_turtlebot sim.launch robots:=$robots seed:=$seed out:="$work/ros" report_dir:="$work" \
+  "${extra[@]}" > "$work/launch.log" 2>&1 &
+launch_pid=$!
+started=$(date +%s)
+for i in $(seq 100); do  # remember the node processes once they are up
+  [ "$(pgrep -P "$launch_pid" | wc -l)" -ge $((robots + 1)) ] && break
+  sleep 0.2
+done
+children=($(children_of "$launch_pid"))
+echo "roscore $core_pid (${core_children[*]}), roslaunch $launch_pid, nodes ${children[*]}"
+
+if [ "$mode" = sigint ]; then
+  for i in $(seq 600); do grep -q "interval   3 " "$work/launch.log" && break; sleep 0.2; done
+  node_pid=$(rosnode info /omtscan_ros 2>/dev/null | sed -n 's/^Pid: //p')
+  [ -n "$node_pid" ] || { echo "omtscan_ros not found" >&2; exit 1; }
+  echo "SIGINT to omtscan_ros ($node_pid) after interval 3"
+  kill -INT "$node_pid"
+fi
+
+while kill -0 "$launch_pid" 2>/dev/null; do  # omtscan_ros is required: its end ends the launch
+  if [ $(($(date +%s) - started)) -gt 240 ]; then
+    tail -n 30 "$work/launch.log" >&2; echo "the scan did not end within 240 s" >&2; exit 1
+  fi
+  sleep 1
+done
+wait "$launch_pid" || true
+launch_pid=""
+echo "roslaunch ended after $(($(date +%s) - started)) s"
+grep -E "interval +[0-9]+ \||omtscan_ros: |fake tb[0-9]: [0-9]+ collisions" "$work/launch.log" | sed 's/\x1b\[[0-9;]*m//g' || true
+
+"$py" - "$mode" "$work" "$robots" <<'PY'
+import glob, json, math, os, sys
+mode, work, robots = sys.argv[1], sys.argv[2], int(sys.argv[3])
+out = os.path.join(work, "ros")
+def fail(msg):
+    print("FAIL:", msg, file=sys.stderr)
+    sys.exit(1)
+fakes = {}
+for f in sorted(glob.glob(os.path.join(work, "fake_tb*.json"))):
+    j = json.load(open(f))
+    fakes[j["robot"]] = j
+if len(fakes) != robots:
+    fail(f"{len(fakes)} fake reports for {robots} robots")
+for name, j in fakes.items():
+    if j["collisions"] != 0:
+        fail(f"{name} collided {j['collisions']} times")
+    print(f"{name}: {j['odometer_m']:.1f} m driven, {j['clouds']} clouds, 0 collisions")
+for f in ("map.bt", "reconstruction.ply", "paths.csv"):
+    if not os.path.getsize(os.path.join(out, f)):
+        fail(f"{f} is empty")
+
+if mode == "sigint":
+    if os.path.exists(os.path.join(out, "run.json")):
+        fail("an interrupted scan wrote run.json")
+    r = json.load(open(os.path.join(out, "run.interrupted.json")))
+    if r["status"] != "interrupted" or r["termination"]["reason"] != "stopped":
+        fail(f"status {r['status']}, termination {r['termination']}")
+    print(f"interrupted after {len(r['intervals'])} intervals, {r['metrics']['frames']} frames: "
+          f"run.interrupted.json, map.bt, reconstruction.ply written")
+    sys.exit(0)
+
+r = json.load(open(os.path.join(out, "run.json")))
+m = r["metrics"]
+if r["termination"]["reason"] != "no task above threshold":
+    fail(f"termination: {r['termination']}")
+if m["collisions"] != 0:
+    fail(f"{m['collisions']} collisions in run.json")
+# Closest approach of two robots (paths.csv has every robot at each step).
+rows = [l.split(",") for l in open(os.path.join(out, "paths.csv")).read().split("\n")[1:] if l]
+by_t = {}
+for t, rb, x, y, _ in rows:
+    by_t.setdefault(t, {})[int(rb)] = (float(x), float(y))
+closest = min((math.dist(a, b) for ps in by_t.values() for i, a in ps.items() for k, b in ps.items() if i < k),
+              default=float("inf"))
+print(f"ROS: completeness {m['completeness_pct']:.1f} %, {m['energy_m']:.1f} m, {m['frames']} frames, "
+      f"{m['intervals']} intervals, {m['sim_time_s']:.0f} s simulated, closest robots {closest:.2f} m apart")
+
+if mode == "scan":
+    s = json.load(open(os.path.join(work, "sim", "run.json")))["metrics"]
+    d = m["completeness_pct"] - s["completeness_pct"]
+    print(f"simulator: completeness {s['completeness_pct']:.1f} %, {s['energy_m']:.1f} m, {s['frames']} frames, "
+          f"{s['intervals']} intervals; difference {d:+.1f} points")
+    if abs(d) > 5.0:
+        fail(f"completeness differs by {d:+.1f} points from the simulator")
+elif mode == "fault":
+    stale = [e for e in r["events"] if e["kind"] == "stale" and e["robot"] == 1]
+    if not stale:
+        fail("no stale event for tb1")
+    t_stale = stale[0]["t"]
+    after = [i for i in r["intervals"] if i["t_start"] > t_stale]
+    if not after:
+        fail("no interval after tb1 went stale")
+    for i in after:
+        if i["tasks_per_robot"][1] != 0 or i["active_robots"] != robots - 1:
+            fail(f"interval {i['index']} still planned with tb1: {i['tasks_per_robot']}")
+    if sum(i["assigned"] for i in after) == 0:
+        fail("nobody scanned after tb1 dropped out")
+    f1 = fakes["tb1"]
+    moved = math.dist(f1["end"][:2], f1["pose_at_fault"][:2])
+    if moved > 0.5:
+        fail(f"tb1 drove {moved:.2f} m after its pose went stale")
+    print(f"tb1 stale at t = {t_stale:.1f} s ({stale[0]['what']}); {len(after)} intervals after it with "
+          f"{robots - 1} robots; tb1 moved {moved:.2f} m after its pose stopped")
+PY
+echo "PASS: $mode"
