@@ -35,8 +35,10 @@ struct SceneCliOptions {
 };
 
 void add_load_options(CLI::App* cmd, SceneCliOptions& o) {
-  cmd->add_option("spec", o.spec, "builtin:NAME, apartment:SEED:AREA, a mesh file or a world file")->required();
-  cmd->add_option("--scale", o.scale, "mesh files: uniform scale to metres")->check(CLI::PositiveNumber);
+  cmd->add_option("spec", o.spec, "builtin:NAME, apartment:SEED:AREA, a mesh file or a world file")
+      ->required();
+  cmd->add_option("--scale", o.scale, "mesh files: uniform scale to metres")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--up", o.up, "mesh files: up axis (auto: y for glTF, z otherwise)")
       ->check(CLI::IsMember({"auto", "y", "z"}));
   cmd->add_option("--floor-z", o.floor_z, "floor height (default: detected)");
@@ -66,21 +68,24 @@ void info(const SceneCliOptions& o) {
   const Bounds3 b = mesh_bounds(s.mesh);
   fmt::print("scene      {}\n", s.name);
   fmt::print("triangles  {}  (vertices {})\n", s.mesh.triangle_count(), s.mesh.vertices.size());
-  fmt::print("bounds     x [{:.2f}, {:.2f}]  y [{:.2f}, {:.2f}]  z [{:.2f}, {:.2f}]\n", b.lo.x, b.hi.x, b.lo.y,
-             b.hi.y, b.lo.z, b.hi.z);
-  fmt::print("size       {:.2f} x {:.2f} x {:.2f} m\n", b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z);
-  fmt::print("floor      z = {:.3f}; floor {:.1f} m^2{}, free {:.1f} m^2, reachable {:.1f} m^2 "
-             "(robot radius {} m, {} piece{} of free space)\n",
-             s.floor_z, a.floor_m2, plan.floor_inferred ? " (inside the walls: too little floor geometry)" : "", a.free_m2,
-             a.reachable_m2, o.robot_radius, a.components, a.components == 1 ? "" : "s");
+  fmt::print("bounds     x [{:.2f}, {:.2f}]  y [{:.2f}, {:.2f}]  z [{:.2f}, {:.2f}]\n", b.lo.x,
+             b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z);
+  fmt::print("size       {:.2f} x {:.2f} x {:.2f} m\n", b.hi.x - b.lo.x, b.hi.y - b.lo.y,
+             b.hi.z - b.lo.z);
+  fmt::print(
+      "floor      z = {:.3f}; floor {:.1f} m^2{}, free {:.1f} m^2, reachable {:.1f} m^2 "
+      "(robot radius {} m, {} piece{} of free space)\n",
+      s.floor_z, a.floor_m2,
+      plan.floor_inferred ? " (inside the walls: too little floor geometry)" : "", a.free_m2,
+      a.reachable_m2, o.robot_radius, a.components, a.components == 1 ? "" : "s");
   fmt::print("surface    {:.1f} m^2\n", total_area(s.mesh));
   const auto areas = area_by_label(s.mesh);
   std::array<std::size_t, 6> counts{};
   for (SurfaceLabel l : s.mesh.labels) ++counts[static_cast<std::size_t>(l)];
   for (std::size_t l = 0; l < counts.size(); ++l) {
     if (counts[l] == 0) continue;
-    fmt::print("label      {:<10} {:>8} triangles {:>9.1f} m^2\n", label_name(static_cast<SurfaceLabel>(l)),
-               counts[l], areas[l]);
+    fmt::print("label      {:<10} {:>8} triangles {:>9.1f} m^2\n",
+               label_name(static_cast<SurfaceLabel>(l)), counts[l], areas[l]);
   }
   for (const Point2& p : s.start_points) fmt::print("start      ({:.2f}, {:.2f})\n", p.x, p.y);
 }
@@ -90,7 +95,8 @@ void export_mesh(const SceneCliOptions& o) {
   const std::filesystem::path out(o.out);
   std::string ext = out.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".ply" && ext != ".obj") throw InvalidArgument("scene export: output must end in .ply or .obj");
+  if (ext != ".ply" && ext != ".obj")
+    throw InvalidArgument("scene export: output must end in .ply or .obj");
   write_file_atomic(out, mesh_file_bytes(s.mesh, ext.substr(1)));
   fmt::print("wrote {} ({} triangles)\n", out.string(), s.mesh.triangle_count());
 }
@@ -104,7 +110,8 @@ void png(const SceneCliOptions& o) {
   const TraversableGrid free = robot_free_space(plan, o.robot_radius);
   const Grid2D<std::uint8_t> reach = reachable_cells(free, s.start_points);
   const GridGeometry& g = plan.occupied.geometry();
-  const Point2 lo = g.origin, hi = g.origin + Point2{g.width * g.resolution, g.height * g.resolution};
+  const Point2 lo = g.origin,
+               hi = g.origin + Point2{g.width * g.resolution, g.height * g.resolution};
   TopView view(lo, hi, o.pixels_per_metre, 0.2);
   view.fill_background({1, 1, 1});
   // Floor grey, reachable floor light blue, walls dark, furniture brown, the rest grey-blue.
@@ -122,18 +129,24 @@ void png(const SceneCliOptions& o) {
     if (v == 2) return Rgb{0.80, 0.89, 0.97};
     const auto label = static_cast<SurfaceLabel>(v - 11);
     switch (label) {
-      case SurfaceLabel::kWall: return Rgb{0.15, 0.15, 0.18};
-      case SurfaceLabel::kFurniture: return Rgb{0.70, 0.45, 0.20};
-      case SurfaceLabel::kDoor: return Rgb{0.55, 0.25, 0.55};
-      default: return Rgb{0.45, 0.50, 0.60};
+      case SurfaceLabel::kWall:
+        return Rgb{0.15, 0.15, 0.18};
+      case SurfaceLabel::kFurniture:
+        return Rgb{0.70, 0.45, 0.20};
+      case SurfaceLabel::kDoor:
+        return Rgb{0.55, 0.25, 0.55};
+      default:
+        return Rgb{0.45, 0.50, 0.60};
     }
   });
-  for (const Point2& p : s.start_points) view.draw_circle(p, o.robot_radius, {0.85, 0.1, 0.1}, true);
+  for (const Point2& p : s.start_points)
+    view.draw_circle(p, o.robot_radius, {0.85, 0.1, 0.1}, true);
   const Bounds3 b = mesh_bounds(s.mesh);
-  view.draw_text_px(8, 18,
-                    fmt::format("{}  {:.1f} x {:.1f} m, free floor {:.1f} m^2, reachable {:.1f} m^2", s.name,
-                                b.hi.x - b.lo.x, b.hi.y - b.lo.y, a.free_m2, a.reachable_m2),
-                    {0, 0, 0}, 13);
+  view.draw_text_px(
+      8, 18,
+      fmt::format("{}  {:.1f} x {:.1f} m, free floor {:.1f} m^2, reachable {:.1f} m^2", s.name,
+                  b.hi.x - b.lo.x, b.hi.y - b.lo.y, a.free_m2, a.reachable_m2),
+      {0, 0, 0}, 13);
   view.write_png(o.out);
   fmt::print("wrote {} ({} x {} px)\n", o.out, view.width_px(), view.height_px());
 }
@@ -141,11 +154,13 @@ void png(const SceneCliOptions& o) {
 }  // namespace
 
 void add_scene_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("scene", "inspect, export or draw a scene (builtin, apartment, mesh, world)");
+  auto* cmd = app.add_subcommand(
+      "scene", "inspect, export or draw a scene (builtin, apartment, mesh, world)");
   cmd->require_subcommand(1);
   auto opts = std::make_shared<SceneCliOptions>();
 
-  auto* info_cmd = cmd->add_subcommand("info", "triangles, bounds, floor area, labels and start points");
+  auto* info_cmd =
+      cmd->add_subcommand("info", "triangles, bounds, floor area, labels and start points");
   add_load_options(info_cmd, *opts);
   info_cmd->callback([opts] { info(*opts); });
 
@@ -157,7 +172,8 @@ void add_scene_command(CLI::App& app) {
   auto* png_cmd = cmd->add_subcommand("png", "top-view picture of the scene's floor plan");
   add_load_options(png_cmd, *opts);
   png_cmd->add_option("out", opts->out, "output PNG")->required();
-  png_cmd->add_option("--ppm", opts->pixels_per_metre, "pixels per metre")->check(CLI::Range(1.0, 400.0));
+  png_cmd->add_option("--ppm", opts->pixels_per_metre, "pixels per metre")
+      ->check(CLI::Range(1.0, 400.0));
   png_cmd->callback([opts] { png(*opts); });
 }
 

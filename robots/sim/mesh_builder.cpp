@@ -50,9 +50,15 @@ Affine3 Affine3::rotation_rpy(double roll, double pitch, double yaw) {
   const double cp = std::cos(pitch), sp = std::sin(pitch);
   const double cy = std::cos(yaw), sy = std::sin(yaw);
   Affine3 a;
-  a.linear = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-              sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-              -sp,     cp * sr,                cp * cr};
+  a.linear = {cy * cp,
+              cy * sp * sr - sy * cr,
+              cy * sp * cr + sy * sr,
+              sy * cp,
+              sy * sp * sr + cy * cr,
+              sy * sp * cr - cy * sr,
+              -sp,
+              cp * sr,
+              cp * cr};
   return a;
 }
 
@@ -68,7 +74,9 @@ Vec3 Affine3::apply_linear(Vec3 v) const {
           m[6] * v.x + m[7] * v.y + m[8] * v.z};
 }
 
-Vec3 Affine3::apply(Vec3 p) const { return apply_linear(p) + translation; }
+Vec3 Affine3::apply(Vec3 p) const {
+  return apply_linear(p) + translation;
+}
 
 Affine3 Affine3::operator*(const Affine3& o) const {
   Affine3 r;
@@ -105,14 +113,14 @@ void add_triangle(TriangleMesh& mesh, std::uint32_t a, std::uint32_t b, std::uin
 
 // A planar grid of nu x nv quads over the parallelogram origin + s*u + t*v, s,t in [0,1], facing
 // along u x v. Vertices are transformed by xf; winding is flipped when xf mirrors.
-void append_grid(TriangleMesh& mesh, Vec3 origin, Vec3 u, Vec3 v, int nu, int nv, SurfaceLabel label,
-                 const Affine3& xf) {
+void append_grid(TriangleMesh& mesh, Vec3 origin, Vec3 u, Vec3 v, int nu, int nv,
+                 SurfaceLabel label, const Affine3& xf) {
   const bool flip = xf.determinant() < 0;
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
   for (int j = 0; j <= nv; ++j)
     for (int i = 0; i <= nu; ++i) {
-      mesh.vertices.push_back(xf.apply(origin + u * (static_cast<double>(i) / nu) +
-                                       v * (static_cast<double>(j) / nv)));
+      mesh.vertices.push_back(
+          xf.apply(origin + u * (static_cast<double>(i) / nu) + v * (static_cast<double>(j) / nv)));
     }
   auto id = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (nu + 1) + i); };
   for (int j = 0; j < nv; ++j)
@@ -134,7 +142,8 @@ int subdivisions(double length, double max_edge) {
 }
 
 void check_positive(double v, const char* what) {
-  if (!(v > 0) || !std::isfinite(v)) throw InvalidArgument(std::string(what) + " must be positive and finite");
+  if (!(v > 0) || !std::isfinite(v))
+    throw InvalidArgument(std::string(what) + " must be positive and finite");
 }
 
 }  // namespace
@@ -186,8 +195,8 @@ void append_cylinder(TriangleMesh& mesh, double radius, double length, SurfaceLa
   }
 }
 
-void append_sphere(TriangleMesh& mesh, double radius, SurfaceLabel label, const Affine3& xf, int rings,
-                   int segments) {
+void append_sphere(TriangleMesh& mesh, double radius, SurfaceLabel label, const Affine3& xf,
+                   int rings, int segments) {
   check_positive(radius, "sphere radius");
   rings = std::max(rings, 2);
   segments = std::max(segments, 3);
@@ -198,12 +207,15 @@ void append_sphere(TriangleMesh& mesh, double radius, SurfaceLabel label, const 
     const double phi = -kPi / 2 + kPi * r / rings;
     for (int s = 0; s < segments; ++s) {
       const double th = kTwoPi * s / segments;
-      mesh.vertices.push_back(xf.apply({radius * std::cos(phi) * std::cos(th),
-                                        radius * std::cos(phi) * std::sin(th), radius * std::sin(phi)}));
+      mesh.vertices.push_back(
+          xf.apply({radius * std::cos(phi) * std::cos(th), radius * std::cos(phi) * std::sin(th),
+                    radius * std::sin(phi)}));
     }
   }
   const std::uint32_t north = add_vertex(mesh, xf.apply({0, 0, radius}));
-  auto id = [&](int r, int s) { return ring0 + static_cast<std::uint32_t>((r - 1) * segments + s % segments); };
+  auto id = [&](int r, int s) {
+    return ring0 + static_cast<std::uint32_t>((r - 1) * segments + s % segments);
+  };
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     if (flip) std::swap(b, c);
     add_triangle(mesh, a, b, c, label);
@@ -239,8 +251,8 @@ void append_quad(TriangleMesh& mesh, Vec3 a, Vec3 b, Vec3 c, Vec3 d, SurfaceLabe
   add_triangle(mesh, ia, ic, id, label);
 }
 
-void append_horizontal_rect(TriangleMesh& mesh, double x0, double y0, double x1, double y1, double z,
-                            bool facing_up, SurfaceLabel label) {
+void append_horizontal_rect(TriangleMesh& mesh, double x0, double y0, double x1, double y1,
+                            double z, bool facing_up, SurfaceLabel label) {
   if (facing_up) {
     append_quad(mesh, {x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}, label);
   } else {
@@ -313,7 +325,8 @@ double total_area(const TriangleMesh& mesh) {
 std::array<double, 6> area_by_label(const TriangleMesh& mesh) {
   std::array<double, 6> out{};
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto l = static_cast<std::size_t>(t < mesh.labels.size() ? mesh.labels[t] : SurfaceLabel::kUnknown);
+    const auto l =
+        static_cast<std::size_t>(t < mesh.labels.size() ? mesh.labels[t] : SurfaceLabel::kUnknown);
     if (l < out.size()) out[l] += triangle_area(mesh, t);
   }
   return out;
@@ -321,12 +334,18 @@ std::array<double, 6> area_by_label(const TriangleMesh& mesh) {
 
 const char* label_name(SurfaceLabel label) {
   switch (label) {
-    case SurfaceLabel::kUnknown: return "unknown";
-    case SurfaceLabel::kWall: return "wall";
-    case SurfaceLabel::kFloor: return "floor";
-    case SurfaceLabel::kCeiling: return "ceiling";
-    case SurfaceLabel::kFurniture: return "furniture";
-    case SurfaceLabel::kDoor: return "door";
+    case SurfaceLabel::kUnknown:
+      return "unknown";
+    case SurfaceLabel::kWall:
+      return "wall";
+    case SurfaceLabel::kFloor:
+      return "floor";
+    case SurfaceLabel::kCeiling:
+      return "ceiling";
+    case SurfaceLabel::kFurniture:
+      return "furniture";
+    case SurfaceLabel::kDoor:
+      return "door";
   }
   return "unknown";
 }
@@ -337,7 +356,8 @@ void label_by_orientation(TriangleMesh& mesh, double floor_z) {
     if (mesh.labels[t] != SurfaceLabel::kUnknown) continue;
     const Vec3 n = triangle_normal(mesh, t);
     const auto& tri = mesh.triangles[t];
-    const double z = (mesh.vertices[tri[0]].z + mesh.vertices[tri[1]].z + mesh.vertices[tri[2]].z) / 3;
+    const double z =
+        (mesh.vertices[tri[0]].z + mesh.vertices[tri[1]].z + mesh.vertices[tri[2]].z) / 3;
     if (n.z > 0.9 && std::abs(z - floor_z) < 0.05) {
       mesh.labels[t] = SurfaceLabel::kFloor;
     } else if (n.z < -0.9 && z > floor_z + 1.8) {
@@ -359,8 +379,8 @@ void validate_mesh(const TriangleMesh& mesh) {
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (std::uint32_t i : mesh.triangles[t])
       if (i >= n) {
-        throw InvalidArgument("mesh: triangle " + std::to_string(t) + " uses vertex " + std::to_string(i) +
-                              " of " + std::to_string(n));
+        throw InvalidArgument("mesh: triangle " + std::to_string(t) + " uses vertex " +
+                              std::to_string(i) + " of " + std::to_string(n));
       }
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = mesh.vertices[i];

@@ -69,11 +69,12 @@ void append_plane(TriangleMesh& mesh, Vec3 normal, double sx, double sy, Surface
 /// A planar quad a-b-c-d (counter-clockwise seen from the side it faces), two triangles.
 void append_quad(TriangleMesh& mesh, Vec3 a, Vec3 b, Vec3 c, Vec3 d, SurfaceLabel label);
 /// An axis-aligned horizontal rectangle at height z facing up (floor) or down (ceiling).
-void append_horizontal_rect(TriangleMesh& mesh, double x0, double y0, double x1, double y1, double z,
-                            bool facing_up, SurfaceLabel label);
+void append_horizontal_rect(TriangleMesh& mesh, double x0, double y0, double x1, double y1,
+                            double z, bool facing_up, SurfaceLabel label);
 
 /// Appends src (transformed) to dst, keeping its labels.
-void append_mesh(TriangleMesh& dst, const TriangleMesh& src, const Affine3& xf = Affine3::identity());
+void append_mesh(TriangleMesh& dst, const TriangleMesh& src,
+                 const Affine3& xf = Affine3::identity());
 /// Transforms every vertex; flips triangle winding when xf mirrors (negative determinant).
 void transform_mesh(TriangleMesh& mesh, const Affine3& xf);
 /// One mesh from several.

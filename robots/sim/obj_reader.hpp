@@ -16,6 +16,7 @@ namespace omtscan {
 /// Parses OBJ bytes. `submesh`, when not empty, keeps only the faces under "o" or "g" of that
 /// name. Throws InputError naming `name` and the line for malformed vertices and faces and for
 /// indices out of range.
-TriangleMesh read_obj(std::span<const std::uint8_t> data, std::string_view name, std::string_view submesh = {});
+TriangleMesh read_obj(std::span<const std::uint8_t> data, std::string_view name,
+                      std::string_view submesh = {});
 
 }  // namespace omtscan

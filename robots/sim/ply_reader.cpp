@@ -25,18 +25,24 @@ enum class Format { kAscii, kLittle, kBig };
 int size_of(Type t) {
   switch (t) {
     case Type::kI8:
-    case Type::kU8: return 1;
+    case Type::kU8:
+      return 1;
     case Type::kI16:
-    case Type::kU16: return 2;
+    case Type::kU16:
+      return 2;
     case Type::kI32:
     case Type::kU32:
-    case Type::kF32: return 4;
-    case Type::kF64: return 8;
+    case Type::kF32:
+      return 4;
+    case Type::kF64:
+      return 8;
   }
   return 1;
 }
 
-bool is_float(Type t) { return t == Type::kF32 || t == Type::kF64; }
+bool is_float(Type t) {
+  return t == Type::kF32 || t == Type::kF64;
+}
 
 std::optional<Type> parse_type(std::string_view s) {
   if (s == "char" || s == "int8") return Type::kI8;
@@ -76,19 +82,24 @@ std::vector<std::string_view> split(std::string_view line) {
   return out;
 }
 
-bool isspace_byte(std::uint8_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+bool isspace_byte(std::uint8_t c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
 
 // Values from the data section, in file order, whatever the encoding.
 class Values {
  public:
-  Values(std::span<const std::uint8_t> data, Format f, std::string_view name) : data_(data), format_(f), name_(name) {}
+  Values(std::span<const std::uint8_t> data, Format f, std::string_view name)
+      : data_(data), format_(f), name_(name) {}
 
   double next(Type t, const char* what) {
     return format_ == Format::kAscii ? next_ascii(t, what) : next_binary(t, what);
   }
   std::size_t remaining() const { return data_.size() - pos_; }
 
-  [[noreturn]] void fail(const std::string& msg) const { throw InputError({std::string(name_)}, msg); }
+  [[noreturn]] void fail(const std::string& msg) const {
+    throw InputError({std::string(name_)}, msg);
+  }
 
  private:
   double next_binary(Type t, const char* what) {
@@ -101,14 +112,40 @@ class Values {
     if (swap)
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (t) {
-      case Type::kI8: return static_cast<std::int8_t>(b[0]);
-      case Type::kU8: return b[0];
-      case Type::kI16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      case Type::kU16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case Type::kI32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      case Type::kU32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case Type::kF32: { float v; std::memcpy(&v, b, 4); return v; }
-      case Type::kF64: { double v; std::memcpy(&v, b, 8); return v; }
+      case Type::kI8:
+        return static_cast<std::int8_t>(b[0]);
+      case Type::kU8:
+        return b[0];
+      case Type::kI16: {
+        std::int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Type::kU16: {
+        std::uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Type::kI32: {
+        std::int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Type::kU32: {
+        std::uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Type::kF32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Type::kF64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -122,9 +159,11 @@ class Values {
     double v = 0;
     const auto [p, ec] = std::from_chars(first, first + len, v);
     if (ec != std::errc() || p != first + len) {
-      fail(fmt::format("'{}' in {} is not a number", std::string_view(first, std::min<std::size_t>(len, 40)), what));
+      fail(fmt::format("'{}' in {} is not a number",
+                       std::string_view(first, std::min<std::size_t>(len, 40)), what));
     }
-    if (!is_float(t) && v != std::floor(v)) fail(fmt::format("{} must be an integer, got {}", what, v));
+    if (!is_float(t) && v != std::floor(v))
+      fail(fmt::format("{} must be an integer, got {}", what, v));
     pos_ += len;
     return v;
   }
@@ -157,18 +196,24 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
     const SourceLocation where{file, line_no};
     const auto tok = split(line);
     if (line_no == 1) {
-      if (tok.size() != 1 || tok[0] != "ply") throw InputError(where, "not a PLY file (first line must be 'ply')");
+      if (tok.size() != 1 || tok[0] != "ply")
+        throw InputError(where, "not a PLY file (first line must be 'ply')");
       continue;
     }
     if (tok.empty()) continue;
     const std::string_view key = tok[0];
     if (key == "comment" || key == "obj_info") continue;
     if (key == "format") {
-      if (tok.size() != 3 || (tok[2] != "1.0" && tok[2] != "1")) throw InputError(where, "expected 'format TYPE 1.0'");
-      if (tok[1] == "ascii") format = Format::kAscii;
-      else if (tok[1] == "binary_little_endian") format = Format::kLittle;
-      else if (tok[1] == "binary_big_endian") format = Format::kBig;
-      else throw InputError(where, "unknown PLY format '" + std::string(tok[1]) + "'");
+      if (tok.size() != 3 || (tok[2] != "1.0" && tok[2] != "1"))
+        throw InputError(where, "expected 'format TYPE 1.0'");
+      if (tok[1] == "ascii")
+        format = Format::kAscii;
+      else if (tok[1] == "binary_little_endian")
+        format = Format::kLittle;
+      else if (tok[1] == "binary_big_endian")
+        format = Format::kBig;
+      else
+        throw InputError(where, "unknown PLY format '" + std::string(tok[1]) + "'");
     } else if (key == "element") {
       std::uint64_t n = 0;
       if (tok.size() != 3 || std::from_chars(tok[2].data(), tok[2].data() + tok[2].size(), n).ptr !=
@@ -188,7 +233,8 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
         if (!t) throw InputError(where, "unknown property type '" + std::string(tok[1]) + "'");
         p = {std::string(tok[2]), false, Type::kU8, *t};
       } else {
-        throw InputError(where, "expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
+        throw InputError(where,
+                         "expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
       }
       elements.back().props.push_back(std::move(p));
     } else if (key == "end_header") {
@@ -198,7 +244,8 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
     }
   }
   if (!format) throw InputError({file, line_no}, "PLY header has no format line");
-  const std::span<const std::uint8_t> body = pos <= data.size() ? data.subspan(pos) : std::span<const std::uint8_t>{};
+  const std::span<const std::uint8_t> body =
+      pos <= data.size() ? data.subspan(pos) : std::span<const std::uint8_t>{};
   Values values(body, *format, file);
 
   // ---- data ----
@@ -209,11 +256,15 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
     // Every instance needs at least this many bytes (binary) or characters (ASCII).
     std::uint64_t min_size = 0;
     for (const Property& p : e.props)
-      min_size += *format == Format::kAscii ? 2 : static_cast<std::uint64_t>(size_of(p.list ? p.count_type : p.type));
-    if (min_size == 0 && e.count > 0) throw InputError(where, "element '" + e.name + "' has no properties");
+      min_size += *format == Format::kAscii
+                      ? 2
+                      : static_cast<std::uint64_t>(size_of(p.list ? p.count_type : p.type));
+    if (min_size == 0 && e.count > 0)
+      throw InputError(where, "element '" + e.name + "' has no properties");
     if (min_size > 0 && e.count > values.remaining() / min_size) {
-      throw InputError(where, fmt::format("element '{}' declares {} instances but the data holds at most {}", e.name,
-                                          e.count, values.remaining() / min_size));
+      throw InputError(
+          where, fmt::format("element '{}' declares {} instances but the data holds at most {}",
+                             e.name, e.count, values.remaining() / min_size));
     }
     const bool vertex = e.name == "vertex", face = e.name == "face";
     int ix = -1, iy = -1, iz = -1, iv = -1, il = -1;
@@ -227,7 +278,8 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
       if (face && !p.list && p.name == "label") il = kk;
     }
     if (vertex) {
-      if (ix < 0 || iy < 0 || iz < 0) throw InputError(where, "element 'vertex' needs properties x, y and z");
+      if (ix < 0 || iy < 0 || iz < 0)
+        throw InputError(where, "element 'vertex' needs properties x, y and z");
       if (have_vertices) throw InputError(where, "a second 'vertex' element");
       have_vertices = true;
       mesh.vertices.reserve(e.count);
@@ -251,22 +303,28 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
         if (p.list) {
           const double n = values.next(p.count_type, what.c_str());
           if (n < 0 || n > static_cast<double>(kMaxPolygon)) {
-            throw InputError(where, fmt::format("{} instance {}: list length {} out of range", what, i, n));
+            throw InputError(
+                where, fmt::format("{} instance {}: list length {} out of range", what, i, n));
           }
           for (std::uint64_t j = 0; j < static_cast<std::uint64_t>(n); ++j) {
             const double x = values.next(p.type, what.c_str());
             if (kk != iv) continue;
             if (!(x >= 0 && x < static_cast<double>(mesh.vertices.size()))) {
-              throw InputError(where, fmt::format("face {} uses vertex {} of {}", i, x, mesh.vertices.size()));
+              throw InputError(
+                  where, fmt::format("face {} uses vertex {} of {}", i, x, mesh.vertices.size()));
             }
             poly.push_back(static_cast<std::uint32_t>(x));
           }
         } else {
           const double x = values.next(p.type, what.c_str());
-          if (kk == ix) v.x = x;
-          else if (kk == iy) v.y = x;
-          else if (kk == iz) v.z = x;
-          else if (kk == il && x >= 0 && x <= static_cast<double>(SurfaceLabel::kDoor) && x == std::floor(x)) {
+          if (kk == ix)
+            v.x = x;
+          else if (kk == iy)
+            v.y = x;
+          else if (kk == iz)
+            v.z = x;
+          else if (kk == il && x >= 0 && x <= static_cast<double>(SurfaceLabel::kDoor) &&
+                   x == std::floor(x)) {
             label = static_cast<SurfaceLabel>(static_cast<int>(x));
           }
         }
@@ -280,7 +338,8 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
       }
     }
   }
-  if (!have_faces) throw InputError({file}, "PLY has no 'face' element (point clouds are not scenes)");
+  if (!have_faces)
+    throw InputError({file}, "PLY has no 'face' element (point clouds are not scenes)");
   return mesh;
 }
 

@@ -54,8 +54,18 @@ Scene narrow_cross_scene() {
   constexpr double a = 0.75, l = 6.0, e = a + l;
   Scene s;
   s.name = "builtin:narrow_cross";
-  walls_around(s.mesh, {{a, -a}, {e, -a}, {e, a}, {a, a}, {a, e}, {-a, e}, {-a, a}, {-e, a}, {-e, -a}, {-a, -a},
-                        {-a, -e}, {a, -e}});
+  walls_around(s.mesh, {{a, -a},
+                        {e, -a},
+                        {e, a},
+                        {a, a},
+                        {a, e},
+                        {-a, e},
+                        {-a, a},
+                        {-e, a},
+                        {-e, -a},
+                        {-a, -a},
+                        {-a, -e},
+                        {a, -e}});
   floor_and_ceiling(s.mesh, -a, -a, a, a);
   floor_and_ceiling(s.mesh, a, -a, e, a);
   floor_and_ceiling(s.mesh, -e, -a, -a, a);
@@ -94,8 +104,8 @@ Scene builtin_scene(std::string_view name) {
   if (name == "empty_square") return empty_square_scene();
   if (name == "suncg1_like") return suncg1_like_scene();
   if (name == "mp3d1_like") return mp3d1_like_scene();
-  throw UnknownNameError("unknown builtin scene '" + std::string(name) + "'; valid: " +
-                         join_names(builtin_scene_names()));
+  throw UnknownNameError("unknown builtin scene '" + std::string(name) +
+                         "'; valid: " + join_names(builtin_scene_names()));
 }
 
 std::uint64_t scene_content_hash(const Scene& scene) {

@@ -1,12 +1,12 @@
 #include "robots/sim/scene_mesh_loader.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -73,7 +73,8 @@ struct Collector {
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       const aiFace& face = m->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      std::array<std::uint32_t, 3> t{base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]};
+      std::array<std::uint32_t, 3> t{base + face.mIndices[0], base + face.mIndices[1],
+                                     base + face.mIndices[2]};
       if (face.mIndices[0] >= m->mNumVertices || face.mIndices[1] >= m->mNumVertices ||
           face.mIndices[2] >= m->mNumVertices) {
         continue;
@@ -95,13 +96,16 @@ struct Collector {
       matched_any = true;
       mesh(m, xf);
     }
-    for (unsigned c = 0; c < n->mNumChildren; ++c) node(n->mChildren[c], xf, depth + 1, node_selected);
+    for (unsigned c = 0; c < n->mNumChildren; ++c)
+      node(n->mChildren[c], xf, depth + 1, node_selected);
   }
 };
 
 // Up axis, scale and sanity checks, the same for every format.
-TriangleMesh finish(TriangleMesh mesh, std::string_view ext, const MeshImportOptions& o, const std::string& name) {
-  const bool y_up = o.up == UpAxis::kY || (o.up == UpAxis::kAuto && (ext == "gltf" || ext == "glb"));
+TriangleMesh finish(TriangleMesh mesh, std::string_view ext, const MeshImportOptions& o,
+                    const std::string& name) {
+  const bool y_up =
+      o.up == UpAxis::kY || (o.up == UpAxis::kAuto && (ext == "gltf" || ext == "glb"));
   Affine3 xf = Affine3::scale({o.scale, o.scale, o.scale});
   if (y_up) {
     Affine3 r;
@@ -120,13 +124,15 @@ TriangleMesh finish(TriangleMesh mesh, std::string_view ext, const MeshImportOpt
         break;
       }
     }
-  if (bad > 0) throw InputError({name}, fmt::format("{} triangles have non-finite coordinates", bad));
+  if (bad > 0)
+    throw InputError({name}, fmt::format("{} triangles have non-finite coordinates", bad));
   if (mesh.triangles.empty()) throw InputError({name}, "mesh has no triangles");
   return mesh;
 }
 
 void check_scale(const MeshImportOptions& o) {
-  if (!(o.scale > 0) || !std::isfinite(o.scale)) throw InvalidArgument("mesh import: scale must be positive");
+  if (!(o.scale > 0) || !std::isfinite(o.scale))
+    throw InvalidArgument("mesh import: scale must be positive");
 }
 
 TriangleMesh convert(const aiScene* scene, std::string_view ext, const MeshImportOptions& o,
@@ -147,13 +153,16 @@ TriangleMesh convert(const aiScene* scene, std::string_view ext, const MeshImpor
 
 // PLY and OBJ go through omtscan's own strict readers (assimp 5.2 hangs or crashes on some
 // malformed files of both); the rest through assimp.
-bool own_reader(std::string_view ext) { return ext == "ply" || ext == "obj"; }
+bool own_reader(std::string_view ext) {
+  return ext == "ply" || ext == "obj";
+}
 
-TriangleMesh read_own(std::span<const std::uint8_t> data, std::string_view ext, const MeshImportOptions& o,
-                      const std::string& name) {
+TriangleMesh read_own(std::span<const std::uint8_t> data, std::string_view ext,
+                      const MeshImportOptions& o, const std::string& name) {
   TriangleMesh mesh;
   if (ext == "ply") {
-    if (!o.submesh.empty()) throw InputError({name}, "PLY files have no submeshes ('" + o.submesh + "' asked for)");
+    if (!o.submesh.empty())
+      throw InputError({name}, "PLY files have no submeshes ('" + o.submesh + "' asked for)");
     mesh = read_ply(data, name);
   } else {
     mesh = read_obj(data, name, o.submesh);
@@ -201,7 +210,8 @@ TriangleMesh import_mesh_file(const std::filesystem::path& path, const MeshImpor
   check_scale(options);
   if (own_reader(ext)) {
     std::ifstream in(path, std::ios::binary);
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
     if (in.bad()) throw InputError({name}, "cannot read mesh file");
     return read_own(bytes, ext, options, name);
   }
@@ -221,8 +231,10 @@ TriangleMesh import_mesh_memory(std::span<const std::uint8_t> data, std::string_
   if (own_reader(ext)) return read_own(data, ext, options, std::string(name));
   Assimp::Importer imp;
   configure(imp);
-  const aiScene* scene = imp.ReadFileFromMemory(data.data(), data.size(), import_flags(), ext.c_str());
-  if (!scene) throw InputError({std::string(name)}, std::string("cannot read mesh: ") + imp.GetErrorString());
+  const aiScene* scene =
+      imp.ReadFileFromMemory(data.data(), data.size(), import_flags(), ext.c_str());
+  if (!scene)
+    throw InputError({std::string(name)}, std::string("cannot read mesh: ") + imp.GetErrorString());
   return convert(scene, ext, options, std::string(name));
 }
 
@@ -232,7 +244,8 @@ std::optional<double> detect_floor_height(const TriangleMesh& mesh) {
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     if (triangle_normal(mesh, t).z < 0.95) continue;
     const auto& tri = mesh.triangles[t];
-    const double z = (mesh.vertices[tri[0]].z + mesh.vertices[tri[1]].z + mesh.vertices[tri[2]].z) / 3;
+    const double z =
+        (mesh.vertices[tri[0]].z + mesh.vertices[tri[1]].z + mesh.vertices[tri[2]].z) / 3;
     const double a = triangle_area(mesh, t);
     auto& b = bins[static_cast<long long>(std::floor(z / kBin))];
     b.first += a;
@@ -278,12 +291,15 @@ std::string mesh_file_bytes(const TriangleMesh& mesh, std::string_view extension
   const std::string ext = lower(extension);
   std::string out;
   if (ext == "ply") {
-    out += "ply\nformat binary_little_endian 1.0\ncomment omtscan scene mesh; label: 0 unknown 1 wall "
-           "2 floor 3 ceiling 4 furniture 5 door\n";
+    out +=
+        "ply\nformat binary_little_endian 1.0\ncomment omtscan scene mesh; label: 0 unknown 1 wall "
+        "2 floor 3 ceiling 4 furniture 5 door\n";
     out += fmt::format("element vertex {}\nproperty float x\nproperty float y\nproperty float z\n",
                        mesh.vertices.size());
-    out += fmt::format("element face {}\nproperty list uchar uint vertex_indices\nproperty uchar label\nend_header\n",
-                       mesh.triangles.size());
+    out += fmt::format(
+        "element face {}\nproperty list uchar uint vertex_indices\nproperty uchar "
+        "label\nend_header\n",
+        mesh.triangles.size());
     auto put_u32 = [&](std::uint32_t v) {
       for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
     };
@@ -301,13 +317,15 @@ std::string mesh_file_bytes(const TriangleMesh& mesh, std::string_view extension
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       out.push_back(3);
       for (std::uint32_t i : mesh.triangles[t]) put_u32(i);
-      out.push_back(static_cast<char>(t < mesh.labels.size() ? mesh.labels[t] : SurfaceLabel::kUnknown));
+      out.push_back(
+          static_cast<char>(t < mesh.labels.size() ? mesh.labels[t] : SurfaceLabel::kUnknown));
     }
     return out;
   }
   if (ext == "obj") {
     out += "# omtscan scene mesh: one group per surface label\n";
-    for (const Vec3& p : mesh.vertices) out += fmt::format("v {:.9g} {:.9g} {:.9g}\n", p.x, p.y, p.z);
+    for (const Vec3& p : mesh.vertices)
+      out += fmt::format("v {:.9g} {:.9g} {:.9g}\n", p.x, p.y, p.z);
     for (int l = 0; l <= static_cast<int>(SurfaceLabel::kDoor); ++l) {
       bool header = false;
       for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {

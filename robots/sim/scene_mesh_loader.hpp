@@ -23,10 +23,10 @@ enum class UpAxis { kAuto, kY, kZ };
 UpAxis parse_up_axis(std::string_view name);
 
 struct MeshImportOptions {
-  double scale = 1.0;          // uniform, applied after the up-axis rotation
-  UpAxis up = UpAxis::kAuto;   // auto: glTF/GLB are y-up (their specification), others z-up
-  std::string submesh;         // only the meshes (or nodes) with this name, when not empty
-  bool center_submesh = false; // move the chosen submesh's bounds centre to the origin
+  double scale = 1.0;           // uniform, applied after the up-axis rotation
+  UpAxis up = UpAxis::kAuto;    // auto: glTF/GLB are y-up (their specification), others z-up
+  std::string submesh;          // only the meshes (or nodes) with this name, when not empty
+  bool center_submesh = false;  // move the chosen submesh's bounds centre to the origin
 };
 
 /// Extensions (lower case, no dot) the loader accepts.
@@ -38,12 +38,14 @@ bool is_mesh_file(const std::filesystem::path& path);
 /// PLY and OBJ go through omtscan's own strict readers (ply_reader.hpp, obj_reader.hpp), the rest
 /// through assimp. Throws InputError naming the file when it is missing, unreadable, of an
 /// unsupported type, or has no triangles.
-TriangleMesh import_mesh_file(const std::filesystem::path& path, const MeshImportOptions& options = {});
+TriangleMesh import_mesh_file(const std::filesystem::path& path,
+                              const MeshImportOptions& options = {});
 
 /// The same from bytes in memory; `extension` (e.g. "ply", "obj") picks the format and `name`
 /// is used in error messages. References to other files (materials) resolve to nothing.
 TriangleMesh import_mesh_memory(std::span<const std::uint8_t> data, std::string_view extension,
-                                const MeshImportOptions& options = {}, std::string_view name = "<memory>");
+                                const MeshImportOptions& options = {},
+                                std::string_view name = "<memory>");
 
 /// The floor height: the lowest height with a large up-facing horizontal area (at least 0.5 m^2
 /// and 30% of the largest such area), area-weighted; nullopt when there is none.

@@ -15,10 +15,10 @@ namespace omtscan {
 
 namespace {
 
-constexpr double kFloorTolerance = 0.05;        // metres: floor triangles within this of floor_z
-constexpr double kMaxPlanCells = 10e6;          // 316 m x 316 m at 0.1 m
-constexpr double kMinFloorCoverage = 0.3;       // floor geometry under less of the inside: infer
-constexpr double kGapClose = 0.75;              // metres: wall gaps up to 1.5 m are closed
+constexpr double kFloorTolerance = 0.05;   // metres: floor triangles within this of floor_z
+constexpr double kMaxPlanCells = 10e6;     // 316 m x 316 m at 0.1 m
+constexpr double kMinFloorCoverage = 0.3;  // floor geometry under less of the inside: infer
+constexpr double kGapClose = 0.75;         // metres: wall gaps up to 1.5 m are closed
 
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
@@ -82,10 +82,11 @@ GridGeometry plan_geometry(const Bounds3& b, const PlanOptions& o) {
   const double h = std::ceil((b.hi.y + o.margin_m - y0) / r);
   if (!(w * h <= kMaxPlanCells) || !std::isfinite(w * h)) {
     throw InvalidArgument("scene plan: extent " + std::to_string(b.hi.x - b.lo.x) + " x " +
-                          std::to_string(b.hi.y - b.lo.y) + " m is too large for a " + std::to_string(r) +
-                          " m plan");
+                          std::to_string(b.hi.y - b.lo.y) + " m is too large for a " +
+                          std::to_string(r) + " m plan");
   }
-  return GridGeometry{{x0, y0}, r, std::max(1, static_cast<int>(w)), std::max(1, static_cast<int>(h))};
+  return GridGeometry{
+      {x0, y0}, r, std::max(1, static_cast<int>(w)), std::max(1, static_cast<int>(h))};
 }
 
 void rasterize_band(const TriangleMesh& mesh, double floor_z, ScenePlan& plan) {
@@ -131,7 +132,8 @@ bool rasterize_floor(const Scene& scene, ScenePlan& plan) {
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
-    if (std::abs(a.z - scene.floor_z) > kFloorTolerance || std::abs(b.z - scene.floor_z) > kFloorTolerance ||
+    if (std::abs(a.z - scene.floor_z) > kFloorTolerance ||
+        std::abs(b.z - scene.floor_z) > kFloorTolerance ||
         std::abs(c.z - scene.floor_z) > kFloorTolerance) {
       continue;
     }
@@ -195,7 +197,9 @@ bool infer_enclosed_floor(ScenePlan& plan) {
   return any_free;
 }
 
-bool open(const TraversableGrid& g, Cell c) { return g.in_bounds(c) && g[c] != 0; }
+bool open(const TraversableGrid& g, Cell c) {
+  return g.in_bounds(c) && g[c] != 0;
+}
 
 bool step_allowed(const TraversableGrid& g, Cell c, int k) {
   if (k < 4) return true;
@@ -257,16 +261,19 @@ ScenePlan rasterize_plan(const Scene& scene, const PlanOptions& options) {
     for (int iy = 0; iy < g.height; ++iy)
       for (int ix = 0; ix < g.width; ++ix) {
         const Point2 c = g.cell_center({ix, iy});
-        plan.floor[Cell{ix, iy}] = (c.x >= b.lo.x && c.x <= b.hi.x && c.y >= b.lo.y && c.y <= b.hi.y) ? 1 : 0;
+        plan.floor[Cell{ix, iy}] =
+            (c.x >= b.lo.x && c.x <= b.hi.x && c.y >= b.lo.y && c.y <= b.hi.y) ? 1 : 0;
       }
   }
   std::size_t inferred_cells = 0;
   for (std::size_t i = 0; i < plan.floor.size(); ++i) inferred_cells += plan.floor[i];
-  if (have_floor && static_cast<double>(geometry_cells) >= kMinFloorCoverage * static_cast<double>(inferred_cells)) {
+  if (have_floor && static_cast<double>(geometry_cells) >=
+                        kMinFloorCoverage * static_cast<double>(inferred_cells)) {
     plan.floor = std::move(geometry_floor);
   } else {
     plan.floor_inferred = true;
-    for (std::size_t i = 0; i < plan.floor.size(); ++i) plan.floor[i] = plan.floor[i] | geometry_floor[i];
+    for (std::size_t i = 0; i < plan.floor.size(); ++i)
+      plan.floor[i] = plan.floor[i] | geometry_floor[i];
   }
   return plan;
 }
@@ -280,12 +287,19 @@ int count_components(const TraversableGrid& free) {
   return label_components(free, labels);
 }
 
-TraversableGrid robot_free_space(const ScenePlan& plan, double robot_radius) {
-  const Grid2D<double> clearance = clearance_field(plan);
-  const double need = robot_radius + 0.5 * plan.occupied.resolution();
-  TraversableGrid free(plan.occupied.geometry(), 0);
+Grid2D<double> floor_clearance(const ScenePlan& plan) {
+  return clearance_field(plan);
+}
+
+TraversableGrid robot_free_space(const Grid2D<double>& clearance, double robot_radius) {
+  const double need = robot_radius + 0.5 * clearance.resolution();
+  TraversableGrid free(clearance.geometry(), 0);
   for (std::size_t i = 0; i < free.size(); ++i) free[i] = clearance[i] >= need - 1e-9 ? 1 : 0;
   return free;
+}
+
+TraversableGrid robot_free_space(const ScenePlan& plan, double robot_radius) {
+  return robot_free_space(clearance_field(plan), robot_radius);
 }
 
 Grid2D<std::uint8_t> reachable_cells(const TraversableGrid& free, std::span<const Point2> starts) {
@@ -347,7 +361,8 @@ std::vector<Point2> choose_start_points(const ScenePlan& plan) {
   std::vector<std::size_t> size(static_cast<std::size_t>(n), 0);
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (labels[i] >= 0) ++size[static_cast<std::size_t>(labels[i])];
-  const auto best = static_cast<std::int32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  const auto best =
+      static_cast<std::int32_t>(std::max_element(size.begin(), size.end()) - size.begin());
   const Grid2D<double> clearance = clearance_field(plan);
   std::size_t arg = 0;
   double top = -1;

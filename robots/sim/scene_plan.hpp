@@ -16,9 +16,9 @@ namespace omtscan {
 
 struct PlanOptions {
   double resolution = 0.1;
-  double band_low = 0.1;   // above floor_z: the band a ground robot can collide with
+  double band_low = 0.1;  // above floor_z: the band a ground robot can collide with
   double band_high = 1.5;
-  double margin_m = 1.0;   // free border around the scene's bounds (> the gap closing radius)
+  double margin_m = 1.0;  // free border around the scene's bounds (> the gap closing radius)
   double robot_radius = 0.18;
 };
 
@@ -48,6 +48,11 @@ void add_to_plan(ScenePlan& plan, const TriangleMesh& mesh, double floor_z);
 /// (distance from the cell centre to the nearest non-free cell >= radius + half a cell).
 TraversableGrid robot_free_space(const ScenePlan& plan, double robot_radius);
 
+/// Distance (m) from each cell centre to the nearest cell centre that is not free floor.
+Grid2D<double> floor_clearance(const ScenePlan& plan);
+/// robot_free_space from a clearance computed once (several radii on one plan).
+TraversableGrid robot_free_space(const Grid2D<double>& clearance, double robot_radius);
+
 /// Cells 8-connected (no corner cutting) to any of the start points through free cells.
 /// Start points off the free space are snapped to the nearest free cell within 0.5 m.
 Grid2D<std::uint8_t> reachable_cells(const TraversableGrid& free, std::span<const Point2> starts);
@@ -56,11 +61,11 @@ Grid2D<std::uint8_t> reachable_cells(const TraversableGrid& free, std::span<cons
 int count_components(const TraversableGrid& free);
 
 struct FloorArea {
-  double floor_m2 = 0;       // cells with floor
-  double free_m2 = 0;        // free floor cells (floor, nothing in the band)
-  double reachable_m2 = 0;   // free floor swept by a robot disc reachable from the start points
-  double center_m2 = 0;      // where the robot centre can go from the start points
-  int components = 0;        // connected pieces of robot free space
+  double floor_m2 = 0;      // cells with floor
+  double free_m2 = 0;       // free floor cells (floor, nothing in the band)
+  double reachable_m2 = 0;  // free floor swept by a robot disc reachable from the start points
+  double center_m2 = 0;     // where the robot centre can go from the start points
+  int components = 0;       // connected pieces of robot free space
 };
 
 /// Floor areas of a scene from its plan and start points.

@@ -40,8 +40,8 @@ class Draw {
 
 struct Node {
   bool leaf = true;
-  bool split_x = false;  // the dividing wall is a line of constant x
-  double fraction = 0.5; // of the free extent (minus the wall) going to the first child
+  bool split_x = false;   // the dividing wall is a line of constant x
+  double fraction = 0.5;  // of the free extent (minus the wall) going to the first child
   int child[2] = {-1, -1};
 };
 
@@ -59,17 +59,19 @@ int build_tree(std::vector<Node>& nodes, double w, double h, const ApartmentOpti
   const double lo = std::max(0.3, m / extent), hi = std::min(0.7, 1.0 - m / extent);
   const double f = lo < hi ? d.uniform(lo, hi) : 0.5;
   const double a = f * extent, b = extent - a;
-  const int c0 = split_x ? build_tree(nodes, a, h, o, d, depth + 1) : build_tree(nodes, w, a, o, d, depth + 1);
-  const int c1 = split_x ? build_tree(nodes, b, h, o, d, depth + 1) : build_tree(nodes, w, b, o, d, depth + 1);
+  const int c0 =
+      split_x ? build_tree(nodes, a, h, o, d, depth + 1) : build_tree(nodes, w, a, o, d, depth + 1);
+  const int c1 =
+      split_x ? build_tree(nodes, b, h, o, d, depth + 1) : build_tree(nodes, w, b, o, d, depth + 1);
   nodes[id] = {false, split_x, f, {c0, c1}};
   return id;
 }
 
 struct Wall {
-  bool vertical = false;   // constant x (runs along y)
-  double c0 = 0, c1 = 0;   // across the wall (thickness)
-  double lo = 0, hi = 0;   // along the wall
-  bool butt_ends = true;   // the ends touch other walls (hidden faces)
+  bool vertical = false;  // constant x (runs along y)
+  double c0 = 0, c1 = 0;  // across the wall (thickness)
+  double lo = 0, hi = 0;  // along the wall
+  bool butt_ends = true;  // the ends touch other walls (hidden faces)
   std::vector<std::pair<double, double>> openings;
 };
 
@@ -108,7 +110,8 @@ struct Adjacency {
 
 int find_root(std::vector<int>& parent, int i) {
   while (parent[static_cast<std::size_t>(i)] != i) {
-    parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    parent[static_cast<std::size_t>(i)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
     i = parent[static_cast<std::size_t>(i)];
   }
   return i;
@@ -128,9 +131,12 @@ std::vector<Adjacency> adjacencies(const std::vector<Rect2>& rooms, const std::v
         const Rect2& b = rooms[j];
         const double b_side = wall.vertical ? b.x0 : b.y0;
         if (std::abs(b_side - wall.c1) > eps) continue;
-        const double lo = std::max({wall.lo, wall.vertical ? a.y0 : a.x0, wall.vertical ? b.y0 : b.x0});
-        const double hi = std::min({wall.hi, wall.vertical ? a.y1 : a.x1, wall.vertical ? b.y1 : b.x1});
-        if (hi - lo >= min_shared) out.push_back({static_cast<int>(w), static_cast<int>(i), static_cast<int>(j), lo, hi});
+        const double lo =
+            std::max({wall.lo, wall.vertical ? a.y0 : a.x0, wall.vertical ? b.y0 : b.x0});
+        const double hi =
+            std::min({wall.hi, wall.vertical ? a.y1 : a.x1, wall.vertical ? b.y1 : b.x1});
+        if (hi - lo >= min_shared)
+          out.push_back({static_cast<int>(w), static_cast<int>(i), static_cast<int>(j), lo, hi});
       }
     }
   }
@@ -144,7 +150,8 @@ void emit_wall(TriangleMesh& mesh, Wall wall, const ApartmentOptions& o) {
   const std::uint8_t end_lo = wall.vertical ? kFaceMinY : kFaceMinX;
   const std::uint8_t end_hi = wall.vertical ? kFaceMaxY : kFaceMaxX;
   const std::uint8_t sides = wall.vertical ? (kFaceMinX | kFaceMaxX) : (kFaceMinY | kFaceMaxY);
-  auto box = [&](double a0, double a1, double z0, double z1, std::uint8_t faces, SurfaceLabel label) {
+  auto box = [&](double a0, double a1, double z0, double z1, std::uint8_t faces,
+                 SurfaceLabel label) {
     const Vec3 lo = wall.vertical ? Vec3{wall.c0, a0, z0} : Vec3{a0, wall.c0, z0};
     const Vec3 hi = wall.vertical ? Vec3{wall.c1, a1, z1} : Vec3{a1, wall.c1, z1};
     append_box(mesh, lo, hi, label, Affine3::identity(), BoxOptions{faces, 0.0});
@@ -162,7 +169,8 @@ void emit_wall(TriangleMesh& mesh, Wall wall, const ApartmentOptions& o) {
       box(s, o0, 0.0, o.wall_height, faces, SurfaceLabel::kWall);
     }
     if (o1 > o0) {
-      box(o0, o1, o.door_height, o.wall_height, static_cast<std::uint8_t>(sides | kFaceMinZ), SurfaceLabel::kWall);
+      box(o0, o1, o.door_height, o.wall_height, static_cast<std::uint8_t>(sides | kFaceMinZ),
+          SurfaceLabel::kWall);
       if (wall.vertical) {
         append_horizontal_rect(mesh, wall.c0, o0, wall.c1, o1, 0.0, true, SurfaceLabel::kFloor);
       } else {
@@ -186,7 +194,9 @@ struct Piece {
   std::vector<Part> parts;
 };
 
-Piece solid(std::string kind, double w, double d, double h) { return {std::move(kind), w, d, {{{0, 0, 0}, {w, d, h}}}}; }
+Piece solid(std::string kind, double w, double d, double h) {
+  return {std::move(kind), w, d, {{{0, 0, 0}, {w, d, h}}}};
+}
 
 Piece table(std::string kind, double w, double d, double h) {
   const double l = 0.05, top = 0.04;
@@ -199,15 +209,20 @@ Piece table(std::string kind, double w, double d, double h) {
 Piece make_piece(const std::string& kind, Draw& d) {
   if (kind == "bed") {
     const double w = d.uniform(1.4, 1.8), len = d.uniform(1.95, 2.1), head = 0.08;
-    return {kind, w, len, {{{0, 0, 0}, {w, head, d.uniform(0.9, 1.1)}}, {{0, head, 0}, {w, len, 0.55}}}};
+    return {kind,
+            w,
+            len,
+            {{{0, 0, 0}, {w, head, d.uniform(0.9, 1.1)}}, {{0, head, 0}, {w, len, 0.55}}}};
   }
   if (kind == "nightstand") return solid(kind, 0.45, 0.4, 0.55);
   if (kind == "wardrobe") return solid(kind, d.uniform(1.0, 2.0), 0.6, d.uniform(2.0, 2.2));
   if (kind == "shelf") return solid(kind, d.uniform(0.8, 1.6), 0.35, d.uniform(1.7, 2.1));
-  if (kind == "cabinet") return solid(kind, d.uniform(0.6, 1.2), d.uniform(0.45, 0.6), d.uniform(0.8, 0.95));
+  if (kind == "cabinet")
+    return solid(kind, d.uniform(0.6, 1.2), d.uniform(0.45, 0.6), d.uniform(0.8, 0.95));
   if (kind == "counter") return solid(kind, d.uniform(1.8, 3.0), 0.6, 0.9);
   if (kind == "tv_cabinet") return solid(kind, d.uniform(1.2, 1.8), 0.45, 0.55);
-  if (kind == "crate") return solid(kind, d.uniform(0.4, 0.7), d.uniform(0.4, 0.7), d.uniform(0.3, 0.8));
+  if (kind == "crate")
+    return solid(kind, d.uniform(0.4, 0.7), d.uniform(0.4, 0.7), d.uniform(0.3, 0.8));
   if (kind == "desk") return table(kind, d.uniform(1.0, 1.6), d.uniform(0.6, 0.8), 0.74);
   if (kind == "dining_table") return table(kind, d.uniform(1.2, 1.8), d.uniform(0.8, 1.0), 0.75);
   if (kind == "coffee_table") return table(kind, d.uniform(0.9, 1.2), d.uniform(0.5, 0.7), 0.45);
@@ -219,7 +234,9 @@ Piece make_piece(const std::string& kind, Draw& d) {
   }
   if (kind == "sofa") {
     const double w = d.uniform(1.8, 2.4), dd = d.uniform(0.85, 0.95), back = 0.2, arm = 0.15;
-    return {kind, w, dd,
+    return {kind,
+            w,
+            dd,
             {{{0, 0, 0}, {w, back, 0.85}},
              {{0, back, 0}, {w, dd, 0.45}},
              {{0, back, 0.45}, {arm, dd, 0.65}},
@@ -233,7 +250,8 @@ struct Wish {
   bool at_wall = true;
 };
 
-std::vector<Wish> furniture_wishes(const std::string& room_kind, double area, double density, Draw& d) {
+std::vector<Wish> furniture_wishes(const std::string& room_kind, double area, double density,
+                                   Draw& d) {
   std::vector<Wish> w;
   if (room_kind == "living") {
     w = {{"sofa"}, {"tv_cabinet"}, {"shelf"}, {"coffee_table", false}};
@@ -283,7 +301,8 @@ TriangleMesh piece_mesh(const Piece& p, const Affine3& xf) {
   TriangleMesh m;
   for (const Part& part : p.parts) {
     // Parts resting on the floor hide their bottom face.
-    const std::uint8_t faces = part.lo.z <= 1e-9 ? static_cast<std::uint8_t>(kAllFaces & ~kFaceMinZ) : static_cast<std::uint8_t>(kAllFaces);
+    const std::uint8_t faces = part.lo.z <= 1e-9 ? static_cast<std::uint8_t>(kAllFaces & ~kFaceMinZ)
+                                                 : static_cast<std::uint8_t>(kAllFaces);
     append_box(m, part.lo, part.hi, SurfaceLabel::kFurniture, xf, BoxOptions{faces, 0.0});
   }
   return m;
@@ -299,16 +318,24 @@ class Furnisher {
     plan_ = rasterize_plan(scene_, po);
   }
 
+  // One piece of free space, reaching into every room, at the robot's radius and at one plan
+  // cell more: the slack keeps the rooms connected under other rasterisations of the same mesh
+  // (float coordinates in an exported file, another map's cell convention).
   bool connected(const ScenePlan& plan) const {
-    const TraversableGrid free = robot_free_space(plan, o_.robot_radius);
-    if (count_components(free) != 1) return false;
-    for (const auto& room : rooms_) {
-      bool any = false;
-      const GridGeometry& g = free.geometry();
-      const Cell lo = g.world_to_cell({room.rect.x0, room.rect.y0}), hi = g.world_to_cell({room.rect.x1, room.rect.y1});
-      for (int iy = std::max(lo.iy, 0); iy <= std::min(hi.iy, g.height - 1) && !any; ++iy)
-        for (int ix = std::max(lo.ix, 0); ix <= std::min(hi.ix, g.width - 1) && !any; ++ix) any = free[Cell{ix, iy}] != 0;
-      if (!any) return false;
+    const Grid2D<double> clearance = floor_clearance(plan);
+    for (const double r : {o_.robot_radius, o_.robot_radius + plan.occupied.resolution()}) {
+      const TraversableGrid free = robot_free_space(clearance, r);
+      if (count_components(free) != 1) return false;
+      for (const auto& room : rooms_) {
+        bool any = false;
+        const GridGeometry& g = free.geometry();
+        const Cell lo = g.world_to_cell({room.rect.x0, room.rect.y0}),
+                   hi = g.world_to_cell({room.rect.x1, room.rect.y1});
+        for (int iy = std::max(lo.iy, 0); iy <= std::min(hi.iy, g.height - 1) && !any; ++iy)
+          for (int ix = std::max(lo.ix, 0); ix <= std::min(hi.ix, g.width - 1) && !any; ++ix)
+            any = free[Cell{ix, iy}] != 0;
+        if (!any) return false;
+      }
     }
     return true;
   }
@@ -319,14 +346,15 @@ class Furnisher {
     for (int attempt = 0; attempt < 16; ++attempt) {
       Affine3 xf;
       if (at_wall) {
-        const int side = d.integer(0, 3);  // 0 bottom, 1 right, 2 top, 3 left (the wall the back touches)
+        const int side =
+            d.integer(0, 3);  // 0 bottom, 1 right, 2 top, 3 left (the wall the back touches)
         const double len = (side % 2 == 0) ? room.width() : room.height();
         if (p.w > len - 0.04) continue;
         const double s = d.uniform(0.02, len - p.w - 0.02);
-        const Point2 at = side == 0 ? Point2{room.x0 + s, room.y0}
-                        : side == 1 ? Point2{room.x1, room.y0 + s}
-                        : side == 2 ? Point2{room.x1 - s, room.y1}
-                                    : Point2{room.x0, room.y1 - s};
+        const Point2 at = side == 0   ? Point2{room.x0 + s, room.y0}
+                          : side == 1 ? Point2{room.x1, room.y0 + s}
+                          : side == 2 ? Point2{room.x1 - s, room.y1}
+                                      : Point2{room.x0, room.y1 - s};
         xf = quarter_turn(side, at);
       } else {
         const int k = d.integer(0, 3);
@@ -342,7 +370,9 @@ class Furnisher {
         xf = quarter_turn(k, {x - f0.x0, y - f0.y0});
       }
       const Rect2 f = footprint(p, xf);
-      if (f.x0 < room.x0 - 1e-9 || f.y0 < room.y0 - 1e-9 || f.x1 > room.x1 + 1e-9 || f.y1 > room.y1 + 1e-9) continue;
+      if (f.x0 < room.x0 - 1e-9 || f.y0 < room.y0 - 1e-9 || f.x1 > room.x1 + 1e-9 ||
+          f.y1 > room.y1 + 1e-9)
+        continue;
       bool clash = false;
       for (const Rect2& q : placed) clash = clash || f.overlaps(q, 0.02);
       for (const Rect2& q : keep_out_) clash = clash || f.overlaps(q);
@@ -371,18 +401,24 @@ class Furnisher {
 
 void check_options(double area, const ApartmentOptions& o) {
   if (!(area >= kApartmentMinArea && area <= kApartmentMaxArea)) {
-    throw InvalidArgument(fmt::format("apartment: area {} m^2 outside [{}, {}]", area, kApartmentMinArea,
-                                      kApartmentMaxArea));
+    throw InvalidArgument(fmt::format("apartment: area {} m^2 outside [{}, {}]", area,
+                                      kApartmentMinArea, kApartmentMaxArea));
   }
-  if (!(o.wall_thickness > 0 && o.wall_thickness < 0.5)) throw InvalidArgument("apartment: wall_thickness in (0, 0.5)");
-  if (!(o.wall_height > o.door_height && o.door_height > 0.5)) throw InvalidArgument("apartment: need wall_height > door_height > 0.5");
-  if (!(o.door_width >= 2 * o.robot_radius + 0.3 && o.door_width < o.min_room_side - 0.2)) {
+  if (!(o.wall_thickness > 0 && o.wall_thickness < 0.5))
+    throw InvalidArgument("apartment: wall_thickness in (0, 0.5)");
+  if (!(o.wall_height > o.door_height && o.door_height > 0.5))
+    throw InvalidArgument("apartment: need wall_height > door_height > 0.5");
+  if (!(o.door_width >= 2 * (o.robot_radius + 0.1) + 0.3 && o.door_width < o.min_room_side - 0.2)) {
     throw InvalidArgument("apartment: door_width must leave robot clearance and fit a room side");
   }
-  if (!(o.min_room_side >= 1.5 && o.min_room_side <= 6)) throw InvalidArgument("apartment: min_room_side in [1.5, 6]");
-  if (!(o.furniture_density >= 0 && o.furniture_density <= 4)) throw InvalidArgument("apartment: furniture_density in [0, 4]");
-  if (!(o.loop_probability >= 0 && o.loop_probability <= 1)) throw InvalidArgument("apartment: loop_probability in [0, 1]");
-  if (!(o.robot_radius > 0 && o.robot_radius < 0.5)) throw InvalidArgument("apartment: robot_radius in (0, 0.5)");
+  if (!(o.min_room_side >= 1.5 && o.min_room_side <= 6))
+    throw InvalidArgument("apartment: min_room_side in [1.5, 6]");
+  if (!(o.furniture_density >= 0 && o.furniture_density <= 4))
+    throw InvalidArgument("apartment: furniture_density in [0, 4]");
+  if (!(o.loop_probability >= 0 && o.loop_probability <= 1))
+    throw InvalidArgument("apartment: loop_probability in [0, 1]");
+  if (!(o.robot_radius > 0 && o.robot_radius < 0.5))
+    throw InvalidArgument("apartment: robot_radius in (0, 0.5)");
 }
 
 // One attempt; nullopt-like empty layout (no rooms) when the furniture-free apartment is not
@@ -417,14 +453,19 @@ ApartmentLayout attempt(Rng rng, double target, const ApartmentOptions& o) {
   // Room kinds: the largest is the living room, then bedrooms, a kitchen; small rooms are baths.
   std::vector<int> order(leaves.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return leaves[a].area() > leaves[b].area(); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return leaves[a].area() > leaves[b].area(); });
   std::vector<std::string> kinds(leaves.size(), "bedroom");
   for (std::size_t r = 0; r < order.size(); ++r) {
     const auto i = static_cast<std::size_t>(order[r]);
-    if (r == 0) kinds[i] = "living";
-    else if (leaves[i].area() < 7.0) kinds[i] = "bath";
-    else if (r == 3 || (r == 1 && order.size() == 2)) kinds[i] = "kitchen";
-    else if (r >= 4 && d.chance(0.4)) kinds[i] = "office";
+    if (r == 0)
+      kinds[i] = "living";
+    else if (leaves[i].area() < 7.0)
+      kinds[i] = "bath";
+    else if (r == 3 || (r == 1 && order.size() == 2))
+      kinds[i] = "kitchen";
+    else if (r >= 4 && d.chance(0.4))
+      kinds[i] = "office";
   }
   for (std::size_t i = 0; i < leaves.size(); ++i) out.rooms.push_back({leaves[i], kinds[i]});
 
@@ -451,13 +492,16 @@ ApartmentLayout attempt(Rng rng, double target, const ApartmentOptions& o) {
     if (loops >= max_loops) break;
     // One door per room pair.
     bool dup = false;
-    for (const auto& [c, _] : chosen) dup = dup || (std::min(c.a, c.b) == std::min(a.a, a.b) && std::max(c.a, c.b) == std::max(a.a, a.b));
+    for (const auto& [c, _] : chosen)
+      dup = dup ||
+            (std::min(c.a, c.b) == std::min(a.a, a.b) && std::max(c.a, c.b) == std::max(a.a, a.b));
     if (dup || !d.chance(o.loop_probability)) continue;
     chosen.emplace_back(a, true);
     ++loops;
   }
   int roots = 0;
-  for (std::size_t i = 0; i < parent.size(); ++i) roots += find_root(parent, static_cast<int>(i)) == static_cast<int>(i);
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    roots += find_root(parent, static_cast<int>(i)) == static_cast<int>(i);
   if (roots != 1) return {};
 
   std::vector<Rect2> keep_out;
@@ -489,16 +533,19 @@ ApartmentLayout attempt(Rng rng, double target, const ApartmentOptions& o) {
   for (const auto& room : out.rooms) {
     const Rect2& r = room.rect;
     append_horizontal_rect(scene.mesh, r.x0, r.y0, r.x1, r.y1, 0.0, true, SurfaceLabel::kFloor);
-    append_horizontal_rect(scene.mesh, r.x0, r.y0, r.x1, r.y1, o.wall_height, false, SurfaceLabel::kCeiling);
+    append_horizontal_rect(scene.mesh, r.x0, r.y0, r.x1, r.y1, o.wall_height, false,
+                           SurfaceLabel::kCeiling);
   }
   scene.floor_z = 0.0;
 
-  // Furniture, room by room, biggest pieces first; a piece that would cut off free floor is skipped.
+  // Furniture, room by room, biggest pieces first; a piece that would cut off free floor is
+  // skipped.
   Furnisher furnisher(scene, out.rooms, keep_out, o);
   if (!furnisher.base_connected()) return {};
   Draw fd(rng.split("furniture"));
   for (const auto& room : out.rooms) {
-    for (const Wish& wish : furniture_wishes(room.kind, room.rect.area(), o.furniture_density, fd)) {
+    for (const Wish& wish :
+         furniture_wishes(room.kind, room.rect.area(), o.furniture_density, fd)) {
       const Piece p = make_piece(wish.kind, fd);
       furnisher.place(p, room.rect, wish.at_wall, fd, out.furniture);
     }
@@ -509,16 +556,19 @@ ApartmentLayout attempt(Rng rng, double target, const ApartmentOptions& o) {
 
 }  // namespace
 
-ApartmentLayout generate_apartment(std::uint64_t seed, double target_area_m2, const ApartmentOptions& options) {
+ApartmentLayout generate_apartment(std::uint64_t seed, double target_area_m2,
+                                   const ApartmentOptions& options) {
   check_options(target_area_m2, options);
   const Rng root = Rng(seed).split("apartment");
   for (int k = 0; k < 16; ++k) {
-    ApartmentLayout l = attempt(root.split("attempt " + std::to_string(k)), target_area_m2, options);
+    ApartmentLayout l =
+        attempt(root.split("attempt " + std::to_string(k)), target_area_m2, options);
     if (l.rooms.empty()) continue;
     l.scene.name = fmt::format("apartment:{}:{}", seed, target_area_m2);
     return l;
   }
-  throw Error(fmt::format("apartment: no connected layout for seed {} area {}", seed, target_area_m2));
+  throw Error(
+      fmt::format("apartment: no connected layout for seed {} area {}", seed, target_area_m2));
 }
 
 Scene apartment(std::uint64_t seed, double target_area_m2, const ApartmentOptions& options) {

@@ -5,8 +5,8 @@
 //
 // Same seed and area, same scene, byte for byte, on every platform: all draws come from the raw
 // 64-bit output of omtscan::Rng's engine (not std:: distributions, whose algorithms differ between
-// standard libraries). Every room stays reachable by a robot of the given radius: a furniture piece
-// that would cut off part of the free floor is not placed.
+// standard libraries). Every room stays reachable by a robot of the given radius (checked with
+// 0.1 m to spare): a furniture piece that would cut off part of the free floor is not placed.
 #pragma once
 
 #include <cstdint>
@@ -23,10 +23,10 @@ struct ApartmentOptions {
   double wall_height = 2.6;
   double door_width = 0.9;
   double door_height = 2.0;
-  double min_room_side = 2.4;       // partition never makes a room narrower than this
-  double furniture_density = 1.0;   // 0: empty rooms; 1: typical; 2: cluttered
-  double loop_probability = 0.3;    // chance that an extra door (a loop) joins two adjacent rooms
-  double robot_radius = 0.18;       // connectivity is kept at this clearance
+  double min_room_side = 2.4;      // partition never makes a room narrower than this
+  double furniture_density = 1.0;  // 0: empty rooms; 1: typical; 2: cluttered
+  double loop_probability = 0.3;   // chance that an extra door (a loop) joins two adjacent rooms
+  double robot_radius = 0.18;      // connectivity is kept at this clearance plus 0.1 m
 };
 
 struct Rect2 {
@@ -47,7 +47,7 @@ struct ApartmentRoom {
 };
 
 struct ApartmentDoor {
-  Point2 center;     // middle of the opening, on the wall's centre line
+  Point2 center;              // middle of the opening, on the wall's centre line
   bool wall_along_x = false;  // the wall runs along x (the opening spans x)
   int room_a = -1, room_b = -1;
   bool loop = false;  // an extra door beyond the spanning tree

@@ -19,7 +19,8 @@ std::uint64_t parse_seed(std::string_view s, std::string_view spec) {
   std::uint64_t v = 0;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || ec != std::errc() || p != s.data() + s.size()) {
-    throw InvalidArgument(fmt::format("scene '{}': seed '{}' is not a non-negative integer (apartment:SEED:AREA)", spec, s));
+    throw InvalidArgument(fmt::format(
+        "scene '{}': seed '{}' is not a non-negative integer (apartment:SEED:AREA)", spec, s));
   }
   return v;
 }
@@ -28,12 +29,14 @@ double parse_area(std::string_view s, std::string_view spec) {
   double v = 0;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) {
-    throw InvalidArgument(fmt::format("scene '{}': area '{}' is not a number (apartment:SEED:AREA)", spec, s));
+    throw InvalidArgument(
+        fmt::format("scene '{}': area '{}' is not a number (apartment:SEED:AREA)", spec, s));
   }
   return v;
 }
 
-Scene load_file(const std::filesystem::path& path, const SceneSpecOptions& o, WorldLoadReport* report) {
+Scene load_file(const std::filesystem::path& path, const SceneSpecOptions& o,
+                WorldLoadReport* report) {
   if (is_world_file(path)) {
     WorldLoadOptions wo = o.world;
     if (o.floor_z) wo.floor_z = o.floor_z;
@@ -47,7 +50,8 @@ Scene load_file(const std::filesystem::path& path, const SceneSpecOptions& o, Wo
   }
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    throw UnknownNameError(fmt::format("unknown scene '{}'; valid forms: {}", path.string(), scene_spec_forms()));
+    throw UnknownNameError(
+        fmt::format("unknown scene '{}'; valid forms: {}", path.string(), scene_spec_forms()));
   }
   throw InputError({path.string()}, "not a scene file; valid forms: " + scene_spec_forms());
 }
@@ -55,10 +59,11 @@ Scene load_file(const std::filesystem::path& path, const SceneSpecOptions& o, Wo
 }  // namespace
 
 std::string scene_spec_forms() {
-  return fmt::format("builtin:NAME ({}), apartment:SEED:AREA (AREA {}-{} m^2), a world file (.world, .sdf), "
-                     "a mesh file ({})",
-                     join_names(builtin_scene_names()), kApartmentMinArea, kApartmentMaxArea,
-                     join_names(mesh_file_extensions()));
+  return fmt::format(
+      "builtin:NAME ({}), apartment:SEED:AREA (AREA {}-{} m^2), a world file (.world, .sdf), "
+      "a mesh file ({})",
+      join_names(builtin_scene_names()), kApartmentMinArea, kApartmentMaxArea,
+      join_names(mesh_file_extensions()));
 }
 
 void finalize_scene(Scene& scene, const PlanOptions& plan_options) {
@@ -71,11 +76,12 @@ void finalize_scene(Scene& scene, const PlanOptions& plan_options) {
   if (scene.start_points.empty()) scene.start_points = choose_start_points(plan);
   const FloorArea area = measure_floor_area(scene, plan);
   if (scene.start_points.empty() || !(area.center_m2 > 0)) {
-    throw InputError({scene.name},
-                     fmt::format("no free floor: nowhere a robot of radius {} m can stand between {:.2f} and "
-                                 "{:.2f} m above the floor (z = {:.3f}); {:.1f} m^2 of floor, {:.1f} m^2 free",
-                                 plan_options.robot_radius, plan_options.band_low, plan_options.band_high,
-                                 scene.floor_z, area.floor_m2, area.free_m2));
+    throw InputError(
+        {scene.name},
+        fmt::format("no free floor: nowhere a robot of radius {} m can stand between {:.2f} and "
+                    "{:.2f} m above the floor (z = {:.3f}); {:.1f} m^2 of floor, {:.1f} m^2 free",
+                    plan_options.robot_radius, plan_options.band_low, plan_options.band_high,
+                    scene.floor_z, area.floor_m2, area.free_m2));
   }
 }
 
@@ -92,7 +98,8 @@ Scene load_scene(std::string_view spec, const SceneSpecOptions& options, WorldLo
     }
     ApartmentOptions ao;
     ao.robot_radius = options.plan.robot_radius;
-    scene = apartment(parse_seed(rest.substr(0, colon), spec), parse_area(rest.substr(colon + 1), spec), ao);
+    scene = apartment(parse_seed(rest.substr(0, colon), spec),
+                      parse_area(rest.substr(colon + 1), spec), ao);
     scene.name = std::string(spec);
   } else {
     scene = load_file(std::filesystem::path(std::string(spec)), options, report);

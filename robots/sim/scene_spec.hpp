@@ -29,7 +29,8 @@ struct SceneSpecOptions {
 /// kind (listing the valid ones), InvalidArgument for a malformed apartment spec, InputError for
 /// a file that is missing or wrong, and InputError when the scene has no reachable free floor.
 /// World warnings are logged and, when `report` is given, returned there.
-Scene load_scene(std::string_view spec, const SceneSpecOptions& options = {}, WorldLoadReport* report = nullptr);
+Scene load_scene(std::string_view spec, const SceneSpecOptions& options = {},
+                 WorldLoadReport* report = nullptr);
 
 /// Chooses start points when the scene has none and checks that a robot can stand and move on
 /// free floor from them; throws InputError naming the scene otherwise.

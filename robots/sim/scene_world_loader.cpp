@@ -1,7 +1,15 @@
 #include "robots/sim/scene_world_loader.hpp"
 
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <ignition/math/Pose3.hh>
+#include <map>
+#include <mutex>
 #include <sdf/Box.hh>
 #include <sdf/Capsule.hh>
 #include <sdf/Collision.hh>
@@ -20,14 +28,6 @@
 #include <sdf/Sphere.hh>
 #include <sdf/Visual.hh>
 #include <sdf/World.hh>
-
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
-#include <functional>
-#include <map>
-#include <mutex>
 #include <set>
 
 #include "core/error.hpp"
@@ -60,7 +60,9 @@ bool starts_with_ci(std::string_view s, std::string_view prefix) {
   return s.size() >= prefix.size() && lower(s.substr(0, prefix.size())) == prefix;
 }
 
-bool is_remote(std::string_view uri) { return starts_with_ci(uri, "http://") || starts_with_ci(uri, "https://"); }
+bool is_remote(std::string_view uri) {
+  return starts_with_ci(uri, "http://") || starts_with_ci(uri, "https://");
+}
 
 Affine3 to_affine(const ignition::math::Pose3d& p) {
   Affine3 a = Affine3::rotation_quaternion(p.Rot().W(), p.Rot().X(), p.Rot().Y(), p.Rot().Z());
@@ -125,7 +127,8 @@ std::optional<Resolved> resolve_ci(const fs::path& root, const fs::path& rel) {
     std::optional<fs::path> hit;
     for (fs::directory_iterator it(cur, ec), end; !ec && it != end; it.increment(ec)) {
       const fs::path candidate = it->path();
-      if (lower(candidate.filename().string()) == want && (!hit || candidate < *hit)) hit = candidate;
+      if (lower(candidate.filename().string()) == want && (!hit || candidate < *hit))
+        hit = candidate;
     }
     if (!hit) return std::nullopt;
     cur = *hit;
@@ -209,7 +212,8 @@ class WorldReader {
 
   void walk_model(const sdf::Model& m, const Affine3& parent, ModelGeometry& out, int depth) {
     if (depth > kMaxModelDepth) {
-      warn_.add(fmt::format("model '{}': nesting deeper than {} levels ignored", m.Name(), kMaxModelDepth));
+      warn_.add(fmt::format("model '{}': nesting deeper than {} levels ignored", m.Name(),
+                            kMaxModelDepth));
       return;
     }
     const Affine3 mxf = parent * pose_of(m.SemanticPose(), m.RawPose());
@@ -224,14 +228,16 @@ class WorldReader {
   }
 
  private:
-  void emit_link(const sdf::Link& link, const Affine3& lxf, const std::string& model, ModelGeometry& out) {
+  void emit_link(const sdf::Link& link, const Affine3& lxf, const std::string& model,
+                 ModelGeometry& out) {
     const std::string where = fmt::format("model '{}' link '{}'", model, link.Name());
     auto emit_collisions = [&](const std::string& only) {
       for (std::uint64_t c = 0; c < link.CollisionCount(); ++c) {
         const sdf::Collision* col = link.CollisionByIndex(c);
         if (!col || (!only.empty() && col->Name() != only)) continue;
         bool missing = false;
-        emit_geometry(col->Geom(), lxf * pose_of(col->SemanticPose(), col->RawPose()), where, out, missing);
+        emit_geometry(col->Geom(), lxf * pose_of(col->SemanticPose(), col->RawPose()), where, out,
+                      missing);
       }
     };
     if (options_.use_collision) {
@@ -243,7 +249,8 @@ class WorldReader {
       const sdf::Visual* vis = link.VisualByIndex(v);
       if (!vis) continue;
       bool missing = false;
-      emit_geometry(vis->Geom(), lxf * pose_of(vis->SemanticPose(), vis->RawPose()), where, out, missing);
+      emit_geometry(vis->Geom(), lxf * pose_of(vis->SemanticPose(), vis->RawPose()), where, out,
+                    missing);
       if (missing) failed.push_back(vis->Name());
     }
     if (failed.empty()) return;
@@ -255,20 +262,25 @@ class WorldReader {
     }
     for (const std::string& name : failed) {
       std::string alt = name;
-      if (const auto k = lower(alt).find("visual"); k != std::string::npos) alt.replace(k, 6, "collision");
-      const std::string pick = link.CollisionNameExists(name) ? name : link.CollisionNameExists(alt) ? alt : "";
+      if (const auto k = lower(alt).find("visual"); k != std::string::npos)
+        alt.replace(k, 6, "collision");
+      const std::string pick = link.CollisionNameExists(name)  ? name
+                               : link.CollisionNameExists(alt) ? alt
+                                                               : "";
       if (pick.empty()) {
-        warn_.add(fmt::format("{}: visual '{}' has a missing mesh and no matching collision", where, name));
+        warn_.add(fmt::format("{}: visual '{}' has a missing mesh and no matching collision", where,
+                              name));
         continue;
       }
       ++report_.collision_fallbacks;
-      warn_.add(fmt::format("{}: visual '{}' mesh missing, using collision '{}'", where, name, pick));
+      warn_.add(
+          fmt::format("{}: visual '{}' mesh missing, using collision '{}'", where, name, pick));
       emit_collisions(pick);
     }
   }
 
-  void emit_geometry(const sdf::Geometry* g, const Affine3& xf, const std::string& where, ModelGeometry& out,
-                     bool& missing) {
+  void emit_geometry(const sdf::Geometry* g, const Affine3& xf, const std::string& where,
+                     ModelGeometry& out, bool& missing) {
     if (!g) return;
     try {
       switch (g->Type()) {
@@ -282,7 +294,8 @@ class WorldReader {
           return;
         }
         case sdf::GeometryType::CYLINDER:
-          append_cylinder(out.mesh, g->CylinderShape()->Radius(), g->CylinderShape()->Length(), SurfaceLabel::kUnknown, xf);
+          append_cylinder(out.mesh, g->CylinderShape()->Radius(), g->CylinderShape()->Length(),
+                          SurfaceLabel::kUnknown, xf);
           return;
         case sdf::GeometryType::SPHERE:
           append_sphere(out.mesh, g->SphereShape()->Radius(), SurfaceLabel::kUnknown, xf);
@@ -290,8 +303,10 @@ class WorldReader {
         case sdf::GeometryType::CAPSULE: {
           const double r = g->CapsuleShape()->Radius(), l = g->CapsuleShape()->Length();
           append_cylinder(out.mesh, r, l, SurfaceLabel::kUnknown, xf);
-          append_sphere(out.mesh, r, SurfaceLabel::kUnknown, xf * Affine3::translate({0, 0, l / 2}));
-          append_sphere(out.mesh, r, SurfaceLabel::kUnknown, xf * Affine3::translate({0, 0, -l / 2}));
+          append_sphere(out.mesh, r, SurfaceLabel::kUnknown,
+                        xf * Affine3::translate({0, 0, l / 2}));
+          append_sphere(out.mesh, r, SurfaceLabel::kUnknown,
+                        xf * Affine3::translate({0, 0, -l / 2}));
           return;
         }
         case sdf::GeometryType::ELLIPSOID: {
@@ -299,7 +314,8 @@ class WorldReader {
           if (!(r.X() > 0 && r.Y() > 0 && r.Z() > 0) || !std::isfinite(r.X() + r.Y() + r.Z())) {
             throw InvalidArgument("ellipsoid radii must be positive and finite");
           }
-          append_sphere(out.mesh, 1.0, SurfaceLabel::kUnknown, xf * Affine3::scale({r.X(), r.Y(), r.Z()}));
+          append_sphere(out.mesh, 1.0, SurfaceLabel::kUnknown,
+                        xf * Affine3::scale({r.X(), r.Y(), r.Z()}));
           return;
         }
         case sdf::GeometryType::PLANE: {
@@ -315,7 +331,8 @@ class WorldReader {
           emit_mesh(*g->MeshShape(), xf, where, out, missing);
           return;
         default:
-          warn_.add(fmt::format("{}: unsupported geometry type {} skipped", where, static_cast<int>(g->Type())));
+          warn_.add(fmt::format("{}: unsupported geometry type {} skipped", where,
+                                static_cast<int>(g->Type())));
           return;
       }
     } catch (const InvalidArgument& e) {
@@ -323,14 +340,16 @@ class WorldReader {
     }
   }
 
-  void emit_mesh(const sdf::Mesh& m, const Affine3& xf, const std::string& where, ModelGeometry& out, bool& missing) {
+  void emit_mesh(const sdf::Mesh& m, const Affine3& xf, const std::string& where,
+                 ModelGeometry& out, bool& missing) {
     const std::string uri = trim(m.Uri());
     if (is_remote(uri)) {
       warn_.add(fmt::format("{}: remote mesh '{}' skipped", where, uri));
       missing = true;
       return;
     }
-    const fs::path referrer = m.FilePath().empty() ? world_dir_ : fs::path(m.FilePath()).parent_path();
+    const fs::path referrer =
+        m.FilePath().empty() ? world_dir_ : fs::path(m.FilePath()).parent_path();
     const auto r = resolve(uri, referrer);
     if (!r) {
       ++report_.missing_meshes;
@@ -338,7 +357,8 @@ class WorldReader {
       missing = true;
       return;
     }
-    const std::string key = r->path.string() + "|" + m.Submesh() + "|" + (m.CenterSubmesh() ? "c" : "");
+    const std::string key =
+        r->path.string() + "|" + m.Submesh() + "|" + (m.CenterSubmesh() ? "c" : "");
     auto it = cache_.find(key);
     if (it == cache_.end()) {
       MeshImportOptions io;
@@ -358,7 +378,8 @@ class WorldReader {
       return;
     }
     const auto s = m.Scale();
-    if (!(std::isfinite(s.X()) && std::isfinite(s.Y()) && std::isfinite(s.Z())) || s.X() * s.Y() * s.Z() == 0) {
+    if (!(std::isfinite(s.X()) && std::isfinite(s.Y()) && std::isfinite(s.Z())) ||
+        s.X() * s.Y() * s.Z() == 0) {
       warn_.add(fmt::format("{}: mesh '{}' has a degenerate scale, skipped", where, uri));
       return;
     }
@@ -388,7 +409,8 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Drops models far outside the bulk: beyond max(k * 1.4826 * MAD, d_min) from the median on any axis.
+// Drops models far outside the bulk: beyond max(k * 1.4826 * MAD, d_min) from the median on any
+// axis.
 void drop_outliers(std::vector<ModelGeometry>& items, const WorldLoadOptions& o, Warnings& warn,
                    WorldLoadReport& report) {
   if (items.size() < 4) return;
@@ -408,9 +430,10 @@ void drop_outliers(std::vector<ModelGeometry>& items, const WorldLoadOptions& o,
     const double d[3] = {std::abs(p.x - med[0]), std::abs(p.y - med[1]), std::abs(p.z - med[2])};
     if (d[0] > lim[0] || d[1] > lim[1] || d[2] > lim[2] || !std::isfinite(d[0] + d[1] + d[2])) {
       ++report.dropped_models;
-      warn.add(fmt::format("model '{}' at ({:.1f}, {:.1f}, {:.1f}) is far outside the scene (median "
-                           "({:.1f}, {:.1f}, {:.1f}), limits {:.1f} / {:.1f} / {:.1f} m): dropped",
-                           items[i].name, p.x, p.y, p.z, med[0], med[1], med[2], lim[0], lim[1], lim[2]));
+      warn.add(fmt::format(
+          "model '{}' at ({:.1f}, {:.1f}, {:.1f}) is far outside the scene (median "
+          "({:.1f}, {:.1f}, {:.1f}), limits {:.1f} / {:.1f} / {:.1f} m): dropped",
+          items[i].name, p.x, p.y, p.z, med[0], med[1], med[2], lim[0], lim[1], lim[2]));
       continue;
     }
     kept.push_back(std::move(items[i]));
@@ -428,13 +451,17 @@ void emit_planes(const std::vector<ModelGeometry>& items, TriangleMesh& mesh, Wa
       const Vec3 c = p.xf.translation;
       const double bulk_area = (bulk.hi.x - bulk.lo.x + 2) * (bulk.hi.y - bulk.lo.y + 2);
       if (have_bulk && std::abs(n.z) > 0.99 && p.sx * p.sy > bulk_area) {
-        const double x0 = std::max(c.x - p.sx / 2, bulk.lo.x - 1), x1 = std::min(c.x + p.sx / 2, bulk.hi.x + 1);
-        const double y0 = std::max(c.y - p.sy / 2, bulk.lo.y - 1), y1 = std::min(c.y + p.sy / 2, bulk.hi.y + 1);
-        if (x1 > x0 && y1 > y0) append_horizontal_rect(mesh, x0, y0, x1, y1, c.z, n.z > 0, SurfaceLabel::kUnknown);
+        const double x0 = std::max(c.x - p.sx / 2, bulk.lo.x - 1),
+                     x1 = std::min(c.x + p.sx / 2, bulk.hi.x + 1);
+        const double y0 = std::max(c.y - p.sy / 2, bulk.lo.y - 1),
+                     y1 = std::min(c.y + p.sy / 2, bulk.hi.y + 1);
+        if (x1 > x0 && y1 > y0)
+          append_horizontal_rect(mesh, x0, y0, x1, y1, c.z, n.z > 0, SurfaceLabel::kUnknown);
         continue;
       }
       if (p.sx > 1000 || p.sy > 1000) {
-        warn.add(fmt::format("model '{}': plane of {} x {} m skipped (too large)", g.name, p.sx, p.sy));
+        warn.add(
+            fmt::format("model '{}': plane of {} x {} m skipped (too large)", g.name, p.sx, p.sy));
         continue;
       }
       append_plane(mesh, p.normal, p.sx, p.sy, SurfaceLabel::kUnknown, p.xf);
@@ -460,8 +487,9 @@ std::mutex& sdf_mutex() {
   return m;
 }
 
-Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserConfig&)>& load, const fs::path& base_dir,
-                const std::string& name, const WorldLoadOptions& options, WorldLoadReport* report_out) {
+Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserConfig&)>& load,
+                const fs::path& base_dir, const std::string& name, const WorldLoadOptions& options,
+                WorldLoadReport* report_out) {
   WorldLoadReport local;
   WorldLoadReport& report = report_out ? *report_out : local;
   report = {};
@@ -487,7 +515,8 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
     SourceLocation where{name};
     std::string what = "no <world> or <model> in the SDF";
     if (!errors.empty()) {
-      if (errors.front().FilePath() && !errors.front().FilePath()->empty()) where.file = *errors.front().FilePath();
+      if (errors.front().FilePath() && !errors.front().FilePath()->empty())
+        where.file = *errors.front().FilePath();
       if (errors.front().LineNumber()) where.line = *errors.front().LineNumber();
       what = "cannot read SDF: " + trim(errors.front().Message());
     }
@@ -502,7 +531,8 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
         warn.add(fmt::format("remote include '{}' skipped ({})", uri, error_where(e)));
       } else {
         ++report.missing_models;
-        warn.add(fmt::format("model '{}' not found, skipped ({})", uri.empty() ? msg : uri, error_where(e)));
+        warn.add(fmt::format("model '{}' not found, skipped ({})", uri.empty() ? msg : uri,
+                             error_where(e)));
       }
       continue;
     }
@@ -519,8 +549,11 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
     reader.walk_model(m, Affine3::identity(), g, 0);
     if (g.empty()) return;
     bool finite = true;
-    for (const Vec3& p : g.mesh.vertices) finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-    for (const PlaneItem& p : g.planes) finite = finite && std::isfinite(p.xf.apply({0, 0, 0}).norm()) && std::isfinite(p.normal.norm());
+    for (const Vec3& p : g.mesh.vertices)
+      finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    for (const PlaneItem& p : g.planes)
+      finite =
+          finite && std::isfinite(p.xf.apply({0, 0, 0}).norm()) && std::isfinite(p.normal.norm());
     if (!finite) {
       warn.add(fmt::format("model '{}' has non-finite poses or sizes: skipped", g.name));
       return;
@@ -528,7 +561,8 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
     items.push_back(std::move(g));
   };
   if (world) {
-    if (root.WorldCount() > 1) warn.add(fmt::format("{} worlds in the file; only the first is used", root.WorldCount()));
+    if (root.WorldCount() > 1)
+      warn.add(fmt::format("{} worlds in the file; only the first is used", root.WorldCount()));
     for (std::uint64_t i = 0; i < world->ModelCount(); ++i)
       if (const sdf::Model* m = world->ModelByIndex(i)) take(*m);
   } else {
@@ -543,8 +577,9 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
   emit_planes(items, scene.mesh, warn);
   warn.flush(report);
   if (scene.mesh.empty()) {
-    throw InputError({name}, fmt::format("no geometry to load ({} warnings{})", report.warnings.size(),
-                                         report.warnings.empty() ? "" : ", first: " + report.warnings.front()));
+    throw InputError(
+        {name}, fmt::format("no geometry to load ({} warnings{})", report.warnings.size(),
+                            report.warnings.empty() ? "" : ", first: " + report.warnings.front()));
   }
   try {
     validate_mesh(scene.mesh);
@@ -569,19 +604,23 @@ bool is_world_file(const fs::path& path) {
   return e == ".world" || e == ".sdf";
 }
 
-Scene load_world_scene(const fs::path& path, const WorldLoadOptions& options, WorldLoadReport* report) {
+Scene load_world_scene(const fs::path& path, const WorldLoadOptions& options,
+                       WorldLoadReport* report) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError({path.string()}, "world file not found");
   const fs::path abs = fs::absolute(path, ec);
-  return load_impl([&](sdf::Root& r, const sdf::ParserConfig& c) { return r.Load(abs.string(), c); },
-                   abs.parent_path(), path.string(), options, report);
+  return load_impl(
+      [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.Load(abs.string(), c); },
+      abs.parent_path(), path.string(), options, report);
 }
 
-Scene load_world_string(std::string_view sdf, const fs::path& base_dir, const WorldLoadOptions& options,
-                        WorldLoadReport* report, std::string_view name) {
+Scene load_world_string(std::string_view sdf, const fs::path& base_dir,
+                        const WorldLoadOptions& options, WorldLoadReport* report,
+                        std::string_view name) {
   const std::string text(sdf);
-  return load_impl([&](sdf::Root& r, const sdf::ParserConfig& c) { return r.LoadSdfString(text, c); }, base_dir,
-                   std::string(name), options, report);
+  return load_impl(
+      [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.LoadSdfString(text, c); }, base_dir,
+      std::string(name), options, report);
 }
 
 }  // namespace omtscan

@@ -41,7 +41,7 @@ struct WorldLoadReport {
   int remote_includes = 0;            // skipped http(s) includes
   int missing_models = 0;
   int missing_meshes = 0;
-  int collision_fallbacks = 0;        // links drawn from collision geometry for a missing mesh
+  int collision_fallbacks = 0;  // links drawn from collision geometry for a missing mesh
   int case_mismatches = 0;
 };
 

@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   omtscan::log::set_level(omtscan::log::level::off);
   try {
     omtscan::WorldLoadReport report;
-    omtscan::Scene s = omtscan::load_world_string(text, "/nonexistent/omtscan-fuzz", o, &report, "fuzz.world");
+    omtscan::Scene s =
+        omtscan::load_world_string(text, "/nonexistent/omtscan-fuzz", o, &report, "fuzz.world");
     omtscan::validate_mesh(s.mesh);
     if (s.mesh.empty()) __builtin_trap();
     const omtscan::Bounds3 b = omtscan::mesh_bounds(s.mesh);

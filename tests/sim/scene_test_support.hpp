@@ -19,8 +19,9 @@ class ScratchDir {
  public:
   ScratchDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("omtscan_scenes_" + std::to_string(::getpid()) + "_" + (info ? std::string(info->name()) : "x"));
+    path_ =
+        std::filesystem::temp_directory_path() / ("omtscan_scenes_" + std::to_string(::getpid()) +
+                                                  "_" + (info ? std::string(info->name()) : "x"));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -50,8 +51,14 @@ inline double signed_volume(const TriangleMesh& m) {
   return v;
 }
 
-inline double extent_x(const Bounds3& b) { return b.hi.x - b.lo.x; }
-inline double extent_y(const Bounds3& b) { return b.hi.y - b.lo.y; }
-inline double extent_z(const Bounds3& b) { return b.hi.z - b.lo.z; }
+inline double extent_x(const Bounds3& b) {
+  return b.hi.x - b.lo.x;
+}
+inline double extent_y(const Bounds3& b) {
+  return b.hi.y - b.lo.y;
+}
+inline double extent_z(const Bounds3& b) {
+  return b.hi.z - b.lo.z;
+}
 
 }  // namespace omtscan::test

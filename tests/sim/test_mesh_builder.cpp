@@ -29,7 +29,8 @@ TEST(MeshBuilder, BoxIsClosedOutwardWithExactAreaAndVolume) {
 
 TEST(MeshBuilder, TessellatedBoxKeepsAreaVolumeAndEdgeBound) {
   TriangleMesh m;
-  append_box(m, {0, 0, 0}, {2, 1, 1}, SurfaceLabel::kFurniture, Affine3::identity(), BoxOptions{kAllFaces, 0.3});
+  append_box(m, {0, 0, 0}, {2, 1, 1}, SurfaceLabel::kFurniture, Affine3::identity(),
+             BoxOptions{kAllFaces, 0.3});
   EXPECT_GT(m.triangle_count(), 12u);
   EXPECT_NEAR(total_area(m), 2 * (2 + 2 + 1), 1e-9);
   EXPECT_NEAR(signed_volume(m), 2.0, 1e-9);
@@ -45,7 +46,8 @@ TEST(MeshBuilder, FaceMaskLeavesOutHiddenFaces) {
   append_box(m, {0, 0, 0}, {1, 1, 1}, SurfaceLabel::kWall, Affine3::identity(),
              BoxOptions{static_cast<std::uint8_t>(kAllFaces & ~(kFaceMinZ | kFaceMaxZ)), 0.0});
   EXPECT_EQ(m.triangle_count(), 8u);
-  for (std::size_t t = 0; t < m.triangle_count(); ++t) EXPECT_NEAR(triangle_normal(m, t).z, 0.0, 1e-12);
+  for (std::size_t t = 0; t < m.triangle_count(); ++t)
+    EXPECT_NEAR(triangle_normal(m, t).z, 0.0, 1e-12);
 }
 
 TEST(MeshBuilder, CylinderAndSphereApproachAnalyticVolumes) {
@@ -72,7 +74,8 @@ TEST(MeshBuilder, PlaneFacesItsNormal) {
     TriangleMesh m;
     append_plane(m, n, 3.0, 2.0, SurfaceLabel::kFloor);
     EXPECT_NEAR(total_area(m), 6.0, 1e-12);
-    for (std::size_t t = 0; t < m.triangle_count(); ++t) EXPECT_NEAR(triangle_normal(m, t).dot(n.normalized()), 1.0, 1e-12);
+    for (std::size_t t = 0; t < m.triangle_count(); ++t)
+      EXPECT_NEAR(triangle_normal(m, t).dot(n.normalized()), 1.0, 1e-12);
   }
   TriangleMesh m;
   EXPECT_THROW(append_plane(m, {0, 0, 0}, 1, 1, SurfaceLabel::kFloor), InvalidArgument);
@@ -121,10 +124,10 @@ TEST(MeshBuilder, LabelsByOrientation) {
   append_horizontal_rect(m, 0, 0, 5, 5, 0.0, true, SurfaceLabel::kUnknown);   // floor
   append_horizontal_rect(m, 0, 0, 5, 5, 2.5, false, SurfaceLabel::kUnknown);  // ceiling
   append_quad(m, {0, 0, 0}, {5, 0, 0}, {5, 0, 2.5}, {0, 0, 2.5}, SurfaceLabel::kUnknown);  // wall
-  append_horizontal_rect(m, 1, 1, 2, 2, 0.7, true, SurfaceLabel::kUnknown);   // table top
-  append_horizontal_rect(m, 3, 3, 4, 4, 0.0, true, SurfaceLabel::kDoor);      // already labelled
+  append_horizontal_rect(m, 1, 1, 2, 2, 0.7, true, SurfaceLabel::kUnknown);  // table top
+  append_horizontal_rect(m, 3, 3, 4, 4, 0.0, true, SurfaceLabel::kDoor);     // already labelled
   label_by_orientation(m, 0.0);
-  const SurfaceLabel want[] = {SurfaceLabel::kFloor,     SurfaceLabel::kCeiling,   SurfaceLabel::kWall,
+  const SurfaceLabel want[] = {SurfaceLabel::kFloor, SurfaceLabel::kCeiling, SurfaceLabel::kWall,
                                SurfaceLabel::kFurniture, SurfaceLabel::kDoor};
   for (std::size_t q = 0; q < 5; ++q) {
     EXPECT_EQ(m.labels[2 * q], want[q]) << q;

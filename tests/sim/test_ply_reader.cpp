@@ -27,11 +27,13 @@ std::string error_of(const std::string& text) {
 }
 
 const std::string kHeader =
-    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float "
+    "z\n"
     "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
 
 TEST(PlyReader, AsciiQuadIsFanned) {
-  const TriangleMesh m = read_ply(bytes(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n4 0 1 2 3\n"), "q.ply");
+  const TriangleMesh m =
+      read_ply(bytes(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n4 0 1 2 3\n"), "q.ply");
   ASSERT_EQ(m.triangle_count(), 2u);
   EXPECT_NEAR(total_area(m), 2.0, 1e-12);
   EXPECT_EQ(m.labels[0], SurfaceLabel::kUnknown);
@@ -46,10 +48,13 @@ TEST(PlyReader, BinaryBothEndiansAndLabelsRoundTrip) {
   EXPECT_EQ(a.labels, s.mesh.labels);
   EXPECT_EQ(a.triangles, s.mesh.triangles);
   // The same mesh big-endian with doubles and an extra element and property to skip.
-  std::string be = "ply\r\nformat binary_big_endian 1.0\r\ncomment x\r\nelement vertex 3\r\nproperty double x\r\n"
-                   "property double y\r\nproperty double z\r\nproperty uchar red\r\nelement edge 1\r\n"
-                   "property list uchar int vertex\r\nelement face 1\r\nproperty list uchar uint vertex_indices\r\n"
-                   "property uchar label\r\nend_header\r\n";
+  std::string be =
+      "ply\r\nformat binary_big_endian 1.0\r\ncomment x\r\nelement vertex 3\r\nproperty double "
+      "x\r\n"
+      "property double y\r\nproperty double z\r\nproperty uchar red\r\nelement edge 1\r\n"
+      "property list uchar int vertex\r\nelement face 1\r\nproperty list uchar uint "
+      "vertex_indices\r\n"
+      "property uchar label\r\nend_header\r\n";
   auto put_be = [&](const void* p, std::size_t n) {
     const auto* c = static_cast<const char*>(p);
     for (std::size_t i = 0; i < n; ++i) be.push_back(c[n - 1 - i]);
@@ -73,36 +78,51 @@ TEST(PlyReader, BinaryBothEndiansAndLabelsRoundTrip) {
 TEST(PlyReader, HeaderErrorsNameTheLine) {
   EXPECT_NE(error_of("obj\n").find("t.ply:1"), std::string::npos);
   EXPECT_NE(error_of("ply\nformat ascii 2.0\nend_header\n").find("t.ply:2"), std::string::npos);
-  const std::string bad_type = error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n");
+  const std::string bad_type =
+      error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n");
   EXPECT_NE(bad_type.find("t.ply:4"), std::string::npos) << bad_type;
   EXPECT_NE(bad_type.find("unknown property type 'real'"), std::string::npos) << bad_type;
-  EXPECT_NE(error_of("ply\nformat ascii 1.0\nelement vertex 0\n").find("no end_header"), std::string::npos);
+  EXPECT_NE(error_of("ply\nformat ascii 1.0\nelement vertex 0\n").find("no end_header"),
+            std::string::npos);
   EXPECT_NE(error_of("ply\nelement vertex 0\nend_header\n").find("no format"), std::string::npos);
   // assimp 5.2 hangs on this one (found by fuzz_mesh_loader): it must be a quick, clear error.
   const std::string hang =
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-      "element face 1\npropertyst uchar int vertex_in vertex 3\nproper\nperty float xply\nfo\nproperty fr";
-  EXPECT_NE(error_of(hang).find("t.ply:8: unknown PLY header line"), std::string::npos) << error_of(hang);
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
+      "z\n"
+      "element face 1\npropertyst uchar int vertex_in vertex 3\nproper\nperty float "
+      "xply\nfo\nproperty fr";
+  EXPECT_NE(error_of(hang).find("t.ply:8: unknown PLY header line"), std::string::npos)
+      << error_of(hang);
 }
 
 TEST(PlyReader, DataErrors) {
-  EXPECT_NE(error_of(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n3 0 1 9\n").find("uses vertex 9 of 4"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n3 0 1 9\n").find("uses vertex 9 of 4"),
+            std::string::npos);
   EXPECT_NE(error_of(kHeader + "0 0 0\n2 0 0\n").find("declares 4 instances"), std::string::npos);
-  std::string cut = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string cut =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   cut.append(12, '\0');
   cut.push_back(static_cast<char>(200));  // 200 indices announced, none there
-  EXPECT_NE(error_of(cut).find("data ends inside element 'face'"), std::string::npos) << error_of(cut);
-  EXPECT_NE(error_of(kHeader + "0 0 0\n2 zero 0\n2 1 0\n0 1 0\n3 0 1 2\n").find("'zero'"), std::string::npos);
-  EXPECT_NE(error_of(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n3 0 1.5 2\n").find("must be an integer"), std::string::npos);
+  EXPECT_NE(error_of(cut).find("data ends inside element 'face'"), std::string::npos)
+      << error_of(cut);
+  EXPECT_NE(error_of(kHeader + "0 0 0\n2 zero 0\n2 1 0\n0 1 0\n3 0 1 2\n").find("'zero'"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n3 0 1.5 2\n").find("must be an integer"),
+      std::string::npos);
   // Counts the data cannot hold are refused before anything is allocated.
   const std::string huge = error_of(
-      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
-      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\x01\x02\x03");
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty "
+      "float y\n"
+      "property float z\nelement face 1\nproperty list uchar int "
+      "vertex_indices\nend_header\n\x01\x02\x03");
   EXPECT_NE(huge.find("declares 4000000000 instances"), std::string::npos) << huge;
-  EXPECT_NE(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n").find("x, y and z"),
+  EXPECT_NE(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n")
+                .find("x, y and z"),
             std::string::npos);
-  EXPECT_NE(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+  EXPECT_NE(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
+                     "y\nproperty float z\n"
                      "end_header\n1 2 3\n")
                 .find("no 'face' element"),
             std::string::npos);

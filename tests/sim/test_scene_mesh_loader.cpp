@@ -32,7 +32,8 @@ std::string base64(const std::string& in) {
   std::string out;
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) |
                        static_cast<unsigned char>(in[i + 2]);
     for (int s = 18; s >= 0; s -= 6) out += k[(v >> s) & 63];
   }
@@ -89,8 +90,8 @@ TEST(MeshLoader, ScaleAndUpAxis) {
   const TriangleMesh m = import_mesh_file(dir / "box.obj", o);
   const Bounds3 y = mesh_bounds(m);
   EXPECT_NEAR(extent_x(y), 0.5, 1e-6);
-  EXPECT_NEAR(extent_y(y), 1.5, 1e-6);  // file z is horizontal now
-  EXPECT_NEAR(extent_z(y), 1.0, 1e-6);  // file y is up
+  EXPECT_NEAR(extent_y(y), 1.5, 1e-6);     // file z is horizontal now
+  EXPECT_NEAR(extent_z(y), 1.0, 1e-6);     // file y is up
   EXPECT_GT(test::signed_volume(m), 0.0);  // a rotation keeps the faces outward
   EXPECT_EQ(parse_up_axis("y"), UpAxis::kY);
   EXPECT_THROW(parse_up_axis("x"), UnknownNameError);
@@ -100,9 +101,10 @@ TEST(MeshLoader, UpperCaseExtensionsAndStl) {
   ScratchDir dir;
   write_text(dir / "BOX.OBJ", box_obj());
   EXPECT_EQ(import_mesh_file(dir / "BOX.OBJ").triangle_count(), 12u);
-  write_text(dir / "tri.stl",
-             "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 2 0\nendloop\n"
-             "endfacet\nendsolid t\n");
+  write_text(
+      dir / "tri.stl",
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 2 0\nendloop\n"
+      "endfacet\nendsolid t\n");
   const TriangleMesh stl = import_mesh_file(dir / "tri.stl");
   EXPECT_EQ(stl.triangle_count(), 1u);
   EXPECT_NEAR(total_area(stl), 2.0, 1e-9);
@@ -125,13 +127,16 @@ TEST(MeshLoader, GltfIsYUpByDefault) {
 TEST(MeshLoader, ColladaUnitsHonouredAndUpAxisIgnored) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds");
   // The Turtlebot3 arena wall declares inches and Y_UP; its nodes already stand it up along z.
-  const auto wall = test::shared_data_dir() / "worlds/turtlebot3/models/turtlebot3_world/meshes/wall.dae";
+  const auto wall =
+      test::shared_data_dir() / "worlds/turtlebot3/models/turtlebot3_world/meshes/wall.dae";
   const Bounds3 b = mesh_bounds(import_mesh_file(wall));
   EXPECT_NEAR(extent_x(b), 900 * 0.0254, 0.01);
   EXPECT_NEAR(extent_y(b), 2 * 519.615 * 0.0254, 0.01);
   EXPECT_NEAR(extent_z(b), 200 * 0.0254, 0.01);
   // Upper-case ".DAE" of the AWS house.
-  const auto bed = test::shared_data_dir() / "worlds/aws_small_house/models/aws_robomaker_residential_Bed_01/meshes/aws_Bed_01_visual.DAE";
+  const auto bed =
+      test::shared_data_dir() /
+      "worlds/aws_small_house/models/aws_robomaker_residential_Bed_01/meshes/aws_Bed_01_visual.DAE";
   const TriangleMesh m = import_mesh_file(bed);
   EXPECT_GT(m.triangle_count(), 100u);
   const Bounds3 bb = mesh_bounds(m);
@@ -142,11 +147,12 @@ TEST(MeshLoader, ColladaUnitsHonouredAndUpAxisIgnored) {
 TEST(MeshLoader, FloorDetectionAndScene) {
   ScratchDir dir;
   TriangleMesh room;
-  append_horizontal_rect(room, 0, 0, 5, 4, -1.2, true, SurfaceLabel::kUnknown);       // floor
-  append_horizontal_rect(room, 1, 1, 2, 2, -0.45, true, SurfaceLabel::kUnknown);      // table top
-  append_horizontal_rect(room, 0, 0, 5, 4, 1.3, false, SurfaceLabel::kUnknown);       // ceiling
-  append_box(room, {-0.1, -0.1, -1.2}, {0, 4.1, 1.3}, SurfaceLabel::kUnknown);       // a wall
-  append_horizontal_rect(room, 6, 6, 6.5, 6.5, -3.0, true, SurfaceLabel::kUnknown);   // small thing below
+  append_horizontal_rect(room, 0, 0, 5, 4, -1.2, true, SurfaceLabel::kUnknown);   // floor
+  append_horizontal_rect(room, 1, 1, 2, 2, -0.45, true, SurfaceLabel::kUnknown);  // table top
+  append_horizontal_rect(room, 0, 0, 5, 4, 1.3, false, SurfaceLabel::kUnknown);   // ceiling
+  append_box(room, {-0.1, -0.1, -1.2}, {0, 4.1, 1.3}, SurfaceLabel::kUnknown);    // a wall
+  append_horizontal_rect(room, 6, 6, 6.5, 6.5, -3.0, true,
+                         SurfaceLabel::kUnknown);  // small thing below
   EXPECT_NEAR(*detect_floor_height(room), -1.2, 1e-9);
   write_text(dir / "room.ply", mesh_file_bytes(room, "ply"));
   const Scene s = load_mesh_scene(dir / "room.ply");
@@ -184,16 +190,20 @@ TEST(MeshLoader, BadInputIsAClearError) {
     return std::string("no error");
   };
   const auto missing = dir / "nope.obj";
-  EXPECT_NE(message([&] { import_mesh_file(missing); }).find("nope.obj: mesh file not found"), std::string::npos);
-  write_text(dir / "corrupt.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\n"
-                                  "element face 10\nproperty list uchar int vertex_indices\nend_header\n\x01\x02");
+  EXPECT_NE(message([&] { import_mesh_file(missing); }).find("nope.obj: mesh file not found"),
+            std::string::npos);
+  write_text(dir / "corrupt.ply",
+             "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\n"
+             "element face 10\nproperty list uchar int vertex_indices\nend_header\n\x01\x02");
   const std::string corrupt = message([&] { import_mesh_file(dir / "corrupt.ply"); });
   EXPECT_NE(corrupt.find("corrupt.ply"), std::string::npos) << corrupt;
   EXPECT_EQ(corrupt.find("no error"), std::string::npos);
   write_text(dir / "garbage.obj", "this is not a mesh\n\x7f\x45\x4c\x46 nonsense\n");
-  EXPECT_NE(message([&] { import_mesh_file(dir / "garbage.obj"); }).find("garbage.obj"), std::string::npos);
+  EXPECT_NE(message([&] { import_mesh_file(dir / "garbage.obj"); }).find("garbage.obj"),
+            std::string::npos);
   write_text(dir / "thing.fbx", "x");
-  EXPECT_NE(message([&] { import_mesh_file(dir / "thing.fbx"); }).find("supported: dae, glb"), std::string::npos);
+  EXPECT_NE(message([&] { import_mesh_file(dir / "thing.fbx"); }).find("supported: dae, glb"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -36,8 +36,8 @@ TEST(ScenePlan, OccupiesTheBandAndFindsFloor) {
   EXPECT_FALSE(plan.floor[at(-0.5, -0.5)]);
 
   const FloorArea a = measure_floor_area(s, plan);
-  EXPECT_NEAR(a.floor_m2, 12.0, 0.8);          // cell-centre sampling of the floor rectangle
-  EXPECT_NEAR(a.free_m2, 11.0, 0.9);           // minus the block
+  EXPECT_NEAR(a.floor_m2, 12.0, 0.8);           // cell-centre sampling of the floor rectangle
+  EXPECT_NEAR(a.free_m2, 11.0, 0.9);            // minus the block
   EXPECT_GT(a.reachable_m2, 0.85 * a.free_m2);  // the disc reaches almost all of it
   EXPECT_LE(a.reachable_m2, a.free_m2 + 1e-9);
   EXPECT_LT(a.center_m2, a.reachable_m2);

@@ -47,10 +47,16 @@ TEST(SceneSpec, UnknownNamesListTheValidOnes) {
 }
 
 TEST(SceneSpec, MalformedApartmentSpecs) {
-  EXPECT_NE(error_of<InvalidArgument>([] { load_scene("apartment:x:80"); }).find("seed 'x'"), std::string::npos);
-  EXPECT_NE(error_of<InvalidArgument>([] { load_scene("apartment:3"); }).find("apartment:SEED:AREA"), std::string::npos);
-  EXPECT_NE(error_of<InvalidArgument>([] { load_scene("apartment:3:big"); }).find("area 'big'"), std::string::npos);
-  EXPECT_NE(error_of<InvalidArgument>([] { load_scene("apartment:3:20"); }).find("outside [35, 300]"), std::string::npos);
+  EXPECT_NE(error_of<InvalidArgument>([] { load_scene("apartment:x:80"); }).find("seed 'x'"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of<InvalidArgument>([] { load_scene("apartment:3"); }).find("apartment:SEED:AREA"),
+      std::string::npos);
+  EXPECT_NE(error_of<InvalidArgument>([] { load_scene("apartment:3:big"); }).find("area 'big'"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of<InvalidArgument>([] { load_scene("apartment:3:20"); }).find("outside [35, 300]"),
+      std::string::npos);
   EXPECT_THROW(load_scene(""), InvalidArgument);
 }
 
@@ -79,35 +85,44 @@ TEST(SceneSpec, MeshFilesWithOptions) {
 TEST(SceneSpec, BadInputOneClearErrorEach) {
   ScratchDir dir;
   // A missing file.
-  const std::string missing = error_of<InputError>([&] { load_scene((dir / "gone.dae").string()); });
+  const std::string missing =
+      error_of<InputError>([&] { load_scene((dir / "gone.dae").string()); });
   EXPECT_NE(missing.find("gone.dae"), std::string::npos) << missing;
   EXPECT_NE(missing.find("not found"), std::string::npos) << missing;
   // A corrupt mesh.
-  write_text(dir / "corrupt.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1 2\n");
-  EXPECT_NE(error_of<InputError>([&] { load_scene((dir / "corrupt.ply").string()); }).find("corrupt.ply"),
-            std::string::npos);
+  write_text(dir / "corrupt.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1 2\n");
+  EXPECT_NE(
+      error_of<InputError>([&] { load_scene((dir / "corrupt.ply").string()); }).find("corrupt.ply"),
+      std::string::npos);
   // No free floor: a solid block where the robot would stand.
   TriangleMesh block;
   append_box(block, {0, 0, 0}, {6, 6, 1}, SurfaceLabel::kUnknown);  // its top covers the band
   write_text(dir / "block.obj", mesh_file_bytes(block, "obj"));
   SceneSpecOptions o;
   o.floor_z = 0.0;
-  const std::string floor = error_of<InputError>([&] { load_scene((dir / "block.obj").string(), o); });
+  const std::string floor =
+      error_of<InputError>([&] { load_scene((dir / "block.obj").string(), o); });
   EXPECT_NE(floor.find("block.obj"), std::string::npos) << floor;
   EXPECT_NE(floor.find("no free floor"), std::string::npos) << floor;
   // A world whose only mesh is missing.
   write_text(dir / "w.world",
-             "<sdf version='1.8'><world name='w'><model name='m'><static>1</static><link name='l'><visual name='v'>"
-             "<geometry><mesh><uri>model://nothing/meshes/x.dae</uri></mesh></geometry></visual></link></model>"
+             "<sdf version='1.8'><world name='w'><model name='m'><static>1</static><link "
+             "name='l'><visual name='v'>"
+             "<geometry><mesh><uri>model://nothing/meshes/x.dae</uri></mesh></geometry></visual></"
+             "link></model>"
              "</world></sdf>");
   WorldLoadReport r;
-  const std::string world = error_of<InputError>([&] { load_scene((dir / "w.world").string(), {}, &r); });
+  const std::string world =
+      error_of<InputError>([&] { load_scene((dir / "w.world").string(), {}, &r); });
   EXPECT_NE(world.find("w.world"), std::string::npos) << world;
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_NE(r.warnings.front().find("x.dae' not found"), std::string::npos) << r.warnings.front();
   // A file of another kind.
   write_text(dir / "notes.txt", "hello");
-  EXPECT_NE(error_of<InputError>([&] { load_scene((dir / "notes.txt").string()); }).find("not a scene file"),
+  EXPECT_NE(error_of<InputError>([&] {
+              load_scene((dir / "notes.txt").string());
+            }).find("not a scene file"),
             std::string::npos);
 }
 

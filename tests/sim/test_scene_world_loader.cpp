@@ -21,12 +21,14 @@ using test::ScratchDir;
 using test::write_text;
 
 std::string world(const std::string& body) {
-  return "<?xml version='1.0'?>\n<sdf version='1.8'>\n<world name='w'>\n" + body + "\n</world>\n</sdf>\n";
+  return "<?xml version='1.0'?>\n<sdf version='1.8'>\n<world name='w'>\n" + body +
+         "\n</world>\n</sdf>\n";
 }
 
 std::string box_model(const std::string& name, const std::string& pose, const std::string& size) {
-  return "<model name='" + name + "'><static>true</static><pose>" + pose + "</pose><link name='l'><visual name='v'>" +
-         "<geometry><box><size>" + size + "</size></box></geometry></visual></link></model>\n";
+  return "<model name='" + name + "'><static>true</static><pose>" + pose +
+         "</pose><link name='l'><visual name='v'>" + "<geometry><box><size>" + size +
+         "</size></box></geometry></visual></link></model>\n";
 }
 
 bool has_warning(const WorldLoadReport& r, const std::string& part) {
@@ -36,17 +38,22 @@ bool has_warning(const WorldLoadReport& r, const std::string& part) {
 }
 
 // A model folder with a 1 x 1 x 1 m OBJ cube (file name lower case).
-void write_cube_model(const std::filesystem::path& models, const std::string& name, const std::string& uri_file) {
+void write_cube_model(const std::filesystem::path& models, const std::string& name,
+                      const std::string& uri_file) {
   TriangleMesh cube;
   append_box(cube, {-0.5, -0.5, 0}, {0.5, 0.5, 1}, SurfaceLabel::kUnknown);
   write_text(models / name / "meshes" / "cube.obj", mesh_file_bytes(cube, "obj"));
-  write_text(models / name / "model.config", "<?xml version='1.0'?><model><name>" + name +
-                                                 "</name><sdf version='1.6'>model.sdf</sdf></model>");
+  write_text(models / name / "model.config",
+             "<?xml version='1.0'?><model><name>" + name +
+                 "</name><sdf version='1.6'>model.sdf</sdf></model>");
   write_text(models / name / "model.sdf",
-             "<?xml version='1.0'?><sdf version='1.6'><model name='" + name + "'><link name='link'>"
-             "<collision name='collision'><geometry><box><size>3 3 0.5</size></box></geometry></collision>"
-             "<visual name='visual'><geometry><mesh><uri>model://" + name + "/meshes/" + uri_file +
-             "</uri><scale>2 2 2</scale></mesh></geometry></visual></link></model></sdf>");
+             "<?xml version='1.0'?><sdf version='1.6'><model name='" + name +
+                 "'><link name='link'>"
+                 "<collision name='collision'><geometry><box><size>3 3 "
+                 "0.5</size></box></geometry></collision>"
+                 "<visual name='visual'><geometry><mesh><uri>model://" +
+                 name + "/meshes/" + uri_file +
+                 "</uri><scale>2 2 2</scale></mesh></geometry></visual></link></model></sdf>");
 }
 
 TEST(WorldLoader, ComposesModelLinkVisualAndNestedPoses) {
@@ -54,8 +61,10 @@ TEST(WorldLoader, ComposesModelLinkVisualAndNestedPoses) {
       "<model name='room'><static>true</static><pose>1 2 0 0 0 1.5707963267948966</pose>"
       "<link name='l'><pose>0.5 0 0 0 0 0</pose><visual name='box'><pose>0 0 1 0 0 0</pose>"
       "<geometry><box><size>2 1 2</size></box></geometry></visual></link>"
-      "<model name='inner'><pose>0 3 0 0 0 0</pose><link name='l2'><visual name='c'><pose>0 0 0.5 0 0 0</pose>"
-      "<geometry><cylinder><radius>0.5</radius><length>1</length></cylinder></geometry></visual></link></model>"
+      "<model name='inner'><pose>0 3 0 0 0 0</pose><link name='l2'><visual name='c'><pose>0 0 0.5 "
+      "0 0 0</pose>"
+      "<geometry><cylinder><radius>0.5</radius><length>1</length></cylinder></geometry></visual></"
+      "link></model>"
       "</model>");
   WorldLoadReport r;
   const Scene s = load_world_string(sdf, "/nonexistent", {}, &r, "poses.world");
@@ -80,12 +89,15 @@ TEST(WorldLoader, ComposesModelLinkVisualAndNestedPoses) {
 TEST(WorldLoader, PrimitivesAreTessellated) {
   const std::string sdf = world(
       box_model("b", "0 0 0.5 0 0 0", "1 1 1") +
-      "<model name='s'><static>1</static><pose>3 0 1 0 0 0</pose><link name='l'><visual name='v'><geometry>"
+      "<model name='s'><static>1</static><pose>3 0 1 0 0 0</pose><link name='l'><visual "
+      "name='v'><geometry>"
       "<sphere><radius>0.5</radius></sphere></geometry></visual></link></model>"
-      "<model name='c'><static>1</static><pose>-3 0 1 0 0 0</pose><link name='l'><visual name='v'><geometry>"
+      "<model name='c'><static>1</static><pose>-3 0 1 0 0 0</pose><link name='l'><visual "
+      "name='v'><geometry>"
       "<capsule><radius>0.2</radius><length>1</length></capsule></geometry></visual></link></model>"
       "<model name='g'><static>1</static><link name='l'><visual name='v'><geometry>"
-      "<plane><normal>0 0 1</normal><size>100 100</size></plane></geometry></visual></link></model>");
+      "<plane><normal>0 0 1</normal><size>100 "
+      "100</size></plane></geometry></visual></link></model>");
   const Scene s = load_world_string(sdf, "/nonexistent", {}, nullptr, "prims.world");
   const Bounds3 b = mesh_bounds(s.mesh);
   // The 100 m ground plane is cut to the other geometry plus 1 m.
@@ -100,9 +112,10 @@ TEST(WorldLoader, ModelUrisMeshScaleAndCaseMismatch) {
   ScratchDir dir;
   write_cube_model(dir / "lib", "cube_a", "cube.obj");
   write_cube_model(dir / "lib", "cube_b", "CUBE.OBJ");  // the file is cube.obj
-  write_text(dir / "w" / "x.world",
-             world("<include><uri>model://cube_a</uri><pose>0 0 0 0 0 0</pose></include>"
-                   "<include><uri>model://Cube_B</uri><name>b2</name><pose>5 0 0 0 0 0</pose></include>"));
+  write_text(
+      dir / "w" / "x.world",
+      world("<include><uri>model://cube_a</uri><pose>0 0 0 0 0 0</pose></include>"
+            "<include><uri>model://Cube_B</uri><name>b2</name><pose>5 0 0 0 0 0</pose></include>"));
   WorldLoadOptions o;
   o.model_paths = {dir / "lib"};
   WorldLoadReport r;
@@ -139,8 +152,10 @@ TEST(WorldLoader, MissingVisualMeshFallsBackToCollision) {
 }
 
 TEST(WorldLoader, FarOutlierModelIsDroppedAndRemoteIncludeSkipped) {
-  std::string body = "<include><uri>https://fuel.gazebosim.org/1.0/OpenRobotics/models/Sun</uri></include>";
-  for (int i = 0; i < 6; ++i) body += box_model("m" + std::to_string(i), std::to_string(i) + " 1 0.5 0 0 0", "0.5 0.5 1");
+  std::string body =
+      "<include><uri>https://fuel.gazebosim.org/1.0/OpenRobotics/models/Sun</uri></include>";
+  for (int i = 0; i < 6; ++i)
+    body += box_model("m" + std::to_string(i), std::to_string(i) + " 1 0.5 0 0 0", "0.5 0.5 1");
   body += box_model("book", "2 1 343000 0 0 0", "0.2 0.3 0.05");
   WorldLoadReport r;
   const Scene s = load_world_string(world(body), "/nonexistent", {}, &r, "outlier.world");
@@ -162,15 +177,18 @@ TEST(WorldLoader, BadWorldsAreClearErrors) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message([&] { load_world_scene(dir / "none.world"); }).find("none.world: world file not found"),
+  EXPECT_NE(message([&] {
+              load_world_scene(dir / "none.world");
+            }).find("none.world: world file not found"),
             std::string::npos);
   write_text(dir / "broken.world", "<sdf version='1.8'><world name='w'><model name='a'>");
   const std::string broken = message([&] { load_world_scene(dir / "broken.world"); });
   EXPECT_NE(broken.find("broken.world"), std::string::npos) << broken;
   EXPECT_NE(broken.find("cannot read SDF"), std::string::npos) << broken;
-  write_text(dir / "nomesh.world",
-             world("<model name='a'><static>1</static><link name='l'><visual name='v'><geometry><mesh>"
-                   "<uri>meshes/gone.dae</uri></mesh></geometry></visual></link></model>"));
+  write_text(
+      dir / "nomesh.world",
+      world("<model name='a'><static>1</static><link name='l'><visual name='v'><geometry><mesh>"
+            "<uri>meshes/gone.dae</uri></mesh></geometry></visual></link></model>"));
   WorldLoadReport r;
   const std::string nomesh = message([&] { load_world_scene(dir / "nomesh.world", {}, &r); });
   EXPECT_NE(nomesh.find("no geometry"), std::string::npos) << nomesh;
@@ -203,7 +221,8 @@ TEST(RealWorlds, Turtlebot3House) {
   EXPECT_TRUE(has_warning(w.report, "Ground Plane"));
   const FloorArea a = measure_floor_area(w.scene, rasterize_plan(w.scene));
   EXPECT_GT(a.reachable_m2, 60.0);
-  EXPECT_LT(a.free_m2, 0.75 * extent_x(b) * extent_y(b));  // the courtyard outside the L is not floor
+  EXPECT_LT(a.free_m2,
+            0.75 * extent_x(b) * extent_y(b));  // the courtyard outside the L is not floor
 }
 
 TEST(RealWorlds, Turtlebot3WorldArenaIsUpright) {
