@@ -21,7 +21,7 @@ struct IpoptSmootherOptions {
   bool clearance_constraints = true;
   /// Stop once the best feasible energy improved by less than stall_tolerance (relative) over
   /// this many iterations (0: never); the best feasible iterate is returned either way.
-  int stall_iterations = 3;
+  int stall_iterations = 2;
   double stall_tolerance = 1e-5;
   bool adaptive_mu = true;  // Ipopt mu_strategy adaptive (else monotone)
   /// kCholmod: the route after a few frozen-weight Gauss-Newton steps (see the note above);

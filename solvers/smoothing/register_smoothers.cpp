@@ -59,7 +59,7 @@ const Registry<Smoother>& smoother_registry() {
                   "raw route"),
           P::integer("cholmod_iterations", 30, 1, 100000,
                      "Gauss-Newton steps of the cholmod warm start"),
-          P::integer("stall_iterations", 3, 0, 100000,
+          P::integer("stall_iterations", 2, 0, 100000,
                      "stop when the best energy improved by less than stall_tolerance over this "
                      "many iterations (0: never)"),
           P::real("stall_tolerance", 1e-5, 0.0, 1.0,

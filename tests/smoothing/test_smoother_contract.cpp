@@ -13,6 +13,8 @@
 #include "formulations/smoothing/smoothing_scenes.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/smoothing/cholmod_smoother.hpp"
+#include "solvers/smoothing/ipopt_smoother.hpp"
+#include "solvers/smoothing/nlopt_smoother.hpp"
 #include "solvers/smoothing/none_smoother.hpp"
 #include "solvers/smoothing/safe_smoother.hpp"
 #include "solvers/smoothing/smoother.hpp"
@@ -176,6 +178,42 @@ TEST(SmootherCrossCheck, ConstrainedNloptVariantsKeepClearanceToo) {
         smoother_registry().create("nlopt", ParamSet{{"algorithm", std::string(alg)}})->smooth(p);
     ExpectValidSmoothing(p, r, true);
     EXPECT_EQ(r.summary.backend, "nlopt") << r.summary.brief();
+  }
+}
+
+TEST(SmootherCrossCheck, ConstrainedBackendsHoldTheContinuousClearanceBound) {
+  // The corridor's centre line as the route (0.55 m or more from the walls everywhere) with a
+  // clearance bound of 0.45 m: the unconstrained minimum cuts the inner corner to 0.44 m.
+  SmoothingProblem p;
+  p.eta = corridor_turn_scene().eta;
+  p.polyline = resample_polyline(std::vector<Point2>{{0.6, 0.6}, {5.4, 0.6}, {5.4, 5.4}}, 0.1);
+  p.tasks = {{p.size() - 1, p.polyline.back(), 0.0}};
+  p.clearance = 0.36;
+  p.clearance_margin = 0.09;
+  p.validate();
+  const std::vector<double> bound = clearance_bounds(p);
+  auto violation = [&](const std::vector<Point2>& path) {
+    double worst = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i)
+      worst = std::max(worst, bound[i] - p.eta->value(path[i]));
+    return worst;
+  };
+  const SmoothingResult free = NloptSmoother().smooth(p);  // bare L-BFGS: no constraints
+  ASSERT_TRUE(free.summary.usable()) << free.summary.brief();
+  ASSERT_GT(violation(free.path), 0.003) << "the bound must bind for this test";
+  // (NLopt's MMA / SLSQP hold it too but take seconds on 96 samples: covered on a smaller scene.)
+  const std::vector<std::pair<std::string, SmoothingResult>> runs{
+      {"ipopt", IpoptSmoother().smooth(p)},
+      {"ipopt from the route",
+       IpoptSmoother(IpoptSmootherOptions{.warm_start = IpoptWarmStart::kRoute}).smooth(p)},
+      {"cholmod", CholmodSmoother().smooth(p)}};
+  for (const auto& [name, r] : runs) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
+    EXPECT_LT(violation(r.path), 1e-4);
+    EXPECT_LT(r.energy_after, r.energy_before);
+    // The constrained minimum costs a little more than the unconstrained one.
+    EXPECT_GE(r.energy_after, free.energy_after * (1 - 1e-3));
   }
 }
 
