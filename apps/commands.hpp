@@ -15,6 +15,7 @@ void add_tsp_command(CLI::App& app);
 void add_scene_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
+void add_figures_command(CLI::App& app);
 void add_smooth_demo_command(CLI::App& app);
 void add_plan_once_command(CLI::App& app);
 

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"omtscan: multi-robot collaborative dense scanning of unknown indoor scenes"};
   app.set_version_flag("--version", std::string("omtscan ") + omtscan::kVersion);
   app.require_subcommand(1);
+  app.fallthrough();  // global flags (-q, -v) may also follow the subcommand, as the runner passes them
   bool verbose = false, quiet = false;
   app.add_flag("-v,--verbose", verbose, "more log output");
   app.add_flag("-q,--quiet", quiet, "errors only");
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   omtscan::app::add_scene_command(app);
   omtscan::app::add_experiment_command(app);
   omtscan::app::add_scan_command(app);
+  omtscan::app::add_figures_command(app);
   omtscan::app::add_smooth_demo_command(app);
   omtscan::app::add_plan_once_command(app);
 

@@ -18,3 +18,13 @@ omtscan_test(test_sweep_scenes
     test_sweep_scenes.cpp
   DEPS omtscan::experiments)
 target_compile_definitions(test_sweep_scenes PRIVATE OMTSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# paper_figures on a tiny synthetic results folder: every figure and table, graceful skips.
+add_test(NAME paper_figures_synthetic
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/paper_figures/tests/test_synthetic.py ${CMAKE_CURRENT_BINARY_DIR}/figures_synthetic)
+set_tests_properties(paper_figures_synthetic PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+# End to end: the quick profile of every shipped sweep, `omtscan figures`, every figure a valid PNG.
+add_test(NAME quick_sweeps_end_to_end
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/run-quick-sweeps --fresh --check --jobs 2 --omtscan $<TARGET_FILE:omtscan>
+          --out ${CMAKE_CURRENT_BINARY_DIR}/quick_sweeps)
+set_tests_properties(quick_sweeps_end_to_end PROPERTIES LABELS integration TIMEOUT 3600)

@@ -1,0 +1,74 @@
+"""Tables 1 (ablations), 2 (comparisons, incl. UB) and 3 (timings) as Markdown and LaTeX."""
+
+import numpy as np
+import pandas as pd
+
+import common as C
+import fig_params
+
+# The paper's averages over its 80 scenes with 10 robots (DESIGN section 9), for the side-by-side
+# columns; None where the paper's number is not restated there.
+PAPER_ENERGY_PER_M2 = {"full": 0.525, "no_tsp": 0.673, "no_refine": 0.649, "no_po": 0.686, "no_lloyd": 0.721,
+                       "no_tv": 0.934, "mtsp": 0.876, "seg": 0.924, "amtsp": 1.165, "grd": 1.293}
+PAPER_COV = {"full": 0.105, "grd": 0.040, "seg": 0.519}
+PAPER_COMPLETENESS = {"full": 83.6}
+
+
+def paper(d, m, digits):
+    v = d.get(m)
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
+def method_table(ctx, out, sweep_name, number, stem, what):
+    s = ctx.sweep(sweep_name)
+    runs = s.require(1)
+    r_star = int(runs["robots"].max())
+    at = runs[runs["robots"] == r_star]
+    headers = ["Method", "Completeness (%)", "Error (mm)", "Energy (m/m²)", "COV", "Frames", "#I", "Time (s)",
+               "Paper completeness (%)", "Paper energy (m/m²)", "Paper COV"]
+    rows = []
+    for m in sorted(at["method"].unique(), key=C.method_sort_key):
+        g = at[at["method"] == m]
+        rows.append([C.label(m), C.mean_std(g["completeness_pct"], 1),
+                     C.mean_std(pd.to_numeric(g["accuracy_m"], errors="coerce") * 1000.0, 2),
+                     C.mean_std(g["energy_per_m2"], 3), C.mean_std(g["load_balance_cov"], 3),
+                     C.mean_std(g["frames"], 0), C.mean_std(g["intervals"], 1), C.mean_std(g["sim_time_s"], 0),
+                     paper(PAPER_COMPLETENESS, m, 1), paper(PAPER_ENERGY_PER_M2, m, 3), paper(PAPER_COV, m, 3)])
+    scenes = sorted(at["scene"].unique())
+    caption = (f"Table {number}: {what}, {r_star} robots, mean ± std over {len(at) // max(1, at['method'].nunique())} "
+               f"runs per method ({len(scenes)} scene{'s' if len(scenes) > 1 else ''}; {s.profile} profile). "
+               "Paper columns: averages over 80 scenes with 10 robots.")
+    out.text(f"{stem}.md", C.markdown_table(headers, rows, caption))
+    out.text(f"{stem}.tex", C.latex_table(headers, rows, caption, f"tab:{sweep_name}"))
+
+
+def table1(ctx, out):
+    method_table(ctx, out, "ablation", 1, "table1_ablation", "ablations")
+
+
+def table2(ctx, out):
+    method_table(ctx, out, "comparison", 2, "table2_comparison", "comparison with baselines and the upper bound UB")
+
+
+def table3(ctx, out):
+    s = ctx.sweep("timing")
+    runs = fig_params.with_interval_stats(s, s.require(1))
+    headers = ["Scene", "R", "Area (m²)", "#I", "PT (s)", "PT max (s)", "tasks (s)", "assign (s)", "route (s)",
+               "smooth (s)", "IT (s)", "Sim time (s)", "Wall (s)"]
+    rows = []
+    for (scene, r), g in runs.groupby(["scene", "robots"], sort=True):
+        def sec(col, digits=3):
+            return C.fmt_value(float(pd.to_numeric(g[col], errors="coerce").mean()) / 1000.0, digits)
+        rows.append([C.scene_label(scene), str(r), C.fmt_value(float(g["scene.area_m2"].mean()), 1),
+                     C.fmt_value(float(g["intervals"].mean()), 1), sec("planning_time_ms_mean"),
+                     sec("planning_time_ms_max"), sec("pt_tasks"), sec("pt_assign"), sec("pt_route"), sec("pt_smooth"),
+                     C.fmt_value(float(g["interval_duration_s_mean"].mean()), 1),
+                     C.fmt_value(float(g["sim_time_s"].mean()), 0), C.fmt_value(float(g["wall_time_s"].mean()), 1)])
+    caption = (f"Table 3: timings of the full method ({s.profile} profile): planning time per interval (PT) and its "
+               "stages, interval duration (IT), intervals (#I); wall clock of this machine while the sweep ran. "
+               "Paper: PT 0.5-2.3 s on a 4-core desktop.")
+    out.text("table3_timing.md", C.markdown_table(headers, rows, caption))
+    out.text("table3_timing.tex", C.latex_table(headers, rows, caption, "tab:timing"))
+
+
+TABLES = [("table1_ablation", table1), ("table2_comparison", table2), ("table3_timing", table3)]
