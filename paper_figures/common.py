@@ -11,6 +11,7 @@ import json
 import os
 import struct
 import sys
+import warnings
 
 import matplotlib
 
@@ -269,7 +270,8 @@ def band_plot(ax, grid, values, color, name):
     """Mean line with a +-1 std band over runs (NaN where no run has reached that frame count)."""
     if values.size == 0:
         return
-    with np.errstate(invalid="ignore"):
+    with warnings.catch_warnings():  # columns before any run's first interval are all NaN
+        warnings.simplefilter("ignore", RuntimeWarning)
         mean = np.nanmean(values, axis=0)
         std = np.nanstd(values, axis=0)
     ax.plot(grid, mean, color=color, lw=1.4, label=name)

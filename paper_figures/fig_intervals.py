@@ -95,6 +95,7 @@ def set_extent(axes, ext):
 
 def draw_floor(ax, dump, i):
     a, ext = dump.floor(i)
+    ax.set_facecolor(FLOOR_CMAP.colors[0])  # beyond the map's extent: unknown
     ax.imshow(a, extent=ext, origin="lower", cmap=FLOOR_CMAP, vmin=-0.5, vmax=2.5, interpolation="nearest")
     ax.set_aspect("equal")
     ax.set_xticks([])

@@ -109,9 +109,9 @@ def fig13_metrics(ctx, out):
     runs = s.require(2)
     panels = [("frames", "frames (all robots)", "(a) redundancy"),
               ("energy_m", "total path length (m)", "(b) total energy"),
-              ("load_balance_cov", "COV of per-robot path length", "(c) load balance"),
+              ("load_balance_cov", "COV of path lengths", "(c) load balance"),
               ("completeness_pct", "completeness (%)", "(d) completeness")]
-    fig, axes = plt.subplots(1, 4, figsize=(12.0, 3.1))
+    fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.1))
     for j, scene in enumerate(sorted(runs["scene"].unique())):
         rows = runs[runs["scene"] == scene]
         for ax, (col, ylabel, title) in zip(axes, panels):

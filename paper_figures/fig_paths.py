@@ -20,7 +20,18 @@ def first_run(rows):
 def panel_grid(ctx, out, sweep, cells, row_labels, col_labels, name, title, size=2.6):
     """cells[i][j] is a summary row or None; draws one picture per cell."""
     nr, nc = len(row_labels), len(col_labels)
-    fig, axes = plt.subplots(nr, nc, figsize=(size * nc, (size + 0.45) * nr + 0.5), squeeze=False)
+    aspects = []  # height / width of each row's panels, from the row's first reconstruction
+    for row in cells:
+        a = 1.0
+        first = next((c for c in row if c is not None), None)
+        img = C.reconstruction_image(sweep.run_dir(first["key"])) if first is not None else None
+        if img is not None:
+            x0, x1, y0, y1 = img[1]
+            a = float(np.clip((y1 - y0) / max(x1 - x0, 1e-6), 0.4, 2.5))
+        aspects.append(a)
+    heights = [size * a + 0.6 for a in aspects]
+    fig, axes = plt.subplots(nr, nc, figsize=(size * nc, sum(heights) + 0.4), squeeze=False,
+                             gridspec_kw={"height_ratios": heights})
     for i in range(nr):
         for j in range(nc):
             ax = axes[i][j]

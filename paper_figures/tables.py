@@ -53,20 +53,21 @@ def table2(ctx, out):
 def table3(ctx, out):
     s = ctx.sweep("timing")
     runs = fig_params.with_interval_stats(s, s.require(1))
-    headers = ["Scene", "R", "Area (m²)", "#I", "PT (s)", "PT max (s)", "tasks (s)", "assign (s)", "route (s)",
-               "smooth (s)", "IT (s)", "Sim time (s)", "Wall (s)"]
+    headers = ["Scene", "R", "Area (m²)", "#I", "PT (ms)", "PT max (ms)", "maps (ms)", "tasks (ms)", "assign (ms)",
+               "route (ms)", "smooth (ms)", "IT (s)", "Sim time (s)", "Wall (s)"]
     rows = []
     for (scene, r), g in runs.groupby(["scene", "robots"], sort=True):
-        def sec(col, digits=3):
-            return C.fmt_value(float(pd.to_numeric(g[col], errors="coerce").mean()) / 1000.0, digits)
+        def ms(col, digits=1):
+            return C.fmt_value(float(pd.to_numeric(g[col], errors="coerce").mean()), digits)
         rows.append([C.scene_label(scene), str(r), C.fmt_value(float(g["scene.area_m2"].mean()), 1),
-                     C.fmt_value(float(g["intervals"].mean()), 1), sec("planning_time_ms_mean"),
-                     sec("planning_time_ms_max"), sec("pt_tasks"), sec("pt_assign"), sec("pt_route"), sec("pt_smooth"),
+                     C.fmt_value(float(g["intervals"].mean()), 1), ms("planning_time_ms_mean"),
+                     ms("planning_time_ms_max"), ms("pt_maps"), ms("pt_tasks"), ms("pt_assign"), ms("pt_route"),
+                     ms("pt_smooth"),
                      C.fmt_value(float(g["interval_duration_s_mean"].mean()), 1),
                      C.fmt_value(float(g["sim_time_s"].mean()), 0), C.fmt_value(float(g["wall_time_s"].mean()), 1)])
     caption = (f"Table 3: timings of the full method ({s.profile} profile): planning time per interval (PT) and its "
                "stages, interval duration (IT), intervals (#I); wall clock of this machine while the sweep ran. "
-               "Paper: PT 0.5-2.3 s on a 4-core desktop.")
+               "Stages are means over intervals that had tasks. Paper: PT 0.5-2.3 s on a 4-core desktop.")
     out.text("table3_timing.md", C.markdown_table(headers, rows, caption))
     out.text("table3_timing.tex", C.latex_table(headers, rows, caption, "tab:timing"))
 
