@@ -29,6 +29,7 @@
 #include "scanner/planning_maps.hpp"
 #include "scanner/registries.hpp"
 #include "scanner/termination.hpp"
+#include "scanner/uncertainty_map.hpp"
 
 namespace omtscan::app {
 
@@ -68,9 +69,11 @@ std::vector<Pose2> parse_poses(const std::string& text, const std::string& where
     std::istringstream in(item);
     Pose2 p;
     std::string rest;
-    if (!(in >> p.x >> p.y >> p.theta) || (in >> rest) || !std::isfinite(p.x) || !std::isfinite(p.y) ||
-        !std::isfinite(p.theta)) {
-      throw InputError({where, 0, 0}, fmt::format("pose {} must be 'x,y,yaw' with three numbers, got '{}'", n, item));
+    if (!(in >> p.x >> p.y >> p.theta) || (in >> rest) || !std::isfinite(p.x) ||
+        !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+      throw InputError(
+          {where, 0, 0},
+          fmt::format("pose {} must be 'x,y,yaw' with three numbers, got '{}'", n, item));
     }
     if (degrees) p.theta *= kPi / 180.0;
     out.push_back(p);
@@ -91,19 +94,26 @@ const ScenePlan* g_plan = nullptr;
 
 void draw_ground_truth(TopView& v) {
   if (!g_plan) return;
-  v.draw_grid(g_plan->occupied, [](std::uint8_t o) -> std::optional<Rgb> {
-    if (!o) return std::nullopt;
-    return Rgb{0.3, 0.3, 0.35};
-  }, 0.25);
+  v.draw_grid(
+      g_plan->occupied,
+      [](std::uint8_t o) -> std::optional<Rgb> {
+        if (!o) return std::nullopt;
+        return Rgb{0.3, 0.3, 0.35};
+      },
+      0.25);
 }
 
 void fill_unknown(TopView& v, Rgb colour) {
-  const std::array<Point2, 4> box{g_scene_canvas.lo - Point2{0.3, 0.3}, Point2{g_scene_canvas.hi.x + 0.3, g_scene_canvas.lo.y - 0.3},
-                                  g_scene_canvas.hi + Point2{0.3, 0.3}, Point2{g_scene_canvas.lo.x - 0.3, g_scene_canvas.hi.y + 0.3}};
+  const std::array<Point2, 4> box{g_scene_canvas.lo - Point2{0.3, 0.3},
+                                  Point2{g_scene_canvas.hi.x + 0.3, g_scene_canvas.lo.y - 0.3},
+                                  g_scene_canvas.hi + Point2{0.3, 0.3},
+                                  Point2{g_scene_canvas.lo.x - 0.3, g_scene_canvas.hi.y + 0.3}};
   v.draw_polygon(box, colour);
 }
 
-Canvas canvas_of(const GridGeometry&) { return g_scene_canvas; }
+Canvas canvas_of(const GridGeometry&) {
+  return g_scene_canvas;
+}
 
 const Rgb kUnknownGrey{0.62, 0.62, 0.66};
 const Rgb kWall{0.08, 0.08, 0.1};
@@ -121,31 +131,15 @@ void legend(TopView& v, const std::string& title) {
 
 std::unique_ptr<TopView> make_view(double ppm) {
   // Extra margin on top for the title lines.
-  auto v = std::make_unique<TopView>(g_scene_canvas.lo, g_scene_canvas.hi + Point2{0.0, 0.9}, ppm, 0.3);
+  auto v =
+      std::make_unique<TopView>(g_scene_canvas.lo, g_scene_canvas.hi + Point2{0.0, 0.9}, ppm, 0.3);
   v->fill_background({1, 1, 1});
   return v;
 }
 
-// Max (or mean) over the band of the voxel uncertainty, per floor cell.
 Grid2D<float> project_uncertainty(const ScanState& s, const MapOptions& o, bool max) {
-  const GridGeometry g = s.floor_geometry();
-  Grid2D<float> out(g, 1.0f);
-  const VoxelBox& box = s.occupancy().states().box();
-  const FloorLayers l = floor_layers(s.resolution(), o);
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      double acc = max ? 0.0 : 0.0;
-      int n = 0;
-      for (int z = l.band_first; z <= l.band_last; ++z) {
-        const VoxelIndex v{box.lo.x + i, box.lo.y + j, z};
-        const VoxelState st = s.occupancy().state(v);
-        const double u = voxel_uncertainty(st, st == VoxelState::kOccupied ? s.surface_weight(v) : 0.0);
-        acc = max ? std::max(acc, u) : acc + u;
-        ++n;
-      }
-      out[Cell{i, j}] = static_cast<float>(max ? acc : acc / std::max(1, n));
-    }
-  return out;
+  const UncertaintyMap u(s);
+  return max ? u.max_projection(o.band_min, o.band_max) : u.mean_projection(o.band_min, o.band_max);
 }
 
 void write_uncertainty(const fs::path& path, const ScanState& s, const MapOptions& o, bool max,
@@ -157,13 +151,14 @@ void write_uncertainty(const fs::path& path, const ScanState& s, const MapOption
   v.draw_grid(u, [](float x) -> std::optional<Rgb> { return colormap(x); });
   draw_ground_truth(v);
   draw_frames(v, poses);
-  legend(v, fmt::format("uncertainty, {} over z in [{}, {}] m\n0 (dark) known free .. 1/(1+W) scanned surface .. 1 (yellow) unknown\nred: frames",
+  legend(v, fmt::format("uncertainty, {} over z in [{}, {}] m\n0 (dark) known free .. 1/(1+W) "
+                        "scanned surface .. 1 (yellow) unknown\nred: frames",
                         max ? "max" : "mean", o.band_min, o.band_max));
   v.write_png(path);
 }
 
-void write_validness(const fs::path& path, const ValidnessMap& val, const Traversability2D& t, int bin,
-                     const std::vector<Pose2>& poses, double ppm) {
+void write_validness(const fs::path& path, const ValidnessMap& val, const Traversability2D& t,
+                     int bin, const std::vector<Pose2>& poses, double ppm) {
   const Grid2D<float> slice = val.slice(bin);
   const Canvas c = canvas_of(slice.geometry());
   const auto view = make_view(ppm);
@@ -181,7 +176,10 @@ void write_validness(const fs::path& path, const ValidnessMap& val, const Traver
   draw_frames(v, poses);
   const double yaw = val.bin_yaw(bin);
   v.draw_arrow(c.lo + Point2{0.4, 0.4}, yaw, 0.8, {0.9, 0.1, 0.6}, 0.06);
-  legend(v, fmt::format("validness of yaw bin {} ({:.0f} deg, magenta arrow) on free cells\n0 (dark) .. 1 (yellow: head-on at a good range, or unknown ahead)\nblack occupied, grey unknown, red: frames", bin, yaw * 180 / kPi));
+  legend(v, fmt::format("validness of yaw bin {} ({:.0f} deg, magenta arrow) on free cells\n0 "
+                        "(dark) .. 1 (yellow: head-on at a good range, or unknown ahead)\nblack "
+                        "occupied, grey unknown, red: frames",
+                        bin, yaw * 180 / kPi));
   v.write_png(path);
 }
 
@@ -205,24 +203,30 @@ void write_traversability(const fs::path& path, const Traversability2D& t, const
     return Rgb{0.55, 0.85, 0.55};
   });
   const VoxelBox& box = s.occupancy().states().box();
-  for (const auto& [x, y] : s.footprint_cells()) v.draw_cell(t.geometry(), {x - box.lo.x, y - box.lo.y}, {0.35, 0.55, 0.95}, 0.8);
+  for (const auto& [x, y] : s.footprint_cells())
+    v.draw_cell(t.geometry(), {x - box.lo.x, y - box.lo.y}, {0.35, 0.55, 0.95}, 0.8);
   draw_frames(v, poses);
-  legend(v, "traversability: green = a robot centre may go there, white = free but too close to\n"
-            "occupied/unknown, black = occupied, grey = unknown, blue = footprints, red: frames");
+  legend(v,
+         "traversability: green = a robot centre may go there, white = free but too close to\n"
+         "occupied/unknown, black = occupied, grey = unknown, blue = footprints, red: frames");
   v.write_png(path);
 }
 
-void write_tasks(const fs::path& path, const Traversability2D& t, const ScanState& s, const MapOptions& o,
-                 const TaskSet& tasks, const std::vector<Pose2>& poses, double ppm, const std::string& source) {
+void write_tasks(const fs::path& path, const Traversability2D& t, const ScanState& s,
+                 const MapOptions& o, const TaskSet& tasks, const std::vector<Pose2>& poses,
+                 double ppm, const std::string& source) {
   const Grid2D<float> u = project_uncertainty(s, o, false);
   const auto view = make_view(ppm);
   TopView& v = *view;
   // Mean band uncertainty, faded, under the walls.
   fill_unknown(v, colormap(1.0));
   v.draw_grid(u, [](float x) -> std::optional<Rgb> { return colormap(x); });
-  v.draw_polygon(std::array<Point2, 4>{g_scene_canvas.lo - Point2{0.3, 0.3}, Point2{g_scene_canvas.hi.x + 0.3, g_scene_canvas.lo.y - 0.3},
-                                      g_scene_canvas.hi + Point2{0.3, 0.3}, Point2{g_scene_canvas.lo.x - 0.3, g_scene_canvas.hi.y + 0.3}},
-                 {1, 1, 1}, 0.45);
+  v.draw_polygon(
+      std::array<Point2, 4>{g_scene_canvas.lo - Point2{0.3, 0.3},
+                            Point2{g_scene_canvas.hi.x + 0.3, g_scene_canvas.lo.y - 0.3},
+                            g_scene_canvas.hi + Point2{0.3, 0.3},
+                            Point2{g_scene_canvas.lo.x - 0.3, g_scene_canvas.hi.y + 0.3}},
+      {1, 1, 1}, 0.45);
   draw_ground_truth(v);
   v.draw_grid(t.floor, [](std::uint8_t f) -> std::optional<Rgb> {
     if (f == static_cast<std::uint8_t>(FloorState::kOccupied)) return kWall;
@@ -236,18 +240,23 @@ void write_tasks(const fs::path& path, const Traversability2D& t, const ScanStat
     const Rgb col = palette_color(static_cast<int>(k));
     v.draw_segment(tv.view.position(), {tv.target.x, tv.target.y}, col, 0.015, 0.8);
     v.draw_circle({tv.target.x, tv.target.y}, 0.06, col, true);
-    v.draw_arrow(tv.view.position(), tv.view.theta, 0.35 + 0.5 * (best > 0 ? tv.importance / best : 0), col, 0.05);
+    v.draw_arrow(tv.view.position(), tv.view.theta,
+                 0.35 + 0.5 * (best > 0 ? tv.importance / best : 0), col, 0.05);
     v.draw_text(tv.view.position() + Point2{0.08, 0.08}, fmt::format("{}", k + 1), {0, 0, 0}, 11);
   }
-  legend(v, fmt::format("{} task views from '{}': arrow = view, length ~ importance, thin line to its target voxel\n"
-                        "numbers = extraction order; red: frames; background: mean band uncertainty (faded),\n"
-                        "black: occupied so far, faint grey: true walls and furniture",
-                        tasks.tasks.size(), source));
+  legend(v,
+         fmt::format(
+             "{} task views from '{}': arrow = view, length ~ importance, thin line to its target "
+             "voxel\n"
+             "numbers = extraction order; red: frames; background: mean band uncertainty (faded),\n"
+             "black: occupied so far, faint grey: true walls and furniture",
+             tasks.tasks.size(), source));
   v.write_png(path);
 }
 
 void run(const PlanOnceArgs& a) {
-  if (a.poses.empty() == a.poses_file.empty()) throw InvalidArgument("plan-once: give exactly one of --poses and --poses-file");
+  if (a.poses.empty() == a.poses_file.empty())
+    throw InvalidArgument("plan-once: give exactly one of --poses and --poses-file");
   std::vector<Pose2> poses;
   if (!a.poses_file.empty()) {
     std::ifstream in(a.poses_file);
@@ -288,7 +297,9 @@ void run(const PlanOnceArgs& a) {
   ctx.robots.assign(static_cast<std::size_t>(a.robots), poses.back());
   ctx.threshold = a.threshold;
   auto source = task_source_registry().create(a.tasks);
-  if (a.tasks == "known_scene") throw InvalidArgument("plan-once: known_scene needs a ground-truth reference map; use views or frontier_points");
+  if (a.tasks == "known_scene")
+    throw InvalidArgument(
+        "plan-once: known_scene needs a ground-truth reference map; use views or frontier_points");
   const TaskSet tasks = source->extract(pm, ctx);
   const TerminationCheck term = termination_test(tasks.tasks, pm.floor, ctx.robots, a.threshold);
 
@@ -296,55 +307,74 @@ void run(const PlanOnceArgs& a) {
   fs::create_directories(out);
   const int bin = maps.validness().bin_of(a.slice_yaw_deg * kPi / 180.0);
   write_uncertainty(out / "uncertainty_max.png", maps.state(), maps.options(), true, poses, a.ppm);
-  write_uncertainty(out / "uncertainty_mean.png", maps.state(), maps.options(), false, poses, a.ppm);
+  write_uncertainty(out / "uncertainty_mean.png", maps.state(), maps.options(), false, poses,
+                    a.ppm);
   write_validness(out / "validness.png", maps.validness(), pm.floor, bin, poses, a.ppm);
   write_traversability(out / "traversability.png", pm.floor, maps.state(), poses, a.ppm);
-  write_tasks(out / "tasks.png", pm.floor, maps.state(), maps.options(), tasks, poses, a.ppm, a.tasks);
+  write_tasks(out / "tasks.png", pm.floor, maps.state(), maps.options(), tasks, poses, a.ppm,
+              a.tasks);
   write_file_atomic(out / "map.bt", maps.state().occupancy().to_bt());
   write_ply(out / "reconstruction.ply", maps.state().tsdf().mesh(1.0f));
   std::string csv = "rank,x,y,theta,importance_m2,validness,target_x,target_y,target_z\n";
   for (std::size_t k = 0; k < tasks.tasks.size(); ++k) {
     const TaskView& t = tasks.tasks[k];
-    csv += fmt::format("{},{:.3f},{:.3f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f}\n", k + 1, t.view.x, t.view.y,
-                       t.view.theta, t.importance, t.validness, t.target.x, t.target.y, t.target.z);
+    csv += fmt::format("{},{:.3f},{:.3f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f}\n", k + 1,
+                       t.view.x, t.view.y, t.view.theta, t.importance, t.validness, t.target.x,
+                       t.target.y, t.target.z);
   }
   write_file_atomic(out / "tasks.csv", csv);
 
   const OccupancyMap& occ = maps.state().occupancy();
-  fmt::print("scene       {}\nframes      {} ({}noise)\n", scene.name, poses.size(), a.no_noise ? "no " : "");
-  fmt::print("occupancy   {} occupied, {} free voxels; TSDF {} blocks\n", occ.count(VoxelState::kOccupied),
-             occ.count(VoxelState::kFree), maps.state().tsdf().block_count());
+  fmt::print("scene       {}\nframes      {} ({}noise)\n", scene.name, poses.size(),
+             a.no_noise ? "no " : "");
+  fmt::print("occupancy   {} occupied, {} free voxels; TSDF {} blocks\n",
+             occ.count(VoxelState::kOccupied), occ.count(VoxelState::kFree),
+             maps.state().tsdf().block_count());
   fmt::print("tasks       {}\n", tasks.summary.brief());
   for (std::size_t k = 0; k < tasks.tasks.size(); ++k) {
     const TaskView& t = tasks.tasks[k];
-    fmt::print("  {:>2}  view ({:6.2f}, {:6.2f}) yaw {:6.1f} deg  importance {:6.2f} m^2  validness {:.2f}  target ({:.2f}, {:.2f}, {:.2f})\n",
-               k + 1, t.view.x, t.view.y, t.view.theta * 180 / kPi, t.importance, t.validness, t.target.x,
-               t.target.y, t.target.z);
+    fmt::print(
+        "  {:>2}  view ({:6.2f}, {:6.2f}) yaw {:6.1f} deg  importance {:6.2f} m^2  validness "
+        "{:.2f}  target ({:.2f}, {:.2f}, {:.2f})\n",
+        k + 1, t.view.x, t.view.y, t.view.theta * 180 / kPi, t.importance, t.validness, t.target.x,
+        t.target.y, t.target.z);
   }
-  fmt::print("termination {} ({} reachable tasks above {} m^2)\n", term.terminate ? "yes" : "no", term.reachable_tasks,
-             a.threshold);
-  fmt::print("wrote       {}/{{uncertainty_max,uncertainty_mean,validness,traversability,tasks}}.png, map.bt, "
-             "reconstruction.ply, tasks.csv\n",
-             out.string());
+  fmt::print("termination {} ({} reachable tasks above {} m^2)\n", term.terminate ? "yes" : "no",
+             term.reachable_tasks, a.threshold);
+  fmt::print(
+      "wrote       {}/{{uncertainty_max,uncertainty_mean,validness,traversability,tasks}}.png, "
+      "map.bt, "
+      "reconstruction.ply, tasks.csv\n",
+      out.string());
 }
 
 }  // namespace
 
 void add_plan_once_command(CLI::App& app) {
   auto a = std::make_shared<PlanOnceArgs>();
-  auto* cmd = app.add_subcommand("plan-once", "fuse frames at given poses, extract one interval's tasks, draw the maps");
-  cmd->add_option("--scene", a->scene, "scene spec: builtin:NAME, apartment:SEED:AREA, a mesh or a .world")->capture_default_str();
-  cmd->add_option("--poses", a->poses, "camera poses 'x,y,yaw;x,y,yaw;...' (yaw in radians unless --degrees)");
+  auto* cmd = app.add_subcommand(
+      "plan-once", "fuse frames at given poses, extract one interval's tasks, draw the maps");
+  cmd->add_option("--scene", a->scene,
+                  "scene spec: builtin:NAME, apartment:SEED:AREA, a mesh or a .world")
+      ->capture_default_str();
+  cmd->add_option("--poses", a->poses,
+                  "camera poses 'x,y,yaw;x,y,yaw;...' (yaw in radians unless --degrees)");
   cmd->add_option("--poses-file", a->poses_file, "file with one 'x,y,yaw' per line ('#' comments)");
   cmd->add_flag("--degrees", a->degrees, "yaw values are in degrees");
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
-  cmd->add_option("--tasks", a->tasks, "task source back-end (views, frontier_points)")->capture_default_str();
-  cmd->add_option("--robots", a->robots, "team size R (kappa * R views), all at the last pose")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--tasks", a->tasks, "task source back-end (views, frontier_points)")
+      ->capture_default_str();
+  cmd->add_option("--robots", a->robots, "team size R (kappa * R views), all at the last pose")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_flag("--no-noise", a->no_noise, "noise-free depth");
   cmd->add_option("--seed", a->seed, "seed of the depth noise")->capture_default_str();
-  cmd->add_option("--slice-yaw", a->slice_yaw_deg, "yaw of the validness slice, degrees")->capture_default_str();
+  cmd->add_option("--slice-yaw", a->slice_yaw_deg, "yaw of the validness slice, degrees")
+      ->capture_default_str();
   cmd->add_option("--threshold", a->threshold, "importance threshold, m^2")->capture_default_str();
-  cmd->add_option("--ppm", a->ppm, "pixels per metre of the pictures")->check(CLI::Range(5.0, 400.0))->capture_default_str();
+  cmd->add_option("--ppm", a->ppm, "pixels per metre of the pictures")
+      ->check(CLI::Range(5.0, 400.0))
+      ->capture_default_str();
   cmd->callback([a] { run(*a); });
 }
 

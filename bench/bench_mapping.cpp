@@ -26,7 +26,7 @@ namespace {
 using namespace omtscan;
 
 struct MidScan {
-  std::vector<DepthFrame> history;   // fused to reach mid-scan
+  std::vector<DepthFrame> history;  // fused to reach mid-scan
   std::vector<Point2> footprints;
   std::vector<DepthFrame> upcoming;  // the next frames of the exploration
   Pose2 robot{};
@@ -65,13 +65,15 @@ const MidScan& mid_scan() {
       for (const TaskView& t : tasks.tasks)
         if (t.importance > best->importance) best = &t;
       out.robot = best->view;
-      for (double dy : {0.0, -kPi / 3, kPi / 3}) capture({best->view.x, best->view.y, best->view.theta + dy}, out.history, true);
+      for (double dy : {0.0, -kPi / 3, kPi / 3})
+        capture({best->view.x, best->view.y, best->view.theta + dy}, out.history, true);
     }
     const PlanningMaps pm = maps.planning_maps();
     TaskContext ctx;
     ctx.robots = {out.robot};
     for (const TaskView& t : source->extract(pm, ctx).tasks)
-      for (double dy : {0.0, -kPi / 3, kPi / 3}) capture({t.view.x, t.view.y, t.view.theta + dy}, out.upcoming, false);
+      for (double dy : {0.0, -kPi / 3, kPi / 3})
+        capture({t.view.x, t.view.y, t.view.theta + dy}, out.upcoming, false);
     return out;
   }();
   return m;
@@ -135,7 +137,8 @@ void BM_ValidnessIncrementalPerFrame(benchmark::State& st) {
     frames += 1;
   }
   st.counters["rays_per_update"] = rays / std::max(1.0, frames);
-  st.counters["free_cells"] = static_cast<double>(std::count(vm.free_mask().begin(), vm.free_mask().end(), 1));
+  st.counters["free_cells"] =
+      static_cast<double>(std::count(vm.free_mask().begin(), vm.free_mask().end(), 1));
 }
 BENCHMARK(BM_ValidnessIncrementalPerFrame)->Unit(benchmark::kMillisecond);
 
@@ -178,7 +181,8 @@ BENCHMARK(BM_Extract60ViewsWithImportance)->Unit(benchmark::kMillisecond);
 void BM_ImportanceOneView(benchmark::State& st) {
   const MidScan& m = mid_scan();
   const ScanMaps maps = rebuild_maps(m);
-  for (auto _ : st) benchmark::DoNotOptimize(view_importance(maps.state(), maps.options(), m.robot));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(view_importance(maps.state(), maps.options(), m.robot));
 }
 BENCHMARK(BM_ImportanceOneView)->Unit(benchmark::kMicrosecond);
 

@@ -12,7 +12,8 @@ namespace omtscan {
 
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "PLY writer assumes a little-endian host");
+static_assert(std::endian::native == std::endian::little,
+              "PLY writer assumes a little-endian host");
 
 template <class T>
 void put(std::string& s, T v) {
@@ -28,9 +29,10 @@ void put3(std::string& s, const Vec3& v) {
 }
 
 std::string header(std::size_t vertices, bool normals, bool quality, std::size_t faces) {
-  std::string h = fmt::format("ply\nformat binary_little_endian 1.0\ncomment omtscan reconstruction\n"
-                              "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n",
-                              vertices);
+  std::string h = fmt::format(
+      "ply\nformat binary_little_endian 1.0\ncomment omtscan reconstruction\n"
+      "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n",
+      vertices);
   if (normals) h += "property float nx\nproperty float ny\nproperty float nz\n";
   if (quality) h += "property float quality\n";
   if (faces) h += fmt::format("element face {}\nproperty list uchar int vertex_indices\n", faces);
@@ -72,7 +74,9 @@ std::string ply_bytes(std::span<const Vec3> points) {
   return s;
 }
 
-void write_ply(const std::filesystem::path& path, const SurfaceMesh& mesh) { write_file_atomic(path, ply_bytes(mesh)); }
+void write_ply(const std::filesystem::path& path, const SurfaceMesh& mesh) {
+  write_file_atomic(path, ply_bytes(mesh));
+}
 void write_ply(const std::filesystem::path& path, std::span<const SurfacePoint> points) {
   write_file_atomic(path, ply_bytes(points));
 }

@@ -15,6 +15,7 @@ omtscan_library(scanner
     termination.cpp
     traversability.cpp
     tsdf.cpp
+    uncertainty_map.cpp
     validness_map.cpp
     view_search.cpp
     views_task_source.cpp

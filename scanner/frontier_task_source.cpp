@@ -18,8 +18,10 @@ namespace {
 class FrontierPointsTaskSource final : public TaskSource {
  public:
   explicit FrontierPointsTaskSource(const ParamSet& p)
-      : spacing_(p.get_double("spacing")), min_cells_(static_cast<int>(p.get_int("min_cells"))),
-        snap_radius_(p.get_double("snap_radius")), max_points_(static_cast<std::size_t>(p.get_int("max_points"))) {
+      : spacing_(p.get_double("spacing")),
+        min_cells_(static_cast<int>(p.get_int("min_cells"))),
+        snap_radius_(p.get_double("snap_radius")),
+        max_points_(static_cast<std::size_t>(p.get_int("max_points"))) {
     imp_.stride_px = static_cast<int>(p.get_int("importance_stride"));
     imp_.count_z_min = p.get_double("z_min");
     imp_.count_z_max = p.get_double("z_max");
@@ -55,15 +57,18 @@ class FrontierPointsTaskSource final : public TaskSource {
     // Greedy seeds at least `spacing` apart (row-major order), then nearest-seed assignment.
     const double bucket = spacing_;
     auto key = [&](Point2 p) {
-      const auto bx = static_cast<std::int64_t>(std::floor(p.x / bucket)), by = static_cast<std::int64_t>(std::floor(p.y / bucket));
-      return (static_cast<std::uint64_t>(bx + (1 << 30)) << 32) | static_cast<std::uint64_t>(by + (1 << 30));
+      const auto bx = static_cast<std::int64_t>(std::floor(p.x / bucket)),
+                 by = static_cast<std::int64_t>(std::floor(p.y / bucket));
+      return (static_cast<std::uint64_t>(bx + (1 << 30)) << 32) |
+             static_cast<std::uint64_t>(by + (1 << 30));
     };
     std::unordered_map<std::uint64_t, std::vector<int>> grid;
     std::vector<Point2> seeds;
     auto nearest_seed = [&](Point2 p, double within) {
       int best = -1;
       double bd = within;
-      const auto bx = static_cast<std::int64_t>(std::floor(p.x / bucket)), by = static_cast<std::int64_t>(std::floor(p.y / bucket));
+      const auto bx = static_cast<std::int64_t>(std::floor(p.x / bucket)),
+                 by = static_cast<std::int64_t>(std::floor(p.y / bucket));
       for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dx = -1; dx <= 1; ++dx) {
           const auto it = grid.find((static_cast<std::uint64_t>(bx + dx + (1 << 30)) << 32) |
@@ -135,12 +140,15 @@ class FrontierPointsTaskSource final : public TaskSource {
       }
       out.tasks.push_back(tv);
     }
-    std::stable_sort(out.tasks.begin(), out.tasks.end(),
-                     [](const TaskView& a, const TaskView& b) { return a.importance > b.importance; });
+    std::stable_sort(out.tasks.begin(), out.tasks.end(), [](const TaskView& a, const TaskView& b) {
+      return a.importance > b.importance;
+    });
     if (max_points_ && out.tasks.size() > max_points_) out.tasks.resize(max_points_);
-    const std::string msg = fmt::format("{} frontier points from {} frontier cells in {} clusters ({} unreachable, {} below {} m^2)",
-                                        out.tasks.size(), cells.size(), seeds.size(), out.unreachable,
-                                        out.dropped_low_importance, context.threshold);
+    const std::string msg = fmt::format(
+        "{} frontier points from {} frontier cells in {} clusters ({} unreachable, {} below {} "
+        "m^2)",
+        out.tasks.size(), cells.size(), seeds.size(), out.unreachable, out.dropped_low_importance,
+        context.threshold);
     out.summary = out.tasks.empty() ? SolveSummary::failure(name(), SolveStatus::kNoSolution, msg)
                                     : SolveSummary::success(name(), out.heads_examined, msg);
     return out;
@@ -159,12 +167,17 @@ class FrontierPointsTaskSource final : public TaskSource {
 BackendInfo frontier_points_task_source_info() {
   using P = ParamSpec;
   return {"frontier_points",
-          "frontier cells clustered into goal points facing the unknown (NoTV, SEG, AmTSP); no validness",
-          {P::real("spacing", 0.5, 0.05, 10.0, "goal points are about this far apart along the frontier, m"),
+          "frontier cells clustered into goal points facing the unknown (NoTV, SEG, AmTSP); no "
+          "validness",
+          {P::real("spacing", 0.5, 0.05, 10.0,
+                   "goal points are about this far apart along the frontier, m"),
            P::integer("min_cells", 3, 1, 1000000, "clusters with fewer frontier cells are ignored"),
-           P::real("snap_radius", 1.0, 0.0, 10.0, "a goal stands on a reachable traversable cell within this of its cluster, m"),
-           P::integer("max_points", 0, 0, 1000000, "keep at most this many goals, most important first (0 = all)"),
-           P::integer("importance_stride", 5, 1, 64, "pixel stride of the importance rays at the simulated resolution"),
+           P::real("snap_radius", 1.0, 0.0, 10.0,
+                   "a goal stands on a reachable traversable cell within this of its cluster, m"),
+           P::integer("max_points", 0, 0, 1000000,
+                      "keep at most this many goals, most important first (0 = all)"),
+           P::integer("importance_stride", 5, 1, 64,
+                      "pixel stride of the importance rays at the simulated resolution"),
            P::real("z_min", 0.1, 0.0, 10.0, "lowest voxel centre that counts for importance, m"),
            P::real("z_max", 1.5, 0.0, 10.0, "highest voxel centre that counts for importance, m")}};
 }

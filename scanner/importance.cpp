@@ -10,15 +10,6 @@
 
 namespace omtscan {
 
-double voxel_uncertainty(VoxelState state, double weight) {
-  switch (state) {
-    case VoxelState::kUnknown: return 1.0;
-    case VoxelState::kFree: return 0.0;
-    case VoxelState::kOccupied: return 1.0 / (1.0 + std::max(0.0, weight));
-  }
-  return 1.0;
-}
-
 namespace {
 
 // Open-addressing set of voxel keys, cleared in O(1) by a generation counter; one per thread.
@@ -83,7 +74,8 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
   const DenseVoxels<std::uint8_t>& grid = occ.states();
   const VoxelBox& box = grid.box();
   const double res = occ.resolution(), inv = occ.inv_resolution();
-  const int z_lo = voxel_coord(options.count_z_min + 1e-9, inv), z_hi = voxel_coord(options.count_z_max - 1e-9, inv);
+  const int z_lo = voxel_coord(options.count_z_min + 1e-9, inv),
+            z_hi = voxel_coord(options.count_z_max - 1e-9, inv);
   const CameraModel& cam = maps.camera;
   const int w = cam.sim_width(), h = cam.sim_height(), stride = std::max(1, options.stride_px);
   const double c = std::cos(view.theta), s = std::sin(view.theta);
@@ -93,8 +85,23 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
   constexpr auto kOcc = static_cast<std::uint8_t>(VoxelState::kOccupied);
   const std::ptrdiff_t strides[3] = {1, grid.stride_y(), grid.stride_z()};
   const int lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
-  thread_local KeySet seen;
-  seen.clear();
+  // Distinct voxels: a per-thread stamp per mirror voxel (one counter value per call), a hash set
+  // for the few voxels outside the mirror.
+  thread_local KeySet seen_outside;
+  thread_local std::vector<std::uint32_t> stamps;
+  thread_local std::uint32_t call = 0;
+  seen_outside.clear();
+  if (stamps.size() < grid.data().size()) stamps.resize(grid.data().size(), 0);
+  if (++call == 0) {
+    std::fill(stamps.begin(), stamps.end(), 0u);
+    call = 1;
+  }
+  auto first_time = [&](bool inside, std::size_t li, const VoxelIndex& vx) {
+    if (!inside) return seen_outside.insert(pack_key(vx));
+    if (stamps[li] == call) return false;
+    stamps[li] = call;
+    return true;
+  };
   std::vector<VoxelIndex> surfaces;
   double sum = 0.0;
   for (int v = stride / 2; v < h; v += stride) {
@@ -135,24 +142,26 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
         // Above or below the band and moving away from it: nothing more can count.
         if ((idx[2] > z_hi && step[2] >= 0) || (idx[2] < z_lo && step[2] <= 0)) break;
         const bool was_inside = inside;
-        inside = idx[0] >= lo[0] && idx[1] >= lo[1] && idx[2] >= lo[2] && idx[0] < hi[0] && idx[1] < hi[1] &&
-                 idx[2] < hi[2];
+        inside = idx[0] >= lo[0] && idx[1] >= lo[1] && idx[2] >= lo[2] && idx[0] < hi[0] &&
+                 idx[1] < hi[1] && idx[2] < hi[2];
         if (inside) {
-          li = was_inside ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(li) + step[a] * strides[a])
-                          : grid.index({idx[0], idx[1], idx[2]});
+          li =
+              was_inside
+                  ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(li) + step[a] * strides[a])
+                  : grid.index({idx[0], idx[1], idx[2]});
         }
         const std::uint8_t st = inside ? grid[li] : std::uint8_t{0};
         if (st == kFree) continue;
         const bool counted = t >= min_t && idx[2] >= z_lo && idx[2] <= z_hi;
         const VoxelIndex vx{idx[0], idx[1], idx[2]};
         if (st != kOcc) {  // unknown (or outside every observation)
-          if (counted && seen.insert(pack_key(vx))) {
+          if (counted && first_time(inside, li, vx)) {
             sum += 1.0;
             ++out.unknown_voxels;
           }
           continue;
         }
-        if (counted && seen.insert(pack_key(vx))) surfaces.push_back(vx);
+        if (counted && first_time(inside, li, vx)) surfaces.push_back(vx);
         break;  // occupied: the ray ends here
       }
     }

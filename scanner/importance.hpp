@@ -15,25 +15,23 @@
 #include "core/geometry.hpp"
 #include "scanner/map_options.hpp"
 #include "scanner/scan_state.hpp"
+#include "scanner/uncertainty_map.hpp"
 
 namespace omtscan {
 
 struct ImportanceOptions {
-  int stride_px = 5;               // ray subsampling at the simulated resolution (32 x 24 rays)
-  double observation_weight = 1.0; // w, as in the TSDF
-  double count_z_min = 0.1;        // counting band, m
+  int stride_px = 5;                // ray subsampling at the simulated resolution (32 x 24 rays)
+  double observation_weight = 1.0;  // w, as in the TSDF
+  double count_z_min = 0.1;         // counting band, m
   double count_z_max = 1.5;
 };
 
 struct ImportanceResult {
   double importance = 0.0;  // m^2
   int unknown_voxels = 0;
-  int surface_voxels = 0;   // occupied voxels that would improve
+  int surface_voxels = 0;  // occupied voxels that would improve
   int rays = 0;
 };
-
-/// Uncertainty of one voxel (DESIGN section 5): unknown 1, free 0, occupied 1 / (1 + W).
-double voxel_uncertainty(VoxelState state, double weight);
 
 ImportanceResult view_importance(const ScanState& state, const MapOptions& maps, const Pose2& view,
                                  const ImportanceOptions& options = {});

@@ -15,7 +15,8 @@ namespace {
 class KnownSceneTaskSource final : public TaskSource {
  public:
   explicit KnownSceneTaskSource(const ParamSet& p)
-      : z_min_(p.get_double("z_min")), z_max_(p.get_double("z_max")),
+      : z_min_(p.get_double("z_min")),
+        z_max_(p.get_double("z_max")),
         max_views_(static_cast<std::size_t>(p.get_int("max_views"))) {
     opts_.clearance_factor = p.get_double("clearance_factor");
     opts_.preferred_distance = p.get_double("preferred_distance");
@@ -33,7 +34,8 @@ class KnownSceneTaskSource final : public TaskSource {
 
   TaskSet extract(const PlanningMaps& maps, const TaskContext& context) override {
     if (!context.reference || !context.reference->state || !context.reference->validness) {
-      throw InvalidArgument("known_scene: TaskContext::reference must hold the maps of the complete scene");
+      throw InvalidArgument(
+          "known_scene: TaskContext::reference must hold the maps of the complete scene");
     }
     const PlanningMaps& ref = *context.reference;
     if (ref.state != cached_for_) {
@@ -57,8 +59,9 @@ class KnownSceneTaskSource final : public TaskSource {
       out.tasks.push_back(tv);
     }
     out.unreachable = seeds_without_view_;
-    const std::string msg = fmt::format("{} of {} known-scene views left ({} surface seeds had no view)",
-                                        out.tasks.size(), cached_.size(), seeds_without_view_);
+    const std::string msg =
+        fmt::format("{} of {} known-scene views left ({} surface seeds had no view)",
+                    out.tasks.size(), cached_.size(), seeds_without_view_);
     out.summary = out.tasks.empty() ? SolveSummary::failure(name(), SolveStatus::kNoSolution, msg)
                                     : SolveSummary::success(name(), 1, msg);
     return out;
@@ -80,12 +83,18 @@ BackendInfo known_scene_task_source_info() {
   using P = ParamSpec;
   return {"known_scene",
           "views covering every surface of the ground-truth map, extracted once (UB)",
-          {P::real("clearance_factor", 1.5, 1.0, 10.0, "view positions need clearance > factor * robot radius"),
-           P::real("preferred_distance", 1.5, 0.0, 10.0, "tie-break among equally valid views: distance to the target, m"),
-           P::real("fov_margin", 0.8, 0.1, 1.0, "targets must lie within this share of the half fields of view"),
-           P::integer("max_candidates", 64, 1, 1000000, "visibility checks per surface voxel before giving it up"),
-           P::integer("max_views", 0, 0, 1000000, "stop after this many views (0 = until every surface is covered)"),
-           P::integer("importance_stride", 5, 1, 64, "pixel stride of the importance rays at the simulated resolution"),
+          {P::real("clearance_factor", 1.5, 1.0, 10.0,
+                   "view positions need clearance > factor * robot radius"),
+           P::real("preferred_distance", 1.5, 0.0, 10.0,
+                   "tie-break among equally valid views: distance to the target, m"),
+           P::real("fov_margin", 0.8, 0.1, 1.0,
+                   "targets must lie within this share of the half fields of view"),
+           P::integer("max_candidates", 64, 1, 1000000,
+                      "visibility checks per surface voxel before giving it up"),
+           P::integer("max_views", 0, 0, 1000000,
+                      "stop after this many views (0 = until every surface is covered)"),
+           P::integer("importance_stride", 5, 1, 64,
+                      "pixel stride of the importance rays at the simulated resolution"),
            P::real("z_min", 0.1, 0.0, 10.0, "lowest surface voxel centre to cover, m"),
            P::real("z_max", 1.5, 0.0, 10.0, "highest surface voxel centre to cover, m")}};
 }

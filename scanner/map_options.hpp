@@ -12,14 +12,14 @@ struct MapOptions {
   double scanner_height = 1.1;  // h_s, m
   double band_min = 0.1;        // obstacle height band, m
   double band_max = 1.5;
-  double robot_radius = 0.18;   // m; traversable cells are farther than this from non-free cells
-  int yaw_bins = 72;            // validness view-angle bins (5 deg)
-  double validness_sigma = 0.6; // rad
-  double d_min = 0.5;           // valid scanning range, m
+  double robot_radius = 0.18;    // m; traversable cells are farther than this from non-free cells
+  int yaw_bins = 72;             // validness view-angle bins (5 deg)
+  double validness_sigma = 0.6;  // rad
+  double d_min = 0.5;            // valid scanning range, m
   double d_max = 3.0;
-  double d_inf = 6.0;           // validness falls to 0 here, m
-  CameraModel camera{};         // field of view of task views and importance rays
-  double min_range = 0.2;       // depth range the sensor fuses, m (importance rays)
+  double d_inf = 6.0;      // validness falls to 0 here, m
+  CameraModel camera{};    // field of view of task views and importance rays
+  double min_range = 0.2;  // depth range the sensor fuses, m (importance rays)
   double max_range = 3.0;
   /// Throws InvalidArgument naming the broken field.
   void validate() const;

@@ -1,8 +1,10 @@
 #include "scanner/occupancy_map.hpp"
 
 #include <octomap/OcTree.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -47,7 +49,7 @@ struct OccupancyMap::Impl {
   }
   octomap::OcTree tree;
   std::vector<VoxelIndex> occupied, free;
-  std::vector<std::size_t> free_linear;
+  std::vector<std::vector<std::size_t>> chunk_free;
 };
 
 OccupancyMap::OccupancyMap(OccupancyOptions options)
@@ -64,7 +66,8 @@ OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 bool OccupancyMap::ensure_covers(const VoxelBox& box) {
   if (states_.box().contains(box)) return false;
   const int m = static_cast<int>(std::ceil(options_.grow_margin * inv_res_));
-  const VoxelBox padded{{box.lo.x - m, box.lo.y - m, box.lo.z - m}, {box.hi.x + m, box.hi.y + m, box.hi.z + m}};
+  const VoxelBox padded{{box.lo.x - m, box.lo.y - m, box.lo.z - m},
+                        {box.hi.x + m, box.hi.y + m, box.hi.z + m}};
   states_.ensure(padded);
   stamps_.ensure(padded);
   return true;
@@ -74,8 +77,9 @@ OccupancyUpdate OccupancyMap::insert(const DepthFrame& frame) {
   frame.camera.validate();
   const int w = frame.width(), h = frame.height();
   if (frame.depth.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h)) {
-    throw InvalidArgument("OccupancyMap::insert: depth image has " + std::to_string(frame.depth.size()) +
-                          " pixels, camera model says " + std::to_string(w) + " x " + std::to_string(h));
+    throw InvalidArgument("OccupancyMap::insert: depth image has " +
+                          std::to_string(frame.depth.size()) + " pixels, camera model says " +
+                          std::to_string(w) + " x " + std::to_string(h));
   }
   std::vector<Vec3> hits, clears;
   hits.reserve(frame.depth.size());
@@ -113,10 +117,19 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
   for (const Vec3& p : clears) extend(p);
   ensure_covers(need);
 
-  // Stamps: 2n + 1 marks "occupied in insertion n", 2n "free in insertion n". Hits win over
-  // free space, as in octomap's insertPointCloud.
-  ++insertion_;
-  const std::uint32_t occ_stamp = 2 * insertion_ + 1, free_stamp = 2 * insertion_;
+  // Per-insertion stamps deduplicate the touched voxels: epoch e has "occupied" = base and "free,
+  // claimed by ray chunk c" = base + 1 + c. Hits win over free space, as in octomap's
+  // insertPointCloud. Stamps are bytes (cache-friendly); every kEpochs insertions they are reset.
+  constexpr int kChunks = 8;
+  constexpr int kPerEpoch = kChunks + 1;
+  constexpr int kEpochs = 255 / kPerEpoch;
+  if (epoch_ == kEpochs) {
+    stamps_.fill_all(0);
+    epoch_ = 0;
+  }
+  ++epoch_;
+  const auto occ_stamp = static_cast<std::uint8_t>((epoch_ - 1) * kPerEpoch + 1);
+  auto free_stamp = [&](int chunk) { return static_cast<std::uint8_t>(occ_stamp + 1 + chunk); };
   impl_->occupied.clear();
   impl_->free.clear();
   for (const Vec3& p : hits) {
@@ -128,66 +141,84 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
   }
   // The voxels from the origin's up to (excluding) the end point's: the traversal of
   // octomap::OcTreeBaseImpl::computeRayKeys (Amanatides & Woo), run on the dense mirror in double
-  // precision with linear indices.
+  // precision with linear indices. Rays are traced in kChunks contiguous chunks in parallel; a
+  // voxel belongs to the lowest chunk that crosses it (compare-and-swap on its stamp), so the
+  // resulting list and order do not depend on scheduling.
   const VoxelIndex vo = index_of(origin);
   const std::ptrdiff_t stride[3] = {1, stamps_.stride_y(), stamps_.stride_z()};
   const std::size_t io = stamps_.index(vo);
   const double res = options_.resolution;
-  std::vector<std::size_t>& free_lin = impl_->free_linear;
-  free_lin.clear();
-  auto visit = [&](std::size_t i) {
-    std::uint32_t& st = stamps_[i];
-    if (st == occ_stamp || st == free_stamp) return;
-    st = free_stamp;
-    free_lin.push_back(i);
-  };
-  auto trace = [&](const Vec3& end) {
-    const VoxelIndex ve = index_of(end);
-    if (ve == vo) return;
-    const Vec3 d = end - origin;
-    const double len = d.norm();
-    const double dir[3] = {d.x / len, d.y / len, d.z / len};
-    const double o[3] = {origin.x, origin.y, origin.z};
-    const int idx[3] = {vo.x, vo.y, vo.z};
-    std::ptrdiff_t step[3];
-    double t_max[3], t_delta[3];
-    for (int a = 0; a < 3; ++a) {
-      if (dir[a] > 0.0) {
-        step[a] = stride[a];
-        t_max[a] = ((idx[a] + 1) * res - o[a]) / dir[a];
-        t_delta[a] = res / dir[a];
-      } else if (dir[a] < 0.0) {
-        step[a] = -stride[a];
-        t_max[a] = (idx[a] * res - o[a]) / dir[a];
-        t_delta[a] = -res / dir[a];
-      } else {
-        step[a] = 0;
-        t_max[a] = t_delta[a] = std::numeric_limits<double>::infinity();
+  const std::size_t n_rays = hits.size() + clears.size();
+  auto& lists = impl_->chunk_free;
+  lists.resize(kChunks);
+  auto trace_chunk = [&](int chunk) {
+    std::vector<std::size_t>& list = lists[static_cast<std::size_t>(chunk)];
+    list.clear();
+    const std::uint8_t mine = free_stamp(chunk);
+    auto visit = [&](std::size_t i) {
+      std::atomic_ref<std::uint8_t> st(stamps_[i]);
+      std::uint8_t s = st.load(std::memory_order_relaxed);
+      while (true) {
+        if (s >= occ_stamp && s <= mine) return;  // occupied, or free for this or a lower chunk
+        if (st.compare_exchange_weak(s, mine, std::memory_order_relaxed)) {
+          list.push_back(i);
+          return;
+        }
+      }
+    };
+    const std::size_t r0 = n_rays * chunk / kChunks, r1 = n_rays * (chunk + 1) / kChunks;
+    for (std::size_t r = r0; r < r1; ++r) {
+      const Vec3& end = r < hits.size() ? hits[r] : clears[r - hits.size()];
+      const VoxelIndex ve = index_of(end);
+      if (ve == vo) continue;
+      const Vec3 d = end - origin;
+      const double len = d.norm();
+      const double dir[3] = {d.x / len, d.y / len, d.z / len};
+      const double o[3] = {origin.x, origin.y, origin.z};
+      const int idx[3] = {vo.x, vo.y, vo.z};
+      std::ptrdiff_t step[3];
+      double t_max[3], t_delta[3];
+      for (int a = 0; a < 3; ++a) {
+        if (dir[a] > 0.0) {
+          step[a] = stride[a];
+          t_max[a] = ((idx[a] + 1) * res - o[a]) / dir[a];
+          t_delta[a] = res / dir[a];
+        } else if (dir[a] < 0.0) {
+          step[a] = -stride[a];
+          t_max[a] = (idx[a] * res - o[a]) / dir[a];
+          t_delta[a] = -res / dir[a];
+        } else {
+          step[a] = 0;
+          t_max[a] = t_delta[a] = std::numeric_limits<double>::infinity();
+        }
+      }
+      const std::size_t iend = stamps_.index(ve);
+      std::size_t i = io;
+      visit(i);
+      while (true) {
+        const int a01 = t_max[1] < t_max[0] ? 1 : 0;  // written to compile to conditional moves
+        const int a = t_max[2] < t_max[a01] ? 2 : a01;
+        if (t_max[a] > len) break;  // the end point lies in the current voxel (rounding)
+        i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step[a]);
+        t_max[a] += t_delta[a];
+        if (i == iend) break;
+        visit(i);
       }
     }
-    const std::size_t iend = stamps_.index(ve);
-    std::size_t i = io;
-    visit(i);
-    while (true) {
-      const int a01 = t_max[1] < t_max[0] ? 1 : 0;  // written to compile to conditional moves
-      const int a = t_max[2] < t_max[a01] ? 2 : a01;
-      if (t_max[a] > len) break;  // the end point lies in the current voxel (rounding)
-      i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step[a]);
-      t_max[a] += t_delta[a];
-      if (i == iend) break;
-      visit(i);
-    }
   };
-  for (const Vec3& p : hits) trace(p);
-  for (const Vec3& p : clears) trace(p);
-  for (std::size_t i : free_lin) impl_->free.push_back(stamps_.voxel_of_index(i));
+  tbb::parallel_for(0, kChunks, trace_chunk);
+  for (int c = 0; c < kChunks; ++c) {
+    for (std::size_t i : lists[static_cast<std::size_t>(c)]) {
+      if (stamps_[i] == free_stamp(c)) impl_->free.push_back(stamps_.voxel_of_index(i));
+    }
+  }
 
   // Lazy updates: inner nodes are not needed (queries use the mirror; .bt export writes leaves).
   auto apply = [&](const std::vector<VoxelIndex>& voxels, bool occupied) {
     for (const VoxelIndex& v : voxels) {
       const octomap::OcTreeNode* node = impl_->tree.updateNode(to_key(v), occupied, true);
-      const auto now = static_cast<std::uint8_t>(impl_->tree.isNodeOccupied(node) ? VoxelState::kOccupied
-                                                                                 : VoxelState::kFree);
+      const auto now = static_cast<std::uint8_t>(
+          impl_->tree.isNodeOccupied(node) ? VoxelState::kOccupied : VoxelState::kFree);
       const std::size_t i = states_.index(v);
       if (states_[i] != now) {
         states_[i] = now;
@@ -211,11 +242,14 @@ std::size_t OccupancyMap::count(VoxelState s) const {
   return static_cast<std::size_t>(std::count(states_.data().begin(), states_.data().end(), target));
 }
 
-std::size_t OccupancyMap::tree_leaf_count() const { return impl_->tree.getNumLeafNodes(); }
+std::size_t OccupancyMap::tree_leaf_count() const {
+  return impl_->tree.getNumLeafNodes();
+}
 
 std::string OccupancyMap::to_bt() const {
   std::ostringstream os(std::ios::out | std::ios::binary);
-  if (!impl_->tree.writeBinaryConst(os)) throw Error("OccupancyMap: octomap failed to serialise the tree");
+  if (!impl_->tree.writeBinaryConst(os))
+    throw Error("OccupancyMap: octomap failed to serialise the tree");
   return std::move(os).str();
 }
 

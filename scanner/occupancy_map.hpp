@@ -19,15 +19,16 @@ namespace omtscan {
 enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 
 struct OccupancyOptions {
-  double resolution = 0.1;     // voxel edge, m
-  double min_range = 0.2;      // depth kept for fusion from (closer returns are ignored), m
-  double max_range = 3.0;      // ... up to; no-return / farther pixels clear space to this depth, m
-  double prob_hit = 0.7;       // OctoMap sensor model (its defaults)
+  double resolution = 0.1;  // voxel edge, m
+  double min_range = 0.2;   // depth kept for fusion from (closer returns are ignored), m
+  double max_range = 3.0;   // ... up to; no-return / farther pixels clear space to this depth, m
+  double prob_hit = 0.7;    // OctoMap sensor model (its defaults)
   double prob_miss = 0.4;
   double clamp_min = 0.1192;
   double clamp_max = 0.971;
   double occupancy_threshold = 0.5;
-  double grow_margin = 1.0;    // the dense mirror grows by at least this much beyond what is needed, m
+  double grow_margin =
+      1.0;  // the dense mirror grows by at least this much beyond what is needed, m
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
 };
@@ -59,7 +60,8 @@ class OccupancyMap {
   OccupancyUpdate insert(const DepthFrame& frame);
   /// The same from explicit rays: every point in `hits` is a return seen from `origin`, every
   /// point in `clears` the end of a ray that saw nothing (cleared up to, not including, it).
-  OccupancyUpdate insert_rays(const Vec3& origin, std::span<const Vec3> hits, std::span<const Vec3> clears);
+  OccupancyUpdate insert_rays(const Vec3& origin, std::span<const Vec3> hits,
+                              std::span<const Vec3> clears);
 
   VoxelState state(const VoxelIndex& v) const { return static_cast<VoxelState>(states_.get(v)); }
   VoxelState state_at(const Vec3& p) const { return state(index_of(p)); }
@@ -84,8 +86,8 @@ class OccupancyMap {
   OccupancyOptions options_;
   double inv_res_;
   DenseVoxels<std::uint8_t> states_;
-  DenseVoxels<std::uint32_t> stamps_;  // per-insertion deduplication of touched voxels
-  std::uint32_t insertion_ = 0;
+  DenseVoxels<std::uint8_t> stamps_;  // per-insertion deduplication of touched voxels
+  int epoch_ = 0;
   std::unique_ptr<Impl> impl_;
 };
 

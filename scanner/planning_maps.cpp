@@ -4,7 +4,8 @@
 
 namespace omtscan {
 
-PlanningMaps PlanningMaps::build(const ScanState& state, const ValidnessMap& validness, const MapOptions& options) {
+PlanningMaps PlanningMaps::build(const ScanState& state, const ValidnessMap& validness,
+                                 const MapOptions& options) {
   PlanningMaps m;
   m.state = &state;
   m.validness = &validness;
@@ -27,7 +28,9 @@ MapChange ScanMaps::integrate(const DepthFrame& frame) {
   return change;
 }
 
-void ScanMaps::mark_footprint(Point2 centre, double radius) { pending_.merge(state_.mark_footprint(centre, radius)); }
+void ScanMaps::mark_footprint(Point2 centre, double radius) {
+  pending_.merge(state_.mark_footprint(centre, radius));
+}
 
 void ScanMaps::mark_path(const std::vector<Point2>& path, double radius) {
   pending_.merge(state_.mark_path(path, radius));

@@ -20,7 +20,8 @@ struct PlanningMaps {
 
   /// Builds the 2D maps. Throws InvalidArgument when the validness map's grid does not match the
   /// state's (it was not updated after the last change).
-  static PlanningMaps build(const ScanState& state, const ValidnessMap& validness, const MapOptions& options);
+  static PlanningMaps build(const ScanState& state, const ValidnessMap& validness,
+                            const MapOptions& options);
 };
 
 /// A ScanState with its validness map kept in sync: frames update it incrementally, footprints

@@ -6,7 +6,8 @@ namespace omtscan {
 
 const Registry<TaskSource>& task_source_registry() {
   static const Registry<TaskSource> registry = [] {
-    Registry<TaskSource> r("task source", "what to scan next: task views, frontier points, known scene");
+    Registry<TaskSource> r("task source",
+                           "what to scan next: task views, frontier points, known scene");
     r.add(views_task_source_info(), make_views_task_source);
     r.add(frontier_points_task_source_info(), make_frontier_points_task_source);
     r.add(known_scene_task_source_info(), make_known_scene_task_source);

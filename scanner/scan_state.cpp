@@ -19,7 +19,9 @@ void MapChange::merge(const MapChange& other) {
 }
 
 ScanState::ScanState(ScanStateOptions options)
-    : options_((options.validate(), options)), occupancy_(options_.occupancy), tsdf_(options_.tsdf) {}
+    : options_((options.validate(), options)),
+      occupancy_(options_.occupancy),
+      tsdf_(options_.tsdf) {}
 
 MapChange ScanState::integrate(const DepthFrame& frame) {
   MapChange change;
@@ -64,7 +66,8 @@ MapChange ScanState::mark_path(std::span<const Point2> path, double radius) {
     const double len = distance(path[i - 1], path[i]);
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     for (int k = 1; k <= n; ++k) {
-      change.merge(mark_footprint(path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / n), radius));
+      change.merge(mark_footprint(
+          path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / n), radius));
     }
   }
   return change;

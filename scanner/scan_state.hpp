@@ -67,7 +67,8 @@ class ScanState {
 
  private:
   static std::uint64_t pack(int x, int y) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
+           static_cast<std::uint32_t>(y);
   }
   ScanStateOptions options_;
   OccupancyMap occupancy_;

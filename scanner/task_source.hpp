@@ -26,12 +26,12 @@ struct TaskSet {
   SolveSummary summary;         // kSuccess with tasks, kNoSolution when none is left
   int heads_examined = 0;       // queue heads (or frontier clusters) looked at
   int dropped_low_importance = 0;
-  int unreachable = 0;          // heads / clusters with no reachable view position
+  int unreachable = 0;  // heads / clusters with no reachable view position
 };
 
 struct TaskContext {
-  std::vector<Pose2> robots;   // current poses; R = robots.size(); tasks must be reachable from one
-  double threshold = 1.5;      // loop.termination_threshold, m^2
+  std::vector<Pose2> robots;  // current poses; R = robots.size(); tasks must be reachable from one
+  double threshold = 1.5;     // loop.termination_threshold, m^2
   /// known_scene only: the maps of the complete scene, built by the caller from the ground truth.
   const PlanningMaps* reference = nullptr;
 };

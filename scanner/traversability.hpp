@@ -31,10 +31,10 @@ FloorLayers floor_layers(double resolution, const MapOptions& options);
 Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& options);
 
 struct Traversability2D {
-  Grid2D<std::uint8_t> floor;    // FloorState per cell
-  Grid2D<double> clearance;      // m from the cell centre to the nearest non-free cell centre
-  TraversableGrid traversable;   // 1 where free and clearance > robot radius
-  DistanceField eta;             // outside distance: m to the nearest occupied cell (0 on them)
+  Grid2D<std::uint8_t> floor;   // FloorState per cell
+  Grid2D<double> clearance;     // m from the cell centre to the nearest non-free cell centre
+  TraversableGrid traversable;  // 1 where free and clearance > robot radius
+  DistanceField eta;            // outside distance: m to the nearest occupied cell (0 on them)
 
   static Traversability2D build(const ScanState& state, const MapOptions& options);
   const GridGeometry& geometry() const { return floor.geometry(); }

@@ -1,10 +1,15 @@
 #include "scanner/tsdf.hpp"
 
 // octomap ships Paul Bourke's marching-cubes tables (BSD); MCTables.h needs point3d declared.
+// clang-format off
 #include <octomap/octomap_types.h>
 #include <octomap/MCTables.h>
+// clang-format on
+
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -15,13 +20,14 @@ namespace omtscan {
 namespace {
 
 constexpr int kBlockVoxels = kTsdfBlock * kTsdfBlock * kTsdfBlock;
-constexpr float kMaxCrossingJumpVoxels = 3.0f;  // larger jumps between neighbours are discontinuities
-constexpr double kSmoothDepthJump = 0.1;         // m; 2 x 2 pixel blocks spanning more are edges
+constexpr float kMaxCrossingJumpVoxels =
+    3.0f;                                 // larger jumps between neighbours are discontinuities
+constexpr double kSmoothDepthJump = 0.1;  // m; 2 x 2 pixel blocks spanning more are edges
 
 std::uint64_t pack(const VoxelIndex& b) {
   constexpr std::int64_t kOff = 1 << 20;
-  return (static_cast<std::uint64_t>(b.x + kOff) << 42) | (static_cast<std::uint64_t>(b.y + kOff) << 21) |
-         static_cast<std::uint64_t>(b.z + kOff);
+  return (static_cast<std::uint64_t>(b.x + kOff) << 42) |
+         (static_cast<std::uint64_t>(b.y + kOff) << 21) | static_cast<std::uint64_t>(b.z + kOff);
 }
 
 int local_index(const VoxelIndex& v, const VoxelIndex& block) {
@@ -74,7 +80,9 @@ TsdfVolume::Block& TsdfVolume::get_block(const VoxelIndex& b) {
   return *slot;
 }
 
-std::size_t TsdfVolume::block_count() const { return blocks_.size(); }
+std::size_t TsdfVolume::block_count() const {
+  return blocks_.size();
+}
 
 std::vector<VoxelIndex> TsdfVolume::blocks() const {
   std::vector<VoxelIndex> out;
@@ -94,8 +102,9 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
   frame.camera.validate();
   const int w = frame.width(), h = frame.height();
   if (frame.depth.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h)) {
-    throw InvalidArgument("TsdfVolume::integrate: depth image has " + std::to_string(frame.depth.size()) +
-                          " pixels, camera model says " + std::to_string(w) + " x " + std::to_string(h));
+    throw InvalidArgument("TsdfVolume::integrate: depth image has " +
+                          std::to_string(frame.depth.size()) + " pixels, camera model says " +
+                          std::to_string(w) + " x " + std::to_string(h));
   }
   ++frame_;
   TsdfUpdate out;
@@ -135,9 +144,14 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
   // 2. Project every voxel of those blocks into the image; nearest pixel, distance along the ray.
   const Vec3 fwd{c, s, 0.0}, right{s, -c, 0.0}, down{0.0, 0.0, -1.0};
   const float max_w = options_.max_weight;
-  for (Block* block : touched) {
-    out.blocks.push_back(block->index);
-    const VoxelIndex base{block->index.x * kTsdfBlock, block->index.y * kTsdfBlock, block->index.z * kTsdfBlock};
+  for (Block* block : touched) out.blocks.push_back(block->index);
+  // Blocks are independent: update them in parallel.
+  std::atomic<std::size_t> updated{0};
+  tbb::parallel_for(std::size_t{0}, touched.size(), [&](std::size_t bi) {
+    Block* block = touched[bi];
+    std::size_t n_updated = 0;
+    const VoxelIndex base{block->index.x * kTsdfBlock, block->index.y * kTsdfBlock,
+                          block->index.z * kTsdfBlock};
     int li = 0;
     for (int k = 0; k < kTsdfBlock; ++k) {
       for (int j = 0; j < kTsdfBlock; ++j) {
@@ -172,11 +186,13 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
           const float wn = vox.weight + 1.0f;
           vox.distance = static_cast<float>((vox.weight * vox.distance + sdf) / wn);
           vox.weight = std::min(wn, max_w);
-          ++out.voxels_updated;
+          ++n_updated;
         }
       }
     }
-  }
+    updated += n_updated;
+  });
+  out.voxels_updated = updated;
   return out;
 }
 
@@ -194,12 +210,14 @@ struct Trilinear {
 static bool gather(const TsdfVolume& vol, const Vec3& p, Trilinear& t) {
   const double inv = 1.0 / vol.voxel_size();
   const double gx = p.x * inv - 0.5, gy = p.y * inv - 0.5, gz = p.z * inv - 0.5;
-  t.base = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)), static_cast<int>(std::floor(gz))};
+  t.base = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)),
+            static_cast<int>(std::floor(gz))};
   t.fx = gx - t.base.x;
   t.fy = gy - t.base.y;
   t.fz = gz - t.base.z;
   for (int n = 0; n < 8; ++n) {
-    const TsdfVoxel v = vol.voxel({t.base.x + (n & 1), t.base.y + ((n >> 1) & 1), t.base.z + ((n >> 2) & 1)});
+    const TsdfVoxel v =
+        vol.voxel({t.base.x + (n & 1), t.base.y + ((n >> 1) & 1), t.base.z + ((n >> 2) & 1)});
     if (v.weight <= 0.0f) return false;
     t.d[n] = v.distance;
   }
@@ -269,15 +287,20 @@ Vec3 TsdfVolume::voxel_gradient(const VoxelIndex& v) const {
   const VoxelIndex e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   for (int a = 0; a < 3; ++a) {
     const TsdfVoxel p = voxel(v + e[a]), m = voxel({v.x - e[a].x, v.y - e[a].y, v.z - e[a].z});
-    if (p.weight > 0.0f && m.weight > 0.0f) g[a] = 0.5 * (p.distance - m.distance);
-    else if (p.weight > 0.0f) g[a] = p.distance - c.distance;
-    else if (m.weight > 0.0f) g[a] = c.distance - m.distance;
-    else g[a] = 0.0;
+    if (p.weight > 0.0f && m.weight > 0.0f)
+      g[a] = 0.5 * (p.distance - m.distance);
+    else if (p.weight > 0.0f)
+      g[a] = p.distance - c.distance;
+    else if (m.weight > 0.0f)
+      g[a] = c.distance - m.distance;
+    else
+      g[a] = 0.0;
   }
   return Vec3{g[0], g[1], g[2]} * inv_voxel_;
 }
 
-Vec3 TsdfVolume::surface_normal(const Vec3& p, const VoxelIndex& a, const VoxelIndex& b, const Vec3& fallback) const {
+Vec3 TsdfVolume::surface_normal(const Vec3& p, const VoxelIndex& a, const VoxelIndex& b,
+                                const Vec3& fallback) const {
   if (const auto g = gradient(p); g && g->norm() > 1e-9) return g->normalized();
   const Vec3 g = voxel_gradient(a) + voxel_gradient(b);
   return g.norm() > 1e-9 ? g.normalized() : fallback;
@@ -325,7 +348,8 @@ SurfaceMesh TsdfVolume::mesh(float min_weight) const {
   std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
   auto edge_key = [](const VoxelIndex& lo, int axis) {
     constexpr std::int64_t kOff = 1 << 19;
-    return (static_cast<std::uint64_t>(lo.x + kOff) << 42) | (static_cast<std::uint64_t>(lo.y + kOff) << 22) |
+    return (static_cast<std::uint64_t>(lo.x + kOff) << 42) |
+           (static_cast<std::uint64_t>(lo.y + kOff) << 22) |
            (static_cast<std::uint64_t>(lo.z + kOff) << 2) | static_cast<std::uint64_t>(axis);
   };
   for (const VoxelIndex& bi : blocks()) {
@@ -371,11 +395,14 @@ SurfaceMesh TsdfVolume::mesh(float min_weight) const {
       }
       if (!ok) continue;
       for (int t = 0; octomap::triTable[cube][t] != -1; t += 3) {
-        std::array<std::uint32_t, 3> tri{ev[octomap::triTable[cube][t]], ev[octomap::triTable[cube][t + 1]],
+        std::array<std::uint32_t, 3> tri{ev[octomap::triTable[cube][t]],
+                                         ev[octomap::triTable[cube][t + 1]],
                                          ev[octomap::triTable[cube][t + 2]]};
-        const Vec3 &p0 = out.vertices[tri[0]], &p1 = out.vertices[tri[1]], &p2 = out.vertices[tri[2]];
+        const Vec3 &p0 = out.vertices[tri[0]], &p1 = out.vertices[tri[1]],
+                   &p2 = out.vertices[tri[2]];
         const Vec3 nrm = out.normals[tri[0]] + out.normals[tri[1]] + out.normals[tri[2]];
-        if ((p1 - p0).cross(p2 - p0).dot(nrm) < 0.0) std::swap(tri[1], tri[2]);  // face the free side
+        if ((p1 - p0).cross(p2 - p0).dot(nrm) < 0.0)
+          std::swap(tri[1], tri[2]);  // face the free side
         out.triangles.push_back(tri);
       }
     }

@@ -1,7 +1,7 @@
 // Truncated signed distance volume (Curless & Levoy 1996) in sparse hashed blocks of 8^3 voxels:
 // 0.05 m voxels and 0.15 m truncation by default. Each frame updates, projectively, every voxel of
-// the blocks near its returns: the signed distance along the ray (positive in front of the surface),
-// clamped to the truncation, enters a running weighted average.
+// the blocks near its returns: the signed distance along the ray (positive in front of the
+// surface), clamped to the truncation, enters a running weighted average.
 //
 // Weight: every observation of a voxel counts 1 (constant weight), so a voxel's weight W is the
 // number of frames that saw it, capped at max_weight. The uncertainty map reads W as "how often
@@ -27,8 +27,9 @@ struct TsdfOptions {
   double truncation = 0.15;  // m
   double min_range = 0.2;    // depth kept for fusion, m
   double max_range = 3.0;
-  float max_weight = 1e4f;   // running-average weight cap
-  int allocation_stride = 2; // pixel stride when allocating blocks along the rays (all pixels update)
+  float max_weight = 1e4f;  // running-average weight cap
+  int allocation_stride =
+      2;  // pixel stride when allocating blocks along the rays (all pixels update)
   void validate() const;
 };
 
@@ -47,7 +48,7 @@ struct TsdfUpdate {
 
 struct SurfacePoint {
   Vec3 position{};
-  Vec3 normal{};   // unit, pointing to the observed (free) side
+  Vec3 normal{};  // unit, pointing to the observed (free) side
   float weight = 0.0f;
 };
 
@@ -55,7 +56,8 @@ struct SurfacePoint {
 struct SurfaceMesh {
   std::vector<Vec3> vertices;
   std::vector<Vec3> normals;  // per vertex, unit, towards the observed side
-  std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from the observed side
+  std::vector<std::array<std::uint32_t, 3>>
+      triangles;  // counter-clockwise seen from the observed side
 };
 
 class TsdfVolume {
@@ -100,7 +102,8 @@ class TsdfVolume {
   Block& get_block(const VoxelIndex& b);
   bool genuine_crossing(float a, float b) const;
   Vec3 voxel_gradient(const VoxelIndex& v) const;  // finite differences over observed neighbours
-  Vec3 surface_normal(const Vec3& p, const VoxelIndex& a, const VoxelIndex& b, const Vec3& fallback) const;
+  Vec3 surface_normal(const Vec3& p, const VoxelIndex& a, const VoxelIndex& b,
+                      const Vec3& fallback) const;
 
   TsdfOptions options_;
   double inv_voxel_;

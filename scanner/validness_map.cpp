@@ -25,7 +25,9 @@ double validness_psi(double d, const MapOptions& o) {
   return (o.d_inf - d) / (o.d_inf - o.d_max);
 }
 
-double validness_phi(double alpha, double sigma) { return std::exp(-(alpha * alpha) / (sigma * sigma)); }
+double validness_phi(double alpha, double sigma) {
+  return std::exp(-(alpha * alpha) / (sigma * sigma));
+}
 
 ValidnessMap::ValidnessMap(MapOptions options) : options_((options.validate(), options)) {
   for (int b = 0; b < bins(); ++b) {
@@ -35,7 +37,9 @@ ValidnessMap::ValidnessMap(MapOptions options) : options_((options.validate(), o
   }
 }
 
-double ValidnessMap::bin_yaw(int bin) const { return wrap_angle(bin * kTwoPi / bins()); }
+double ValidnessMap::bin_yaw(int bin) const {
+  return wrap_angle(bin * kTwoPi / bins());
+}
 
 int ValidnessMap::bin_of(double yaw) const {
   const long b = std::lround(yaw / (kTwoPi / bins()));
@@ -66,8 +70,10 @@ void ValidnessMap::relayout(const GridGeometry& g) {
       free[b] = free_[a];
       has[b] = has_normal_[a];
       normal[b] = normal_[a];
-      std::copy_n(value_.begin() + static_cast<std::ptrdiff_t>(a * nb), nb, value.begin() + static_cast<std::ptrdiff_t>(b * nb));
-      std::copy_n(hit_.begin() + static_cast<std::ptrdiff_t>(a * nb), nb, hit.begin() + static_cast<std::ptrdiff_t>(b * nb));
+      std::copy_n(value_.begin() + static_cast<std::ptrdiff_t>(a * nb), nb,
+                  value.begin() + static_cast<std::ptrdiff_t>(b * nb));
+      std::copy_n(hit_.begin() + static_cast<std::ptrdiff_t>(a * nb), nb,
+                  hit.begin() + static_cast<std::ptrdiff_t>(b * nb));
     }
   }
   geom_ = g;
@@ -102,7 +108,8 @@ void ValidnessMap::compute_normal(const ScanState& state, int i, int j) {
     if (auto d = state.tsdf().distance(centre)) {
       Vec3 p = centre - *g * (*d / g->squared_norm());
       const Vec3 lo{v.x * res, v.y * res, v.z * res};
-      p = {std::clamp(p.x, lo.x, lo.x + res), std::clamp(p.y, lo.y, lo.y + res), std::clamp(p.z, lo.z, lo.z + res)};
+      p = {std::clamp(p.x, lo.x, lo.x + res), std::clamp(p.y, lo.y, lo.y + res),
+           std::clamp(p.z, lo.z, lo.z + res)};
       if (auto g2 = state.tsdf().gradient(p); g2 && g2->norm() > 1e-6) n = *g2;
     }
   } else {
@@ -110,7 +117,8 @@ void ValidnessMap::compute_normal(const ScanState& state, int i, int j) {
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           if ((dx | dy | dz) == 0) continue;
-          if (occ.state(v + VoxelIndex{dx, dy, dz}) == VoxelState::kFree) n += Vec3{double(dx), double(dy), double(dz)};
+          if (occ.state(v + VoxelIndex{dx, dy, dz}) == VoxelState::kFree)
+            n += Vec3{double(dx), double(dy), double(dz)};
         }
   }
   if (n.norm() < 1e-9) return;
@@ -123,11 +131,13 @@ void ValidnessMap::trace(const ScanState& state, std::size_t cell, int bin) {
   const std::size_t s = cell * static_cast<std::size_t>(bins()) + bin;
   const DenseVoxels<std::uint8_t>& st = state.occupancy().states();
   const bool layer_inside = layer_ >= st.box().lo.z && layer_ < st.box().hi.z;
-  const std::uint8_t* layer = layer_inside ? &st[st.index({st.box().lo.x, st.box().lo.y, layer_})] : nullptr;
+  const std::uint8_t* layer =
+      layer_inside ? &st[st.index({st.box().lo.x, st.box().lo.y, layer_})] : nullptr;
   const int w = geom_.width, h = geom_.height;
   const double res = geom_.resolution;
   const double dx = dx_[bin], dy = dy_[bin];
-  int ix = static_cast<int>(cell % static_cast<std::size_t>(w)), iy = static_cast<int>(cell / static_cast<std::size_t>(w));
+  int ix = static_cast<int>(cell % static_cast<std::size_t>(w)),
+      iy = static_cast<int>(cell / static_cast<std::size_t>(w));
   const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double adx = std::fabs(dx), ady = std::fabs(dy);
@@ -149,7 +159,7 @@ void ValidnessMap::trace(const ScanState& state, std::size_t cell, int bin) {
       tmy += tdy;
       axis = 1;
     }
-    if (t > max_t) break;  // nothing within d_inf
+    if (t > max_t) break;                                    // nothing within d_inf
     if (ix < 0 || iy < 0 || ix >= w || iy >= h || !layer) {  // outside everything observed: unknown
       hit = static_cast<float>(t * res);
       break;
@@ -176,16 +186,18 @@ void ValidnessMap::trace(const ScanState& state, std::size_t cell, int bin) {
   hit_[s] = hit;
 }
 
-void ValidnessMap::trace_cells(const ScanState& state, const std::vector<std::size_t>& cells, bool all_bins) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
-      const std::size_t c = cells[k];
-      for (int b = 0; b < bins(); ++b) {
-        const std::size_t s = c * static_cast<std::size_t>(bins()) + b;
-        if (all_bins || dirty_[s]) trace(state, c, b);
-      }
-    }
-  });
+void ValidnessMap::trace_cells(const ScanState& state, const std::vector<std::size_t>& cells,
+                               bool all_bins) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        const std::size_t c = cells[k];
+                        for (int b = 0; b < bins(); ++b) {
+                          const std::size_t s = c * static_cast<std::size_t>(bins()) + b;
+                          if (all_bins || dirty_[s]) trace(state, c, b);
+                        }
+                      }
+                    });
 }
 
 ValidnessStats ValidnessMap::rebuild(const ScanState& state) {
@@ -250,7 +262,8 @@ void ValidnessMap::mark_through(int vi, int vj) {
         if (dirty_[s]) continue;
         // Slab test of the ray from the cell centre against the voxel square.
         const double px = ci + 0.5, py = cj + 0.5;
-        double t_in = -std::numeric_limits<double>::infinity(), t_out = std::numeric_limits<double>::infinity();
+        double t_in = -std::numeric_limits<double>::infinity(),
+               t_out = std::numeric_limits<double>::infinity();
         auto slab = [&](double p, double d, int lo_edge) {
           if (std::fabs(d) < 1e-12) {
             if (p < lo_edge - kEps || p > lo_edge + 1 + kEps) t_out = -1.0;
@@ -289,7 +302,8 @@ ValidnessStats ValidnessMap::update(const ScanState& state, const MapChange& cha
   std::vector<std::uint8_t> check(geom_.size(), 0), changed(geom_.size(), 0);
   auto flag_columns = [&](int xa, int xb, int ya, int yb, std::vector<std::uint8_t>& flags) {
     for (int y = std::max(ya - y0_, 0); y <= std::min(yb - y0_, h - 1); ++y)
-      for (int x = std::max(xa - x0_, 0); x <= std::min(xb - x0_, w - 1); ++x) flags[static_cast<std::size_t>(y) * w + x] = 1;
+      for (int x = std::max(xa - x0_, 0); x <= std::min(xb - x0_, w - 1); ++x)
+        flags[static_cast<std::size_t>(y) * w + x] = 1;
   };
   const double ts = state.tsdf().voxel_size();
   const double layer_lo = layer_ * res, layer_hi = (layer_ + 1) * res;
@@ -297,8 +311,8 @@ ValidnessStats ValidnessMap::update(const ScanState& state, const MapChange& cha
     const Vec3 lo{b.x * kTsdfBlock * ts, b.y * kTsdfBlock * ts, b.z * kTsdfBlock * ts};
     const double span = kTsdfBlock * ts;
     if (lo.z + span < layer_lo - 2 * ts || lo.z > layer_hi + 2 * ts) continue;
-    flag_columns(voxel_coord(lo.x, inv) - 1, voxel_coord(lo.x + span, inv) + 1, voxel_coord(lo.y, inv) - 1,
-                 voxel_coord(lo.y + span, inv) + 1, check);
+    flag_columns(voxel_coord(lo.x, inv) - 1, voxel_coord(lo.x + span, inv) + 1,
+                 voxel_coord(lo.y, inv) - 1, voxel_coord(lo.y + span, inv) + 1, check);
   }
   for (const VoxelIndex& v : change.occupancy) {
     if (std::abs(v.z - layer_) > 1) continue;
@@ -319,7 +333,8 @@ ValidnessStats ValidnessMap::update(const ScanState& state, const MapChange& cha
 
   // 2. Rays through changed voxels, on cells free before and after.
   std::vector<std::uint8_t> free_now(geom_.size(), 0);
-  for (std::size_t c = 0; c < free_now.size(); ++c) free_now[c] = floor[c] == static_cast<std::uint8_t>(FloorState::kFree);
+  for (std::size_t c = 0; c < free_now.size(); ++c)
+    free_now[c] = floor[c] == static_cast<std::uint8_t>(FloorState::kFree);
   dirty_cells_.clear();
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {

@@ -30,9 +30,9 @@ double validness_phi(double alpha, double sigma);
 
 struct ValidnessStats {
   bool full = false;
-  std::size_t cells = 0;             // free cells
+  std::size_t cells = 0;  // free cells
   std::size_t rays_traced = 0;
-  std::size_t changed_voxels = 0;    // layer voxels whose state or normal changed
+  std::size_t changed_voxels = 0;  // layer voxels whose state or normal changed
   std::size_t normals_computed = 0;
 };
 
@@ -69,7 +69,9 @@ class ValidnessMap {
   const std::vector<std::uint8_t>& free_mask() const { return free_; }
 
  private:
-  std::size_t slot(Cell c, int bin) const { return geom_.index(c) * static_cast<std::size_t>(bins()) + bin; }
+  std::size_t slot(Cell c, int bin) const {
+    return geom_.index(c) * static_cast<std::size_t>(bins()) + bin;
+  }
   void relayout(const GridGeometry& g);
   void compute_normal(const ScanState& state, int i, int j);
   void trace(const ScanState& state, std::size_t cell, int bin);
@@ -85,7 +87,7 @@ class ValidnessMap {
   std::vector<float> value_, hit_;
   std::vector<std::array<float, 3>> normal_;  // per cell: normal of its layer voxel if occupied
   std::vector<std::uint8_t> has_normal_;
-  std::vector<std::uint8_t> dirty_;           // per slot, during update
+  std::vector<std::uint8_t> dirty_;  // per slot, during update
   std::vector<std::size_t> dirty_cells_;
   std::vector<std::uint8_t> dirty_cell_flag_;
 };

@@ -1,5 +1,7 @@
 #include "scanner/view_search.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -30,7 +32,8 @@ bool worse(const Candidate& a, const Candidate& b) {
 
 }  // namespace
 
-std::vector<SeedVoxel> uncertain_seeds(const ScanState& state, double z_min, double z_max, double poor_weight) {
+std::vector<SeedVoxel> uncertain_seeds(const ScanState& state, double z_min, double z_max,
+                                       double poor_weight) {
   std::vector<SeedVoxel> out;
   const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
   const VoxelBox& box = s.box();
@@ -81,11 +84,13 @@ std::vector<SeedVoxel> surface_seeds(const ScanState& state, double z_min, doubl
   return out;
 }
 
-Grid2D<std::uint8_t> reachable_cells(const Traversability2D& floor, std::span<const Pose2> robots, double snap_radius) {
+Grid2D<std::uint8_t> reachable_cells(const Traversability2D& floor, std::span<const Pose2> robots,
+                                     double snap_radius) {
   Grid2D<std::uint8_t> out(floor.geometry(), 0);
   std::vector<Cell> sources;
   for (const Pose2& r : robots) {
-    if (auto c = nearest_free_cell(floor.traversable, r.position(), snap_radius)) sources.push_back(*c);
+    if (auto c = nearest_free_cell(floor.traversable, r.position(), snap_radius))
+      sources.push_back(*c);
   }
   if (sources.empty()) return out;
   const GeodesicField field = geodesic_field(floor.traversable, sources);
@@ -100,12 +105,15 @@ bool in_frustum(const Pose2& view, const MapOptions& maps, const Vec3& p, double
   const double fwd = q.x * c + q.y * s;
   if (fwd <= 1e-9) return false;
   const double lateral = q.x * s - q.y * c;  // to the right
-  const double tan_h = 0.5 * maps.camera.width / maps.camera.fx, tan_v = 0.5 * maps.camera.height / maps.camera.fy;
+  const double tan_h = 0.5 * maps.camera.width / maps.camera.fx,
+               tan_v = 0.5 * maps.camera.height / maps.camera.fy;
   return std::fabs(lateral) <= tan_h * fwd && std::fabs(q.z) <= tan_v * fwd;
 }
 
-ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> seeds, const ScanState& importance_state,
-                              const Grid2D<std::uint8_t>* reachable, const ViewSearchOptions& options) {
+ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> seeds,
+                              const ScanState& importance_state,
+                              const Grid2D<std::uint8_t>* reachable,
+                              const ViewSearchOptions& options) {
   ViewSearchResult out;
   const ScanState& state = *maps.state;
   const ValidnessMap& val = *maps.validness;
@@ -136,6 +144,26 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
   }
 
   std::vector<Pose2> tried;  // every view chosen so far, kept or dropped: its frustum removes seeds
+  // The search never depends on importance, so views are scored in batches, in parallel: a batch
+  // closes when it could fill max_views; views at or below the threshold are dropped after.
+  std::vector<TaskView> pending;
+  auto score_pending = [&] {
+    if (pending.empty()) return;
+    if (options.score) {
+      tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t k) {
+        pending[k].importance =
+            view_importance(importance_state, mo, pending[k].view, options.importance).importance;
+      });
+    }
+    for (const TaskView& tv : pending) {
+      if (options.score && !(tv.importance > options.threshold)) {
+        ++out.dropped;
+      } else {
+        out.views.push_back(tv);
+      }
+    }
+    pending.clear();
+  };
   // Heads without a view suppress the seeds next to them (their neighbours almost always fail
   // the same way, and each failure costs a full candidate search).
   std::unordered_set<std::uint64_t> failed;
@@ -148,7 +176,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     ++out.no_view;
     for (int dz = -options.failure_radius; dz <= options.failure_radius; ++dz)
       for (int dy = -options.failure_radius; dy <= options.failure_radius; ++dy)
-        for (int dx = -options.failure_radius; dx <= options.failure_radius; ++dx) failed.insert(key(v + VoxelIndex{dx, dy, dz}));
+        for (int dx = -options.failure_radius; dx <= options.failure_radius; ++dx)
+          failed.insert(key(v + VoxelIndex{dx, dy, dz}));
   };
   std::vector<Candidate> cands;
   for (const SeedVoxel& seed : seeds) {
@@ -179,7 +208,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       continue;
     }
     const double dh_max = std::sqrt(mo.d_max * mo.d_max - dz * dz);
-    const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)), std::fabs(dz) / std::tan(half_v));
+    const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)),
+                                   std::fabs(dz) / std::tan(half_v));
     if (dh_min > dh_max) {
       fail(seed.voxel);
       continue;
@@ -213,7 +243,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
           }
         }
         if (best < 0.0f) continue;
-        cands.push_back({best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, best_bin});
+        cands.push_back(
+            {best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, best_bin});
       }
     }
     std::make_heap(cands.begin(), cands.end(), worse);
@@ -240,15 +271,11 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     tv.validness = pick.validness;
     tv.target = hc;
     tried.push_back(tv.view);
-    if (options.score) {
-      tv.importance = view_importance(importance_state, mo, tv.view, options.importance).importance;
-      if (!(tv.importance > options.threshold)) {
-        ++out.dropped;
-        continue;
-      }
-    }
-    out.views.push_back(tv);
+    pending.push_back(tv);
+    if (!options.max_views || out.views.size() + pending.size() >= options.max_views)
+      score_pending();
   }
+  score_pending();
   (void)res;
   return out;
 }

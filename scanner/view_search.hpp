@@ -24,7 +24,8 @@ struct SeedVoxel {
 
 /// Frontier voxels (known free, 6-adjacent to unknown; priority 1) and poorly scanned surface
 /// voxels (occupied with W < poor_weight; priority 1 / (1 + W)) with centres in [z_min, z_max].
-std::vector<SeedVoxel> uncertain_seeds(const ScanState& state, double z_min, double z_max, double poor_weight);
+std::vector<SeedVoxel> uncertain_seeds(const ScanState& state, double z_min, double z_max,
+                                       double poor_weight);
 /// Every occupied voxel with centre in [z_min, z_max], priority 1 (known_scene).
 std::vector<SeedVoxel> surface_seeds(const ScanState& state, double z_min, double z_max);
 
@@ -34,33 +35,34 @@ Grid2D<std::uint8_t> reachable_cells(const Traversability2D& floor, std::span<co
                                      double snap_radius = 0.5);
 
 struct ViewSearchOptions {
-  std::size_t max_views = 0;       // stop after this many accepted views; 0 = until seeds run out
-  double clearance_factor = 1.5;   // view positions need clearance > factor * robot radius
-  double preferred_distance = 1.5; // tie-break among equally valid views: 3D distance to the head
-  double fov_margin = 0.8;         // heads must lie within this share of the half fields of view
-  int max_candidates = 64;         // visibility checks per head before it is given up
-  int failure_radius = 1;          // a head without a view suppresses seeds this many voxels around it
-  std::size_t max_heads = 4000;    // heads examined at most; 0 = no cap
-  bool occlusion_aware = true;     // frustum removal only removes seeds the view sees
-  bool score = true;               // compute importance and drop views at or below threshold
-  double threshold = 1.5;          // m^2
+  std::size_t max_views = 0;        // stop after this many accepted views; 0 = until seeds run out
+  double clearance_factor = 1.5;    // view positions need clearance > factor * robot radius
+  double preferred_distance = 1.5;  // tie-break among equally valid views: 3D distance to the head
+  double fov_margin = 0.8;          // heads must lie within this share of the half fields of view
+  int max_candidates = 64;          // visibility checks per head before it is given up
+  int failure_radius = 1;  // a head without a view suppresses seeds this many voxels around it
+  std::size_t max_heads = 4000;  // heads examined at most; 0 = no cap
+  bool occlusion_aware = true;   // frustum removal only removes seeds the view sees
+  bool score = true;             // compute importance and drop views at or below threshold
+  double threshold = 1.5;        // m^2
   ImportanceOptions importance{};
 };
 
 struct ViewSearchResult {
   std::vector<TaskView> views;
-  int heads = 0;     // heads a view was searched for
-  int no_view = 0;   // heads without any admissible, unoccluded view
-  int dropped = 0;   // views found but at or below the importance threshold
-  int covered = 0;   // seeds removed by an earlier view's frustum
-  int suppressed = 0; // seeds next to a head without a view
+  int heads = 0;       // heads a view was searched for
+  int no_view = 0;     // heads without any admissible, unoccluded view
+  int dropped = 0;     // views found but at or below the importance threshold
+  int covered = 0;     // seeds removed by an earlier view's frustum
+  int suppressed = 0;  // seeds next to a head without a view
 };
 
 /// Runs the extraction on `maps` (seeds are sorted here). `importance_state` scores the views
 /// (usually *maps.state). `reachable` (same grid as maps.floor) restricts view positions; null
 /// means any clear cell.
 ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> seeds,
-                              const ScanState& importance_state, const Grid2D<std::uint8_t>* reachable,
+                              const ScanState& importance_state,
+                              const Grid2D<std::uint8_t>* reachable,
                               const ViewSearchOptions& options);
 
 /// True when voxel centre p is inside the camera frustum of `view` (pinhole, full field of view,

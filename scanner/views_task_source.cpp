@@ -14,8 +14,10 @@ namespace {
 class ViewsTaskSource final : public TaskSource {
  public:
   explicit ViewsTaskSource(const ParamSet& p)
-      : kappa_(static_cast<int>(p.get_int("kappa"))), poor_weight_(p.get_double("poor_weight")),
-        z_min_(p.get_double("z_min")), z_max_(p.get_double("z_max")) {
+      : kappa_(static_cast<int>(p.get_int("kappa"))),
+        poor_weight_(p.get_double("poor_weight")),
+        z_min_(p.get_double("z_min")),
+        z_max_(p.get_double("z_max")) {
     opts_.clearance_factor = p.get_double("clearance_factor");
     opts_.preferred_distance = p.get_double("preferred_distance");
     opts_.fov_margin = p.get_double("fov_margin");
@@ -32,18 +34,21 @@ class ViewsTaskSource final : public TaskSource {
   TaskSet extract(const PlanningMaps& maps, const TaskContext& context) override {
     TaskSet out;
     ViewSearchOptions o = opts_;
-    o.max_views = static_cast<std::size_t>(kappa_) * std::max<std::size_t>(1, context.robots.size());
+    o.max_views =
+        static_cast<std::size_t>(kappa_) * std::max<std::size_t>(1, context.robots.size());
     o.threshold = context.threshold;
     const Grid2D<std::uint8_t> reach = reachable_cells(maps.floor, context.robots);
     std::vector<SeedVoxel> seeds = uncertain_seeds(*maps.state, z_min_, z_max_, poor_weight_);
     const std::size_t n_seeds = seeds.size();
-    ViewSearchResult r = search_views(maps, std::move(seeds), *maps.state, context.robots.empty() ? nullptr : &reach, o);
+    ViewSearchResult r = search_views(maps, std::move(seeds), *maps.state,
+                                      context.robots.empty() ? nullptr : &reach, o);
     out.tasks = std::move(r.views);
     out.heads_examined = r.heads;
     out.dropped_low_importance = r.dropped;
     out.unreachable = r.no_view;
-    const std::string msg = fmt::format("{} views from {} seeds ({} heads, {} without a view, {} below {} m^2)",
-                                        out.tasks.size(), n_seeds, r.heads, r.no_view, r.dropped, context.threshold);
+    const std::string msg =
+        fmt::format("{} views from {} seeds ({} heads, {} without a view, {} below {} m^2)",
+                    out.tasks.size(), n_seeds, r.heads, r.no_view, r.dropped, context.threshold);
     out.summary = out.tasks.empty() ? SolveSummary::failure(name(), SolveStatus::kNoSolution, msg)
                                     : SolveSummary::success(name(), r.heads, msg);
     return out;
@@ -59,19 +64,30 @@ class ViewsTaskSource final : public TaskSource {
 
 BackendInfo views_task_source_info() {
   using P = ParamSpec;
-  return {"views",
-          "task views by priority-queue extraction over frontier and poorly scanned voxels (the paper)",
-          {P::integer("kappa", 6, 1, 1000, "task views per robot and interval (K = kappa * R)"),
-           P::real("clearance_factor", 1.5, 1.0, 10.0, "view positions need clearance > factor * robot radius"),
-           P::real("poor_weight", 3.0, 0.0, 1e6, "surface voxels seen by fewer frames than this are poorly scanned"),
-           P::real("preferred_distance", 1.5, 0.0, 10.0, "tie-break among equally valid views: distance to the target, m"),
-           P::real("fov_margin", 0.8, 0.1, 1.0, "targets must lie within this share of the half fields of view"),
-           P::integer("max_candidates", 64, 1, 1000000, "visibility checks per queue head before giving it up"),
-           P::integer("max_heads", 4000, 0, 1000000000, "queue heads examined per extraction at most (0 = no cap)"),
-           P::boolean("occlusion_aware", true, "frustum removal only removes voxels the view actually sees"),
-           P::integer("importance_stride", 5, 1, 64, "pixel stride of the importance rays at the simulated resolution"),
-           P::real("z_min", 0.1, 0.0, 10.0, "lowest voxel centre that seeds views and counts for importance, m"),
-           P::real("z_max", 1.5, 0.0, 10.0, "highest voxel centre that seeds views and counts for importance, m")}};
+  return {
+      "views",
+      "task views by priority-queue extraction over frontier and poorly scanned voxels (the paper)",
+      {P::integer("kappa", 6, 1, 1000, "task views per robot and interval (K = kappa * R)"),
+       P::real("clearance_factor", 1.5, 1.0, 10.0,
+               "view positions need clearance > factor * robot radius"),
+       P::real("poor_weight", 3.0, 0.0, 1e6,
+               "surface voxels seen by fewer frames than this are poorly scanned"),
+       P::real("preferred_distance", 1.5, 0.0, 10.0,
+               "tie-break among equally valid views: distance to the target, m"),
+       P::real("fov_margin", 0.8, 0.1, 1.0,
+               "targets must lie within this share of the half fields of view"),
+       P::integer("max_candidates", 64, 1, 1000000,
+                  "visibility checks per queue head before giving it up"),
+       P::integer("max_heads", 4000, 0, 1000000000,
+                  "queue heads examined per extraction at most (0 = no cap)"),
+       P::boolean("occlusion_aware", true,
+                  "frustum removal only removes voxels the view actually sees"),
+       P::integer("importance_stride", 5, 1, 64,
+                  "pixel stride of the importance rays at the simulated resolution"),
+       P::real("z_min", 0.1, 0.0, 10.0,
+               "lowest voxel centre that seeds views and counts for importance, m"),
+       P::real("z_max", 1.5, 0.0, 10.0,
+               "highest voxel centre that seeds views and counts for importance, m")}};
 }
 
 std::unique_ptr<TaskSource> make_views_task_source(const ParamSet& params) {

@@ -1,7 +1,7 @@
-// Integer voxel indices (floor(coordinate / resolution), the same rounding OctoMap's keys use) and a
-// dense, growable box of per-voxel values. The scanner mirrors OctoMap's occupancy states into one
-// of these so that the hot loops (validness rays, importance rays, frontier scans) read a flat array
-// instead of descending the octree.
+// Integer voxel indices (floor(coordinate / resolution), the same rounding OctoMap's keys use) and
+// a dense, growable box of per-voxel values. The scanner mirrors OctoMap's occupancy states into
+// one of these so that the hot loops (validness rays, importance rays, frontier scans) read a flat
+// array instead of descending the octree.
 #pragma once
 
 #include <algorithm>
@@ -24,7 +24,9 @@ struct VoxelIndex {
 
 /// The voxel containing coordinate c for cells of size res: floor(c * (1 / res)), exactly as
 /// octomap::OcTreeBaseImpl::coordToKey rounds (minus its 32768 offset).
-inline int voxel_coord(double c, double inv_res) { return static_cast<int>(std::floor(inv_res * c)); }
+inline int voxel_coord(double c, double inv_res) {
+  return static_cast<int>(std::floor(inv_res * c));
+}
 inline VoxelIndex voxel_of(const Vec3& p, double inv_res) {
   return {voxel_coord(p.x, inv_res), voxel_coord(p.y, inv_res), voxel_coord(p.z, inv_res)};
 }
@@ -90,6 +92,8 @@ class DenseVoxels {
   T& operator[](std::size_t i) { return data_[i]; }
   const T& operator[](std::size_t i) const { return data_[i]; }
   const std::vector<T>& data() const { return data_; }
+  /// Sets every voxel inside the box.
+  void fill_all(T value) { std::fill(data_.begin(), data_.end(), value); }
 
   /// Grows the box (never shrinks) to contain `needed`; new voxels read `outside`.
   /// Returns true when the box changed.
@@ -102,8 +106,9 @@ class DenseVoxels {
       for (int z = box_.lo.z; z < box_.hi.z; ++z) {
         for (int y = box_.lo.y; y < box_.hi.y; ++y) {
           const std::size_t src = index({box_.lo.x, y, z});
-          const std::size_t dst = (static_cast<std::size_t>(z - grown.lo.z) * gny + (y - grown.lo.y)) * gnx +
-                                  (box_.lo.x - grown.lo.x);
+          const std::size_t dst =
+              (static_cast<std::size_t>(z - grown.lo.z) * gny + (y - grown.lo.y)) * gnx +
+              (box_.lo.x - grown.lo.x);
           std::copy_n(data_.begin() + static_cast<std::ptrdiff_t>(src), box_.nx(),
                       data.begin() + static_cast<std::ptrdiff_t>(dst));
         }

@@ -35,7 +35,8 @@ void walk_voxels(const Vec3& origin, const Vec3& dir, double max_t, double res, 
   }
   if (!visit(v, 0.0)) return;
   while (true) {
-    const int a = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    const int a =
+        t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     const double t = t_max[a];
     if (t > max_t) return;
     *idx[a] += step[a];
@@ -53,14 +54,15 @@ inline bool voxel_visible(const OccupancyMap& map, const Vec3& from, const Voxel
   if (len < 1e-9) return true;
   const VoxelIndex start = map.index_of(from);
   bool visible = false;
-  walk_voxels(from, delta / len, len + map.resolution(), map.resolution(), [&](const VoxelIndex& v, double) {
-    if (v == target) {
-      visible = true;
-      return false;
-    }
-    if (v == start) return true;
-    return map.state(v) == VoxelState::kFree;
-  });
+  walk_voxels(from, delta / len, len + map.resolution(), map.resolution(),
+              [&](const VoxelIndex& v, double) {
+                if (v == target) {
+                  visible = true;
+                  return false;
+                }
+                if (v == start) return true;
+                return map.state(v) == VoxelState::kFree;
+              });
   return visible;
 }
 

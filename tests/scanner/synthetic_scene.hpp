@@ -16,7 +16,7 @@ namespace omtscan::test {
 struct Box {
   Vec3 lo{};
   Vec3 hi{};
-  double yaw = 0.0;    // rotation about the vertical axis through `pivot`
+  double yaw = 0.0;  // rotation about the vertical axis through `pivot`
   Point2 pivot{};
 };
 
@@ -61,8 +61,8 @@ struct BoxWorld {
 
   /// A depth frame from (x, y, height) looking along yaw; depth along the optical axis, 0 where
   /// nothing is hit within [min_range, max_range].
-  DepthFrame render(Pose2 pose, double height = 1.1, CameraModel camera = {}, double min_range = 0.2,
-                    double max_range = 3.0, int robot = 0) const {
+  DepthFrame render(Pose2 pose, double height = 1.1, CameraModel camera = {},
+                    double min_range = 0.2, double max_range = 3.0, int robot = 0) const {
     DepthFrame f;
     f.robot = robot;
     f.origin = {pose.x, pose.y, height};
@@ -72,7 +72,8 @@ struct BoxWorld {
     for (int v = 0; v < f.height(); ++v) {
       for (int u = 0; u < f.width(); ++u) {
         const double t = cast(f.origin, f.ray(u, v));  // ray has unit depth: t is the depth
-        if (t >= min_range && t <= max_range) f.depth[static_cast<std::size_t>(v) * f.width() + u] = static_cast<float>(t);
+        if (t >= min_range && t <= max_range)
+          f.depth[static_cast<std::size_t>(v) * f.width() + u] = static_cast<float>(t);
       }
     }
     return f;

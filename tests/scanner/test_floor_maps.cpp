@@ -16,32 +16,34 @@ using test::BoxWorld;
 // 6.05, obstacle at 2.45 and 3.55), so the occupied voxels are known exactly.
 class RoomWithObstacle : public ::testing::Test {
  protected:
-  void SetUp() override {
+  static void SetUpTestSuite() {
+    test::BoxWorld world;
     world.add_room(-0.05, -0.05, 6.05, 6.05);
     world.boxes.push_back({{2.45, 2.45, 0.0}, {3.55, 3.55, 1.6}});
+    ScanState state;
     for (double x : {0.8, 3.0, 5.2})
       for (double y : {0.8, 3.0, 5.2}) {
         if (x == 3.0 && y == 3.0) continue;
         for (const Pose2& p : test::turn_in_place({x, y}, 8)) state.integrate(world.render(p));
       }
-    trav = Traversability2D::build(state, options);
+    trav_ = new Traversability2D(Traversability2D::build(state, MapOptions{}));
   }
+  static void TearDownTestSuite() { delete trav_; }
   Cell cell(Point2 p) const { return trav.geometry().world_to_cell(p); }
-  BoxWorld world;
-  ScanState state;
-  MapOptions options;
-  Traversability2D trav;
+  static Traversability2D* trav_;
+  const Traversability2D& trav = *trav_;
 };
+Traversability2D* RoomWithObstacle::trav_ = nullptr;
 
 TEST_F(RoomWithObstacle, FloorStatesFromTheHeightBand) {
   using F = FloorState;
   auto at = [&](Point2 p) { return static_cast<F>(trav.floor[cell(p)]); };
   EXPECT_EQ(at({2.45, 3.0}), F::kOccupied);  // obstacle face
   EXPECT_EQ(at({3.55, 2.6}), F::kOccupied);
-  EXPECT_EQ(at({3.0, 3.0}), F::kUnknown);    // inside the box: never seen
+  EXPECT_EQ(at({3.0, 3.0}), F::kUnknown);  // inside the box: never seen
   EXPECT_EQ(at({1.55, 3.05}), F::kFree);
-  EXPECT_EQ(at({-0.05, 3.0}), F::kOccupied); // wall
-  EXPECT_EQ(at({-1.0, 3.0}), F::kUnknown);   // outside the room
+  EXPECT_EQ(at({-0.05, 3.0}), F::kOccupied);  // wall
+  EXPECT_EQ(at({-1.0, 3.0}), F::kUnknown);    // outside the room
 }
 
 TEST_F(RoomWithObstacle, InflationByTheRobotRadius) {
@@ -108,7 +110,8 @@ TEST(Floor, FootprintsAreFreeAndLetTheRobotLeave) {
   const Traversability2D t = Traversability2D::build(state, {});
   const Cell start = t.geometry().world_to_cell({1.0, 2.0});
   EXPECT_EQ(t.floor[start], static_cast<std::uint8_t>(FloorState::kFree));
-  EXPECT_EQ(t.floor[t.geometry().world_to_cell({0.95, 2.15})], static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_EQ(t.floor[t.geometry().world_to_cell({0.95, 2.15})],
+            static_cast<std::uint8_t>(FloorState::kFree));
   EXPECT_TRUE(t.traversable[start]);
   const GeodesicOracle oracle(t.traversable);
   EXPECT_LT(oracle.distance({1.0, 2.0}, {2.5, 2.0}), 1.6);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scanner/scan_state.hpp"
+#include "scanner/uncertainty_map.hpp"
 #include "scanner/voxel_raycast.hpp"
 #include "tests/scanner/synthetic_scene.hpp"
 
@@ -74,7 +75,8 @@ TEST_F(WallScannedOnce, WallOccupiedFrontFreeBehindUnknown) {
       const int iy = voxel_coord(y, 10.0), iz = voxel_coord(z, 10.0);
       EXPECT_EQ(m.state({20, iy, iz}), VoxelState::kOccupied) << y << " " << z;
       // In front, inside the field of view (1 m on), everything the rays crossed is free.
-      for (int x = 10; x <= 18; ++x) EXPECT_EQ(m.state({x, iy, iz}), VoxelState::kFree) << x << " " << y << " " << z;
+      for (int x = 10; x <= 18; ++x)
+        EXPECT_EQ(m.state({x, iy, iz}), VoxelState::kFree) << x << " " << y << " " << z;
       for (int x = 21; x <= 40; ++x) EXPECT_EQ(m.state({x, iy, iz}), VoxelState::kUnknown) << x;
     }
   }
@@ -94,6 +96,22 @@ TEST_F(WallScannedOnce, SecondIdenticalFrameChangesNoState) {
   EXPECT_TRUE(again.occupancy.empty());
   EXPECT_FALSE(again.tsdf_blocks.empty());
   EXPECT_FLOAT_EQ(state.surface_weight({20, 0, 11}), 2.0f);  // two observations, weight 1 each
+}
+
+TEST_F(WallScannedOnce, UncertaintyUnknownOneFreeZeroSurfaceByWeight) {
+  const UncertaintyMap u(state);
+  EXPECT_DOUBLE_EQ(u.at({20, 0, 11}), 0.5);  // W = 1
+  EXPECT_DOUBLE_EQ(u.at({10, 0, 11}), 0.0);
+  EXPECT_DOUBLE_EQ(u.at({30, 0, 11}), 1.0);
+  state.integrate(frame);
+  EXPECT_DOUBLE_EQ(u.at({20, 0, 11}), 1.0 / 3.0);
+  // Column in front of the wall, z from 1.05 to 1.15: both layers free -> max 0.
+  const Grid2D<float> mx = u.max_projection(1.05, 1.15);
+  const Cell c = mx.geometry().world_to_cell({1.55, 0.05});
+  EXPECT_FLOAT_EQ(mx[c], 0.0f);
+  const Grid2D<float> wall = u.mean_projection(1.05, 1.15);
+  EXPECT_FLOAT_EQ(wall[wall.geometry().world_to_cell({2.05, 0.05})], static_cast<float>(1.0 / 3.0));
+  EXPECT_GT(u.total(0.0, 2.6), 0.0);
 }
 
 TEST_F(WallScannedOnce, BinaryOctomapRoundTrips) {
@@ -138,7 +156,8 @@ void expect_plane_surface(double yaw) {
   const double x_wall = 2.03;
   world.boxes.push_back({{x_wall, -3.0, 0.0}, {x_wall + 0.2, 3.0, 2.6}, yaw, {x_wall, 0.0}});
   ScanState state;
-  for (const Pose2& p : {Pose2{0.0, 0.0, 0.0}, Pose2{0.3, -0.5, 0.2}, Pose2{-0.2, 0.6, -0.25}, Pose2{0.8, 0.1, 0.05}}) {
+  for (const Pose2& p : {Pose2{0.0, 0.0, 0.0}, Pose2{0.3, -0.5, 0.2}, Pose2{-0.2, 0.6, -0.25},
+                         Pose2{0.8, 0.1, 0.05}}) {
     state.integrate(world.render(p));
   }
   const Vec3 n{-std::cos(yaw), -std::sin(yaw), 0.0};  // plane normal towards the cameras
@@ -155,13 +174,18 @@ void expect_plane_surface(double yaw) {
   ASSERT_GT(mesh.triangles.size(), 1000u);
   for (const Vec3& v : mesh.vertices) EXPECT_LT(std::fabs(plane_distance(v)), 0.01);
   for (const auto& t : mesh.triangles) {  // triangles face the cameras
-    const Vec3 tn = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    const Vec3 tn = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                        .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
     EXPECT_GT(tn.dot(n), 0.0);
   }
 }
 
-TEST(Tsdf, HeadOnPlaneWithinOneCentimetre) { expect_plane_surface(0.0); }
-TEST(Tsdf, TurnedPlaneWithinOneCentimetre) { expect_plane_surface(kPi / 6); }
+TEST(Tsdf, HeadOnPlaneWithinOneCentimetre) {
+  expect_plane_surface(0.0);
+}
+TEST(Tsdf, TurnedPlaneWithinOneCentimetre) {
+  expect_plane_surface(kPi / 6);
+}
 
 TEST(Tsdf, DistanceAndGradientOfAPlane) {
   BoxWorld world;

@@ -44,8 +44,17 @@ class TwoRooms : public ::testing::Test {
     room_a = std::make_unique<ScanMaps>();
     scan_from(*room_a, world, {{1.2, 1.2}, {1.2, 3.8}, {3.8, 1.2}, {3.8, 3.8}, {2.5, 2.5}});
     both = std::make_unique<ScanMaps>();
-    scan_from(*both, world, {{1.2, 1.2}, {1.2, 3.8}, {3.8, 1.2}, {3.8, 3.8}, {2.5, 2.5}, {6.3, 1.2}, {6.3, 3.8},
-                             {8.8, 1.2}, {8.8, 3.8}, {7.5, 2.5}});
+    scan_from(*both, world,
+              {{1.2, 1.2},
+               {1.2, 3.8},
+               {3.8, 1.2},
+               {3.8, 3.8},
+               {2.5, 2.5},
+               {6.3, 1.2},
+               {6.3, 3.8},
+               {8.8, 1.2},
+               {8.8, 3.8},
+               {7.5, 2.5}});
   }
   static void TearDownTestSuite() {
     room_a.reset();
@@ -70,9 +79,11 @@ TEST_F(TwoRooms, TaskViewsPointIntoTheUnseenRoom) {
   int into_b = 0;
   std::string listing;
   for (const TaskView& t : set.tasks) {
-    listing += fmt::format("\n  view ({:.2f}, {:.2f}, {:.0f} deg) target ({:.2f}, {:.2f}, {:.2f}) importance {:.2f} validness {:.2f}",
-                           t.view.x, t.view.y, t.view.theta * 180 / kPi, t.target.x, t.target.y, t.target.z,
-                           t.importance, t.validness);
+    listing += fmt::format(
+        "\n  view ({:.2f}, {:.2f}, {:.0f} deg) target ({:.2f}, {:.2f}, {:.2f}) importance {:.2f} "
+        "validness {:.2f}",
+        t.view.x, t.view.y, t.view.theta * 180 / kPi, t.target.x, t.target.y, t.target.z,
+        t.importance, t.validness);
     // Into room B: the target lies beyond the dividing wall, inside the view's frustum.
     if (t.target.x > 5.15 && in_frustum(t.view, maps.options, t.target, 3.0)) ++into_b;
   }
@@ -93,7 +104,9 @@ TEST_F(TwoRooms, FrontierPointsFaceTheUnseenRoom) {
   // Goals are about `spacing` apart at least.
   for (std::size_t i = 0; i < set.tasks.size(); ++i)
     for (std::size_t j = i + 1; j < set.tasks.size(); ++j)
-      EXPECT_GT(distance(set.tasks[i].target.x == 0 ? Point2{} : Point2{set.tasks[i].target.x, set.tasks[i].target.y},
+      EXPECT_GT(distance(set.tasks[i].target.x == 0
+                             ? Point2{}
+                             : Point2{set.tasks[i].target.x, set.tasks[i].target.y},
                          Point2{set.tasks[j].target.x, set.tasks[j].target.y}),
                 0.25);
 }
@@ -118,7 +131,8 @@ TEST_F(TwoRooms, KnownSceneViewsCoverTheReferenceSurfaces) {
     const Vec3 p = ref.state->occupancy().center_of(s.voxel);
     for (const TaskView& t : every.tasks) {
       if (in_frustum(t.view, ref.options, p, ref.options.d_max) &&
-          voxel_visible(ref.state->occupancy(), {t.view.x, t.view.y, ref.options.scanner_height}, s.voxel)) {
+          voxel_visible(ref.state->occupancy(), {t.view.x, t.view.y, ref.options.scanner_height},
+                        s.voxel)) {
         ++covered;
         break;
       }
@@ -164,7 +178,8 @@ TEST_P(TaskSourceContract, TasksAreReachableWorthItAndDeterministic) {
   EXPECT_EQ(check.reachable_tasks, static_cast<int>(a.tasks.size()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Registered, TaskSourceContract, ::testing::ValuesIn(task_source_registry().names()),
+INSTANTIATE_TEST_SUITE_P(Registered, TaskSourceContract,
+                         ::testing::ValuesIn(task_source_registry().names()),
                          [](const auto& info) { return info.param; });
 
 TEST(TaskSourceRegistry, DeclaresTheDesignParameters) {
@@ -208,19 +223,24 @@ TEST(Termination, EmptySquareScannedFromAFewPoses) {
   sim::DepthCameraOptions co;
   co.noise.enabled = false;
   const sim::DepthCamera camera(scene, co);
-  ScanMaps maps;
+  // Termination is about the maps, not how they were kept up to date: fuse into a ScanState and
+  // rebuild the validness map at the two checks.
+  ScanState state;
+  const MapOptions options;
+  ValidnessMap validness(options);
   auto capture = [&](Pose2 p) {
     sim::CaptureRequest r;
     r.pose = p;
-    maps.mark_footprint(p.position(), 0.18);
-    maps.integrate(camera.capture(r).frame);
+    state.mark_footprint(p.position(), 0.18);
+    state.integrate(camera.capture(r).frame);
   };
   TaskContext c;
   c.robots = {{0.0, 0.0, 0.0}};
   auto views = task_source_registry().create("views");
   capture({0.0, 0.0, 0.0});
   {
-    const PlanningMaps m = maps.planning_maps();
+    validness.rebuild(state);
+    const PlanningMaps m = PlanningMaps::build(state, validness, options);
     const TaskSet before = views->extract(m, c);
     EXPECT_FALSE(before.tasks.empty()) << before.summary.brief();
     EXPECT_FALSE(termination_test(before.tasks, m.floor, c.robots).terminate);
@@ -228,7 +248,8 @@ TEST(Termination, EmptySquareScannedFromAFewPoses) {
   for (double x = -4.5; x <= 4.6; x += 1.5)
     for (double y = -4.5; y <= 4.6; y += 1.5)
       for (const Pose2& p : test::turn_in_place({x, y}, 7, 0.3 * (x + y))) capture(p);
-  const PlanningMaps m = maps.planning_maps();
+  validness.rebuild(state);
+  const PlanningMaps m = PlanningMaps::build(state, validness, options);
   const TaskSet after = views->extract(m, c);
   EXPECT_TRUE(after.tasks.empty()) << after.summary.brief();
   EXPECT_EQ(after.summary.status, SolveStatus::kNoSolution);

@@ -31,18 +31,22 @@ TEST(ValidnessFormula, PsiAndPhi) {
 // cell centre at x enters it at distance 3.0 - x.
 class ScannedWall : public ::testing::Test {
  protected:
-  void SetUp() override {
+  static void SetUpTestSuite() {
+    BoxWorld world;
     world.boxes.push_back({{3.05, -8.0, 0.0}, {3.25, 8.0, 2.6}});
+    ScanState state;
     for (double x : {-3.0, -1.5, 0.0, 1.5})
       for (double yaw : {-0.5, 0.0, 0.5}) state.integrate(world.render({x, 0.0, yaw}));
-    map.rebuild(state);
+    map_ = new ValidnessMap(MapOptions{});
+    map_->rebuild(state);
   }
+  static void TearDownTestSuite() { delete map_; }
   Cell cell(Point2 p) const { return map.geometry().world_to_cell(p); }
-  BoxWorld world;
-  ScanState state;
+  static ValidnessMap* map_;
+  const ValidnessMap& map = *map_;
   MapOptions options;
-  ValidnessMap map{options};
 };
+ValidnessMap* ScannedWall::map_ = nullptr;
 
 TEST_F(ScannedWall, OneHeadOnAtOnePointFiveMetres) {
   const Cell c = cell({1.55, 0.05});
@@ -102,7 +106,7 @@ TEST(ValidnessIncremental, AgreesExactlyWithFullRebuildsOnABoxWorld) {
   world.add_room(-0.05, -0.05, 8.05, 5.05);
   world.boxes.push_back({{2.0, 1.0, 0.0}, {2.6, 1.8, 1.7}});
   world.boxes.push_back({{5.0, 2.5, 0.0}, {5.8, 2.9, 1.3}, 0.4, {5.4, 2.7}});  // turned
-  world.boxes.push_back({{3.5, 3.8, 0.0}, {3.7, 5.0, 2.6}});                    // half wall
+  world.boxes.push_back({{3.5, 3.8, 0.0}, {3.7, 5.0, 2.6}});                   // half wall
   ScanMaps maps;
   std::vector<Point2> path;
   std::size_t partial_frames = 0;
@@ -114,7 +118,8 @@ TEST(ValidnessIncremental, AgreesExactlyWithFullRebuildsOnABoxWorld) {
     ValidnessMap full(maps.options());
     full.rebuild(maps.state());
     expect_same(maps.validness(), full, k);
-    if (k > 0 && maps.last_validness_stats().rays_traced < full.values().size() / 2) ++partial_frames;
+    if (k > 0 && maps.last_validness_stats().rays_traced < full.values().size() / 2)
+      ++partial_frames;
   }
   EXPECT_GE(partial_frames, 5u);  // the update really is incremental
 }
@@ -143,15 +148,15 @@ TEST(ValidnessIncremental, FootprintsOnlyAddCells) {
   world.add_room(-0.05, -0.05, 4.05, 4.05);
   ScanMaps maps;
   maps.integrate(world.render({2.0, 2.0, 0.0}));
-  const std::size_t before = static_cast<std::size_t>(std::count(maps.validness().free_mask().begin(),
-                                                                 maps.validness().free_mask().end(), 1));
+  const std::size_t before = static_cast<std::size_t>(
+      std::count(maps.validness().free_mask().begin(), maps.validness().free_mask().end(), 1));
   maps.mark_footprint({1.0, 1.0}, 0.18);
   maps.sync();
   ValidnessMap full(maps.options());
   full.rebuild(maps.state());
   expect_same(maps.validness(), full, 0);
-  const std::size_t after = static_cast<std::size_t>(std::count(maps.validness().free_mask().begin(),
-                                                                maps.validness().free_mask().end(), 1));
+  const std::size_t after = static_cast<std::size_t>(
+      std::count(maps.validness().free_mask().begin(), maps.validness().free_mask().end(), 1));
   EXPECT_GT(after, before);
 }
 
