@@ -51,7 +51,9 @@ GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> 
   const std::ptrdiff_t W = w;
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-    const auto [d, i] = heap.back();
+    // Plain variables, not a structured binding: clang 14 cannot capture those in the lambda below.
+    const double d = heap.back().first;
+    const std::size_t i = heap.back().second;
     heap.pop_back();
     if (d > dist[i]) continue;
     const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
