@@ -9,7 +9,8 @@
 //
 // Private parameters: ~robot (namespace, e.g. tb0), ~index (its start among ~robots placed by
 // ~seed on ~scene, as the simulator places them; or ~start_x/~start_y/~start_yaw), ~method,
-// ~config, ~config_dir, ~publish_clock, ~clock_rate, ~clock_step, ~physics_rate_hz,
+// ~config, ~config_dir, ~publish_clock, ~clock_rate, ~clock_step, ~lockstep (the fakes the clock
+// waits for, "tb0,tb1"), ~clock_lead_s, ~physics_rate_hz,
 // ~cloud_rate_hz, ~max_range (raw camera range; omtscan_ros keeps up to sensor.max_range),
 // ~stop_pose_after_s (fault injection: no TF/odometry from this sim time on, < 0: never),
 // ~report (JSON written at exit: collisions, distance, counts).
@@ -20,6 +21,7 @@
 #include <csignal>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -108,6 +110,20 @@ sensor_msgs::PointCloud2 to_cloud(const DepthFrame& f, const std::string& frame,
   return c;
 }
 
+std::vector<std::string> split_names(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s + ",") {
+    if (c == ',' || c == ' ') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  return out;
+}
+
 std::vector<std::filesystem::path> search_paths(const std::string& extra) {
   std::vector<std::filesystem::path> p;
   if (!extra.empty()) p.emplace_back(extra);
@@ -128,9 +144,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const std::string config_file = pnh.param<std::string>("config", OMTSCAN_TURTLEBOT_CONFIG);
   const bool publish_clock = pnh.param("publish_clock", false);
   const double clock_rate = pnh.param("clock_rate", 4.0);
-  const double clock_step = pnh.param("clock_step", 0.01);
-  const double physics_rate = pnh.param("physics_rate_hz", 40.0);
-  const double cloud_rate = pnh.param("cloud_rate_hz", 5.0);
+  const double clock_step = pnh.param("clock_step", 0.02);
+  const double physics_rate = pnh.param("physics_rate_hz", 25.0);
+  const double cloud_rate = pnh.param("cloud_rate_hz", 4.0);
   const double max_range = pnh.param("max_range", 6.0);
   const double stop_pose_after = pnh.param("stop_pose_after_s", -1.0);
   const std::string report = pnh.param<std::string>("report", "");
@@ -170,20 +186,48 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ROS_INFO("fake %s: %s, start (%.2f, %.2f, %.2f), frames %s -> %s -> %s", robot.c_str(), world.scene.name.c_str(),
            start.x, start.y, start.theta, map_frame.c_str(), base_frame.c_str(), optical_frame.c_str());
 
-  // The clock (one fake only), from a wall-paced thread.
+  // The clock (one fake only), from a wall-paced thread, in lockstep: it never runs more than
+  // clock_lead_s ahead of the slowest fake's physics (as Gazebo slows down when it cannot keep up),
+  // so a loaded machine slows the simulation instead of making poses look stale. A fake silent
+  // for 2 s of wall time (gone) is no longer waited for.
+  struct Heartbeat {
+    double sim = 0.0;
+    ros::WallTime wall;
+  };
+  std::mutex hb_mu;
+  std::map<std::string, Heartbeat> heartbeats;
+  std::vector<ros::Subscriber> hb_subs;
   std::thread clock_thread;
   if (publish_clock) {
-    clock_thread = std::thread([&nh, clock_rate, clock_step] {
+    for (const std::string& other : split_names(pnh.param<std::string>("lockstep", robot))) {
+      hb_subs.push_back(nh.subscribe<std_msgs::Float64>(other + "/fake/heartbeat", 5,
+                                                        [&, other](const std_msgs::Float64::ConstPtr& m) {
+                                                          std::lock_guard<std::mutex> lock(hb_mu);
+                                                          heartbeats[other] = {m->data, ros::WallTime::now()};
+                                                        }));
+    }
+    const double lead = pnh.param("clock_lead_s", 0.1);
+    clock_thread = std::thread([&, clock_rate, clock_step, lead] {
       ros::Publisher pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-      const ros::WallTime w0 = ros::WallTime::now();
-      double t = 1.0;  // time 0 means "no time yet" to ROS
+      ros::WallTime next = ros::WallTime::now();
       for (long k = 0; !g_stop && ros::ok(); ++k) {
+        const double t = 1.0 + k * clock_step;  // time 0 means "no time yet" to ROS
+        for (bool ready = false; !ready && !g_stop && ros::ok();) {
+          ready = true;
+          std::lock_guard<std::mutex> lock(hb_mu);
+          const ros::WallTime now = ros::WallTime::now();
+          for (const auto& [name, h] : heartbeats) {
+            if (h.sim < t - lead && (now - h.wall).toSec() < 2.0) ready = false;
+          }
+          if (!ready) ros::WallDuration(0.0005).sleep();
+        }
         rosgraph_msgs::Clock c;
-        c.clock = ros::Time(t + k * clock_step);
+        c.clock = ros::Time(t);
         pub.publish(c);
-        const ros::WallTime next = w0 + ros::WallDuration((k + 1) * clock_step / clock_rate);
-        const ros::WallDuration wait = next - ros::WallTime::now();
-        if (wait > ros::WallDuration(0)) wait.sleep();
+        next += ros::WallDuration(clock_step / clock_rate);
+        const ros::WallTime now = ros::WallTime::now();
+        if (next < now) next = now;  // after a wait: no burst to catch up
+        (next - now).sleep();
       }
     });
   }
@@ -195,6 +239,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     q.x = -0.5, q.y = 0.5, q.z = -0.5, q.w = 0.5;
     return q;
   }()));
+  ros::Publisher heartbeat_pub = nh.advertise<std_msgs::Float64>(robot + "/fake/heartbeat", 5);
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>(tc.resolve(tc.topics.odometry, 0), 5);
   ros::Publisher cloud_pub = nh.advertise<sensor_msgs::PointCloud2>(tc.resolve(tc.topics.cloud, 0), 1);
   ros::Publisher bumper_pub;
@@ -265,6 +310,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       fault_pose = p;
       ROS_WARN("fake %s: fault injection: no more poses from t = %.1f s", robot.c_str(), pose_until - t_start);
     }
+    std_msgs::Float64 hb;  // this fake has simulated up to now (the clock's lockstep)
+    hb.data = now.toSec();
+    heartbeat_pub.publish(hb);
     if (bumper_pub && bump != last_bumper) {
       std_msgs::Bool b;
       b.data = bump;

@@ -132,8 +132,7 @@ void TurtlebotRobot::publish_stop() {
   if (cmd_pub_) cmd_pub_.publish(geometry_msgs::Twist());
 }
 
-void TurtlebotRobot::on_control(const ros::TimerEvent&) {
-  const double now = rel(ros::Time::now());
+void TurtlebotRobot::poll_pose() {
   const TurtlebotConfig& c = options_.config;
   if (c.pose_source == PoseSource::kTf) {
     std::optional<geometry_msgs::TransformStamped> base;
@@ -160,7 +159,12 @@ void TurtlebotRobot::on_control(const ros::TimerEvent&) {
     } catch (const tf2::TransformException&) {
     }
   }
+}
 
+void TurtlebotRobot::on_control(const ros::TimerEvent&) {
+  const double now = rel(ros::Time::now());
+  const TurtlebotConfig& c = options_.config;
+  poll_pose();
   std::lock_guard<std::mutex> lock(mu_);
   const bool stale = filter_.stale(now);
   if (stale != was_stale_) {
@@ -284,7 +288,8 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
   frames_.push_back(std::move(*r.frame));
 }
 
-RobotState TurtlebotRobot::state(double now) const {
+RobotState TurtlebotRobot::state(double now) {
+  poll_pose();  // what TF has now, however late the control timer is
   std::lock_guard<std::mutex> lock(mu_);
   RobotState s;
   s.id = id_;
@@ -333,6 +338,7 @@ void TurtlebotRobot::stop() {
 }
 
 void TurtlebotRobot::advance_schedule(double dt, double now) {
+  poll_pose();
   std::lock_guard<std::mutex> lock(mu_);
   if (!filter_.has_pose() || filter_.stale(now)) return;
   const int skipped = tracker_.task_views_skipped();

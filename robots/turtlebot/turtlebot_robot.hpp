@@ -32,7 +32,7 @@ class TurtlebotRobot {
                  ros::CallbackQueue* cloud_queue, double t0);
 
   const std::string& name() const { return name_; }
-  RobotState state(double now) const;  // team time
+  RobotState state(double now);  // team time; polls TF first
   bool has_pose() const;
   void follow(const TimedTrajectory& plan, double now);
   void stop();
@@ -43,6 +43,7 @@ class TurtlebotRobot {
   RobotCounters counters() const;
 
  private:
+  void poll_pose();  // latest TF pose into the filter (TF source); camera offset (odometry source)
   void on_control(const ros::TimerEvent& e);
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg);

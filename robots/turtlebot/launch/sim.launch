@@ -20,10 +20,11 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <!-- One fake per robot; tb0 also publishes /clock. -->
+  <!-- One fake per robot; tb0 also publishes /clock, in lockstep with every fake's physics. -->
   <node name="fake_tb0" pkg="omtscan_turtlebot" type="omtscan_fake_turtlebot" output="$(arg output)">
     <param name="robot" value="tb0"/> <param name="index" value="0"/>
     <param name="publish_clock" value="true"/> <param name="clock_rate" value="$(arg clock_rate)"/>
+    <param name="lockstep" value="$(eval 'tb0,tb1,tb2,tb3'[:4 * int(arg('robots')) - 1])"/>
     <param name="robots" value="$(arg robots)"/> <param name="seed" value="$(arg seed)"/>
     <param name="scene" value="$(arg scene)"/> <param name="method" value="$(arg method)"/>
     <param name="config" value="$(arg config)"/>
