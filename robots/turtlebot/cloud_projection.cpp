@@ -31,8 +31,10 @@ RigidTransform RigidTransform::from_quaternion(double x, double y, double z, dou
 
 std::vector<float> optical_points(const DepthFrame& f) {
   const int w = f.width(), h = f.height();
-  std::vector<float> out(static_cast<std::size_t>(w) * h * 3, std::numeric_limits<float>::quiet_NaN());
-  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy(), cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
+  std::vector<float> out(static_cast<std::size_t>(w) * h * 3,
+                         std::numeric_limits<float>::quiet_NaN());
+  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy(), cx = f.camera.sim_cx(),
+               cy = f.camera.sim_cy();
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
@@ -46,7 +48,9 @@ std::vector<float> optical_points(const DepthFrame& f) {
   return out;
 }
 
-double optical_heading(const RigidTransform& T) { return std::atan2(T.r[1][2], T.r[0][2]); }
+double optical_heading(const RigidTransform& T) {
+  return std::atan2(T.r[1][2], T.r[0][2]);
+}
 
 namespace {
 
@@ -65,36 +69,44 @@ double read_field(const std::uint8_t* p, int type) {
 
 std::string check_cloud_layout(const CloudLayout& c, const ProjectionOptions& o) {
   if (c.points() == 0) return "empty cloud (0 points)";
-  if (c.points() > o.max_points) return fmt::format("oversized cloud: {} points (limit {})", c.points(), o.max_points);
-  if (c.big_endian != (std::endian::native == std::endian::big)) return "cloud byte order differs from this machine";
+  if (c.points() > o.max_points)
+    return fmt::format("oversized cloud: {} points (limit {})", c.points(), o.max_points);
+  if (c.big_endian != (std::endian::native == std::endian::big))
+    return "cloud byte order differs from this machine";
   const int offsets[3] = {c.x_offset, c.y_offset, c.z_offset};
   const int types[3] = {c.x_type, c.y_type, c.z_type};
   for (int k = 0; k < 3; ++k) {
     if (offsets[k] < 0) return fmt::format("cloud has no '{}' field", "xyz"[k]);
-    if (types[k] != 7 && types[k] != 8) return fmt::format("cloud field '{}' is not FLOAT32 or FLOAT64", "xyz"[k]);
+    if (types[k] != 7 && types[k] != 8)
+      return fmt::format("cloud field '{}' is not FLOAT32 or FLOAT64", "xyz"[k]);
     const std::uint32_t size = types[k] == 7 ? 4 : 8;
     if (static_cast<std::uint32_t>(offsets[k]) + size > c.point_step) {
       return fmt::format("cloud field '{}' lies outside point_step {}", "xyz"[k], c.point_step);
     }
   }
   if (static_cast<std::uint64_t>(c.point_step) * c.width > c.row_step) {
-    return fmt::format("row_step {} is less than width {} x point_step {}", c.row_step, c.width, c.point_step);
+    return fmt::format("row_step {} is less than width {} x point_step {}", c.row_step, c.width,
+                       c.point_step);
   }
   if (static_cast<std::uint64_t>(c.row_step) * c.height != c.data.size()) {
-    return fmt::format("cloud data has {} bytes, expected row_step {} x height {}", c.data.size(), c.row_step, c.height);
+    return fmt::format("cloud data has {} bytes, expected row_step {} x height {}", c.data.size(),
+                       c.row_step, c.height);
   }
   return {};
 }
 
-ProjectionResult project_cloud(const CloudLayout& c, const RigidTransform& T, const ProjectionOptions& o) {
+ProjectionResult project_cloud(const CloudLayout& c, const RigidTransform& T,
+                               const ProjectionOptions& o) {
   ProjectionResult out;
   if (std::string why = check_cloud_layout(c, o); !why.empty()) {
     out.rejected = std::move(why);
     return out;
   }
   const Vec3 axis = T.rotate({0, 0, 1});
-  if (!std::isfinite(axis.z) || std::abs(std::asin(std::clamp(axis.z, -1.0, 1.0))) > o.max_axis_tilt) {
-    out.rejected = fmt::format("optical axis tilted {:.0f} deg from horizontal", std::asin(std::clamp(axis.z, -1.0, 1.0)) * 180.0 / kPi);
+  if (!std::isfinite(axis.z) ||
+      std::abs(std::asin(std::clamp(axis.z, -1.0, 1.0))) > o.max_axis_tilt) {
+    out.rejected = fmt::format("optical axis tilted {:.0f} deg from horizontal",
+                               std::asin(std::clamp(axis.z, -1.0, 1.0)) * 180.0 / kPi);
     return out;
   }
   DepthFrame f;
@@ -105,7 +117,8 @@ ProjectionResult project_cloud(const CloudLayout& c, const RigidTransform& T, co
   constexpr float kNone = std::numeric_limits<float>::infinity();
   f.depth.assign(static_cast<std::size_t>(w) * h, kNone);
   const double cs = std::cos(f.yaw), sn = std::sin(f.yaw);
-  const double fx = o.camera.sim_fx(), fy = o.camera.sim_fy(), cx = o.camera.sim_cx(), cy = o.camera.sim_cy();
+  const double fx = o.camera.sim_fx(), fy = o.camera.sim_fy(), cx = o.camera.sim_cx(),
+               cy = o.camera.sim_cy();
   for (std::uint32_t row = 0; row < c.height; ++row) {
     const std::uint8_t* rp = c.data.data() + static_cast<std::size_t>(row) * c.row_step;
     for (std::uint32_t col = 0; col < c.width; ++col) {
@@ -115,10 +128,10 @@ ProjectionResult project_cloud(const CloudLayout& c, const RigidTransform& T, co
       if (!std::isfinite(pc.x) || !std::isfinite(pc.y) || !std::isfinite(pc.z)) continue;
       ++out.finite;
       const Vec3 d = T.apply(pc) - f.origin;
-      const double zc = d.x * cs + d.y * sn;        // along the heading
+      const double zc = d.x * cs + d.y * sn;  // along the heading
       if (zc <= 1e-6) continue;
-      const double xc = d.x * sn - d.y * cs;        // right
-      const double yc = -d.z;                       // down
+      const double xc = d.x * sn - d.y * cs;  // right
+      const double yc = -d.z;                 // down
       const double u = xc / zc * fx + cx, v = yc / zc * fy + cy;
       if (!(u >= 0.0 && u < w && v >= 0.0 && v < h)) continue;
       ++out.used;

@@ -43,7 +43,8 @@ struct RigidTransform {
   double r[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   Vec3 t{};
   Vec3 apply(const Vec3& p) const {
-    return {r[0][0] * p.x + r[0][1] * p.y + r[0][2] * p.z + t.x, r[1][0] * p.x + r[1][1] * p.y + r[1][2] * p.z + t.y,
+    return {r[0][0] * p.x + r[0][1] * p.y + r[0][2] * p.z + t.x,
+            r[1][0] * p.x + r[1][1] * p.y + r[1][2] * p.z + t.y,
             r[2][0] * p.x + r[2][1] * p.y + r[2][2] * p.z + t.z};
   }
   Vec3 rotate(const Vec3& p) const { return apply(p) - t; }

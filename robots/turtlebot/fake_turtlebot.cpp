@@ -15,28 +15,27 @@
 // ~stop_pose_after_s (fault injection: no TF/odometry from this sim time on, < 0: never),
 // ~report (JSON written at exit: collisions, distance, counts).
 #include <fmt/format.h>
-
-#include <atomic>
-#include <cstring>
-#include <csignal>
-#include <filesystem>
-#include <limits>
-#include <map>
-#include <mutex>
-#include <optional>
-#include <thread>
-
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
-#include <nlohmann/json.hpp>
-#include <ros/ros.h>
 #include <ros/callback_queue.h>
+#include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Float64.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -63,7 +62,9 @@ using namespace omtscan;
 using namespace omtscan::turtlebot;
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
+extern "C" void on_signal(int) {
+  g_stop = true;
+}
 
 geometry_msgs::Quaternion yaw_q(double yaw) {
   geometry_msgs::Quaternion q;
@@ -72,8 +73,9 @@ geometry_msgs::Quaternion yaw_q(double yaw) {
   return q;
 }
 
-geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, ros::Time t, double x,
-                                          double y, double z, geometry_msgs::Quaternion q) {
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
+                                          ros::Time t, double x, double y, double z,
+                                          geometry_msgs::Quaternion q) {
   geometry_msgs::TransformStamped m;
   m.header.frame_id = parent;
   m.header.stamp = t;
@@ -151,19 +153,23 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const double stop_pose_after = pnh.param("stop_pose_after_s", -1.0);
   const std::string report = pnh.param<std::string>("report", "");
   if (clock_rate <= 0 || clock_step <= 0 || physics_rate <= 0 || cloud_rate <= 0) {
-    throw InvalidArgument("clock_rate, clock_step, physics_rate_hz and cloud_rate_hz must be positive");
+    throw InvalidArgument(
+        "clock_rate, clock_step, physics_rate_hz and cloud_rate_hz must be positive");
   }
 
   // Topics and frames: the deployment file, with this robot as the only namespace.
-  const TurtlebotConfig tc = load_turtlebot_config(config_file, {fmt::format("team.namespaces=[{}]", robot)});
+  const TurtlebotConfig tc =
+      load_turtlebot_config(config_file, {fmt::format("team.namespaces=[{}]", robot)});
   RunSpec spec;
   spec.method = method;
   spec.scene = scene_spec;
   spec.robots = std::max(1, robots);
   spec.seed = static_cast<std::uint64_t>(std::max(0, seed));
   spec.overrides = tc.run_config_overrides();
-  spec.overrides.erase(spec.overrides.begin());  // robots.count is the team's, not this namespace list's
-  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), search_paths(pnh.param<std::string>("config_dir", "")));
+  spec.overrides.erase(
+      spec.overrides.begin());  // robots.count is the team's, not this namespace list's
+  const ResolvedConfig cfg = resolve_run_config(
+      spec, run_config_schema(), search_paths(pnh.param<std::string>("config_dir", "")));
   EpisodeWorld world = load_episode_world(cfg, scene_spec, false);
   Pose2 start = world.starts.at(static_cast<std::size_t>(std::clamp(index, 0, robots - 1)));
   start.x = pnh.param("start_x", start.x);
@@ -183,8 +189,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const std::string map_frame = tc.frame(tc.map_frame, 0), base_frame = tc.frame(tc.base_frame, 0);
   const std::string optical_frame = tc.frame(tc.camera_frame, 0);
   const std::string link_frame = optical_frame + "_link";  // the pan unit's body frame (x forward)
-  ROS_INFO("fake %s: %s, start (%.2f, %.2f, %.2f), frames %s -> %s -> %s", robot.c_str(), world.scene.name.c_str(),
-           start.x, start.y, start.theta, map_frame.c_str(), base_frame.c_str(), optical_frame.c_str());
+  ROS_INFO("fake %s: %s, start (%.2f, %.2f, %.2f), frames %s -> %s -> %s", robot.c_str(),
+           world.scene.name.c_str(), start.x, start.y, start.theta, map_frame.c_str(),
+           base_frame.c_str(), optical_frame.c_str());
 
   // The clock (one fake only), from a wall-paced thread, in lockstep: it never runs more than
   // clock_lead_s ahead of the slowest fake's physics (as Gazebo slows down when it cannot keep up),
@@ -200,11 +207,11 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::thread clock_thread;
   if (publish_clock) {
     for (const std::string& other : split_names(pnh.param<std::string>("lockstep", robot))) {
-      hb_subs.push_back(nh.subscribe<std_msgs::Float64>(other + "/fake/heartbeat", 5,
-                                                        [&, other](const std_msgs::Float64::ConstPtr& m) {
-                                                          std::lock_guard<std::mutex> lock(hb_mu);
-                                                          heartbeats[other] = {m->data, ros::WallTime::now()};
-                                                        }));
+      hb_subs.push_back(nh.subscribe<std_msgs::Float64>(
+          other + "/fake/heartbeat", 5, [&, other](const std_msgs::Float64::ConstPtr& m) {
+            std::lock_guard<std::mutex> lock(hb_mu);
+            heartbeats[other] = {m->data, ros::WallTime::now()};
+          }));
     }
     const double lead = pnh.param("clock_lead_s", 0.1);
     clock_thread = std::thread([&, clock_rate, clock_step, lead] {
@@ -241,9 +248,11 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }()));
   ros::Publisher heartbeat_pub = nh.advertise<std_msgs::Float64>(robot + "/fake/heartbeat", 5);
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>(tc.resolve(tc.topics.odometry, 0), 5);
-  ros::Publisher cloud_pub = nh.advertise<sensor_msgs::PointCloud2>(tc.resolve(tc.topics.cloud, 0), 1);
+  ros::Publisher cloud_pub =
+      nh.advertise<sensor_msgs::PointCloud2>(tc.resolve(tc.topics.cloud, 0), 1);
   ros::Publisher bumper_pub;
-  if (!tc.topics.bumper.empty()) bumper_pub = nh.advertise<std_msgs::Bool>(tc.resolve(tc.topics.bumper, 0), 5, true);
+  if (!tc.topics.bumper.empty())
+    bumper_pub = nh.advertise<std_msgs::Bool>(tc.resolve(tc.topics.bumper, 0), 5, true);
   ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>(
       tc.resolve(tc.topics.cmd_vel, 0), 5,
       [&](const geometry_msgs::Twist::ConstPtr& m) {
@@ -251,11 +260,11 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
         base.command(m->linear.x, m->angular.z, ros::Time::now().toSec());
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
-  ros::Subscriber pan_sub = nh.subscribe<std_msgs::Float64>(tc.resolve(tc.topics.camera_yaw, 0), 5,
-                                                            [&](const std_msgs::Float64::ConstPtr& m) {
-                                                              std::lock_guard<std::mutex> lock(mu);
-                                                              if (std::isfinite(m->data)) base.pan_command(m->data);
-                                                            });
+  ros::Subscriber pan_sub = nh.subscribe<std_msgs::Float64>(
+      tc.resolve(tc.topics.camera_yaw, 0), 5, [&](const std_msgs::Float64::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (std::isfinite(m->data)) base.pan_command(m->data);
+      });
 
   // Wait for the clock (this fake's own, or another's).
   while (!g_stop && ros::ok() && (!ros::Time::isValid() || ros::Time::now().isZero())) {
@@ -272,54 +281,58 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     bumper_pub.publish(b);
   }
 
-  ros::Timer physics = nh.createTimer(ros::Duration(1.0 / physics_rate), [&](const ros::TimerEvent&) {
-    const ros::Time now = ros::Time::now();
-    Pose2 p;
-    double pan = 0.0;
-    bool bump = false;
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      // Two timer events within one clock tick (the clock comes in steps): one TF per stamp.
-      if (now.toSec() <= last_physics) return;
-      const double dt = std::clamp(now.toSec() - last_physics, 0.0, 0.1);
-      last_physics = now.toSec();
-      if (base.step(dt, now.toSec())) {
-        ROS_WARN("fake %s: collision at (%.2f, %.2f): move refused", robot.c_str(), base.pose().x, base.pose().y);
-      }
-      p = base.pose();
-      pan = base.pan();
-      bump = base.bumper();
-    }
-    const bool publish_pose = stop_pose_after < 0 || now.toSec() - t_start < stop_pose_after;
-    std::vector<geometry_msgs::TransformStamped> ts;
-    if (publish_pose) ts.push_back(transform(map_frame, base_frame, now, p.x, p.y, 0.0, yaw_q(p.theta)));
-    ts.push_back(transform(base_frame, link_frame, now, 0.0, 0.0, tc.mount_height, yaw_q(pan)));
-    tf.sendTransform(ts);
-    if (publish_pose) {
-      nav_msgs::Odometry o;
-      o.header.frame_id = map_frame;
-      o.header.stamp = now;
-      o.child_frame_id = base_frame;
-      o.pose.pose.position.x = p.x;
-      o.pose.pose.position.y = p.y;
-      o.pose.pose.orientation = yaw_q(p.theta);
-      odom_pub.publish(o);
-      ++poses;
-      pose_until = now.toSec();
-    } else if (!fault_pose) {
-      fault_pose = p;
-      ROS_WARN("fake %s: fault injection: no more poses from t = %.1f s", robot.c_str(), pose_until - t_start);
-    }
-    std_msgs::Float64 hb;  // this fake has simulated up to now (the clock's lockstep)
-    hb.data = now.toSec();
-    heartbeat_pub.publish(hb);
-    if (bumper_pub && bump != last_bumper) {
-      std_msgs::Bool b;
-      b.data = bump;
-      bumper_pub.publish(b);
-      last_bumper = bump;
-    }
-  });
+  ros::Timer physics =
+      nh.createTimer(ros::Duration(1.0 / physics_rate), [&](const ros::TimerEvent&) {
+        const ros::Time now = ros::Time::now();
+        Pose2 p;
+        double pan = 0.0;
+        bool bump = false;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          // Two timer events within one clock tick (the clock comes in steps): one TF per stamp.
+          if (now.toSec() <= last_physics) return;
+          const double dt = std::clamp(now.toSec() - last_physics, 0.0, 0.1);
+          last_physics = now.toSec();
+          if (base.step(dt, now.toSec())) {
+            ROS_WARN("fake %s: collision at (%.2f, %.2f): move refused", robot.c_str(),
+                     base.pose().x, base.pose().y);
+          }
+          p = base.pose();
+          pan = base.pan();
+          bump = base.bumper();
+        }
+        const bool publish_pose = stop_pose_after < 0 || now.toSec() - t_start < stop_pose_after;
+        std::vector<geometry_msgs::TransformStamped> ts;
+        if (publish_pose)
+          ts.push_back(transform(map_frame, base_frame, now, p.x, p.y, 0.0, yaw_q(p.theta)));
+        ts.push_back(transform(base_frame, link_frame, now, 0.0, 0.0, tc.mount_height, yaw_q(pan)));
+        tf.sendTransform(ts);
+        if (publish_pose) {
+          nav_msgs::Odometry o;
+          o.header.frame_id = map_frame;
+          o.header.stamp = now;
+          o.child_frame_id = base_frame;
+          o.pose.pose.position.x = p.x;
+          o.pose.pose.position.y = p.y;
+          o.pose.pose.orientation = yaw_q(p.theta);
+          odom_pub.publish(o);
+          ++poses;
+          pose_until = now.toSec();
+        } else if (!fault_pose) {
+          fault_pose = p;
+          ROS_WARN("fake %s: fault injection: no more poses from t = %.1f s", robot.c_str(),
+                   pose_until - t_start);
+        }
+        std_msgs::Float64 hb;  // this fake has simulated up to now (the clock's lockstep)
+        hb.data = now.toSec();
+        heartbeat_pub.publish(hb);
+        if (bumper_pub && bump != last_bumper) {
+          std_msgs::Bool b;
+          b.data = bump;
+          bumper_pub.publish(b);
+          last_bumper = bump;
+        }
+      });
 
   ros::Timer capture = nh.createTimer(ros::Duration(1.0 / cloud_rate), [&](const ros::TimerEvent&) {
     if (cloud_pub.getNumSubscribers() == 0) return;
@@ -339,14 +352,15 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     ++clouds;
   });
 
-  while (!g_stop && ros::ok()) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+  while (!g_stop && ros::ok())
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
   physics.stop();
   capture.stop();
   if (clock_thread.joinable()) clock_thread.join();
 
   const Pose2 end = base.pose();
-  ROS_INFO("fake %s: %d collisions, %.1f m driven, %ld clouds, poses until t = %.1f s", robot.c_str(),
-           base.collisions(), base.odometer(), clouds, pose_until - t_start);
+  ROS_INFO("fake %s: %d collisions, %.1f m driven, %ld clouds, poses until t = %.1f s",
+           robot.c_str(), base.collisions(), base.odometer(), clouds, pose_until - t_start);
   if (!report.empty()) {
     nlohmann::json j{{"robot", robot},
                      {"collisions", base.collisions()},

@@ -11,15 +11,14 @@
 // Services: /omtscan/start, /omtscan/stop (std_srvs/Trigger). SIGINT or SIGTERM stop the scan
 // cleanly: the loop ends at the next step, the robots are stopped, and what was scanned is written.
 #include <fmt/format.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
 
 #include <atomic>
 #include <csignal>
 #include <filesystem>
 #include <optional>
 #include <sstream>
-
-#include <ros/ros.h>
-#include <std_srvs/Trigger.h>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -41,7 +40,9 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 std::atomic<bool> g_start{false};
-extern "C" void on_signal(int) { g_stop = true; }
+extern "C" void on_signal(int) {
+  g_stop = true;
+}
 
 bool on_start(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   res.success = !g_start.exchange(true);
@@ -119,9 +120,11 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   spec.seed = static_cast<std::uint64_t>(std::max(0, seed));
   spec.overrides = tc.run_config_overrides();
   for (const std::string& o : list_param(pnh, "overrides")) spec.overrides.push_back(o);
-  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), search_paths(config_dir));
-  ROS_INFO("omtscan_ros: method %s, seed %d, robots %s, config %s (run config %s)", method.c_str(), seed,
-           fmt::format("{}", fmt::join(tc.namespaces, ",")).c_str(), config_file.c_str(), cfg.hash().c_str());
+  const ResolvedConfig cfg =
+      resolve_run_config(spec, run_config_schema(), search_paths(config_dir));
+  ROS_INFO("omtscan_ros: method %s, seed %d, robots %s, config %s (run config %s)", method.c_str(),
+           seed, fmt::format("{}", fmt::join(tc.namespaces, ",")).c_str(), config_file.c_str(),
+           cfg.hash().c_str());
 
   // Services and the stop flag on the global queue, served by their own thread.
   ros::AsyncSpinner spinner(1);
@@ -143,13 +146,17 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     while (!g_start && !should_stop()) ros::WallDuration(0.05).sleep();
   }
   const std::vector<int> missing = team.wait_for_poses();
-  for (int i : missing) ROS_WARN("omtscan_ros: %s has no pose yet; it is left out until one arrives", team.name(i).c_str());
-  if (static_cast<int>(missing.size()) == team.size()) throw Error("no robot reports a pose; nothing to scan with");
+  for (int i : missing)
+    ROS_WARN("omtscan_ros: %s has no pose yet; it is left out until one arrives",
+             team.name(i).c_str());
+  if (static_cast<int>(missing.size()) == team.size())
+    throw Error("no robot reports a pose; nothing to scan with");
 
   EpisodeOptions opt;
   opt.scene = scene;
-  opt.method = std::filesystem::path(method).extension() == ".yaml" ? std::filesystem::path(method).stem().string()
-                                                                      : method;
+  opt.method = std::filesystem::path(method).extension() == ".yaml"
+                   ? std::filesystem::path(method).stem().string()
+                   : method;
   opt.out_dir = out;
   opt.progress = true;
   opt.should_stop = should_stop;
@@ -160,16 +167,21 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   const EpisodeMetrics& m = rep.metrics;
   pubs.status("done: " + m.termination_reason);
-  const std::string quality = world ? fmt::format(", completeness {:.1f} %", m.completeness_pct) : std::string();
-  ROS_INFO("omtscan_ros: %s after %.1f s, %d intervals, %d frames, %.1f m driven, %d collisions, %d stale events%s",
-           m.termination_reason.c_str(), m.sim_time_s, m.intervals, m.frames, m.energy_m, m.collisions,
-           m.stale_events, quality.c_str());
+  const std::string quality =
+      world ? fmt::format(", completeness {:.1f} %", m.completeness_pct) : std::string();
+  ROS_INFO(
+      "omtscan_ros: %s after %.1f s, %d intervals, %d frames, %.1f m driven, %d collisions, %d "
+      "stale events%s",
+      m.termination_reason.c_str(), m.sim_time_s, m.intervals, m.frames, m.energy_m, m.collisions,
+      m.stale_events, quality.c_str());
   for (int i = 0; i < team.size(); ++i) {
     const RobotCounters c = team.counters(i);
-    ROS_INFO("omtscan_ros: %s: poses %ld accepted %ld rejected, clouds %ld (%ld rejected), %ld frames, task views %d "
-             "(%d skipped)",
-             team.name(i).c_str(), c.poses_accepted, c.poses_rejected, c.clouds_received, c.clouds_rejected, c.frames,
-             c.task_views_done, c.task_views_skipped);
+    ROS_INFO(
+        "omtscan_ros: %s: poses %ld accepted %ld rejected, clouds %ld (%ld rejected), %ld frames, "
+        "task views %d "
+        "(%d skipped)",
+        team.name(i).c_str(), c.poses_accepted, c.poses_rejected, c.clouds_received,
+        c.clouds_rejected, c.frames, c.task_views_done, c.task_views_skipped);
   }
   ROS_INFO("omtscan_ros: results in %s", out.c_str());
   return rep.result.termination == omtscan::Termination::kStopped ? 130 : 0;

@@ -6,12 +6,18 @@ namespace omtscan::turtlebot {
 
 std::string to_string(PoseVerdict v) {
   switch (v) {
-    case PoseVerdict::kAccepted: return "accepted";
-    case PoseVerdict::kFirst: return "first pose";
-    case PoseVerdict::kNotFinite: return "not finite";
-    case PoseVerdict::kJump: return "jump";
-    case PoseVerdict::kOutOfOrder: return "out of order";
-    case PoseVerdict::kReanchored: return "re-anchored";
+    case PoseVerdict::kAccepted:
+      return "accepted";
+    case PoseVerdict::kFirst:
+      return "first pose";
+    case PoseVerdict::kNotFinite:
+      return "not finite";
+    case PoseVerdict::kJump:
+      return "jump";
+    case PoseVerdict::kOutOfOrder:
+      return "out of order";
+    case PoseVerdict::kReanchored:
+      return "re-anchored";
   }
   return "?";
 }

@@ -13,8 +13,8 @@
 namespace omtscan::turtlebot {
 
 struct PoseFilterOptions {
-  double speed = 0.3;          // m/s the robot can drive
-  double max_jump_m = 0.5;     // slack on top of speed * gap
+  double speed = 0.3;       // m/s the robot can drive
+  double max_jump_m = 0.5;  // slack on top of speed * gap
   int recovery_samples = 5;
   double stale_after_s = 1.0;
 };

@@ -1,12 +1,11 @@
 #include "robots/turtlebot/ros_publishers.hpp"
 
 #include <fmt/format.h>
-
-#include <cmath>
-
 #include <nav_msgs/OccupancyGrid.h>
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
 
 #include "experiments/topview.hpp"
 #include "scanner/planning_maps.hpp"
@@ -33,8 +32,9 @@ geometry_msgs::Quaternion yaw_quaternion(double yaw) {
 
 }  // namespace
 
-RosPublishers::RosPublishers(ros::NodeHandle& nh, const std::string& prefix, const std::string& map_frame,
-                             const RobotTeam& team, double mount_height, std::function<bool()> should_stop)
+RosPublishers::RosPublishers(ros::NodeHandle& nh, const std::string& prefix,
+                             const std::string& map_frame, const RobotTeam& team,
+                             double mount_height, std::function<bool()> should_stop)
     : markers_(nh.advertise<visualization_msgs::MarkerArray>(prefix + "/markers", 1, true)),
       map_(nh.advertise<nav_msgs::OccupancyGrid>(prefix + "/map", 1, true)),
       status_(nh.advertise<std_msgs::String>(prefix + "/status", 1, true)),
@@ -49,15 +49,17 @@ void RosPublishers::status(const std::string& text) {
   status_.publish(s);
 }
 
-void RosPublishers::on_plan(const IntervalRecord& rec, const IntervalPlan& plan, const PlanningMaps& maps) {
+void RosPublishers::on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
+                            const PlanningMaps& maps) {
   publish_map(maps);
   publish_markers(plan);
-  status(fmt::format("interval {}: {} tasks, {} assigned, {} robots", rec.index, rec.tasks, rec.assigned,
-                     rec.active_robots));
+  status(fmt::format("interval {}: {} tasks, {} assigned, {} robots", rec.index, rec.tasks,
+                     rec.assigned, rec.active_robots));
 }
 
 void RosPublishers::on_interval(const IntervalRecord& rec) {
-  status(fmt::format("interval {} done at t = {:.1f} s, {} frames", rec.index, rec.t_end, rec.frames_total));
+  status(fmt::format("interval {} done at t = {:.1f} s, {} frames", rec.index, rec.t_end,
+                     rec.frames_total));
 }
 
 void RosPublishers::publish_map(const PlanningMaps& maps) {

@@ -4,10 +4,10 @@
 // latched, refreshed at every planning interval. A LoopObserver of the scan loop.
 #pragma once
 
+#include <ros/ros.h>
+
 #include <functional>
 #include <string>
-
-#include <ros/ros.h>
 
 #include "robots/turtlebot/turtlebot_team.hpp"
 #include "scanner/scan_loop.hpp"
@@ -17,10 +17,11 @@ namespace omtscan::turtlebot {
 class RosPublishers : public LoopObserver {
  public:
   /// Topics under `prefix` (e.g. "omtscan"): markers, map, status. Frames: `map_frame`.
-  RosPublishers(ros::NodeHandle& nh, const std::string& prefix, const std::string& map_frame, const RobotTeam& team,
-                double mount_height, std::function<bool()> should_stop);
+  RosPublishers(ros::NodeHandle& nh, const std::string& prefix, const std::string& map_frame,
+                const RobotTeam& team, double mount_height, std::function<bool()> should_stop);
 
-  void on_plan(const IntervalRecord& record, const IntervalPlan& plan, const PlanningMaps& maps) override;
+  void on_plan(const IntervalRecord& record, const IntervalPlan& plan,
+               const PlanningMaps& maps) override;
   void on_interval(const IntervalRecord& record) override;
   bool should_stop() override { return should_stop_ && should_stop_(); }
   void status(const std::string& text);

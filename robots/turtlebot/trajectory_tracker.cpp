@@ -41,23 +41,28 @@ void TrajectoryTracker::stop() {
 }
 
 int TrajectoryTracker::next_task_point(int after) const {
-  for (std::size_t k = static_cast<std::size_t>(std::max(0, after + 1)); k < trajectory_.points.size(); ++k) {
+  for (std::size_t k = static_cast<std::size_t>(std::max(0, after + 1));
+       k < trajectory_.points.size(); ++k) {
     if (trajectory_.points[k].is_task()) return static_cast<int>(k);
   }
   return -1;
 }
 
 double TrajectoryTracker::limit_time() const {
-  return pending_ >= 0 ? trajectory_.points[static_cast<std::size_t>(pending_)].t : trajectory_.duration();
+  return pending_ >= 0 ? trajectory_.points[static_cast<std::size_t>(pending_)].t
+                       : trajectory_.duration();
 }
 
-double TrajectoryTracker::yaw_at(double t) const { return trajectory_.at(t).yaw; }
+double TrajectoryTracker::yaw_at(double t) const {
+  return trajectory_.at(t).yaw;
+}
 
-void TrajectoryTracker::advance_schedule(double dt, const Pose2& base, double camera_yaw, double now) {
+void TrajectoryTracker::advance_schedule(double dt, const Pose2& base, double camera_yaw,
+                                         double now) {
   if (!active_) return;
-  const double pos_tol =
-      options_.control == ControlMode::kMoveBase ? std::max(kMoveBaseTolerance, options_.position_tolerance_m)
-                                                 : options_.position_tolerance_m;
+  const double pos_tol = options_.control == ControlMode::kMoveBase
+                             ? std::max(kMoveBaseTolerance, options_.position_tolerance_m)
+                             : options_.position_tolerance_m;
   if (waiting_) {
     const TrajectoryPoint& p = trajectory_.points[static_cast<std::size_t>(pending_)];
     const bool there = distance(base.position(), {p.x, p.y}) <= pos_tol;
@@ -83,15 +88,19 @@ void TrajectoryTracker::advance_schedule(double dt, const Pose2& base, double ca
     return;
   }
   if (options_.control == ControlMode::kMoveBase) {
-    const TrajectoryPoint& p = pending_ >= 0 ? trajectory_.points[static_cast<std::size_t>(pending_)]
-                                             : trajectory_.points.back();
+    const TrajectoryPoint& p = pending_ >= 0
+                                   ? trajectory_.points[static_cast<std::size_t>(pending_)]
+                                   : trajectory_.points.back();
     if (distance(base.position(), {p.x, p.y}) <= pos_tol) tau_ = limit;
   } else {
     const TrajectoryPoint carrot = trajectory_.at(tau_);
-    if (distance(base.position(), {carrot.x, carrot.y}) > options_.max_lag_m) return;  // wait for the robot
+    if (distance(base.position(), {carrot.x, carrot.y}) > options_.max_lag_m)
+      return;  // wait for the robot
     bool gate_yaw = options_.camera == CameraMount::kPan;
-    if (!gate_yaw) {  // fixed camera: only where the schedule turns on the spot does the base yaw matter
-      const TrajectoryPoint ahead = trajectory_.at(std::min(tau_ + options_.lookahead_m / options_.speed, limit));
+    if (!gate_yaw) {  // fixed camera: only where the schedule turns on the spot does the base yaw
+                      // matter
+      const TrajectoryPoint ahead =
+          trajectory_.at(std::min(tau_ + options_.lookahead_m / options_.speed, limit));
       gate_yaw = distance({carrot.x, carrot.y}, {ahead.x, ahead.y}) < options_.position_tolerance_m;
     }
     if (gate_yaw && std::abs(angle_diff(camera_yaw, carrot.yaw)) > options_.max_yaw_lag) return;
@@ -125,11 +134,13 @@ TrackerCommand TrajectoryTracker::command(const Pose2& base, double camera_yaw) 
   c.pan = options_.camera == CameraMount::kPan ? angle_diff(camera_yaw, base.theta) : 0.0;  // hold
   if (!active_) return c;
   const double wmax = options_.max_angular_speed;
-  if (options_.control == ControlMode::kMoveBase) {  // move_base drives; the camera looks as the goal will
+  if (options_.control ==
+      ControlMode::kMoveBase) {  // move_base drives; the camera looks as the goal will
     if (options_.camera == CameraMount::kPan) c.pan = angle_diff(goal()->pose.theta, base.theta);
     return c;
   }
-  const double yaw = waiting_ ? trajectory_.points[static_cast<std::size_t>(pending_)].yaw : yaw_at(tau_);
+  const double yaw =
+      waiting_ ? trajectory_.points[static_cast<std::size_t>(pending_)].yaw : yaw_at(tau_);
   if (options_.camera == CameraMount::kPan) c.pan = angle_diff(yaw, base.theta);
 
   const double look_t = std::min(tau_ + options_.lookahead_m / options_.speed, limit_time());
@@ -137,7 +148,8 @@ TrackerCommand TrajectoryTracker::command(const Pose2& base, double camera_yaw) 
   const Point2 local = base.inverse_transform({target.x, target.y});
   const double d = local.norm();
   if (d <= options_.position_tolerance_m) {
-    if (options_.camera == CameraMount::kFixed) c.w = std::clamp(options_.angular_gain * angle_diff(yaw, base.theta), -wmax, wmax);
+    if (options_.camera == CameraMount::kFixed)
+      c.w = std::clamp(options_.angular_gain * angle_diff(yaw, base.theta), -wmax, wmax);
     return c;
   }
   const double alpha = std::atan2(local.y, local.x);

@@ -20,16 +20,16 @@
 namespace omtscan::turtlebot {
 
 struct TrackerOptions {
-  double speed = 0.3;                 // m/s
-  double max_angular_speed = 2.0;     // rad/s of the base
+  double speed = 0.3;              // m/s
+  double max_angular_speed = 2.0;  // rad/s of the base
   double lookahead_m = 0.3;
   double position_tolerance_m = 0.08;
   double yaw_tolerance = 5.0 * kPi / 180.0;
   double max_lag_m = 0.3;
-  double max_yaw_lag = kPi / 3.0;     // camera behind the schedule's yaw by more: the schedule waits
+  double max_yaw_lag = kPi / 3.0;  // camera behind the schedule's yaw by more: the schedule waits
   double rotate_in_place = 50.0 * kPi / 180.0;
   double task_view_timeout_s = 6.0;
-  double angular_gain = 2.5;          // rad/s per rad of heading error
+  double angular_gain = 2.5;  // rad/s per rad of heading error
   CameraMount camera = CameraMount::kPan;
   ControlMode control = ControlMode::kPurePursuit;
 };
@@ -38,14 +38,14 @@ struct TrackerOptions {
 TrackerOptions tracker_options(const TurtlebotConfig& config);
 
 struct TrackerCommand {
-  double v = 0.0;      // m/s forward
-  double w = 0.0;      // rad/s
-  double pan = 0.0;    // camera angle relative to the base, rad (pan mount; 0 for a fixed camera)
+  double v = 0.0;    // m/s forward
+  double w = 0.0;    // rad/s
+  double pan = 0.0;  // camera angle relative to the base, rad (pan mount; 0 for a fixed camera)
 };
 
 struct TrackerGoal {  // move_base mode
   Pose2 pose;
-  int point = -1;     // trajectory point index
+  int point = -1;  // trajectory point index
 };
 
 class TrajectoryTracker {
@@ -80,7 +80,7 @@ class TrajectoryTracker {
   const TimedTrajectory& trajectory() const { return trajectory_; }
 
  private:
-  double limit_time() const;  // tau may not pass the next task view (or the end)
+  double limit_time() const;             // tau may not pass the next task view (or the end)
   int next_task_point(int after) const;  // first task point after index `after`
   double yaw_at(double t) const;
 
@@ -88,9 +88,9 @@ class TrajectoryTracker {
   TimedTrajectory trajectory_;
   bool active_ = false;
   double tau_ = 0.0;
-  int pending_ = -1;        // point index of the next task view, -1 if none left
-  bool waiting_ = false;    // tau is at the pending task view
-  bool arrived_ = false;    // ... and the robot is there, camera aligned
+  int pending_ = -1;      // point index of the next task view, -1 if none left
+  bool waiting_ = false;  // tau is at the pending task view
+  bool arrived_ = false;  // ... and the robot is there, camera aligned
   double arrived_t_ = 0.0;
   double wait_start_ = 0.0;
   int task_views_done_ = 0;

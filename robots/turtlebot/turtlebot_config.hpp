@@ -14,7 +14,10 @@ namespace omtscan::turtlebot {
 
 enum class PoseSource { kTf, kOdometry };
 enum class ControlMode { kPurePursuit, kMoveBase };
-enum class CameraMount { kPan, kFixed };  // pan unit turned by camera_yaw, or yaw folded into the heading
+enum class CameraMount {
+  kPan,
+  kFixed
+};  // pan unit turned by camera_yaw, or yaw folded into the heading
 
 struct TopicNames {
   std::string odometry = "{ns}/odom";
@@ -51,15 +54,16 @@ struct TurtlebotConfig {
   std::vector<std::string> namespaces;  // one per robot: tb0, tb1, ...
   std::string map_frame = "map";
   std::string base_frame = "{ns}/base_link";
-  std::string camera_frame = "{ns}/camera_depth_optical_frame";  // optical: z forward, x right, y down
+  std::string camera_frame =
+      "{ns}/camera_depth_optical_frame";  // optical: z forward, x right, y down
   PoseSource pose_source = PoseSource::kTf;
   ControlMode control = ControlMode::kPurePursuit;
   CameraMount camera = CameraMount::kPan;
   TopicNames topics;
-  double speed = 0.3;             // m/s
-  double radius = 0.18;           // m
-  double mount_height = 1.1;      // m, optical centre above the floor
-  double max_yaw_rate_deg = 90.0; // camera yaw rate the planner may ask for
+  double speed = 0.3;              // m/s
+  double radius = 0.18;            // m
+  double mount_height = 1.1;       // m, optical centre above the floor
+  double max_yaw_rate_deg = 90.0;  // camera yaw rate the planner may ask for
   FollowerOptions follower;
   RobustnessOptions robustness;
   std::vector<std::string> run_overrides;  // extra "section.key=value" for the run config
@@ -76,7 +80,8 @@ struct TurtlebotConfig {
 const ConfigSchema& turtlebot_config_schema();
 
 /// Loads and checks a deployment file. Throws ConfigError / InputError naming file, line and key.
-TurtlebotConfig load_turtlebot_config(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+TurtlebotConfig load_turtlebot_config(const std::filesystem::path& file,
+                                      const std::vector<std::string>& overrides = {});
 TurtlebotConfig turtlebot_config_from(const ResolvedConfig& resolved, const std::string& source);
 
 }  // namespace omtscan::turtlebot

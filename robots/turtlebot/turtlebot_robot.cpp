@@ -1,13 +1,12 @@
 #include "robots/turtlebot/turtlebot_robot.hpp"
 
 #include <fmt/format.h>
-
-#include <cmath>
-
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <ros/callback_queue.h>
 #include <std_msgs/Float64.h>
+
+#include <cmath>
 
 #include "robots/turtlebot/cloud_projection.hpp"
 
@@ -27,8 +26,8 @@ RigidTransform rigid(const geometry_msgs::Transform& t) {
 }
 
 bool finite(const geometry_msgs::Transform& t) {
-  for (double v : {t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y, t.rotation.z,
-                   t.rotation.w}) {
+  for (double v : {t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y,
+                   t.rotation.z, t.rotation.w}) {
     if (!std::isfinite(v)) return false;
   }
   return true;
@@ -42,8 +41,14 @@ CloudLayout layout_of(const sensor_msgs::PointCloud2& m) {
   c.row_step = m.row_step;
   c.big_endian = m.is_bigendian;
   for (const sensor_msgs::PointField& f : m.fields) {
-    int* off = f.name == "x" ? &c.x_offset : f.name == "y" ? &c.y_offset : f.name == "z" ? &c.z_offset : nullptr;
-    int* type = f.name == "x" ? &c.x_type : f.name == "y" ? &c.y_type : f.name == "z" ? &c.z_type : nullptr;
+    int* off = f.name == "x"   ? &c.x_offset
+               : f.name == "y" ? &c.y_offset
+               : f.name == "z" ? &c.z_offset
+                               : nullptr;
+    int* type = f.name == "x"   ? &c.x_type
+                : f.name == "y" ? &c.y_type
+                : f.name == "z" ? &c.z_type
+                                : nullptr;
     if (!off) continue;
     *off = static_cast<int>(f.offset);
     *type = f.datatype;
@@ -64,39 +69,43 @@ ProjectionOptions projection_options(const TeamOptions& o) {
 
 }  // namespace
 
-TurtlebotRobot::TurtlebotRobot(int id, const TeamOptions& o, ros::NodeHandle& nh, tf2_ros::Buffer& tf,
-                               ros::CallbackQueue* cloud_queue, double t0)
+TurtlebotRobot::TurtlebotRobot(int id, const TeamOptions& o, ros::NodeHandle& nh,
+                               tf2_ros::Buffer& tf, ros::CallbackQueue* cloud_queue, double t0)
     : id_(id),
       name_(o.config.namespaces.at(static_cast<std::size_t>(id))),
       options_(o),
       tf_(tf),
       t0_(t0),
-      filter_({o.config.speed, o.config.robustness.max_pose_jump_m, o.config.robustness.recovery_samples,
-               o.config.robustness.stale_after_s}),
+      filter_({o.config.speed, o.config.robustness.max_pose_jump_m,
+               o.config.robustness.recovery_samples, o.config.robustness.stale_after_s}),
       tracker_(tracker_options(o.config)) {
   const TurtlebotConfig& c = o.config;
   map_frame_ = c.frame(c.map_frame, id);
   base_frame_ = c.frame(c.base_frame, id);
   camera_frame_ = c.frame(c.camera_frame, id);
-  if (c.control == ControlMode::kPurePursuit) cmd_pub_ = nh.advertise<geometry_msgs::Twist>(c.resolve(c.topics.cmd_vel, id), 1);
+  if (c.control == ControlMode::kPurePursuit)
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>(c.resolve(c.topics.cmd_vel, id), 1);
   if (c.control == ControlMode::kMoveBase) {
     goal_pub_ = nh.advertise<geometry_msgs::PoseStamped>(c.resolve(c.topics.goal, id), 1, true);
   }
-  if (c.camera == CameraMount::kPan) pan_pub_ = nh.advertise<std_msgs::Float64>(c.resolve(c.topics.camera_yaw, id), 1);
+  if (c.camera == CameraMount::kPan)
+    pan_pub_ = nh.advertise<std_msgs::Float64>(c.resolve(c.topics.camera_yaw, id), 1);
   path_pub_ = nh.advertise<nav_msgs::Path>(c.resolve(c.topics.path, id), 1, true);
   if (c.pose_source == PoseSource::kOdometry) {
-    odom_sub_ = nh.subscribe(c.resolve(c.topics.odometry, id), 5, &TurtlebotRobot::on_odometry, this,
-                             ros::TransportHints().tcpNoDelay());
+    odom_sub_ = nh.subscribe(c.resolve(c.topics.odometry, id), 5, &TurtlebotRobot::on_odometry,
+                             this, ros::TransportHints().tcpNoDelay());
   }
   if (!c.topics.bumper.empty()) {
     bumper_sub_ = nh.subscribe(c.resolve(c.topics.bumper, id), 5, &TurtlebotRobot::on_bumper, this);
   }
   ros::SubscribeOptions so = ros::SubscribeOptions::create<sensor_msgs::PointCloud2>(
-      c.resolve(c.topics.cloud, id), 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) { on_cloud(m); },
-      ros::VoidConstPtr(), cloud_queue);
+      c.resolve(c.topics.cloud, id), 1,
+      [this](const sensor_msgs::PointCloud2::ConstPtr& m) { on_cloud(m); }, ros::VoidConstPtr(),
+      cloud_queue);
   so.transport_hints = ros::TransportHints().tcpNoDelay();
   cloud_sub_ = nh.subscribe(so);
-  control_timer_ = nh.createTimer(ros::Duration(1.0 / c.follower.control_rate_hz), &TurtlebotRobot::on_control, this);
+  control_timer_ = nh.createTimer(ros::Duration(1.0 / c.follower.control_rate_hz),
+                                  &TurtlebotRobot::on_control, this);
 }
 
 void TurtlebotRobot::warn(const std::string& what) {
@@ -119,13 +128,15 @@ void TurtlebotRobot::offer_pose(double stamp, Pose2 base, std::optional<double> 
   const PoseVerdict v = filter_.offer(stamp, base);
   if (!accepted(v)) {
     ++counters_.poses_rejected;
-    warn(fmt::format("{}: pose ({:.2f}, {:.2f}, {:.2f}) rejected: {}", name_, base.x, base.y, base.theta, to_string(v)));
+    warn(fmt::format("{}: pose ({:.2f}, {:.2f}, {:.2f}) rejected: {}", name_, base.x, base.y,
+                     base.theta, to_string(v)));
     return;
   }
   ++counters_.poses_accepted;
   if (camera_yaw && std::isfinite(*camera_yaw)) camera_rel_ = angle_diff(*camera_yaw, base.theta);
   camera_yaw_ = wrap_angle(base.theta + camera_rel_);
-  if (v == PoseVerdict::kReanchored) warn(fmt::format("{}: pose re-anchored at ({:.2f}, {:.2f})", name_, base.x, base.y));
+  if (v == PoseVerdict::kReanchored)
+    warn(fmt::format("{}: pose re-anchored at ({:.2f}, {:.2f})", name_, base.x, base.y));
 }
 
 void TurtlebotRobot::publish_stop() {
@@ -139,7 +150,8 @@ void TurtlebotRobot::poll_pose() {
     std::optional<double> cam;
     try {
       base = tf_.lookupTransform(map_frame_, base_frame_, ros::Time(0));
-      const geometry_msgs::TransformStamped tc = tf_.lookupTransform(map_frame_, camera_frame_, ros::Time(0));
+      const geometry_msgs::TransformStamped tc =
+          tf_.lookupTransform(map_frame_, camera_frame_, ros::Time(0));
       if (finite(tc.transform)) cam = optical_heading(rigid(tc.transform));
     } catch (const tf2::TransformException&) {
       // No pose (yet, or any more): staleness takes care of it.
@@ -147,11 +159,13 @@ void TurtlebotRobot::poll_pose() {
     if (base) {
       const geometry_msgs::Transform& t = base->transform;
       std::lock_guard<std::mutex> lock(mu_);
-      offer_pose(rel(base->header.stamp), {t.translation.x, t.translation.y, yaw_of(t.rotation)}, cam);
+      offer_pose(rel(base->header.stamp), {t.translation.x, t.translation.y, yaw_of(t.rotation)},
+                 cam);
     }
   } else {
     try {
-      const geometry_msgs::TransformStamped tc = tf_.lookupTransform(base_frame_, camera_frame_, ros::Time(0));
+      const geometry_msgs::TransformStamped tc =
+          tf_.lookupTransform(base_frame_, camera_frame_, ros::Time(0));
       if (finite(tc.transform)) {
         std::lock_guard<std::mutex> lock(mu_);
         camera_rel_ = optical_heading(rigid(tc.transform));
@@ -168,8 +182,10 @@ void TurtlebotRobot::on_control(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mu_);
   const bool stale = filter_.stale(now);
   if (stale != was_stale_) {
-    if (stale) ROS_WARN("%s: no pose for %.1f s: stopped", name_.c_str(), c.robustness.stale_after_s);
-    else ROS_INFO("%s: pose at (%.2f, %.2f)", name_.c_str(), filter_.pose().x, filter_.pose().y);
+    if (stale)
+      ROS_WARN("%s: no pose for %.1f s: stopped", name_.c_str(), c.robustness.stale_after_s);
+    else
+      ROS_INFO("%s: pose at (%.2f, %.2f)", name_.c_str(), filter_.pose().x, filter_.pose().y);
     was_stale_ = stale;
   }
   if (stale) {  // never drive blind
@@ -191,7 +207,8 @@ void TurtlebotRobot::on_control(const ros::TimerEvent&) {
   if (goal_pub_) {
     const std::optional<TrackerGoal> g = tracker_.goal();
     const bool changed = g.has_value() != last_goal_.has_value() ||
-                         (g && (g->point != last_goal_->point || distance(g->pose.position(), last_goal_->pose.position()) > 1e-6));
+                         (g && (g->point != last_goal_->point ||
+                                distance(g->pose.position(), last_goal_->pose.position()) > 1e-6));
     if (g && changed) {
       geometry_msgs::PoseStamped p;
       p.header.frame_id = map_frame_;
@@ -212,18 +229,21 @@ void TurtlebotRobot::on_odometry(const nav_msgs::Odometry::ConstPtr& m) {
   while (!frame.empty() && frame.front() == '/') frame.erase(frame.begin());
   if (!frame.empty() && frame != map_frame_) {
     ++counters_.poses_rejected;
-    warn(fmt::format("{}: odometry in frame '{}', expected the map frame '{}'", name_, frame, map_frame_));
+    warn(fmt::format("{}: odometry in frame '{}', expected the map frame '{}'", name_, frame,
+                     map_frame_));
     return;
   }
   const geometry_msgs::Pose& p = m->pose.pose;
-  offer_pose(rel(m->header.stamp), {p.position.x, p.position.y, yaw_of(p.orientation)}, std::nullopt);
+  offer_pose(rel(m->header.stamp), {p.position.x, p.position.y, yaw_of(p.orientation)},
+             std::nullopt);
 }
 
 void TurtlebotRobot::on_bumper(const std_msgs::Bool::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mu_);
   if (m->data && !bumper_) {
     const Point2 at = filter_.has_pose() ? filter_.pose().position() : Point2{};
-    events_.push_back({RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at, "bumper pressed"});
+    events_.push_back(
+        {RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at, "bumper pressed"});
     ROS_WARN("%s: bumper pressed at (%.2f, %.2f)", name_.c_str(), at.x, at.y);
   }
   bumper_ = m->data;
@@ -248,7 +268,8 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
   } catch (const tf2::TransformException& e) {
     std::lock_guard<std::mutex> lock(mu_);
     ++counters_.clouds_rejected;
-    warn(fmt::format("{}: cloud rejected: no transform {} -> {} at its stamp", name_, m->header.frame_id, map_frame_));
+    warn(fmt::format("{}: cloud rejected: no transform {} -> {} at its stamp", name_,
+                     m->header.frame_id, map_frame_));
     return;
   }
   const RigidTransform rt = rigid(T.transform);
@@ -261,15 +282,19 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
     if (!filter_.has_pose() || filter_.stale(now)) return;  // the robot is not trusted now
     // The cloud's TF pose must agree with the pose the loop acts on (no fusion at a rejected pose).
     const RobustnessOptions& rb = options_.config.robustness;
-    const double slack = options_.config.radius + rb.max_pose_jump_m + options_.config.speed * std::abs(stamp - filter_.stamp());
+    const double slack = options_.config.radius + rb.max_pose_jump_m +
+                         options_.config.speed * std::abs(stamp - filter_.stamp());
     if (!finite(T.transform) || distance(cam.position(), filter_.pose().position()) > slack) {
       ++counters_.clouds_rejected;
-      warn(fmt::format("{}: cloud rejected: its camera pose disagrees with the accepted robot pose", name_));
+      warn(fmt::format("{}: cloud rejected: its camera pose disagrees with the accepted robot pose",
+                       name_));
       return;
     }
     at_task = tracker_.wants_task_frame() && stamp >= tracker_.arrived_at();
-    const bool moved = !last_frame_ || distance(cam.position(), last_frame_->position()) > options_.trigger_distance ||
-                       std::abs(angle_diff(cam.theta, last_frame_->theta)) > options_.trigger_angle;
+    const bool moved =
+        !last_frame_ ||
+        distance(cam.position(), last_frame_->position()) > options_.trigger_distance ||
+        std::abs(angle_diff(cam.theta, last_frame_->theta)) > options_.trigger_angle;
     if (!at_task && !moved) return;
   }
   ProjectionResult r = project_cloud(layout, rt, po);

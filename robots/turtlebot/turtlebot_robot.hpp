@@ -7,17 +7,17 @@
 // thread-safe. Internal header: includes ROS.
 #pragma once
 
-#include <mutex>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Bool.h>
 #include <tf2_ros/buffer.h>
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "robots/turtlebot/pose_filter.hpp"
 #include "robots/turtlebot/trajectory_tracker.hpp"
@@ -66,9 +66,9 @@ class TurtlebotRobot {
   mutable std::mutex mu_;
   PoseFilter filter_;
   TrajectoryTracker tracker_;
-  double camera_yaw_ = 0.0;          // camera heading at the accepted pose
-  double camera_rel_ = 0.0;          // camera heading relative to the base (last seen)
-  double last_offered_ = -1e18;      // stamp of the last pose offered
+  double camera_yaw_ = 0.0;      // camera heading at the accepted pose
+  double camera_rel_ = 0.0;      // camera heading relative to the base (last seen)
+  double last_offered_ = -1e18;  // stamp of the last pose offered
   bool was_stale_ = true;
   bool bumper_ = false;
   std::optional<Pose2> last_frame_;  // camera pose (x, y, yaw) of the last fused frame

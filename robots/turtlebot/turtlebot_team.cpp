@@ -1,11 +1,11 @@
 #include "robots/turtlebot/turtlebot_team.hpp"
 
-#include <algorithm>
-
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+
+#include <algorithm>
 
 #include "core/error.hpp"
 #include "robots/turtlebot/turtlebot_robot.hpp"
@@ -60,14 +60,16 @@ TurtlebotTeam::TurtlebotTeam(const TeamOptions& options, std::function<bool()> s
   while (!ros::Time::isValid() || ros::Time::now().isZero()) {
     if (m.stopping()) throw Error("stopped while waiting for the ROS clock");
     if ((ros::WallTime::now() - w0).toSec() > options.config.robustness.startup_timeout_s) {
-      throw Error("no ROS clock after " + std::to_string(options.config.robustness.startup_timeout_s) +
+      throw Error("no ROS clock after " +
+                  std::to_string(options.config.robustness.startup_timeout_s) +
                   " s (use_sim_time is set: is anything publishing /clock?)");
     }
     ros::WallDuration(0.01).sleep();
   }
   m.t0 = ros::Time::now().toSec();
   for (int i = 0; i < static_cast<int>(options.config.namespaces.size()); ++i) {
-    m.robots.push_back(std::make_unique<TurtlebotRobot>(i, m.options, m.nh, m.tf, &m.cloud_queue, m.t0));
+    m.robots.push_back(
+        std::make_unique<TurtlebotRobot>(i, m.options, m.nh, m.tf, &m.cloud_queue, m.t0));
   }
   m.control_spinner = std::make_unique<ros::AsyncSpinner>(1, &m.control_queue);
   m.cloud_spinner = std::make_unique<ros::AsyncSpinner>(2, &m.cloud_queue);
@@ -75,7 +77,9 @@ TurtlebotTeam::TurtlebotTeam(const TeamOptions& options, std::function<bool()> s
   m.cloud_spinner->start();
 }
 
-TurtlebotTeam::~TurtlebotTeam() { shutdown(); }
+TurtlebotTeam::~TurtlebotTeam() {
+  shutdown();
+}
 
 void TurtlebotTeam::shutdown() {
   Impl& m = *impl_;
@@ -104,17 +108,25 @@ std::vector<int> TurtlebotTeam::wait_for_poses() {
   }
 }
 
-int TurtlebotTeam::size() const { return static_cast<int>(impl_->robots.size()); }
+int TurtlebotTeam::size() const {
+  return static_cast<int>(impl_->robots.size());
+}
 
-RobotState TurtlebotTeam::state(int i) const { return impl_->robots.at(static_cast<std::size_t>(i))->state(now()); }
+RobotState TurtlebotTeam::state(int i) const {
+  return impl_->robots.at(static_cast<std::size_t>(i))->state(now());
+}
 
-double TurtlebotTeam::now() const { return ros::Time::now().toSec() - impl_->t0; }
+double TurtlebotTeam::now() const {
+  return ros::Time::now().toSec() - impl_->t0;
+}
 
 void TurtlebotTeam::follow(int i, const TimedTrajectory& plan) {
   impl_->robots.at(static_cast<std::size_t>(i))->follow(plan, now());
 }
 
-void TurtlebotTeam::stop(int i) { impl_->robots.at(static_cast<std::size_t>(i))->stop(); }
+void TurtlebotTeam::stop(int i) {
+  impl_->robots.at(static_cast<std::size_t>(i))->stop();
+}
 
 TeamStep TurtlebotTeam::advance(double dt) {
   Impl& m = *impl_;
@@ -143,8 +155,12 @@ TeamStep TurtlebotTeam::advance(double dt) {
   return out;
 }
 
-RobotCounters TurtlebotTeam::counters(int i) const { return impl_->robots.at(static_cast<std::size_t>(i))->counters(); }
+RobotCounters TurtlebotTeam::counters(int i) const {
+  return impl_->robots.at(static_cast<std::size_t>(i))->counters();
+}
 
-const std::string& TurtlebotTeam::name(int i) const { return impl_->robots.at(static_cast<std::size_t>(i))->name(); }
+const std::string& TurtlebotTeam::name(int i) const {
+  return impl_->robots.at(static_cast<std::size_t>(i))->name();
+}
 
 }  // namespace omtscan::turtlebot

@@ -19,8 +19,8 @@ namespace omtscan::turtlebot {
 
 struct TeamOptions {
   TurtlebotConfig config;
-  CameraModel camera{};            // the image clouds are re-projected into
-  double min_range = 0.2;          // fusion range, m
+  CameraModel camera{};    // the image clouds are re-projected into
+  double min_range = 0.2;  // fusion range, m
   double max_range = 3.0;
   double trigger_distance = 0.2;   // fuse a frame after moving this far, m
   double trigger_angle = kPi / 3;  // ... or turning this far, rad (always at a task view)

@@ -2,14 +2,13 @@
 // re-projection (round trip against the simulator's camera, rejections), the trajectory tracker
 // driving the fake base (task views, fixed camera, lag, move_base goals) and the fake base.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "robots/sim/depth_camera.hpp"
@@ -28,7 +27,8 @@ namespace fs = std::filesystem;
 constexpr double kDeg = kPi / 180.0;
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("omtscan_test_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("omtscan_test_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p;
 }
@@ -53,14 +53,16 @@ TEST(TurtlebotConfig, ShippedFileLoadsWithTurtlebot2Values) {
 
 TEST(TurtlebotConfig, OverridesAndLeadingSlashes) {
   const TurtlebotConfig c = load_turtlebot_config(
-      OMTSCAN_TURTLEBOT_CONFIG, {"team.namespaces=[alpha, beta]", "team.base_frame=/{ns}_base", "robot.camera=fixed"});
+      OMTSCAN_TURTLEBOT_CONFIG,
+      {"team.namespaces=[alpha, beta]", "team.base_frame=/{ns}_base", "robot.camera=fixed"});
   EXPECT_EQ(c.namespaces.size(), 2u);
   EXPECT_EQ(c.frame(c.base_frame, 1), "beta_base");
   EXPECT_EQ(c.camera, CameraMount::kFixed);
 }
 
 TEST(TurtlebotConfig, BadFilesNameFileLineAndKey) {
-  const fs::path unknown = write_temp("unknown.yaml", "team:\n  namespaces: [tb0]\nrobot:\n  sped: 0.3\n");
+  const fs::path unknown =
+      write_temp("unknown.yaml", "team:\n  namespaces: [tb0]\nrobot:\n  sped: 0.3\n");
   try {
     load_turtlebot_config(unknown);
     FAIL() << "unknown key accepted";
@@ -157,7 +159,8 @@ CloudLayout layout_of(const std::vector<float>& xyz, std::uint32_t w, std::uint3
   c.x_offset = 0;
   c.y_offset = 4;
   c.z_offset = 8;
-  c.data = std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(xyz.data()), xyz.size() * sizeof(float));
+  c.data = std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(xyz.data()),
+                                         xyz.size() * sizeof(float));
   return c;
 }
 
@@ -180,7 +183,8 @@ TEST(CloudProjection, RoundTripOfTheSimulatedCameraIsExact) {
   const DepthFrame original = cam.capture(req).frame;
   const std::vector<float> xyz = optical_points(original);
   ProjectionOptions o;
-  const ProjectionResult r = project_cloud(layout_of(xyz, 160, 120), optical_pose(pose.x, pose.y, 1.1, pose.theta), o);
+  const ProjectionResult r =
+      project_cloud(layout_of(xyz, 160, 120), optical_pose(pose.x, pose.y, 1.1, pose.theta), o);
   ASSERT_TRUE(r.frame) << r.rejected;
   EXPECT_NEAR(r.frame->yaw, pose.theta, 1e-12);
   EXPECT_NEAR(r.frame->origin.z, 1.1, 1e-12);
@@ -203,7 +207,8 @@ TEST(CloudProjection, FinerCloudsFillEveryPixelAndFarPointsMeanNoReturn) {
   const DepthFrame fine = sc.camera(2, 8.0).capture(req).frame;  // up to 8 m, as a real camera
   const std::vector<float> xyz = optical_points(fine);
   ProjectionOptions o;  // keeps up to 3 m
-  const ProjectionResult r = project_cloud(layout_of(xyz, 320, 240), optical_pose(pose.x, pose.y, 1.1, pose.theta), o);
+  const ProjectionResult r =
+      project_cloud(layout_of(xyz, 320, 240), optical_pose(pose.x, pose.y, 1.1, pose.theta), o);
   ASSERT_TRUE(r.frame) << r.rejected;
   int both = 0, mismatched_validity = 0;
   for (std::size_t i = 0; i < coarse.depth.size(); ++i) {
@@ -246,14 +251,16 @@ TEST(CloudProjection, BadCloudsAreRejectedWithAReason) {
   EXPECT_NE(rejected(swapped).find("byte order"), std::string::npos);
   const std::vector<float> nan(3 * 12, std::numeric_limits<float>::quiet_NaN());
   EXPECT_NE(rejected(layout_of(nan, 4, 3)).find("no finite point"), std::string::npos);
-  EXPECT_NE(rejected(layout_of(xyz, 4, 3), optical_pose(0, 0, 1.1, 0.0, 60 * kDeg)).find("tilted"), std::string::npos);
+  EXPECT_NE(rejected(layout_of(xyz, 4, 3), optical_pose(0, 0, 1.1, 0.0, 60 * kDeg)).find("tilted"),
+            std::string::npos);
   EXPECT_EQ(check_cloud_layout(layout_of(xyz, 4, 3), o), "");
 }
 
 TEST(CloudProjection, CloseReturnsKeepTheirDepthSoTheyNeverClearSpace) {
   // One point 0.1 m ahead (closer than min_range) on the optical axis: kept, not 0.
   std::vector<float> xyz{0.0f, 0.0f, 0.1f};
-  const ProjectionResult r = project_cloud(layout_of(xyz, 1, 1), optical_pose(0, 0, 1.1, 0.0), ProjectionOptions{});
+  const ProjectionResult r =
+      project_cloud(layout_of(xyz, 1, 1), optical_pose(0, 0, 1.1, 0.0), ProjectionOptions{});
   ASSERT_TRUE(r.frame);
   const std::size_t centre = static_cast<std::size_t>(60) * 160 + 80;
   EXPECT_NEAR(r.frame->depth[centre], 0.1f, 1e-6);
@@ -305,8 +312,10 @@ Drive run(TrajectoryTracker& tr, FakeBase& base, int max_steps = 4000, bool appl
     tr.advance_schedule(dt, base.pose(), base.camera_yaw(), t);
     if (tr.wants_task_frame() && t >= tr.arrived_at()) {
       const TrajectoryPoint& p = tr.trajectory().points[15];
-      d.max_error_at_task = std::max(d.max_error_at_task, distance(base.pose().position(), {p.x, p.y}));
-      d.worst_yaw_at_task = std::max(d.worst_yaw_at_task, std::abs(angle_diff(base.camera_yaw(), p.yaw)));
+      d.max_error_at_task =
+          std::max(d.max_error_at_task, distance(base.pose().position(), {p.x, p.y}));
+      d.worst_yaw_at_task =
+          std::max(d.worst_yaw_at_task, std::abs(angle_diff(base.camera_yaw(), p.yaw)));
       tr.task_frame_taken();
       ++d.frames_at_tasks;
     }
@@ -388,7 +397,8 @@ TEST(TrajectoryTracker, TheScheduleWaitsForARobotThatDoesNotMove) {
   TimedTrajectory one;
   one.points = {{0.0, 1.5, 0.0, 0.0, -1}, {1.0, 1.5, 0.0, 0.0, 0}};
   t2.follow(one, 0.0);
-  for (int k = 0; k < 400 && t2.active(); ++k) t2.advance_schedule(0.05, {1.5, 0.0, 0.0}, 0.3, 0.05 * k);
+  for (int k = 0; k < 400 && t2.active(); ++k)
+    t2.advance_schedule(0.05, {1.5, 0.0, 0.0}, 0.3, 0.05 * k);
   EXPECT_EQ(t2.task_views_skipped(), 1);
   EXPECT_TRUE(t2.idle());
 }
