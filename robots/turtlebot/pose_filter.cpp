@@ -16,16 +16,22 @@ std::string to_string(PoseVerdict v) {
       return "jump";
     case PoseVerdict::kOutOfOrder:
       return "out of order";
+    case PoseVerdict::kFuture:
+      return "stamped in the future";
     case PoseVerdict::kReanchored:
       return "re-anchored";
   }
   return "?";
 }
 
-PoseVerdict PoseFilter::offer(double t, const Pose2& p) {
+PoseVerdict PoseFilter::offer(double t, const Pose2& p, double now) {
   if (!std::isfinite(t) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
     ++rejected_;
     return PoseVerdict::kNotFinite;
+  }
+  if (t > now + options_.max_future_s) {
+    ++rejected_;
+    return PoseVerdict::kFuture;
   }
   if (!last_) {
     last_ = p;

@@ -1,8 +1,9 @@
 // What a robot's pose stream is allowed to say. A pose with a NaN or infinite value is rejected; so
 // is one farther from the last accepted pose than the robot could have driven since (speed * gap +
-// max_jump). After rejections, `recovery_samples` consecutive poses that agree with each other
-// re-anchor the stream (a relocalisation). A robot is stale when no pose was accepted for
-// stale_after_s. Knows no ROS: times are seconds of whatever clock the caller uses.
+// max_jump), or stamped in the future (clocks out of sync, or a stamp from another clock would
+// otherwise pin the stream). After rejections, `recovery_samples` consecutive poses that agree with
+// each other re-anchor the stream (a relocalisation). A robot is stale when no pose was accepted
+// for stale_after_s. Knows no ROS: times are seconds of whatever clock the caller uses.
 #pragma once
 
 #include <optional>
@@ -17,9 +18,10 @@ struct PoseFilterOptions {
   double max_jump_m = 0.5;  // slack on top of speed * gap
   int recovery_samples = 5;
   double stale_after_s = 1.0;
+  double max_future_s = 0.5;  // a pose stamped later than now + this is rejected (clock skew)
 };
 
-enum class PoseVerdict { kAccepted, kFirst, kNotFinite, kJump, kOutOfOrder, kReanchored };
+enum class PoseVerdict { kAccepted, kFirst, kNotFinite, kJump, kOutOfOrder, kFuture, kReanchored };
 std::string to_string(PoseVerdict v);
 inline bool accepted(PoseVerdict v) {
   return v == PoseVerdict::kAccepted || v == PoseVerdict::kFirst || v == PoseVerdict::kReanchored;
@@ -29,8 +31,8 @@ class PoseFilter {
  public:
   explicit PoseFilter(PoseFilterOptions options = {}) : options_(options) {}
 
-  /// Judges the pose stamped `t` (the base pose, and the camera yaw it reports).
-  PoseVerdict offer(double t, const Pose2& pose);
+  /// Judges the pose stamped `t`, offered at time `now` of the same clock.
+  PoseVerdict offer(double t, const Pose2& pose, double now);
 
   bool has_pose() const { return last_.has_value(); }
   const Pose2& pose() const { return *last_; }  // requires has_pose()

@@ -123,9 +123,7 @@ void TurtlebotRobot::warn(const std::string& what) {
 }
 
 void TurtlebotRobot::offer_pose(double stamp, Pose2 base, std::optional<double> camera_yaw) {
-  if (stamp <= last_offered_) return;  // the same TF sample again
-  last_offered_ = stamp;
-  const PoseVerdict v = filter_.offer(stamp, base);
+  const PoseVerdict v = filter_.offer(stamp, base, rel(ros::Time::now()));
   if (!accepted(v)) {
     ++counters_.poses_rejected;
     warn(fmt::format("{}: pose ({:.2f}, {:.2f}, {:.2f}) rejected: {}", name_, base.x, base.y,
@@ -159,6 +157,9 @@ void TurtlebotRobot::poll_pose() {
     if (base) {
       const geometry_msgs::Transform& t = base->transform;
       std::lock_guard<std::mutex> lock(mu_);
+      const double stamp = rel(base->header.stamp);
+      if (stamp == last_tf_stamp_) return;  // the same TF sample again
+      last_tf_stamp_ = stamp;
       offer_pose(rel(base->header.stamp), {t.translation.x, t.translation.y, yaw_of(t.rotation)},
                  cam);
     }

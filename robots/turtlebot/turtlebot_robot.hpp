@@ -66,9 +66,9 @@ class TurtlebotRobot {
   mutable std::mutex mu_;
   PoseFilter filter_;
   TrajectoryTracker tracker_;
-  double camera_yaw_ = 0.0;      // camera heading at the accepted pose
-  double camera_rel_ = 0.0;      // camera heading relative to the base (last seen)
-  double last_offered_ = -1e18;  // stamp of the last pose offered
+  double camera_yaw_ = 0.0;       // camera heading at the accepted pose
+  double camera_rel_ = 0.0;       // camera heading relative to the base (last seen)
+  double last_tf_stamp_ = -1e18;  // stamp of the last TF pose offered (polled again and again)
   bool was_stale_ = true;
   bool bumper_ = false;
   std::optional<Pose2> last_frame_;  // camera pose (x, y, yaw) of the last fused frame

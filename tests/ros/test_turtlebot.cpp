@@ -85,36 +85,48 @@ TEST(TurtlebotConfig, BadFilesNameFileLineAndKey) {
 // ---- pose filter --------------------------------------------------------------------------
 
 TEST(PoseFilter, RejectsNanJumpsAndOldPosesAndGoesStale) {
-  PoseFilter f({0.3, 0.5, 3, 1.0});
+  PoseFilter f({0.3, 0.5, 3, 1.0, 0.5});
   EXPECT_TRUE(f.stale(0.0));
-  EXPECT_EQ(f.offer(0.0, {0, 0, 0}), PoseVerdict::kFirst);
-  EXPECT_EQ(f.offer(0.1, {0.03, 0, 0}), PoseVerdict::kAccepted);
-  EXPECT_EQ(f.offer(0.2, {std::nan(""), 0, 0}), PoseVerdict::kNotFinite);
-  EXPECT_EQ(f.offer(0.2, {0, 0, std::numeric_limits<double>::infinity()}), PoseVerdict::kNotFinite);
-  EXPECT_EQ(f.offer(0.05, {0.0, 0, 0}), PoseVerdict::kOutOfOrder);
-  EXPECT_EQ(f.offer(0.3, {3.0, 0, 0}), PoseVerdict::kJump);  // 3 m in 0.2 s
+  EXPECT_EQ(f.offer(0.0, {0, 0, 0}, 0.0), PoseVerdict::kFirst);
+  EXPECT_EQ(f.offer(0.1, {0.03, 0, 0}, 0.1), PoseVerdict::kAccepted);
+  EXPECT_EQ(f.offer(0.2, {std::nan(""), 0, 0}, 0.2), PoseVerdict::kNotFinite);
+  EXPECT_EQ(f.offer(0.2, {0, 0, std::numeric_limits<double>::infinity()}, 0.2),
+            PoseVerdict::kNotFinite);
+  EXPECT_EQ(f.offer(0.05, {0.0, 0, 0}, 0.2), PoseVerdict::kOutOfOrder);
+  EXPECT_EQ(f.offer(0.3, {3.0, 0, 0}, 0.3), PoseVerdict::kJump);  // 3 m in 0.2 s
   EXPECT_DOUBLE_EQ(f.pose().x, 0.03);
   EXPECT_FALSE(f.stale(1.05));
   EXPECT_TRUE(f.stale(1.2));  // last accepted at 0.1
   // After a long gap the robot may have driven far: speed * gap + slack.
-  EXPECT_EQ(f.offer(10.0, {2.8, 0, 0}), PoseVerdict::kAccepted);
+  EXPECT_EQ(f.offer(10.0, {2.8, 0, 0}, 10.0), PoseVerdict::kAccepted);
   EXPECT_NEAR(f.odometer(), 2.8, 1e-12);
   EXPECT_EQ(f.rejected(), 4);
 }
 
+TEST(PoseFilter, AStampFromTheFutureNeitherMovesNorPinsTheRobot) {
+  // E.g. a wall-clock stamp in a sim-time system: it would allow any jump and outlive every
+  // later pose.
+  PoseFilter f({0.3, 0.5, 3, 1.0, 0.5});
+  f.offer(10.0, {1, 1, 0}, 10.0);
+  EXPECT_EQ(f.offer(1.7e9, {40, 3, 0}, 10.1), PoseVerdict::kFuture);
+  EXPECT_EQ(f.offer(10.2, {1.01, 1, 0}, 10.2), PoseVerdict::kAccepted);
+  EXPECT_DOUBLE_EQ(f.pose().x, 1.01);
+  EXPECT_EQ(f.offer(10.5, {1.02, 1, 0}, 10.2), PoseVerdict::kAccepted);  // within max_future_s
+}
+
 TEST(PoseFilter, ConsistentPosesAfterAJumpReanchor) {
-  PoseFilter f({0.3, 0.5, 3, 1.0});
-  f.offer(0.0, {0, 0, 0});
-  EXPECT_EQ(f.offer(0.1, {5.0, 5.0, 0}), PoseVerdict::kJump);
-  EXPECT_EQ(f.offer(0.2, {5.01, 5.0, 0}), PoseVerdict::kJump);
-  EXPECT_EQ(f.offer(0.3, {5.02, 5.0, 0}), PoseVerdict::kReanchored);
+  PoseFilter f({0.3, 0.5, 3, 1.0, 0.5});
+  f.offer(0.0, {0, 0, 0}, 0.0);
+  EXPECT_EQ(f.offer(0.1, {5.0, 5.0, 0}, 0.1), PoseVerdict::kJump);
+  EXPECT_EQ(f.offer(0.2, {5.01, 5.0, 0}, 0.2), PoseVerdict::kJump);
+  EXPECT_EQ(f.offer(0.3, {5.02, 5.0, 0}, 0.3), PoseVerdict::kReanchored);
   EXPECT_DOUBLE_EQ(f.pose().x, 5.02);
   EXPECT_DOUBLE_EQ(f.odometer(), 0.0);  // the relocalisation is not driving
   // A jump back and forth never re-anchors.
-  PoseFilter g({0.3, 0.5, 3, 1.0});
-  g.offer(0.0, {0, 0, 0});
+  PoseFilter g({0.3, 0.5, 3, 1.0, 0.5});
+  g.offer(0.0, {0, 0, 0}, 0.0);
   for (int k = 1; k <= 10; ++k) {
-    EXPECT_EQ(g.offer(0.1 * k, {k % 2 ? 4.0 : -4.0, 0, 0}), PoseVerdict::kJump);
+    EXPECT_EQ(g.offer(0.1 * k, {k % 2 ? 4.0 : -4.0, 0, 0}, 0.1 * k), PoseVerdict::kJump);
   }
 }
 

@@ -12,6 +12,7 @@
   <arg name="clock_rate" default="4.0" doc="simulated seconds per wall second"/>
   <arg name="config" default="$(find omtscan_turtlebot)/config/turtlebot2.yaml"/>
   <arg name="overrides" default="" doc="run config overrides, 'section.key=value;...'"/>
+  <arg name="config_overrides" default="" doc="deployment overrides for omtscan_ros, e.g. team.pose_source=odometry"/>
   <arg name="rviz" default="false"/>
   <arg name="report_dir" default="" doc="folder for the fakes' JSON reports (collisions, distance)"/>
   <arg name="fault_robot" default="-1" doc="fault injection: this fake stops publishing its pose ..."/>
@@ -68,6 +69,7 @@
     <param name="out" value="$(arg out)"/>
     <param name="evaluation_scene" value="$(arg scene)"/>
     <param name="overrides" value="$(arg overrides)"/>
+    <param name="config_overrides" value="$(arg config_overrides)"/>
   </node>
 
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find omtscan_turtlebot)/rviz/omtscan.rviz"/>
