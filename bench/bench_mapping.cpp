@@ -3,6 +3,10 @@
 // 60 task views with importance. Goals (issue 5): fusion <= 5 ms, incremental validness <= 30 ms,
 // 60 views <= 30 ms.
 //
+// Times: wall ("Time") and the CPU time of all threads of the process ("CPU"); on a busy machine
+// the CPU column is the better estimate of the cost on an idle one (the work is the same, the
+// wall time includes waiting for a core).
+//
 // The mid-scan state comes from a small teleporting exploration: a 360-degree scan at the start,
 // then repeatedly the most important task view of the `views` source, scanned at its yaw and
 // +-60 degrees, until about 60 frames are fused. The frames of the next few views are kept aside
@@ -97,7 +101,7 @@ void BM_FusionPerFrame(benchmark::State& st) {
   st.counters["frames_in_state"] = static_cast<double>(m.history.size());
   st.counters["pixels"] = static_cast<double>(m.history.front().depth.size());
 }
-BENCHMARK(BM_FusionPerFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FusionPerFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // The two halves of fusion.
 void BM_FusionOctomapPart(benchmark::State& st) {
@@ -107,7 +111,10 @@ void BM_FusionOctomapPart(benchmark::State& st) {
   std::size_t k = 0;
   for (auto _ : st) benchmark::DoNotOptimize(occ.insert(m.upcoming[k++ % m.upcoming.size()]));
 }
-BENCHMARK(BM_FusionOctomapPart)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FusionOctomapPart)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_FusionTsdfPart(benchmark::State& st) {
   const MidScan& m = mid_scan();
@@ -116,7 +123,7 @@ void BM_FusionTsdfPart(benchmark::State& st) {
   std::size_t k = 0;
   for (auto _ : st) benchmark::DoNotOptimize(tsdf.integrate(m.upcoming[k++ % m.upcoming.size()]));
 }
-BENCHMARK(BM_FusionTsdfPart)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FusionTsdfPart)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_ValidnessIncrementalPerFrame(benchmark::State& st) {
   const MidScan& m = mid_scan();
@@ -140,7 +147,12 @@ void BM_ValidnessIncrementalPerFrame(benchmark::State& st) {
   st.counters["free_cells"] =
       static_cast<double>(std::count(vm.free_mask().begin(), vm.free_mask().end(), 1));
 }
-BENCHMARK(BM_ValidnessIncrementalPerFrame)->Unit(benchmark::kMillisecond);
+// Each upcoming frame is fused once: later passes over the same frames would change almost nothing.
+BENCHMARK(BM_ValidnessIncrementalPerFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(18);
 
 void BM_ValidnessFullRebuild(benchmark::State& st) {
   const MidScan& m = mid_scan();
@@ -149,14 +161,17 @@ void BM_ValidnessFullRebuild(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(vm.rebuild(maps.state()));
   st.counters["rays"] = static_cast<double>(vm.values().size());
 }
-BENCHMARK(BM_ValidnessFullRebuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ValidnessFullRebuild)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_PlanningMaps2D(benchmark::State& st) {
   const MidScan& m = mid_scan();
   ScanMaps maps = rebuild_maps(m);
   for (auto _ : st) benchmark::DoNotOptimize(maps.planning_maps());
 }
-BENCHMARK(BM_PlanningMaps2D)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanningMaps2D)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_Extract60ViewsWithImportance(benchmark::State& st) {
   const MidScan& m = mid_scan();
@@ -176,7 +191,10 @@ void BM_Extract60ViewsWithImportance(benchmark::State& st) {
   st.counters["views"] = static_cast<double>(last.tasks.size());
   st.counters["heads"] = last.heads_examined;
 }
-BENCHMARK(BM_Extract60ViewsWithImportance)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Extract60ViewsWithImportance)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_ImportanceOneView(benchmark::State& st) {
   const MidScan& m = mid_scan();

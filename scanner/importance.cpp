@@ -132,6 +132,53 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
       }
       bool inside = box.contains(start);
       std::size_t li = inside ? grid.index(start) : 0;
+      // Fast path: both ends in the mirror box (it is convex), so every voxel on the way is too.
+      const VoxelIndex end_voxel = voxel_of(origin + Vec3{d[0], d[1], d[2]} * max_t, inv);
+      if (inside && box.contains(end_voxel)) {
+        // Scalar form of the same traversal (no indexed arrays in the loop).
+        double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+        const double dtx = t_delta[0], dty = t_delta[1], dtz = t_delta[2];
+        const std::ptrdiff_t lx = step[0] * strides[0], ly = step[1] * strides[1],
+                             lz = step[2] * strides[2];
+        const int sz = step[2];
+        int iz = idx[2];
+        while (true) {
+          double t;
+          if (tx < ty && tx < tz) {
+            t = tx;
+            tx += dtx;
+            li = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(li) + lx);
+          } else if (ty < tz) {
+            t = ty;
+            ty += dty;
+            li = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(li) + ly);
+          } else {
+            t = tz;
+            tz += dtz;
+            li = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(li) + lz);
+            iz += sz;
+            if ((iz > z_hi && sz >= 0) || (iz < z_lo && sz <= 0)) break;  // left the band for good
+          }
+          if (t > max_t) break;
+          const std::uint8_t st = grid[li];
+          if (st == kFree) continue;
+          const bool counted = t >= min_t && iz >= z_lo && iz <= z_hi;
+          if (st != kOcc) {
+            if (counted && stamps[li] != call) {
+              stamps[li] = call;
+              sum += 1.0;
+              ++out.unknown_voxels;
+            }
+            continue;
+          }
+          if (counted && stamps[li] != call) {
+            stamps[li] = call;
+            surfaces.push_back(grid.voxel_of_index(li));
+          }
+          break;
+        }
+        continue;
+      }
       while (true) {
         const int a01 = t_max[1] < t_max[0] ? 1 : 0;
         const int a = t_max[2] < t_max[a01] ? 2 : a01;

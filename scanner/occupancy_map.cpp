@@ -50,6 +50,7 @@ struct OccupancyMap::Impl {
   octomap::OcTree tree;
   std::vector<VoxelIndex> occupied, free;
   std::vector<std::vector<std::size_t>> chunk_free;
+  std::vector<Vec3> ends;
 };
 
 OccupancyMap::OccupancyMap(OccupancyOptions options)
@@ -121,7 +122,7 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
   // claimed by ray chunk c" = base + 1 + c. Hits win over free space, as in octomap's
   // insertPointCloud. Stamps are bytes (cache-friendly); every kEpochs insertions they are reset.
   constexpr int kChunks = 8;
-  constexpr int kPerEpoch = kChunks + 1;
+  constexpr int kPerEpoch = kChunks + 2;  // occupied, free by chunk 0..7, end of a clearing ray
   constexpr int kEpochs = 255 / kPerEpoch;
   if (epoch_ == kEpochs) {
     stamps_.fill_all(0);
@@ -130,6 +131,7 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
   ++epoch_;
   const auto occ_stamp = static_cast<std::uint8_t>((epoch_ - 1) * kPerEpoch + 1);
   auto free_stamp = [&](int chunk) { return static_cast<std::uint8_t>(occ_stamp + 1 + chunk); };
+  const auto clear_end_stamp = static_cast<std::uint8_t>(occ_stamp + 1 + kChunks);
   impl_->occupied.clear();
   impl_->free.clear();
   for (const Vec3& p : hits) {
@@ -138,6 +140,24 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
     if (stamps_[i] == occ_stamp) continue;
     stamps_[i] = occ_stamp;
     impl_->occupied.push_back(v);
+  }
+  // Ray end points. Discretized (octomap's insertPointCloud(..., discretize = true)): one ray to
+  // the centre of each distinct end voxel, so the many pixels that end in the same voxel cost
+  // one traversal. Otherwise one ray per pixel.
+  std::vector<Vec3>& ends = impl_->ends;
+  ends.clear();
+  if (options_.discretize) {
+    for (const VoxelIndex& v : impl_->occupied) ends.push_back(center_of(v));
+    for (const Vec3& p : clears) {
+      const VoxelIndex v = index_of(p);
+      std::uint8_t& st = stamps_[stamps_.index(v)];
+      if (st == occ_stamp || st == clear_end_stamp) continue;
+      st = clear_end_stamp;
+      ends.push_back(center_of(v));
+    }
+  } else {
+    ends.insert(ends.end(), hits.begin(), hits.end());
+    ends.insert(ends.end(), clears.begin(), clears.end());
   }
   // The voxels from the origin's up to (excluding) the end point's: the traversal of
   // octomap::OcTreeBaseImpl::computeRayKeys (Amanatides & Woo), run on the dense mirror in double
@@ -148,7 +168,7 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
   const std::ptrdiff_t stride[3] = {1, stamps_.stride_y(), stamps_.stride_z()};
   const std::size_t io = stamps_.index(vo);
   const double res = options_.resolution;
-  const std::size_t n_rays = hits.size() + clears.size();
+  const std::size_t n_rays = ends.size();
   auto& lists = impl_->chunk_free;
   lists.resize(kChunks);
   auto trace_chunk = [&](int chunk) {
@@ -168,7 +188,7 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
     };
     const std::size_t r0 = n_rays * chunk / kChunks, r1 = n_rays * (chunk + 1) / kChunks;
     for (std::size_t r = r0; r < r1; ++r) {
-      const Vec3& end = r < hits.size() ? hits[r] : clears[r - hits.size()];
+      const Vec3& end = ends[r];
       const VoxelIndex ve = index_of(end);
       if (ve == vo) continue;
       const Vec3 d = end - origin;
@@ -195,12 +215,28 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
       const std::size_t iend = stamps_.index(ve);
       std::size_t i = io;
       visit(i);
+      // Scalar form (no indexed arrays in the loop: they stall on store forwarding).
+      double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+      const double dtx = t_delta[0], dty = t_delta[1], dtz = t_delta[2];
+      const std::ptrdiff_t sx = step[0], sy = step[1], sz = step[2];
       while (true) {
-        const int a01 = t_max[1] < t_max[0] ? 1 : 0;  // written to compile to conditional moves
-        const int a = t_max[2] < t_max[a01] ? 2 : a01;
-        if (t_max[a] > len) break;  // the end point lies in the current voxel (rounding)
-        i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step[a]);
-        t_max[a] += t_delta[a];
+        double t;
+        std::ptrdiff_t di;
+        if (tx < ty && tx < tz) {
+          t = tx;
+          tx += dtx;
+          di = sx;
+        } else if (ty < tz) {
+          t = ty;
+          ty += dty;
+          di = sy;
+        } else {
+          t = tz;
+          tz += dtz;
+          di = sz;
+        }
+        if (t > len) break;  // the end point lies in the current voxel (rounding)
+        i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + di);
         if (i == iend) break;
         visit(i);
       }
@@ -229,6 +265,7 @@ OccupancyUpdate OccupancyMap::insert_rays(const Vec3& origin, std::span<const Ve
   apply(impl_->free, false);
   apply(impl_->occupied, true);
   out.voxels_updated = impl_->free.size() + impl_->occupied.size();
+  out.rays_traced = ends.size();
   return out;
 }
 

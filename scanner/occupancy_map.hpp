@@ -27,8 +27,11 @@ struct OccupancyOptions {
   double clamp_min = 0.1192;
   double clamp_max = 0.971;
   double occupancy_threshold = 0.5;
-  double grow_margin =
-      1.0;  // the dense mirror grows by at least this much beyond what is needed, m
+  double grow_margin = 1.0;  // the dense mirror grows by at least this beyond what is needed, m
+  /// One ray per distinct end voxel (to its centre) instead of one per pixel, as octomap's
+  /// insertPointCloud(..., discretize = true): several times faster at 160 x 120, the same map
+  /// up to voxels that only grazing rays cross.
+  bool discretize = true;
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
 };
@@ -36,7 +39,8 @@ struct OccupancyOptions {
 /// What one insertion did.
 struct OccupancyUpdate {
   std::vector<VoxelIndex> changed;  // voxels whose state (unknown / free / occupied) changed
-  std::size_t rays = 0;             // rays inserted (hits + no-return clears)
+  std::size_t rays = 0;             // pixel rays given (hits + no-return clears)
+  std::size_t rays_traced = 0;      // rays traversed (fewer when discretized)
   std::size_t voxels_updated = 0;   // distinct voxels whose log-odds were updated
 };
 

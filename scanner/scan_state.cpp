@@ -27,6 +27,7 @@ MapChange ScanState::integrate(const DepthFrame& frame) {
   MapChange change;
   OccupancyUpdate occ = occupancy_.insert(frame);
   TsdfUpdate ts = tsdf_.integrate(frame);
+  refresh_weights(ts.blocks);
   change.occupancy = std::move(occ.changed);
   change.tsdf_blocks = std::move(ts.blocks);
   ++frames_;
@@ -94,10 +95,31 @@ std::vector<std::pair<int, int>> ScanState::footprint_cells() const {
   return out;
 }
 
-float ScanState::surface_weight(const VoxelIndex& v) const {
+float ScanState::weight_from_tsdf(const VoxelIndex& v) const {
   const double res = resolution();
   const Vec3 lo{v.x * res, v.y * res, v.z * res};
   return tsdf_.max_weight_in(lo, lo + Vec3{res, res, res});
+}
+
+float ScanState::surface_weight(const VoxelIndex& v) const {
+  return weights_.contains(v) ? weights_.get(v) : weight_from_tsdf(v);
+}
+
+void ScanState::refresh_weights(const std::vector<VoxelIndex>& blocks) {
+  weights_.ensure(occupancy_.states().box());
+  const double res = resolution(), inv = occupancy_.inv_resolution();
+  const double span = kTsdfBlock * tsdf_.voxel_size();
+  for (const VoxelIndex& b : blocks) {
+    const Vec3 lo{b.x * span, b.y * span, b.z * span};
+    const VoxelIndex a = voxel_of(lo, inv), c = voxel_of(lo + Vec3{span, span, span}, inv);
+    for (int z = a.z; z <= c.z; ++z)
+      for (int y = a.y; y <= c.y; ++y)
+        for (int x = a.x; x <= c.x; ++x) {
+          const VoxelIndex v{x, y, z};
+          if (weights_.contains(v)) weights_.set(v, weight_from_tsdf(v));
+        }
+  }
+  (void)res;
 }
 
 }  // namespace omtscan

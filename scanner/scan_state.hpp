@@ -57,7 +57,8 @@ class ScanState {
   /// Every footprint column (x, y), in no particular order.
   std::vector<std::pair<int, int>> footprint_cells() const;
 
-  /// W of an occupancy voxel: the largest TSDF weight among the TSDF voxels inside it.
+  /// W of an occupancy voxel: the largest TSDF weight among the TSDF voxels inside it (kept per
+  /// occupancy voxel, refreshed for the TSDF blocks each frame updates).
   float surface_weight(const VoxelIndex& v) const;
 
   int frame_count() const { return frames_; }
@@ -73,7 +74,10 @@ class ScanState {
   ScanStateOptions options_;
   OccupancyMap occupancy_;
   TsdfVolume tsdf_;
+  float weight_from_tsdf(const VoxelIndex& v) const;
+  void refresh_weights(const std::vector<VoxelIndex>& blocks);
   std::unordered_set<std::uint64_t> footprints_;
+  DenseVoxels<float> weights_{0.0f};  // W per occupancy voxel, over the occupancy mirror's box
   int frames_ = 0;
   double last_stamp_ = 0.0;
   std::map<int, Pose2> last_views_;

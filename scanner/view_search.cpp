@@ -136,6 +136,25 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
   const double bin_width = kTwoPi / val.bins();
   const int bin_reach = static_cast<int>(std::floor(half_h / bin_width)) + 1;
   const int nbins = val.bins();
+  // Offsets from a head's column to a view cell, within d_max: squared distance (m^2), the
+  // nearest bin of the bearing from the cell to the head, and that bin's offset from it.
+  struct Offset {
+    double dh2;
+    int bin;
+    double off0;
+  };
+  const int reach = static_cast<int>(std::ceil(mo.d_max / geo.resolution));
+  std::vector<Offset> offsets(static_cast<std::size_t>((2 * reach + 1) * (2 * reach + 1)));
+  for (int dj = -reach; dj <= reach; ++dj)
+    for (int di = -reach; di <= reach; ++di) {
+      const double ddx = -di * geo.resolution, ddy = -dj * geo.resolution;  // cell -> head
+      const double bearing = std::atan2(ddy, ddx);
+      const int b = val.bin_of(bearing);
+      offsets[static_cast<std::size_t>((dj + reach) * (2 * reach + 1) + (di + reach))] = {
+          ddx * ddx + ddy * ddy, b, angle_diff(b * bin_width, bearing)};
+    }
+  const VoxelBox& vbox = occ.states().box();
+  const int x0 = vbox.lo.x, y0 = vbox.lo.y;  // voxel column of floor cell (0, 0)
   // Admissible view cells, once.
   std::vector<std::uint8_t> admissible(geo.size(), 0);
   for (std::size_t i = 0; i < geo.size(); ++i) {
@@ -215,19 +234,20 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       continue;
     }
     cands.clear();
-    const Cell lo = geo.world_to_cell({hc.x - dh_max, hc.y - dh_max});
-    const Cell hi = geo.world_to_cell({hc.x + dh_max, hc.y + dh_max});
+    // Head and view cells share the grid, so bearings depend on the integer offset only.
+    const Cell hcell{seed.voxel.x - x0, seed.voxel.y - y0};
+    const int r = std::min(reach, static_cast<int>(std::ceil(dh_max / geo.resolution)));
+    const Cell lo{hcell.ix - r, hcell.iy - r}, hi{hcell.ix + r, hcell.iy + r};
     for (int j = std::max(lo.iy, 0); j <= std::min(hi.iy, geo.height - 1); ++j) {
       for (int i = std::max(lo.ix, 0); i <= std::min(hi.ix, geo.width - 1); ++i) {
         const std::size_t ci = static_cast<std::size_t>(j) * geo.width + i;
         if (!admissible[ci]) continue;
-        const Point2 p = geo.cell_center({i, j});
-        const double ddx = hc.x - p.x, ddy = hc.y - p.y;
-        const double dh2 = ddx * ddx + ddy * ddy;
+        const Offset& of = offsets[static_cast<std::size_t>(
+            (j - hcell.iy + reach) * (2 * reach + 1) + (i - hcell.ix + reach))];
+        const double dh2 = of.dh2;
         if (dh2 < dh_min * dh_min || dh2 > dh_max * dh_max) continue;
-        const double bearing = std::atan2(ddy, ddx);
-        const int b0 = val.bin_of(bearing);
-        const double off0 = angle_diff(b0 * bin_width, bearing);  // |off0| <= half a bin
+        const int b0 = of.bin;
+        const double off0 = of.off0;  // |off0| <= half a bin
         float best = -1.0f;
         int best_bin = b0;
         double best_off = 0.0;

@@ -19,7 +19,7 @@ void walk_voxels(const Vec3& origin, const Vec3& dir, double max_t, double res, 
   const double inv = 1.0 / res;
   VoxelIndex v = voxel_of(origin, inv);
   const double o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
-  int* idx[3] = {&v.x, &v.y, &v.z};
+  const int idx[3] = {v.x, v.y, v.z};
   int step[3];
   double t_max[3], t_delta[3];
   for (int a = 0; a < 3; ++a) {
@@ -29,18 +29,31 @@ void walk_voxels(const Vec3& origin, const Vec3& dir, double max_t, double res, 
       continue;
     }
     step[a] = d[a] > 0 ? 1 : -1;
-    const double border = (*idx[a] + (step[a] > 0 ? 1 : 0)) * res;
+    const double border = (idx[a] + (step[a] > 0 ? 1 : 0)) * res;
     t_max[a] = (border - o[a]) / d[a];
     t_delta[a] = res / std::fabs(d[a]);
   }
   if (!visit(v, 0.0)) return;
+  // Scalar form (indexed arrays in the loop stall on store forwarding).
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
   while (true) {
-    const int a =
-        t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    const double t = t_max[a];
-    if (t > max_t) return;
-    *idx[a] += step[a];
-    t_max[a] += t_delta[a];
+    double t;
+    if (tx < ty && tx < tz) {
+      t = tx;
+      tx += t_delta[0];
+      if (t > max_t) return;
+      v.x += step[0];
+    } else if (ty < tz) {
+      t = ty;
+      ty += t_delta[1];
+      if (t > max_t) return;
+      v.y += step[1];
+    } else {
+      t = tz;
+      tz += t_delta[2];
+      if (t > max_t) return;
+      v.z += step[2];
+    }
     if (!visit(v, t)) return;
   }
 }

@@ -130,6 +130,37 @@ TEST_F(WallScannedOnce, BinaryOctomapRoundTrips) {
   EXPECT_EQ(tree.search(3.0, 0.05, 1.15), nullptr);
 }
 
+TEST(Occupancy, DiscretizedInsertionMatchesPerPixelRays) {
+  BoxWorld world;
+  world.add_room(-0.05, -0.05, 4.05, 3.05);
+  world.boxes.push_back({{1.5, 1.2, 0.0}, {2.1, 1.9, 0.8}});
+  OccupancyOptions exact_options;
+  exact_options.discretize = false;
+  OccupancyMap fast, exact(exact_options);
+  std::size_t traced = 0, pixels = 0;
+  for (const Pose2& p : test::turn_in_place({0.7, 1.5}, 6)) {
+    const DepthFrame f = world.render(p);
+    const OccupancyUpdate u = fast.insert(f);
+    exact.insert(f);
+    traced += u.rays_traced;
+    pixels += u.rays;
+  }
+  EXPECT_LT(traced * 3, pixels);  // at least 3x fewer traversals
+  EXPECT_EQ(fast.count(VoxelState::kOccupied), exact.count(VoxelState::kOccupied));
+  std::size_t differ = 0, known = 0;
+  const VoxelBox box = exact.states().box();
+  for (int z = box.lo.z; z < box.hi.z; ++z)
+    for (int y = box.lo.y; y < box.hi.y; ++y)
+      for (int x = box.lo.x; x < box.hi.x; ++x) {
+        const VoxelState a = fast.state({x, y, z}), b = exact.state({x, y, z});
+        known += b != VoxelState::kUnknown;
+        differ += a != b;
+        // Only free space at the edges of what rays cross may differ, never a surface.
+        EXPECT_EQ(a == VoxelState::kOccupied, b == VoxelState::kOccupied);
+      }
+  EXPECT_LT(static_cast<double>(differ), 0.05 * known) << differ << " of " << known;
+}
+
 TEST(Occupancy, RejectsImageOfTheWrongSize) {
   ScanState state;
   DepthFrame f;

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
+#include <tuple>
 
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/scene_builtin.hpp"
@@ -214,6 +216,55 @@ TEST(Importance, CountsUnknownFullyAndScannedSurfacesByWeight) {
   EXPECT_DOUBLE_EQ(voxel_uncertainty(VoxelState::kUnknown, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(voxel_uncertainty(VoxelState::kFree, 5.0), 0.0);
   EXPECT_DOUBLE_EQ(voxel_uncertainty(VoxelState::kOccupied, 3.0), 0.25);
+}
+
+// The optimised traversal of view_importance against a plain reference on walk_voxels.
+double reference_importance(const ScanState& state, const MapOptions& maps, const Pose2& view,
+                            int stride) {
+  const OccupancyMap& occ = state.occupancy();
+  const CameraModel& cam = maps.camera;
+  const Vec3 origin{view.x, view.y, maps.scanner_height};
+  const VoxelIndex start = occ.index_of(origin);
+  std::map<std::tuple<int, int, int>, double> gains;
+  DepthFrame f;
+  f.camera = cam;
+  f.yaw = view.theta;
+  for (int v = stride / 2; v < cam.sim_height(); v += stride)
+    for (int u = stride / 2; u < cam.sim_width(); u += stride) {
+      const Vec3 r = f.ray(u, v);
+      const double rn = r.norm();
+      walk_voxels(origin, r / rn, maps.max_range * rn, occ.resolution(),
+                  [&](const VoxelIndex& x, double t) {
+                    if (x == start) return true;
+                    const VoxelState st = occ.state(x);
+                    if (st == VoxelState::kFree) return true;
+                    const bool counted = t >= maps.min_range * rn && x.z >= 1 && x.z <= 14;
+                    if (st == VoxelState::kUnknown) {
+                      if (counted) gains[{x.x, x.y, x.z}] = 1.0;
+                      return true;
+                    }
+                    if (counted) {
+                      const double W = state.surface_weight(x);
+                      gains[{x.x, x.y, x.z}] = 1.0 / (1.0 + W) - 1.0 / (2.0 + W);
+                    }
+                    return false;
+                  });
+    }
+  double sum = 0.0;
+  for (const auto& [k, g] : gains) sum += g;
+  return sum * occ.resolution() * occ.resolution();
+}
+
+TEST_F(TwoRooms, ImportanceMatchesAReferenceTraversal) {
+  const ScanState& state = room_a->state();
+  const MapOptions o;
+  for (const Pose2& p : {Pose2{2.5, 2.5, 0.0}, Pose2{4.0, 2.4, 0.1}, Pose2{1.3, 1.1, 2.2},
+                         Pose2{3.3, 4.1, -1.0}, Pose2{4.6, 2.6, 0.05}}) {
+    const double fast = view_importance(state, o, p).importance;
+    const double ref = reference_importance(state, o, p, 5);
+    EXPECT_NEAR(fast, ref, 0.01 * ref + 1e-9) << p.x << " " << p.y << " " << p.theta;
+    EXPECT_GT(ref, 0.0);
+  }
 }
 
 // After the whole empty_square is scanned, no view is worth more than the threshold; before,
