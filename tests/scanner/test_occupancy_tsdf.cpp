@@ -161,6 +161,24 @@ TEST(Occupancy, DiscretizedInsertionMatchesPerPixelRays) {
   EXPECT_LT(static_cast<double>(differ), 0.05 * known) << differ << " of " << known;
 }
 
+TEST(Occupancy, ParallelInsertionIsDeterministic) {
+  BoxWorld world;
+  world.add_room(-0.05, -0.05, 5.05, 4.05);
+  world.boxes.push_back({{2.0, 1.0, 0.0}, {2.7, 1.6, 1.2}});
+  for (bool discretize : {true, false}) {
+    OccupancyOptions o;
+    o.discretize = discretize;
+    OccupancyMap a(o), b(o);
+    for (const Pose2& p : test::turn_in_place({1.0, 2.0}, 6)) {
+      const DepthFrame f = world.render(p);
+      const OccupancyUpdate ua = a.insert(f), ub = b.insert(f);
+      ASSERT_EQ(ua.changed, ub.changed);  // same voxels in the same order
+      EXPECT_EQ(ua.voxels_updated, ub.voxels_updated);
+    }
+    EXPECT_EQ(a.to_bt(), b.to_bt());
+  }
+}
+
 TEST(Occupancy, RejectsImageOfTheWrongSize) {
   ScanState state;
   DepthFrame f;
