@@ -131,7 +131,10 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   spinner.start();
   ros::ServiceServer start_srv = nh.advertiseService("omtscan/start", &on_start);
   ros::ServiceServer stop_srv = nh.advertiseService("omtscan/stop", &on_stop);
-  const auto should_stop = [] { return g_stop.load() || !ros::ok(); };
+  const TurtlebotTeam* team_ptr = nullptr;  // set once the team exists
+  const auto should_stop = [&team_ptr] {
+    return g_stop.load() || !ros::ok() || (team_ptr && team_ptr->clock_lost());
+  };
 
   std::optional<EpisodeWorld> world;
   if (!scene.empty()) {
@@ -139,6 +142,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     world = load_episode_world(cfg, scene);
   }
   TurtlebotTeam team(team_options(tc, cfg), should_stop);
+  team_ptr = &team;
   RosPublishers pubs(nh, "omtscan", tc.map_frame, team, tc.mount_height, should_stop);
   if (!autostart) {
     pubs.status("waiting for /omtscan/start");

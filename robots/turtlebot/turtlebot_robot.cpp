@@ -262,10 +262,20 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
       return;
     }
   }
+  // Wait for the transform at the cloud's stamp (TF may arrive a little after the cloud), but
+  // never longer than cloud_tf_timeout_s of ROS time after the stamp, nor 1 s of wall time (a
+  // clock that stopped), nor past shutdown.
   geometry_msgs::TransformStamped T;
+  const ros::WallTime w0 = ros::WallTime::now();
+  while (!tf_.canTransform(map_frame_, m->header.frame_id, m->header.stamp) && !closing_ &&
+         (ros::Time::now() - m->header.stamp).toSec() <
+             options_.config.robustness.cloud_tf_timeout_s &&
+         (ros::WallTime::now() - w0).toSec() < 1.0) {
+    ros::WallDuration(0.002).sleep();
+  }
+  if (closing_) return;
   try {
-    T = tf_.lookupTransform(map_frame_, m->header.frame_id, m->header.stamp,
-                            ros::Duration(options_.config.robustness.cloud_tf_timeout_s));
+    T = tf_.lookupTransform(map_frame_, m->header.frame_id, m->header.stamp);
   } catch (const tf2::TransformException& e) {
     std::lock_guard<std::mutex> lock(mu_);
     ++counters_.clouds_rejected;
@@ -353,6 +363,11 @@ void TurtlebotRobot::follow(const TimedTrajectory& plan, double now) {
     path.poses.push_back(ps);
   }
   path_pub_.publish(path);
+}
+
+void TurtlebotRobot::close() {
+  closing_ = true;
+  stop();
 }
 
 void TurtlebotRobot::stop() {

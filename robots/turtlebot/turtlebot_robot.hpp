@@ -14,6 +14,7 @@
 #include <std_msgs/Bool.h>
 #include <tf2_ros/buffer.h>
 
+#include <atomic>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -36,6 +37,8 @@ class TurtlebotRobot {
   bool has_pose() const;
   void follow(const TimedTrajectory& plan, double now);
   void stop();
+  /// Stops the robot and makes callbacks that wait return at once (before the spinners stop).
+  void close();
   /// The loop let `dt` of the plan's schedule pass (team time `now`).
   void advance_schedule(double dt, double now);
   /// Moves the frames and events gathered since the last call into `out`.
@@ -63,6 +66,7 @@ class TurtlebotRobot {
   ros::Subscriber odom_sub_, cloud_sub_, bumper_sub_;
   ros::Timer control_timer_;
 
+  std::atomic<bool> closing_{false};
   mutable std::mutex mu_;
   PoseFilter filter_;
   TrajectoryTracker tracker_;

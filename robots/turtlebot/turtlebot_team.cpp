@@ -42,6 +42,9 @@ struct TurtlebotTeam::Impl {
   double t0 = 0.0;
   std::vector<std::unique_ptr<TurtlebotRobot>> robots;
   bool stall_warned = false;
+  ros::WallTime last_progress = ros::WallTime::now();  // wall time when ROS time last moved
+  double last_now = 0.0;
+  bool clock_lost = false;
   bool shut_down = false;
 
   bool stopping() const { return !ros::ok() || (should_stop && should_stop()); }
@@ -85,7 +88,7 @@ void TurtlebotTeam::shutdown() {
   Impl& m = *impl_;
   if (m.shut_down) return;
   m.shut_down = true;
-  for (auto& r : m.robots) r->stop();
+  for (auto& r : m.robots) r->close();
   if (m.control_spinner) m.control_spinner->stop();
   if (m.cloud_spinner) m.cloud_spinner->stop();
   for (auto& r : m.robots) r->stop();  // after the timers: the last word is "stand still"
@@ -143,6 +146,16 @@ TeamStep TurtlebotTeam::advance(double dt) {
     ros::WallDuration(0.0005).sleep();
   }
   const double t = now();
+  if (t > m.last_now) {
+    m.last_now = t;
+    m.last_progress = ros::WallTime::now();
+  } else if ((ros::WallTime::now() - m.last_progress).toSec() >
+                 m.options.config.robustness.startup_timeout_s &&
+             !m.clock_lost) {
+    ROS_ERROR("ROS time has not moved for %.0f s: giving up",
+              m.options.config.robustness.startup_timeout_s);
+    m.clock_lost = true;
+  }
   // The plan's schedule moves only inside advance(): while the loop plans, the robots hold.
   const double elapsed = std::clamp(t - start, 0.0, 2.0 * dt);
   TeamStep out;
@@ -153,6 +166,10 @@ TeamStep TurtlebotTeam::advance(double dt) {
   std::stable_sort(out.frames.begin(), out.frames.end(),
                    [](const DepthFrame& a, const DepthFrame& b) { return a.stamp_s < b.stamp_s; });
   return out;
+}
+
+bool TurtlebotTeam::clock_lost() const {
+  return impl_->clock_lost;
 }
 
 RobotCounters TurtlebotTeam::counters(int i) const {

@@ -57,6 +57,9 @@ class TurtlebotTeam : public RobotTeam {
 
   /// Stops every robot (zero velocity) and the callback threads.
   void shutdown();
+  /// ROS time stood still for robustness.startup_timeout_s of wall time (the /clock publisher is
+  /// gone): the caller should end the scan.
+  bool clock_lost() const;
   RobotCounters counters(int i) const;
   const std::string& name(int i) const;
 

@@ -21,8 +21,10 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <!-- One fake per robot; tb0 also publishes /clock, in lockstep with every fake's physics. -->
-  <node name="fake_tb0" pkg="omtscan_turtlebot" type="omtscan_fake_turtlebot" output="$(arg output)">
+  <!-- One fake per robot; tb0 also publishes /clock, in lockstep with every fake's physics (without
+       it time stands still, so it is required). -->
+  <node name="fake_tb0" pkg="omtscan_turtlebot" type="omtscan_fake_turtlebot" output="$(arg output)"
+        required="true">
     <param name="robot" value="tb0"/> <param name="index" value="0"/>
     <param name="publish_clock" value="true"/> <param name="clock_rate" value="$(arg clock_rate)"/>
     <param name="lockstep" value="$(eval 'tb0,tb1,tb2,tb3'[:4 * int(arg('robots')) - 1])"/>
