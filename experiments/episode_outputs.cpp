@@ -9,6 +9,7 @@
 #include "core/version.hpp"
 #include "experiments/atomic_file.hpp"
 #include "experiments/episode.hpp"
+#include "experiments/ply_writer.hpp"
 #include "experiments/topview.hpp"
 
 namespace omtscan {
@@ -32,26 +33,6 @@ std::string grid_csv(const Grid2D<T>& g, F value) {
 
 json geometry_json(const GridGeometry& g) {
   return {{"origin", {g.origin.x, g.origin.y}}, {"resolution", g.resolution}, {"width", g.width}, {"height", g.height}};
-}
-
-// Binary little-endian PLY of the reconstructed mesh.
-// TODO(mapping): use the shared PLY writer once experiments/ply_writer.hpp lands.
-void write_mesh_ply(const fs::path& path, const SurfaceMesh& m) {
-  std::string s = fmt::format("ply\nformat binary_little_endian 1.0\ncomment omtscan reconstruction\n"
-                              "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n"
-                              "property float nx\nproperty float ny\nproperty float nz\n"
-                              "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
-                              m.vertices.size(), m.triangles.size());
-  auto put = [&s](const auto& v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); };
-  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-    const Vec3 n = i < m.normals.size() ? m.normals[i] : Vec3{};
-    for (double c : {m.vertices[i].x, m.vertices[i].y, m.vertices[i].z, n.x, n.y, n.z}) put(static_cast<float>(c));
-  }
-  for (const auto& t : m.triangles) {
-    put(static_cast<std::uint8_t>(3));
-    for (auto idx : t) put(static_cast<std::int32_t>(idx));
-  }
-  write_file_atomic(path, s);
 }
 
 }  // namespace
@@ -133,7 +114,7 @@ void write_episode_files(const EpisodeFiles& f) {
   for (const PathSample& s : r.driven) csv += fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f}\n", s.t, s.robot, s.x, s.y, s.yaw);
   write_file_atomic(out / "paths.csv", csv);
   write_file_atomic(out / "map.bt", f.maps.state().occupancy().to_bt());
-  write_mesh_ply(out / "reconstruction.ply", f.maps.state().tsdf().mesh());
+  write_ply(out / "reconstruction.ply", f.maps.state().tsdf().mesh());
   draw_paths_png(out / "paths.png", f.gt_map, r, rep.starts,
                  fmt::format("{} on {}: {} robots, {:.1f}% complete, {:.1f} m", f.options.method, f.options.scene,
                              rep.starts.size(), rep.metrics.completeness_pct, rep.metrics.energy_m));
