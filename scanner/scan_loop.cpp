@@ -184,6 +184,7 @@ EpisodeResult ScanLoop::run() {
     IntervalRecord rec;
     rec.index = interval;
     rec.t_start = team_.now();
+    rec.frames_total = result.frames;  // so far; updated once the interval has been executed
     rec.active_robots = static_cast<int>(robots.size());
     const auto t_maps = std::chrono::steady_clock::now();
     const PlanningMaps maps = maps_.planning_maps();

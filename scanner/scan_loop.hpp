@@ -35,7 +35,7 @@ struct IntervalRecord {
   double importance_sum = 0.0;  // of the extracted tasks, m^2
   std::vector<int> tasks_per_robot;
   StageTimes times;             // planning time by stage (PT = times.total_ms())
-  int frames_total = 0;         // frames fused up to the end of this interval
+  int frames_total = 0;         // frames fused before planning; after execution, up to its end
   std::vector<std::string> fallbacks;
   std::vector<std::string> notes;
 };
