@@ -176,8 +176,7 @@ BackendInfo frontier_points_task_source_info() {
                    "a goal stands on a reachable traversable cell within this of its cluster, m"),
            P::integer("max_points", 0, 0, 1000000,
                       "keep at most this many goals, most important first (0 = all)"),
-           P::integer("importance_stride", 5, 1, 64,
-                      "pixel stride of the importance rays at the simulated resolution"),
+           importance_stride_param(),
            P::real("z_min", 0.1, 0.0, 10.0, "lowest voxel centre that counts for importance, m"),
            P::real("z_max", 1.5, 0.0, 10.0, "highest voxel centre that counts for importance, m")}};
 }

@@ -18,10 +18,7 @@ class KnownSceneTaskSource final : public TaskSource {
       : z_min_(p.get_double("z_min")),
         z_max_(p.get_double("z_max")),
         max_views_(static_cast<std::size_t>(p.get_int("max_views"))) {
-    opts_.clearance_factor = p.get_double("clearance_factor");
-    opts_.preferred_distance = p.get_double("preferred_distance");
-    opts_.fov_margin = p.get_double("fov_margin");
-    opts_.max_candidates = static_cast<int>(p.get_int("max_candidates"));
+    read_view_search_params(p, opts_);
     opts_.max_heads = 0;
     opts_.occlusion_aware = true;
     opts_.score = false;
@@ -81,22 +78,14 @@ class KnownSceneTaskSource final : public TaskSource {
 
 BackendInfo known_scene_task_source_info() {
   using P = ParamSpec;
-  return {"known_scene",
-          "views covering every surface of the ground-truth map, extracted once (UB)",
-          {P::real("clearance_factor", 1.5, 1.0, 10.0,
-                   "view positions need clearance > factor * robot radius"),
-           P::real("preferred_distance", 1.5, 0.0, 10.0,
-                   "tie-break among equally valid views: distance to the target, m"),
-           P::real("fov_margin", 0.8, 0.1, 1.0,
-                   "targets must lie within this share of the half fields of view"),
-           P::integer("max_candidates", 64, 1, 1000000,
-                      "visibility checks per surface voxel before giving it up"),
-           P::integer("max_views", 0, 0, 1000000,
-                      "stop after this many views (0 = until every surface is covered)"),
-           P::integer("importance_stride", 5, 1, 64,
-                      "pixel stride of the importance rays at the simulated resolution"),
-           P::real("z_min", 0.1, 0.0, 10.0, "lowest surface voxel centre to cover, m"),
-           P::real("z_max", 1.5, 0.0, 10.0, "highest surface voxel centre to cover, m")}};
+  std::vector<ParamSpec> params = view_search_params();
+  params.push_back(P::integer("max_views", 0, 0, 1000000,
+                              "stop after this many views (0 = until every surface is covered)"));
+  params.push_back(importance_stride_param());
+  params.push_back(P::real("z_min", 0.1, 0.0, 10.0, "lowest surface voxel centre to cover, m"));
+  params.push_back(P::real("z_max", 1.5, 0.0, 10.0, "highest surface voxel centre to cover, m"));
+  return {"known_scene", "views covering every surface of the ground-truth map, extracted once (UB)",
+          std::move(params)};
 }
 
 std::unique_ptr<TaskSource> make_known_scene_task_source(const ParamSet& params) {

@@ -300,4 +300,25 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
   return out;
 }
 
+std::vector<ParamSpec> view_search_params() {
+  using P = ParamSpec;
+  return {P::real("clearance_factor", 1.5, 1.0, 10.0, "view positions need clearance > factor * robot radius"),
+          P::real("preferred_distance", 1.5, 0.0, 10.0,
+                  "tie-break among equally valid views: distance to the target, m"),
+          P::real("fov_margin", 0.8, 0.1, 1.0, "targets must lie within this share of the half fields of view"),
+          P::integer("max_candidates", 64, 1, 1000000, "visibility checks per target before giving it up")};
+}
+
+void read_view_search_params(const ParamSet& p, ViewSearchOptions& o) {
+  o.clearance_factor = p.get_double("clearance_factor");
+  o.preferred_distance = p.get_double("preferred_distance");
+  o.fov_margin = p.get_double("fov_margin");
+  o.max_candidates = static_cast<int>(p.get_int("max_candidates"));
+}
+
+ParamSpec importance_stride_param() {
+  return ParamSpec::integer("importance_stride", 5, 1, 64,
+                            "pixel stride of the importance rays at the simulated resolution");
+}
+
 }  // namespace omtscan

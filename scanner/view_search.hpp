@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/grid2d.hpp"
+#include "core/param.hpp"
 #include "scanner/importance.hpp"
 #include "scanner/planning_maps.hpp"
 #include "scanner/task_source.hpp"
@@ -68,5 +69,13 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
 /// True when voxel centre p is inside the camera frustum of `view` (pinhole, full field of view,
 /// 3D distance up to max_range).
 bool in_frustum(const Pose2& view, const MapOptions& maps, const Vec3& p, double max_range);
+
+/// The view-search parameters the view-placing task sources (views, known_scene) declare alike:
+/// clearance_factor, preferred_distance, fov_margin, max_candidates; and their reader.
+std::vector<ParamSpec> view_search_params();
+void read_view_search_params(const ParamSet& p, ViewSearchOptions& options);
+
+/// importance_stride, declared by every task source that scores its tasks.
+ParamSpec importance_stride_param();
 
 }  // namespace omtscan

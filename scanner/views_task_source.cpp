@@ -18,10 +18,7 @@ class ViewsTaskSource final : public TaskSource {
         poor_weight_(p.get_double("poor_weight")),
         z_min_(p.get_double("z_min")),
         z_max_(p.get_double("z_max")) {
-    opts_.clearance_factor = p.get_double("clearance_factor");
-    opts_.preferred_distance = p.get_double("preferred_distance");
-    opts_.fov_margin = p.get_double("fov_margin");
-    opts_.max_candidates = static_cast<int>(p.get_int("max_candidates"));
+    read_view_search_params(p, opts_);
     opts_.max_heads = static_cast<std::size_t>(p.get_int("max_heads"));
     opts_.occlusion_aware = p.get_bool("occlusion_aware");
     opts_.importance.stride_px = static_cast<int>(p.get_int("importance_stride"));
@@ -64,30 +61,18 @@ class ViewsTaskSource final : public TaskSource {
 
 BackendInfo views_task_source_info() {
   using P = ParamSpec;
-  return {
-      "views",
-      "task views by priority-queue extraction over frontier and poorly scanned voxels (the paper)",
-      {P::integer("kappa", 6, 1, 1000, "task views per robot and interval (K = kappa * R)"),
-       P::real("clearance_factor", 1.5, 1.0, 10.0,
-               "view positions need clearance > factor * robot radius"),
-       P::real("poor_weight", 3.0, 0.0, 1e6,
-               "surface voxels seen by fewer frames than this are poorly scanned"),
-       P::real("preferred_distance", 1.5, 0.0, 10.0,
-               "tie-break among equally valid views: distance to the target, m"),
-       P::real("fov_margin", 0.8, 0.1, 1.0,
-               "targets must lie within this share of the half fields of view"),
-       P::integer("max_candidates", 64, 1, 1000000,
-                  "visibility checks per queue head before giving it up"),
-       P::integer("max_heads", 4000, 0, 1000000000,
-                  "queue heads examined per extraction at most (0 = no cap)"),
-       P::boolean("occlusion_aware", true,
-                  "frustum removal only removes voxels the view actually sees"),
-       P::integer("importance_stride", 5, 1, 64,
-                  "pixel stride of the importance rays at the simulated resolution"),
-       P::real("z_min", 0.1, 0.0, 10.0,
-               "lowest voxel centre that seeds views and counts for importance, m"),
-       P::real("z_max", 1.5, 0.0, 10.0,
-               "highest voxel centre that seeds views and counts for importance, m")}};
+  std::vector<ParamSpec> params{P::integer("kappa", 6, 1, 1000, "task views per robot and interval (K = kappa * R)"),
+                                P::real("poor_weight", 3.0, 0.0, 1e6,
+                                        "surface voxels seen by fewer frames than this are poorly scanned")};
+  for (ParamSpec& v : view_search_params()) params.push_back(std::move(v));
+  params.push_back(P::integer("max_heads", 4000, 0, 1000000000,
+                              "queue heads examined per extraction at most (0 = no cap)"));
+  params.push_back(P::boolean("occlusion_aware", true, "frustum removal only removes voxels the view actually sees"));
+  params.push_back(importance_stride_param());
+  params.push_back(P::real("z_min", 0.1, 0.0, 10.0, "lowest voxel centre that seeds views and counts for importance, m"));
+  params.push_back(P::real("z_max", 1.5, 0.0, 10.0, "highest voxel centre that seeds views and counts for importance, m"));
+  return {"views", "task views by priority-queue extraction over frontier and poorly scanned voxels (the paper)",
+          std::move(params)};
 }
 
 std::unique_ptr<TaskSource> make_views_task_source(const ParamSet& params) {
