@@ -128,11 +128,7 @@ EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& sc
   }
   w.caster = std::make_shared<const sim::RayCaster>(w.scene.mesh);
   sim::DepthCameraOptions& co = w.camera;
-  co.camera.width = static_cast<int>(sensor.get_int("width"));
-  co.camera.height = static_cast<int>(sensor.get_int("height"));
-  co.camera.fx = sensor.get_double("fx");
-  co.camera.fy = sensor.get_double("fy");
-  co.camera.downsample = static_cast<int>(sensor.get_int("downsample"));
+  co.camera = camera_model_from_config(cfg);
   co.mount_height = sensor.get_double("mount_height");
   co.min_range = sensor.get_double("min_range");
   co.max_range = sensor.get_double("max_range");

@@ -21,6 +21,18 @@ void MapOptions::validate() const {
   camera.validate();
 }
 
+CameraModel camera_model_from_config(const ResolvedConfig& config) {
+  const ParamSet& sensor = config.params("sensor");
+  CameraModel c;
+  c.width = static_cast<int>(sensor.get_int("width"));
+  c.height = static_cast<int>(sensor.get_int("height"));
+  c.fx = sensor.get_double("fx");
+  c.fy = sensor.get_double("fy");
+  c.downsample = static_cast<int>(sensor.get_int("downsample"));
+  c.validate();
+  return c;
+}
+
 MapOptions map_options_from_config(const ResolvedConfig& config) {
   const ParamSet& sensor = config.params("sensor");
   const ParamSet& maps = config.params("maps");
@@ -34,11 +46,7 @@ MapOptions map_options_from_config(const ResolvedConfig& config) {
   o.d_min = maps.get_double("d_min");
   o.d_max = maps.get_double("d_max");
   o.d_inf = maps.get_double("d_inf");
-  o.camera.width = static_cast<int>(sensor.get_int("width"));
-  o.camera.height = static_cast<int>(sensor.get_int("height"));
-  o.camera.fx = sensor.get_double("fx");
-  o.camera.fy = sensor.get_double("fy");
-  o.camera.downsample = static_cast<int>(sensor.get_int("downsample"));
+  o.camera = camera_model_from_config(config);
   o.min_range = sensor.get_double("min_range");
   o.max_range = sensor.get_double("max_range");
   o.validate();

@@ -25,6 +25,8 @@ struct MapOptions {
   void validate() const;
 };
 
+/// The depth camera of the `sensor` section (native size, focal lengths, simulation downsample).
+CameraModel camera_model_from_config(const ResolvedConfig& config);
 /// From the `sensor`, `maps` and `robots` sections of a resolved run config.
 MapOptions map_options_from_config(const ResolvedConfig& config);
 ScanStateOptions scan_state_options_from_config(const ResolvedConfig& config);
