@@ -108,7 +108,9 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   if (n == 0) return out;
 
   t0 = Clock::now();
-  GeodesicOracle oracle(maps.floor.traversable, settings_.snap_radius);
+  // Robots navigate on what is known; with the scene known up front (UB) that is the complete map.
+  const Traversability2D& nav = reference ? reference->floor : maps.floor;
+  GeodesicOracle oracle(nav.traversable, settings_.snap_radius);
   {
     // Every stage below reads fields from the robots and the tasks: compute them all at once.
     std::vector<Point2> sites;
@@ -135,7 +137,7 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
 
   // Smoothing and the camera trajectory, robot by robot.
   t0 = Clock::now();
-  const auto eta = std::make_shared<const DistanceField>(maps.floor.eta);
+  const auto eta = std::make_shared<const DistanceField>(nav.eta);
   SmoothingSettings ss;
   ss.spacing = settings_.path_spacing;
   ss.lambda = settings_.lambda;
@@ -188,8 +190,12 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
   }
   problem.geodesic = &oracle;
   AssignmentResult a = assigner_->assign(problem);
-  if (!a.summary.usable() && assigner_fallback_) {
-    out.fallbacks.push_back(fmt::format("assignment: {} -> greedy ({})", assigner_name_, a.summary.brief()));
+  // Reachable tasks but nobody got one (e.g. refinement left every scattered task out): that would
+  // end the scan with work left, so the simpler back-end takes over for this interval.
+  const bool nothing_assigned = a.summary.usable() && a.assignment.assigned_count() == 0;
+  if ((!a.summary.usable() || nothing_assigned) && assigner_fallback_) {
+    out.fallbacks.push_back(fmt::format("assignment: {} -> greedy ({})", assigner_name_,
+                                        nothing_assigned ? std::string("assigned no task") : a.summary.brief()));
     a = assigner_fallback_->assign(problem);
   }
   out.times.assign_ms = ms_since(t0);
