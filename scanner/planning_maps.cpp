@@ -36,6 +36,8 @@ void ScanMaps::mark_path(const std::vector<Point2>& path, double radius) {
   pending_.merge(state_.mark_path(path, radius));
 }
 
+void ScanMaps::mark_contact(Point2 at) { pending_.merge(state_.mark_contact(at)); }
+
 void ScanMaps::sync() {
   if (pending_.empty() && validness_.geometry() == state_.floor_geometry()) return;
   last_stats_ = validness_.update(state_, pending_);

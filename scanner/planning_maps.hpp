@@ -33,6 +33,7 @@ class ScanMaps {
   MapChange integrate(const DepthFrame& frame);
   void mark_footprint(Point2 centre, double radius);
   void mark_path(const std::vector<Point2>& path, double radius);
+  void mark_contact(Point2 at);
   /// Applies pending footprint changes to the validness map.
   void sync();
 

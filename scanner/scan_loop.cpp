@@ -74,6 +74,7 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
   for (RobotEvent& e : step.events) {
     if (e.kind == RobotEvent::Kind::kCollision) {
       log::warn("robot {} collided at ({:.2f}, {:.2f}), t = {:.1f} s: {}", e.robot, e.where.x, e.where.y, e.t, e.what);
+      if (e.robot >= 0 && e.robot < team_.size()) mark_bumper(team_.state(e.robot), e.where);
     }
     result.events.push_back(std::move(e));
   }
@@ -89,6 +90,19 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
       last_footprint_[static_cast<std::size_t>(i)] = p;
     }
     result.driven.push_back(sample);
+  }
+}
+
+// The obstacle a robot ran into is the front of its disc at the attempted position: an arc of
+// bumper points there becomes occupied floor, so the next plan goes around it instead of into it.
+void ScanLoop::mark_bumper(const RobotState& robot, Point2 attempted) {
+  Point2 dir = attempted - robot.pose.position();
+  const double len = dir.norm();
+  dir = len > 1e-6 ? dir / len : Point2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)};
+  const double heading = std::atan2(dir.y, dir.x);
+  for (double off : {-0.7, -0.35, 0.0, 0.35, 0.7}) {
+    const double a = heading + off;
+    maps_.mark_contact(attempted + Point2{std::cos(a), std::sin(a)} * (robot.radius + 0.02));
   }
 }
 
@@ -186,6 +200,7 @@ EpisodeResult ScanLoop::run() {
     rec.t_start = team_.now();
     rec.frames_total = result.frames;  // so far; updated once the interval has been executed
     rec.active_robots = static_cast<int>(robots.size());
+    rec.robots = robots;
     const auto t_maps = std::chrono::steady_clock::now();
     const PlanningMaps maps = maps_.planning_maps();
     const double maps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_maps).count();

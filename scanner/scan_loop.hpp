@@ -29,6 +29,7 @@ struct IntervalRecord {
   double t_start = 0.0;
   double t_end = 0.0;
   int active_robots = 0;
+  std::vector<PlannerRobot> robots;  // the active robots as planned for (poses at t_start)
   int tasks = 0;                // extracted
   int assigned = 0;             // dispatched to a robot this interval
   int unreachable = 0;
@@ -94,6 +95,7 @@ class ScanLoop {
   void execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result);
   void fuse(TeamStep& step, EpisodeResult& result);
   void initial_scan(EpisodeResult& result);
+  void mark_bumper(const RobotState& robot, Point2 attempted);
 
   const ResolvedConfig& config_;
   RobotTeam& team_;

@@ -85,14 +85,35 @@ GridGeometry ScanState::floor_geometry() const {
   return g;
 }
 
-std::vector<std::pair<int, int>> ScanState::footprint_cells() const {
+namespace {
+std::vector<std::pair<int, int>> unpack_cells(const std::unordered_set<std::uint64_t>& cells) {
   std::vector<std::pair<int, int>> out;
-  out.reserve(footprints_.size());
-  for (std::uint64_t k : footprints_) {
+  out.reserve(cells.size());
+  for (std::uint64_t k : cells) {
     out.emplace_back(static_cast<int>(static_cast<std::uint32_t>(k >> 32)),
                      static_cast<int>(static_cast<std::uint32_t>(k & 0xffffffffu)));
   }
   return out;
+}
+}  // namespace
+
+std::vector<std::pair<int, int>> ScanState::footprint_cells() const { return unpack_cells(footprints_); }
+
+std::vector<std::pair<int, int>> ScanState::contact_cells() const { return unpack_cells(contacts_); }
+
+MapChange ScanState::mark_contact(Point2 at) {
+  if (!std::isfinite(at.x) || !std::isfinite(at.y)) {
+    throw InvalidArgument("ScanState::mark_contact: need a finite point");
+  }
+  const double inv = occupancy_.inv_resolution();
+  const int x = voxel_coord(at.x, inv), y = voxel_coord(at.y, inv);
+  const VoxelBox& box = occupancy_.states().box();
+  const int z0 = box.empty() ? 0 : box.lo.z, z1 = box.empty() ? 1 : box.hi.z;
+  occupancy_.ensure_covers({{x, y, z0}, {x + 1, y + 1, z1}});
+  contacts_.insert(pack(x, y));
+  MapChange change;
+  change.footprints = true;
+  return change;
 }
 
 float ScanState::weight_from_tsdf(const VoxelIndex& v) const {

@@ -48,6 +48,9 @@ class ScanState {
   MapChange mark_footprint(Point2 centre, double radius);
   /// Footprints every half cell along a driven polyline.
   MapChange mark_path(std::span<const Point2> path, double radius);
+  /// Marks the floor cell containing `at` as occupied whatever the camera saw: a bumper contact
+  /// (low obstacles right beside a robot are below the camera's field of view).
+  MapChange mark_contact(Point2 at);
 
   /// The floor grid: the occupancy mirror's xy extent at the occupancy resolution; cell (i, j)
   /// is the column of voxels (box.lo.x + i, box.lo.y + j, *).
@@ -56,6 +59,8 @@ class ScanState {
   bool footprint(int x, int y) const { return footprints_.count(pack(x, y)) != 0; }
   /// Every footprint column (x, y), in no particular order.
   std::vector<std::pair<int, int>> footprint_cells() const;
+  /// Every contact column (x, y), in no particular order.
+  std::vector<std::pair<int, int>> contact_cells() const;
 
   /// W of an occupancy voxel: the largest TSDF weight among the TSDF voxels inside it (kept per
   /// occupancy voxel, refreshed for the TSDF blocks each frame updates).
@@ -77,6 +82,7 @@ class ScanState {
   float weight_from_tsdf(const VoxelIndex& v) const;
   void refresh_weights(const std::vector<VoxelIndex>& blocks);
   std::unordered_set<std::uint64_t> footprints_;
+  std::unordered_set<std::uint64_t> contacts_;
   DenseVoxels<float> weights_{0.0f};  // W per occupancy voxel, over the occupancy mirror's box
   int frames_ = 0;
   double last_stamp_ = 0.0;

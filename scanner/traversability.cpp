@@ -43,6 +43,11 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
     const Cell c{x - box.lo.x, y - box.lo.y};
     if (geo.in_bounds(c)) out[c] = static_cast<std::uint8_t>(FloorState::kFree);
   }
+  // A robot bumped into something here: occupied, even if a footprint covered the cell.
+  for (const auto& [x, y] : state.contact_cells()) {
+    const Cell c{x - box.lo.x, y - box.lo.y};
+    if (geo.in_bounds(c)) out[c] = static_cast<std::uint8_t>(FloorState::kOccupied);
+  }
   return out;
 }
 
@@ -57,16 +62,11 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     occupied[i] = t.floor[i] == static_cast<std::uint8_t>(FloorState::kOccupied);
   }
   t.clearance = euclidean_distance_transform(nonfree);
-  t.eta = DistanceField::from_occupancy(occupied);
   t.traversable = TraversableGrid(geo, 0);
-  // Distances are between cell centres, but a seen obstacle can reach half a cell nearer than its
-  // cell's centre: without that margin raw routes (NoPO, AmTSP) grazed walls in the simulator.
-  // Unknown cells keep the plain radius, else a robot's own footprint would not let it leave.
-  const double near_obstacle = options.robot_radius + 0.5 * geo.resolution;
-  const Grid2D<double>& to_occupied = t.eta.grid();
   for (std::size_t i = 0; i < t.floor.size(); ++i) {
-    t.traversable[i] = !nonfree[i] && t.clearance[i] > options.robot_radius && to_occupied[i] > near_obstacle;
+    t.traversable[i] = !nonfree[i] && t.clearance[i] > options.robot_radius;
   }
+  t.eta = DistanceField::from_occupancy(occupied);
   return t;
 }
 

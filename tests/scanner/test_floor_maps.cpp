@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "formulations/grid/geodesic.hpp"
 #include "scanner/traversability.hpp"
 #include "tests/scanner/synthetic_scene.hpp"
@@ -47,27 +48,24 @@ TEST_F(RoomWithObstacle, FloorStatesFromTheHeightBand) {
 }
 
 TEST_F(RoomWithObstacle, InflationByTheRobotRadius) {
-  // Occupied cells at 24 and 35 (the faces); centres within 0.18 + 0.05 m of them are blocked: the
-  // ring at 0.1 m, the ring at 0.2 m and the knight's-move cells (0.224 m); 0.283 m is traversable.
+  // Non-free cells at 24..35; cell centres within 0.18 m of them (one ring incl. diagonals) are
+  // blocked, the next ring (0.2 m) is traversable.
   EXPECT_FALSE(trav.traversable[cell({2.35, 3.05})]);
-  EXPECT_FALSE(trav.traversable[cell({2.25, 3.05})]);
-  EXPECT_TRUE(trav.traversable[cell({2.15, 3.05})]);
+  EXPECT_TRUE(trav.traversable[cell({2.25, 3.05})]);
   EXPECT_FALSE(trav.traversable[cell({2.35, 2.35})]);
-  EXPECT_FALSE(trav.traversable[cell({2.25, 2.35})]);
   EXPECT_TRUE(trav.traversable[cell({2.25, 2.25})]);
   EXPECT_NEAR(trav.clearance[cell({2.25, 3.05})], 0.2, 1e-9);
-  EXPECT_FALSE(trav.traversable[cell({0.15, 3.05})]);  // wall at -0.05: 0.2 from its cells
-  EXPECT_TRUE(trav.traversable[cell({0.25, 3.05})]);   // 0.3
+  EXPECT_FALSE(trav.traversable[cell({0.05, 3.05})]);  // wall at -0.05: clearance 0.1
+  EXPECT_TRUE(trav.traversable[cell({0.15, 3.05})]);   // clearance 0.2
 }
 
 TEST_F(RoomWithObstacle, GeodesicAroundTheObstacleMatchesHandComputation) {
-  // World cells (15, 29) -> (44, 29) around the blocked square 22..37 (both axes, its four corner
-  // cells free) on the 8-connected grid without corner cutting. Below is shorter (row 29 is nearer
-  // row 21 than 38): 1 straight and 7 diagonals to (22, 21), 15 straight along row 21 to (37, 21),
-  // 1 diagonal, 1 straight and 6 diagonals up: 17 + 14 sqrt 2.
+  // World cells (15, 29) -> (44, 29) around the blocked square 23..36 (both axes) on the
+  // 8-connected grid without corner cutting. Below is shorter (row 29 is nearer row 22 than 37):
+  // 7 diagonals to (22, 22), 15 straight along row 22 to (37, 22), 7 diagonals up: 15 + 14 sqrt 2.
   const GeodesicOracle oracle(trav.traversable);
   const Point2 a{1.55, 2.95}, b{4.45, 2.95};
-  const double expected = (17.0 + 14.0 * std::sqrt(2.0)) * 0.1;
+  const double expected = (15.0 + 14.0 * std::sqrt(2.0)) * 0.1;
   EXPECT_NEAR(oracle.distance(a, b), expected, 0.1);
   const std::vector<Point2> path = oracle.path(a, b);
   ASSERT_GE(path.size(), 2u);
@@ -118,6 +116,22 @@ TEST(Floor, FootprintsAreFreeAndLetTheRobotLeave) {
   EXPECT_TRUE(t.traversable[start]);
   const GeodesicOracle oracle(t.traversable);
   EXPECT_LT(oracle.distance({1.0, 2.0}, {2.5, 2.0}), 1.6);
+}
+
+TEST(Floor, BumperContactsAreOccupiedEvenUnderAFootprint) {
+  BoxWorld world;
+  world.add_room(0.0, 0.0, 4.0, 4.0);
+  ScanState state;
+  state.integrate(world.render({1.0, 2.0, 0.0}));
+  state.mark_footprint({1.0, 2.0}, 0.18);
+  const Traversability2D before = Traversability2D::build(state, {});
+  const Cell hit = before.geometry().world_to_cell({1.05, 2.05});
+  ASSERT_EQ(before.floor[hit], static_cast<std::uint8_t>(FloorState::kFree));
+  state.mark_contact({1.05, 2.05});
+  const Traversability2D after = Traversability2D::build(state, {});
+  EXPECT_EQ(after.floor[after.geometry().world_to_cell({1.05, 2.05})], static_cast<std::uint8_t>(FloorState::kOccupied));
+  EXPECT_NEAR(after.eta.value({1.05, 2.05}), 0.0, 1e-9);
+  EXPECT_THROW(state.mark_contact({std::nan(""), 0.0}), InvalidArgument);
 }
 
 }  // namespace
