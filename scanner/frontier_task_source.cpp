@@ -21,6 +21,7 @@ class FrontierPointsTaskSource final : public TaskSource {
       : spacing_(p.get_double("spacing")),
         min_cells_(static_cast<int>(p.get_int("min_cells"))),
         snap_radius_(p.get_double("snap_radius")),
+        clearance_factor_(p.get_double("clearance_factor")),
         max_points_(static_cast<std::size_t>(p.get_int("max_points"))) {
     imp_.stride_px = static_cast<int>(p.get_int("importance_stride"));
     imp_.count_z_min = p.get_double("z_min");
@@ -106,6 +107,9 @@ class FrontierPointsTaskSource final : public TaskSource {
 
     const Grid2D<std::uint8_t> reach = reachable_cells(maps.floor, context.robots);
     const int r = static_cast<int>(std::ceil(snap_radius_ / geo.resolution));
+    // Goals keep the view positions' clearance: a raw route ending one cell from a wall whose
+    // surface lies at the near edge of its voxel grazed it in the simulator.
+    const double min_clear = clearance_factor_ * maps.options.robot_radius;
     for (const Cluster& cl : clusters) {
       if (cl.n < min_cells_) continue;
       ++out.heads_examined;
@@ -116,7 +120,7 @@ class FrontierPointsTaskSource final : public TaskSource {
       for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
           const Cell c{c0.ix + dx, c0.iy + dy};
-          if (!geo.in_bounds(c) || !maps.floor.traversable[c]) continue;
+          if (!geo.in_bounds(c) || !maps.floor.traversable[c] || !maps.floor.clear(c, min_clear)) continue;
           if (!context.robots.empty() && !reach[c]) continue;
           const double d = distance(geo.cell_center(c), centroid);
           if (d < bd) {
@@ -158,6 +162,7 @@ class FrontierPointsTaskSource final : public TaskSource {
   double spacing_;
   int min_cells_;
   double snap_radius_;
+  double clearance_factor_;
   std::size_t max_points_;
   ImportanceOptions imp_;
 };
@@ -174,6 +179,7 @@ BackendInfo frontier_points_task_source_info() {
            P::integer("min_cells", 3, 1, 1000000, "clusters with fewer frontier cells are ignored"),
            P::real("snap_radius", 1.0, 0.0, 10.0,
                    "a goal stands on a reachable traversable cell within this of its cluster, m"),
+           P::real("clearance_factor", 1.5, 1.0, 10.0, "goal positions need clearance > factor * robot radius"),
            P::integer("max_points", 0, 0, 1000000,
                       "keep at most this many goals, most important first (0 = all)"),
            importance_stride_param(),
