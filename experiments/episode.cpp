@@ -144,7 +144,7 @@ EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& sc
   sim::StartPlacementOptions po;
   po.spread = robots.get_double("start_spread");
   po.robot_radius = radius;
-  po.clearance_radius = 1.5 * radius;
+  po.clearance_radius = std::max(radius, robots.get_double("start_clearance"));
   Rng start_rng = rng.split("starts");
   w.starts = sim::place_robots(count, start, w.gt_map, *w.collider, po, start_rng);
 

@@ -28,6 +28,8 @@ ConfigSchema run_config_schema() {
                  P::real("speed", 0.3, 1e-3, 10.0, "linear speed in m/s (all robots)"),
                  P::real("radius", 0.18, 0.01, 2.0, "footprint radius in m (Turtlebot 2)"),
                  P::real("start_spread", 1.0, 0.0, 100.0, "robots start within this distance of the start point, m"),
+                 P::real("start_clearance", 0.6, 0.0, 10.0,
+                         "no obstacle this near a start (the camera cannot see low furniture beside it), m"),
                  P::real("max_yaw_rate_deg", 90.0, 1.0, 3600.0, "camera yaw rate limit, deg/s")});
   s.add_section("sensor", "depth camera (Xtion / Kinect v1)",
                 {P::integer("width", 640, 8, 4096, "native image width, px"),
