@@ -1,0 +1,101 @@
+// The scan loop as a whole (issue 8): one planning interval with every stage (2D maps, task views,
+// OMT assignment, Christofides paths, Ipopt smoothing) mid-scan, and a whole episode.
+//   BM_PlanningInterval/10   R = 10, kappa = 6 on mp3d1_like at interval 4. Goal: <= 100 ms.
+//   BM_PlanningInterval/50   R = 50, kappa = 6 (300 tasks) on a 300 m^2 apartment at interval 2.
+//   BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s wall.
+// The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
+// that interval again and again on the same maps (the loop itself plans it once more afterwards).
+// Counters: the stage split of the timed plans (ms, mean per plan), tasks and robots.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+
+#include "experiments/episode.hpp"
+#include "experiments/run_spec.hpp"
+#include "scanner/run_config.hpp"
+
+namespace {
+
+using namespace omtscan;
+
+ResolvedConfig config(const std::string& scene, int robots, int max_intervals) {
+  RunSpec spec{"full", scene, robots, 1, {"loop.max_intervals=" + std::to_string(max_intervals)}, {}};
+  return resolve_run_config(spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
+}
+
+// Plans interval `at` inside the benchmark loop, with a planner of its own (same config and seed).
+class ReplanObserver : public LoopObserver {
+ public:
+  ReplanObserver(benchmark::State& state, const ResolvedConfig& cfg, int at)
+      : state_(state), cfg_(cfg), at_(at) {}
+  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan, const PlanningMaps& maps) override {
+    if (rec.index != at_) return;
+    (void)plan;
+    Planner planner(cfg_, 1);
+    StageTimes sum;
+    int tasks = 0;
+    for (auto _ : state_) {
+      const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
+      const IntervalPlan p = planner.plan(fresh, rec.robots, rec.index);
+      benchmark::DoNotOptimize(p.plans.data());
+      sum.tasks_ms += p.times.tasks_ms;
+      sum.assign_ms += p.times.assign_ms;
+      sum.route_ms += p.times.route_ms;
+      sum.smooth_ms += p.times.smooth_ms;
+      tasks = static_cast<int>(p.tasks.tasks.size());
+    }
+    using C = benchmark::Counter;
+    state_.counters["tasks_ms"] = C(sum.tasks_ms, C::kAvgIterations);
+    state_.counters["assign_ms"] = C(sum.assign_ms, C::kAvgIterations);
+    state_.counters["route_ms"] = C(sum.route_ms, C::kAvgIterations);
+    state_.counters["smooth_ms"] = C(sum.smooth_ms, C::kAvgIterations);
+    state_.counters["tasks"] = tasks;
+    state_.counters["robots"] = static_cast<double>(rec.robots.size());
+    ran_ = true;
+  }
+  bool ran() const { return ran_; }
+
+ private:
+  benchmark::State& state_;
+  const ResolvedConfig& cfg_;
+  int at_;
+  bool ran_ = false;
+};
+
+void BM_PlanningInterval(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  const bool large = robots > 10;
+  const int at = large ? 2 : 4;
+  const ResolvedConfig cfg = config(large ? "apartment:7:300" : "builtin:mp3d1_like", robots, at + 1);
+  EpisodeOptions opt;
+  opt.scene = large ? "apartment:7:300" : "builtin:mp3d1_like";
+  opt.method = "full";
+  opt.progress = false;
+  ReplanObserver obs(state, cfg, at);
+  opt.observer = &obs;
+  run_episode(cfg, opt);
+  if (!obs.ran()) state.SkipWithError("the scan ended before the interval to time");
+}
+BENCHMARK(BM_PlanningInterval)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_Episode(benchmark::State& state) {
+  const ResolvedConfig cfg = config("builtin:suncg1_like", 3, 200);
+  EpisodeOptions opt;
+  opt.scene = "builtin:suncg1_like";
+  opt.method = "full";
+  opt.progress = false;
+  for (auto _ : state) {
+    const EpisodeReport r = run_episode(cfg, opt);
+    state.counters["completeness_pct"] = r.metrics.completeness_pct;
+    state.counters["intervals"] = r.metrics.intervals;
+    state.counters["sim_time_s"] = r.metrics.sim_time_s;
+    state.counters["planning_ms_mean"] = r.metrics.planning_ms_mean;
+    state.counters["collisions"] = r.metrics.collisions;
+  }
+}
+BENCHMARK(BM_Episode)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
