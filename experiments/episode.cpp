@@ -145,6 +145,7 @@ EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& sc
   po.spread = robots.get_double("start_spread");
   po.robot_radius = radius;
   po.clearance_radius = std::max(radius, robots.get_double("start_clearance"));
+  po.min_clearance_radius = std::min(po.clearance_radius, 1.5 * radius);  // crowded starts
   Rng start_rng = rng.split("starts");
   w.starts = sim::place_robots(count, start, w.gt_map, *w.collider, po, start_rng);
 

@@ -45,6 +45,26 @@ TEST(StartPositions, SeededApartClearAndNearTheStart) {
   }
 }
 
+TEST(StartPositions, ClearanceShrinksOnlyWhenTheRobotsDoNotFit) {
+  const World w;
+  const Point2 start{1.2, 2.0};  // 0.4 m from the cabinet
+  StartPlacementOptions o;
+  o.clearance_radius = 0.6;
+  Rng a(5);
+  EXPECT_THROW(place_robots(8, start, w.map, *w.collider, o, a), Error);  // no shrinking allowed
+  o.min_clearance_radius = 0.27;
+  Rng b(5);
+  const auto many = place_robots(8, start, w.map, *w.collider, o, b);
+  ASSERT_EQ(many.size(), 8u);
+  for (const Pose2& p : many) EXPECT_FALSE(w.collider->collides(p.position(), 0.27));
+  // One robot fits with the full clearance: it gets it.
+  Rng c(5);
+  const auto one = place_robots(1, start, w.map, *w.collider, o, c);
+  EXPECT_FALSE(w.collider->collides(one.front().position(), 0.6));
+  o.min_clearance_radius = 0.1;
+  EXPECT_THROW(o.validate(), InvalidArgument);
+}
+
 TEST(StartPositions, ClearErrorWhenImpossible) {
   const World w;
   const StartPlacementOptions o;
