@@ -1,7 +1,8 @@
 // The scan loop as a whole (issue 8): one planning interval with every stage (2D maps, task views,
 // OMT assignment, Christofides paths, Ipopt smoothing) mid-scan, and a whole episode.
 //   BM_PlanningInterval/10   R = 10, kappa = 6 on mp3d1_like at interval 4. Goal: <= 100 ms.
-//   BM_PlanningInterval/50   R = 50, kappa = 6 (300 tasks) on a 300 m^2 apartment at interval 2.
+//   BM_PlanningInterval/50   R = 50, kappa = 6 (up to 300 tasks) on a 300 m^2 apartment at interval 2,
+//                            importance threshold 0.1 m^2 so that the views source finds many.
 //   BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s wall.
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
@@ -20,7 +21,11 @@ namespace {
 using namespace omtscan;
 
 ResolvedConfig config(const std::string& scene, int robots, int max_intervals) {
-  RunSpec spec{"full", scene, robots, 1, {"loop.max_intervals=" + std::to_string(max_intervals)}, {}};
+  // Fifty robots do not fit within the default 1 m of the start point.
+  RunSpec spec{"full", scene, robots, 1,
+               {"loop.max_intervals=" + std::to_string(max_intervals), robots > 10 ? "robots.start_spread=4" : "robots.start_spread=1",
+                robots > 10 ? "loop.termination_threshold=0.1" : "loop.termination_threshold=1.5"},
+               {}};
   return resolve_run_config(spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
 }
 
