@@ -72,4 +72,44 @@ def table3(ctx, out):
     out.text("table3_timing.tex", C.latex_table(headers, rows, caption, "tab:timing"))
 
 
-TABLES = [("table1_ablation", table1), ("table2_comparison", table2), ("table3_timing", table3)]
+def table_eleven_methods(ctx, out):
+    method_table(ctx, out, "eleven_methods", "M", "table_eleven_methods",
+                 "all eleven methods on the four reference scenes")
+    s = ctx.sweep("eleven_methods")
+    runs = s.require(1)
+    headers = ["Scene", "Method", "Completeness (%)", "Error (mm)", "Energy (m/m²)", "COV", "Collisions", "Runs"]
+    rows = []
+    for scene in sorted(runs["scene"].unique()):
+        at = runs[runs["scene"] == scene]
+        for m in sorted(at["method"].unique(), key=C.method_sort_key):
+            g = at[at["method"] == m]
+            rows.append([C.scene_label(scene), C.label(m), C.mean_std(g["completeness_pct"], 1),
+                         C.mean_std(pd.to_numeric(g["accuracy_m"], errors="coerce") * 1000.0, 2),
+                         C.mean_std(g["energy_per_m2"], 3), C.mean_std(g["load_balance_cov"], 3),
+                         C.fmt_value(float(pd.to_numeric(g["collisions"], errors="coerce").sum()), 0), str(len(g))])
+    caption = f"All eleven methods per scene, mean ± std over seeds ({s.profile} profile)."
+    out.text("table_eleven_methods_by_scene.md", C.markdown_table(headers, rows, caption))
+    out.text("table_eleven_methods_by_scene.tex", C.latex_table(headers, rows, caption, "tab:eleven_methods_by_scene"))
+
+
+def table_four_scenes(ctx, out):
+    s = ctx.sweep("four_scenes")
+    runs = s.require(1)
+    headers = ["Scene", "R", "Area (m²)", "Completeness (%)", "Energy (m/m²)", "COV", "#I", "PT (ms)", "Sim time (s)",
+               "Wall (s)", "Collisions", "Termination"]
+    rows = []
+    for (scene, r), g in runs.groupby(["scene", "robots"], sort=True):
+        def mean(col, digits):
+            return C.fmt_value(float(pd.to_numeric(g[col], errors="coerce").mean()), digits)
+        rows.append([C.scene_label(scene), str(r), mean("scene.area_m2", 1), mean("completeness_pct", 1),
+                     mean("energy_per_m2", 3), mean("load_balance_cov", 3), mean("intervals", 1),
+                     mean("planning_time_ms_mean", 1), mean("sim_time_s", 0), mean("wall_time_s", 1),
+                     mean("collisions", 0), ", ".join(sorted(set(g["termination_reason"].astype(str))))])
+    caption = (f"The full method on the four reference scenes ({s.profile} profile). Paper Table 3, SunCG#1 with 3 "
+               "robots: 16 intervals, 0.9 s planning, 6 min, 48 m.")
+    out.text("table_four_scenes.md", C.markdown_table(headers, rows, caption))
+    out.text("table_four_scenes.tex", C.latex_table(headers, rows, caption, "tab:four_scenes"))
+
+
+TABLES = [("table1_ablation", table1), ("table2_comparison", table2), ("table3_timing", table3),
+          ("table_eleven_methods", table_eleven_methods), ("table_four_scenes", table_four_scenes)]

@@ -222,6 +222,10 @@ SWEEPS = {
     "refinement": dict(methods=["full"], scenes=["apartment:1001:35"], robots=[3, 6], seeds=[1],
                        grid={"assignment.refine": [True, False]}),
     "timing": dict(methods=["full"], scenes=["builtin:a", "apartment:1001:35"], robots=[2, 4], seeds=[1]),
+    "four_scenes": dict(methods=["full"], scenes=["builtin:a", "/x/worlds/house.world"], robots=[3, 6], seeds=[1]),
+    "eleven_methods": dict(methods=["full", "no_tv", "no_tsp", "no_lloyd", "no_refine", "no_po", "grd", "seg", "mtsp",
+                                    "amtsp", "ub"], scenes=["builtin:a", "/x/worlds/house.world"], robots=[6],
+                           seeds=[1, 2]),
 }
 
 

@@ -1,0 +1,26 @@
+# Issue 8: `full` on the four reference scenes with 3 and 6 robots (the paper's Table 3 layout).
+# quick: one small scene (CI budget).
+name: four_scenes
+description: "full on suncg1_like, mp3d1_like, small_house.world, turtlebot3_house.world with 3 and 6 robots"
+keep_paths: true
+profiles:
+  quick:
+    methods: [full]
+    scenes: [builtin:empty_square]
+    robots: [3]
+    seeds: [1]
+    timeout_s: 300
+  full:
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1]
+    timeout_s: 3600
+slurm:
+  cpus_per_task: 2
+  mem: 4G
+  time: "01:00:00"
