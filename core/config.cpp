@@ -6,6 +6,7 @@
 #include <charconv>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -233,9 +234,12 @@ RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs:
   }
   sources.push_back(name);
   RawConfig mine;
+  std::set<std::string> seen_sections;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = key_name(it->first, name);
     const SourceLocation key_loc = loc_of(name, it->first);
+    // YAML leaves duplicate keys to the reader; which one wins would be an accident here.
+    if (!seen_sections.insert(key).second) throw ConfigError(key_loc, key, "appears twice in this file");
     if (key == "base") continue;
     if (key == "description") {
       if (!it->second.IsScalar()) throw ConfigError(loc_of(name, it->second), key, "expected text");
@@ -249,6 +253,9 @@ RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs:
     sec.loc = key_loc;
     for (auto kv = it->second.begin(); kv != it->second.end(); ++kv) {
       const std::string k = key_name(kv->first, name);
+      if (k == "backend" ? sec.backend.has_value() : sec.keys.count(k) != 0) {
+        throw ConfigError(loc_of(name, kv->first), key + "." + k, "appears twice in this section");
+      }
       RawValue v{kv->second, loc_of(name, kv->first), loc_of(name, kv->second)};
       if (v.value_loc.line == 0) v.value_loc = v.key_loc;
       if (k == "backend") sec.backend = std::move(v);

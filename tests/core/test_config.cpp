@@ -109,6 +109,20 @@ TEST(ConfigErrors, SectionMustBeAMapping) {
   EXPECT_THAT(e.what(), HasSubstr("a section must be a mapping"));
 }
 
+// Found by fuzz_config: with a key twice, which value won was up to yaml-cpp, and the canonical
+// YAML of the result did not load back to the same config.
+TEST(ConfigErrors, DuplicateKeysAreRejectedWithTheirLine) {
+  const ConfigError e = load_error("robots:\n  count: 2\n  count: 3\n");
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_THAT(e.what(), HasSubstr("robots.count"));
+  EXPECT_THAT(e.what(), HasSubstr("appears twice"));
+  const ConfigError b = load_error("assignment:\n  backend: greedy\n  backend: \n");
+  EXPECT_EQ(b.where().line, 3);
+  const ConfigError s = load_error("robots:\n  count: 2\nrobots:\n  speed: 0.2\n");
+  EXPECT_EQ(s.where().line, 3);
+  EXPECT_THAT(s.what(), HasSubstr("appears twice"));
+}
+
 class ConfigFiles : public ::testing::Test {
  protected:
   void SetUp() override {

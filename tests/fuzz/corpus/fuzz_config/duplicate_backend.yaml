@@ -1,0 +1,3 @@
+assignment:
+  backend: gr
+  backend: 
