@@ -88,6 +88,29 @@ std::vector<Point2> resample_polyline(std::span<const Point2> line, double spaci
   return out;
 }
 
+namespace {
+
+// A shortest grid path hugs corners and door jambs at the least clearance the grid allows (cell
+// centres 0.2 m from an occupied centre, so the surface itself can be 0.15 m away). Each interior
+// point moves up the eta gradient towards `want`, by at most one cell and only onto traversable
+// cells, so that the raw route (and the clearance bounds the smoothers take from it) keeps off the
+// walls wherever there is room. The two ends (the robot, a task view) stay.
+void push_off_obstacles(std::vector<Point2>& leg, const DistanceField& eta, const TraversableGrid* traversable,
+                        double want) {
+  const double max_push = eta.grid().resolution();
+  for (std::size_t i = 1; i + 1 < leg.size(); ++i) {
+    const FieldSample s = eta.sample(leg[i]);
+    const double g = s.gradient.norm();
+    if (!(s.value < want) || !(g > 1e-9)) continue;
+    const Point2 q = leg[i] + s.gradient * (std::min(want - s.value, max_push) / g);
+    if (!(eta.value(q) > s.value)) continue;
+    if (traversable && !traversable->value_at(q, 0)) continue;
+    leg[i] = q;
+  }
+}
+
+}  // namespace
+
 SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pose2> views,
                                          const GeodesicOracle& oracle,
                                          std::shared_ptr<const DistanceField> eta,
@@ -124,6 +147,7 @@ SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pos
     leg.insert(leg.begin(), from);
     leg.push_back(to);
     leg.erase(std::unique(leg.begin(), leg.end()), leg.end());
+    push_off_obstacles(leg, *p.eta, p.traversable.get(), p.clearance + p.clearance_margin);
     const std::vector<Point2> samples = resample_polyline(leg, settings.spacing);
     p.polyline.insert(p.polyline.end(), samples.begin() + 1, samples.end());
     p.tasks.push_back({p.polyline.size() - 1, to, views[k].theta});
