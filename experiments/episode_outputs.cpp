@@ -11,6 +11,7 @@
 #include "experiments/episode.hpp"
 #include "experiments/ply_writer.hpp"
 #include "experiments/topview.hpp"
+#include "scanner/uncertainty_map.hpp"
 
 namespace omtscan {
 namespace fs = std::filesystem;
@@ -90,6 +91,17 @@ void IntervalDumper::dump(const IntervalRecord& rec, const IntervalPlan& plan, c
   write_file_atomic(d / "floor.csv", grid_csv(maps.floor.floor, [](std::uint8_t v) { return std::to_string(v); }));
   json meta{{"interval", rec.index}, {"t_start", rec.t_start}, {"frames", rec.frames_total},
             {"floor_geometry", geometry_json(maps.floor.geometry())}, {"floor_states", {"unknown", "free", "occupied"}}};
+  json robots = json::array();
+  for (const PlannerRobot& r : rec.robots) robots.push_back({{"id", r.id}, {"x", r.pose.x}, {"y", r.pose.y}, {"theta", r.pose.theta}});
+  meta["robots"] = robots;
+  if (maps.state) {
+    // The 2D uncertainty map (the paper's Fig. 4): mean voxel uncertainty of each column in the band.
+    const Grid2D<float> u = UncertaintyMap(*maps.state).mean_projection(maps.options.band_min, maps.options.band_max);
+    write_file_atomic(d / "uncertainty.csv", grid_csv(u, [](float v) { return fmt::format("{:.3f}", v); }));
+    meta["uncertainty"] = {{"file", "uncertainty.csv"}, {"geometry", geometry_json(u.geometry())},
+                           {"projection", "mean over the voxels in the height band"},
+                           {"band_m", {maps.options.band_min, maps.options.band_max}}};
+  }
   if (maps.validness) {
     const int bins = maps.validness->bins();
     json slices = json::array();

@@ -104,6 +104,25 @@ def draw_floor(ax, dump, i):
     return ext
 
 
+def draw_uncertainty(ax, dump, i):
+    """The 2D uncertainty map of interval i (dumps since issue 8); False when the dump has none."""
+    u = dump.meta(i).get("uncertainty")
+    if not u:
+        return False
+    g = u["geometry"]
+    a = np.loadtxt(os.path.join(dump.dir(i), u["file"]), delimiter=",", ndmin=2)
+    x0, y0 = g["origin"]
+    r = g["resolution"]
+    ax.set_facecolor(plt.cm.magma(1.0))  # beyond the map: unknown, uncertainty 1
+    ax.imshow(a, extent=(x0, x0 + g["width"] * r, y0, y0 + g["height"] * r), origin="lower", cmap="magma",
+              vmin=0.0, vmax=1.0, interpolation="nearest")
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.grid(False)
+    return True
+
+
 def draw_driven(ax, dump, t, lw=0.8, alpha=0.6):
     p = dump.driven_until(t)
     if p is None or p.empty:
@@ -137,19 +156,24 @@ def fig4(ctx, out):
     axes = np.atleast_1d(axes)
     imp_max = max((d.tasks(i)["importance"].max() for i in chosen if not d.tasks(i).empty), default=1.0)
     sm = None
+    with_uncertainty = True
     for ax, i in zip(axes, chosen):
-        draw_floor(ax, d, i)
+        if not draw_uncertainty(ax, d, i):
+            with_uncertainty = False
+            draw_floor(ax, d, i)
         draw_driven(ax, d, d.t_start(i))
         t = d.tasks(i)
         if not t.empty:
-            sm = plt.cm.ScalarMappable(cmap="plasma", norm=plt.Normalize(0, imp_max))
+            sm = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(0, imp_max))
             arrows(ax, t, sm.to_rgba(t["importance"].to_numpy()))
         ax.set_title(d.title(i), fontsize=8)
     set_extent(axes, union_extent(d, chosen))
     if sm is not None:
         cb = fig.colorbar(sm, ax=list(axes), shrink=0.7, pad=0.01)
         cb.set_label("task-view importance (m²)")
-    fig.suptitle(f"Fig. 4 - the 2D map as scanning proceeds (grey-blue unknown, white free, black occupied) "
+    background = ("the 2D uncertainty map (mean voxel uncertainty in the height band: bright unknown, dark "
+                  "known)" if with_uncertainty else "the 2D map (grey-blue unknown, white free, black occupied)")
+    fig.suptitle(f"Fig. 4 - {background} as scanning proceeds "
                  f"with the task views still to scan; {C.scene_label(d.run['scene']['spec'])}, "
                  f"{d.run['robots']['count']} robots", fontsize=9)
     out.figure(fig, "fig04_scan_progress")

@@ -1,7 +1,13 @@
 // Whole scans through the loop: every method preset on the two small hand-made scenes.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "experiments/episode.hpp"
@@ -91,6 +97,56 @@ TEST(ScanReproducibility, SameSeedSameMetrics) {
   EXPECT_EQ(a.config_hash, b.config_hash);
   const EpisodeReport c2 = run(c, 6);
   EXPECT_NE(a.path_lengths, c2.path_lengths);
+}
+
+// --dump-intervals: per interval the floor, the 2D uncertainty map, validness slices, tasks,
+// routes and the robots, readable by the figure scripts.
+TEST(IntervalDumps, EveryIntervalHoldsItsMapsTasksAndRobots) {
+  namespace fs = std::filesystem;
+  RunSpec spec{"full", "builtin:empty_square", 2, 1, {"loop.max_intervals=3"}, {}};
+  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
+  EpisodeOptions opt;
+  opt.scene = spec.scene;
+  opt.method = spec.method;
+  opt.progress = false;
+  opt.dump_intervals = true;
+  opt.out_dir = fs::temp_directory_path() / ("omtscan_dump_test_" + std::to_string(::getpid()));
+  fs::remove_all(opt.out_dir);
+  const EpisodeReport r = run_episode(cfg, opt);
+  ASSERT_GE(r.metrics.intervals, 2);
+  for (int i = 0; i < r.metrics.intervals; ++i) {
+    const fs::path d = opt.out_dir / "intervals" / fmt::format("{:03d}", i);
+    SCOPED_TRACE(d.string());
+    for (const char* f : {"meta.json", "floor.csv", "uncertainty.csv", "validness_000.csv", "tasks.csv", "routes.csv"}) {
+      EXPECT_TRUE(fs::is_regular_file(d / f)) << f;
+    }
+    std::ifstream meta_in(d / "meta.json");
+    const nlohmann::json meta = nlohmann::json::parse(meta_in);
+    EXPECT_EQ(meta["robots"].size(), 2u);
+    EXPECT_GT(meta["frames"].get<int>(), 0);
+    // Uncertainty: one row per grid row, values in [0, 1], some cells known (not all 1).
+    std::ifstream u(d / "uncertainty.csv");
+    std::string line;
+    int rows = 0;
+    double lowest = 1.0;
+    while (std::getline(u, line)) {
+      ++rows;
+      std::stringstream ss(line);
+      std::string v;
+      int cols = 0;
+      while (std::getline(ss, v, ',')) {
+        const double x = std::stod(v);
+        EXPECT_GE(x, 0.0);
+        EXPECT_LE(x, 1.0);
+        lowest = std::min(lowest, x);
+        ++cols;
+      }
+      EXPECT_EQ(cols, meta["uncertainty"]["geometry"]["width"].get<int>());
+    }
+    EXPECT_EQ(rows, meta["uncertainty"]["geometry"]["height"].get<int>());
+    EXPECT_LT(lowest, 0.5);
+  }
+  fs::remove_all(opt.out_dir);
 }
 
 TEST(ScanFaults, StaleRobotIsDroppedAndTheOthersFinish) {
