@@ -36,11 +36,38 @@ std::vector<Vec3> surface_positions(const ScanMaps& maps) {
   return pts;
 }
 
+// The scan region of a simulated scene: the xy bounds of everything that rises above the band's
+// floor (walls, furniture) plus a margin, so that a ground plane reaching past an open door is not
+// explored.
+std::array<double, 4> scene_region(const Scene& scene, double band_min) {
+  std::array<double, 4> r{1e300, 1e300, -1e300, -1e300};
+  for (const auto& t : scene.mesh.triangles) {
+    double top = -1e300;
+    for (std::uint32_t v : t) top = std::max(top, scene.mesh.vertices[v].z);
+    if (top < scene.floor_z + band_min) continue;
+    for (std::uint32_t v : t) {
+      const Vec3& p = scene.mesh.vertices[v];
+      r = {std::min(r[0], p.x), std::min(r[1], p.y), std::max(r[2], p.x), std::max(r[3], p.y)};
+    }
+  }
+  constexpr double kMargin = 0.3;
+  return {r[0] - kMargin, r[1] - kMargin, r[2] + kMargin, r[3] + kMargin};
+}
+
+MapOptions episode_map_options(const ResolvedConfig& cfg, const Scene* scene) {
+  MapOptions mo = map_options_from_config(cfg);
+  if (scene) {
+    const std::array<double, 4> r = scene_region(*scene, mo.band_min);
+    if (r[0] < r[2] && r[1] < r[3]) mo.region = r;
+  }
+  return mo;
+}
+
 // Reference maps of the whole scene for the known_scene task source (UB): noise-free frames from a
 // lattice of reachable poses, 12 yaws each, fused like any other frames.
 std::unique_ptr<ScanMaps> build_reference(const ResolvedConfig& cfg, const sim::DepthCamera& clean_camera,
-                                          const sim::ReachableArea& reach) {
-  auto ref = std::make_unique<ScanMaps>(scan_state_options_from_config(cfg), map_options_from_config(cfg));
+                                          const sim::ReachableArea& reach, const MapOptions& map_options) {
+  auto ref = std::make_unique<ScanMaps>(scan_state_options_from_config(cfg), map_options);
   const GridGeometry& g = reach.centres.geometry();
   const int step = std::max(1, static_cast<int>(std::lround(1.5 / g.resolution)));
   int frames = 0;
@@ -236,7 +263,8 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   for (int i = 0; i < team.size(); ++i) report.starts.push_back(team.state(i).pose);
   report.config_hash = cfg.hash();
 
-  ScanMaps maps(scan_state_options_from_config(cfg), map_options_from_config(cfg));
+  const MapOptions map_options = episode_map_options(cfg, world ? &world->scene : nullptr);
+  ScanMaps maps(scan_state_options_from_config(cfg), map_options);
   std::unique_ptr<ScanMaps> reference_maps;
   std::optional<PlanningMaps> reference;
   if (cfg.section("tasks").backend == "known_scene") {
@@ -244,7 +272,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
     sim::DepthCameraOptions clean = world->camera;
     clean.noise.enabled = false;
     const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
-    reference_maps = build_reference(cfg, clean_camera, world->reach);
+    reference_maps = build_reference(cfg, clean_camera, world->reach, map_options);
     reference = reference_maps->planning_maps();
   }
 

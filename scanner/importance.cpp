@@ -102,6 +102,14 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
     stamps[li] = call;
     return true;
   };
+  // Voxels outside the scan region count for nothing; a ray that stays inside needs no check.
+  const bool has_region = maps.region.has_value();
+  int rx0 = 0, ry0 = 0, rx1 = -1, ry1 = -1;
+  if (has_region) {
+    rx0 = voxel_coord((*maps.region)[0], inv), ry0 = voxel_coord((*maps.region)[1], inv);
+    rx1 = voxel_coord((*maps.region)[2], inv), ry1 = voxel_coord((*maps.region)[3], inv);
+  }
+  auto in_region = [&](int x, int y) { return !has_region || (x >= rx0 && x <= rx1 && y >= ry0 && y <= ry1); };
   std::vector<VoxelIndex> surfaces;
   double sum = 0.0;
   for (int v = stride / 2; v < h; v += stride) {
@@ -134,7 +142,7 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
       std::size_t li = inside ? grid.index(start) : 0;
       // Fast path: both ends in the mirror box (it is convex), so every voxel on the way is too.
       const VoxelIndex end_voxel = voxel_of(origin + Vec3{d[0], d[1], d[2]} * max_t, inv);
-      if (inside && box.contains(end_voxel)) {
+      if (inside && box.contains(end_voxel) && in_region(start.x, start.y) && in_region(end_voxel.x, end_voxel.y)) {
         // Scalar form of the same traversal (no indexed arrays in the loop).
         double tx = t_max[0], ty = t_max[1], tz = t_max[2];
         const double dtx = t_delta[0], dty = t_delta[1], dtz = t_delta[2];
@@ -199,7 +207,7 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
         }
         const std::uint8_t st = inside ? grid[li] : std::uint8_t{0};
         if (st == kFree) continue;
-        const bool counted = t >= min_t && idx[2] >= z_lo && idx[2] <= z_hi;
+        const bool counted = t >= min_t && idx[2] >= z_lo && idx[2] <= z_hi && in_region(idx[0], idx[1]);
         const VoxelIndex vx{idx[0], idx[1], idx[2]};
         if (st != kOcc) {  // unknown (or outside every observation)
           if (counted && first_time(inside, li, vx)) {

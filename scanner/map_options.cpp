@@ -14,6 +14,11 @@ void MapOptions::validate() const {
   require(std::isfinite(scanner_height) && scanner_height > 0.0, "scanner_height must be > 0");
   require(band_min >= 0.0 && band_max > band_min, "need 0 <= band_min < band_max");
   require(robot_radius > 0.0, "robot_radius must be > 0");
+  if (region) {
+    const auto& [x0, y0, x1, y1] = *region;
+    require(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1) && x0 < x1 && y0 < y1,
+            "region must be finite with x0 < x1 and y0 < y1");
+  }
   require(yaw_bins >= 4, "yaw_bins must be >= 4");
   require(validness_sigma > 0.0, "validness_sigma must be > 0");
   require(d_min > 0.0 && d_max >= d_min && d_inf > d_max, "need 0 < d_min <= d_max < d_inf");

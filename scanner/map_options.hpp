@@ -2,6 +2,9 @@
 // validness, importance), with the DESIGN section 4 defaults, and their mapping from a run config.
 #pragma once
 
+#include <array>
+#include <optional>
+
 #include "core/config.hpp"
 #include "scanner/camera_model.hpp"
 #include "scanner/scan_state.hpp"
@@ -21,6 +24,10 @@ struct MapOptions {
   CameraModel camera{};    // field of view of task views and importance rays
   double min_range = 0.2;  // depth range the sensor fuses, m (importance rays)
   double max_range = 3.0;
+  /// Where the scan happens (x0, y0, x1, y1 in m): floor outside counts as occupied and voxels
+  /// outside add no importance. Unset: everywhere. The simulator confines a scan to its scene's
+  /// walls, so that robots do not drive out of an open door into an empty world.
+  std::optional<std::array<double, 4>> region;
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
 };

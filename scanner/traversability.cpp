@@ -43,6 +43,16 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
     const Cell c{x - box.lo.x, y - box.lo.y};
     if (geo.in_bounds(c)) out[c] = static_cast<std::uint8_t>(FloorState::kFree);
   }
+  // Outside the scan region: a virtual wall.
+  if (options.region) {
+    const auto& [x0, y0, x1, y1] = *options.region;
+    for (int j = 0; j < geo.height; ++j) {
+      for (int i = 0; i < geo.width; ++i) {
+        const Point2 p = geo.cell_center({i, j});
+        if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1) out[Cell{i, j}] = static_cast<std::uint8_t>(FloorState::kOccupied);
+      }
+    }
+  }
   // A robot bumped into something here: occupied, even if a footprint covered the cell.
   for (const auto& [x, y] : state.contact_cells()) {
     const Cell c{x - box.lo.x, y - box.lo.y};

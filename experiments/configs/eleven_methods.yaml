@@ -1,5 +1,5 @@
 # Issue 8: the first comparison of all eleven methods on the four reference scenes, 6 robots,
-# 3 seeds. quick: one small scene (CI budget).
+# 3 seeds. quick: one small scene (CI budget); one_seed: the full grid with seed 1 only.
 name: eleven_methods
 description: "all eleven methods on the four reference scenes, 6 robots, 3 seeds (mean and std)"
 keep_paths: false
@@ -19,6 +19,16 @@ profiles:
       - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
     robots: [6]
     seeds: [1, 2, 3]
+    timeout_s: 3600
+  one_seed:
+    methods: [full, no_tv, no_tsp, no_lloyd, no_refine, no_po, grd, seg, mtsp, amtsp, ub]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [6]
+    seeds: [1]
     timeout_s: 3600
 slurm:
   cpus_per_task: 2

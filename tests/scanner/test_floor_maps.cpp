@@ -134,5 +134,23 @@ TEST(Floor, BumperContactsAreOccupiedEvenUnderAFootprint) {
   EXPECT_THROW(state.mark_contact({std::nan(""), 0.0}), InvalidArgument);
 }
 
+TEST(Floor, OutsideTheScanRegionIsAVirtualWall) {
+  BoxWorld world;
+  world.add_room(0.0, 0.0, 4.0, 4.0);
+  ScanState state;
+  for (const Pose2& p : test::turn_in_place({2.0, 2.0}, 8)) state.integrate(world.render(p));
+  MapOptions all;
+  MapOptions half;
+  half.region = std::array<double, 4>{0.0, 0.0, 2.5, 4.0};
+  const Traversability2D a = Traversability2D::build(state, all), h = Traversability2D::build(state, half);
+  const Cell east = a.geometry().world_to_cell({3.25, 2.05});
+  EXPECT_EQ(a.floor[east], static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_EQ(h.floor[east], static_cast<std::uint8_t>(FloorState::kOccupied));
+  EXPECT_TRUE(h.traversable[h.geometry().world_to_cell({1.55, 2.05})]);
+  EXPECT_FALSE(h.traversable[h.geometry().world_to_cell({2.45, 2.05})]);  // next to the fence
+  half.region = std::array<double, 4>{1.0, 0.0, 0.5, 4.0};
+  EXPECT_THROW(half.validate(), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace omtscan

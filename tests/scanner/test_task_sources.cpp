@@ -196,6 +196,23 @@ TEST(TaskSourceRegistry, DeclaresTheDesignParameters) {
   EXPECT_THROW(task_source_registry().create("nope"), UnknownNameError);
 }
 
+TEST(Importance, NothingOutsideTheScanRegionCounts) {
+  BoxWorld world;
+  world.boxes.push_back({{2.05, -4.0, 0.0}, {2.25, 4.0, 2.6}});
+  ScanState state;
+  state.integrate(world.render({0.0, 0.0, kPi}));  // the wall behind the view is never seen
+  MapOptions o;
+  const Pose2 view{0.0, 0.0, 0.0};
+  const ImportanceResult everywhere = view_importance(state, o, view);
+  o.region = std::array<double, 4>{-5.0, -5.0, 1.0, 5.0};  // the view looks out of it at x = 1
+  const ImportanceResult fenced = view_importance(state, o, view);
+  EXPECT_GT(everywhere.importance, 1.0);
+  EXPECT_LT(fenced.importance, 0.5 * everywhere.importance);
+  EXPECT_EQ(fenced.surface_voxels, 0);
+  o.region = std::array<double, 4>{-5.0, -5.0, 5.0, 5.0};  // the whole view inside: no change
+  EXPECT_DOUBLE_EQ(view_importance(state, o, view).importance, everywhere.importance);
+}
+
 TEST(Importance, CountsUnknownFullyAndScannedSurfacesByWeight) {
   BoxWorld world;
   world.boxes.push_back({{2.05, -4.0, 0.0}, {2.25, 4.0, 2.6}});
