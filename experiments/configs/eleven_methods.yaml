@@ -29,7 +29,7 @@ profiles:
       - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
     robots: [6]
     seeds: [1]
-    timeout_s: 3600
+    timeout_s: 600
 slurm:
   cpus_per_task: 2
   mem: 4G
