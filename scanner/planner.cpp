@@ -108,9 +108,24 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   if (n == 0) return out;
 
   t0 = Clock::now();
-  // Robots navigate on what is known; with the scene known up front (UB) that is the complete map.
+  // Robots navigate on what is known; with the scene known up front (UB) that is the complete map,
+  // less what the robots bumped into since (else a robot stuck at a contact replans into it).
   const Traversability2D& nav = reference ? reference->floor : maps.floor;
-  GeodesicOracle oracle(nav.traversable, settings_.snap_radius);
+  TraversableGrid nav_free = nav.traversable;
+  if (reference && maps.state) {
+    const GridGeometry& g = nav_free.geometry();
+    const double res = maps.state->resolution();
+    const int r = static_cast<int>(std::ceil((settings_.radius + res) / g.resolution));
+    for (const auto& [x, y] : maps.state->contact_cells()) {
+      const Cell c = g.world_to_cell({(x + 0.5) * res, (y + 0.5) * res});
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          const Cell q{c.ix + dx, c.iy + dy};
+          if (g.in_bounds(q) && std::hypot(dx, dy) * g.resolution <= settings_.radius + res) nav_free[q] = 0;
+        }
+    }
+  }
+  GeodesicOracle oracle(std::move(nav_free), settings_.snap_radius);
   {
     // Every stage below reads fields from the robots and the tasks: compute them all at once.
     std::vector<Point2> sites;
