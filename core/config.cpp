@@ -91,8 +91,16 @@ void emit_value(YAML::Emitter& out, const ParamValue& v) {
 std::string ResolvedConfig::to_yaml() const {
   YAML::Emitter out;
   out << YAML::BeginMap;
-  for (const auto& [name, sec] : sections_) {  // std::map: sorted
+  std::map<std::string, const ResolvedSection*> all;  // sorted; null: a family switched off
+  for (const auto& [name, sec] : sections_) all[name] = &sec;
+  for (const auto& name : off_) all.emplace(name, nullptr);
+  for (const auto& [name, ptr] : all) {
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    if (!ptr) {
+      out << YAML::Key << "backend" << YAML::Value << YAML::Null << YAML::EndMap;
+      continue;
+    }
+    const ResolvedSection& sec = *ptr;
     if (!sec.backend.empty()) out << YAML::Key << "backend" << YAML::Value << sec.backend;
     for (const auto& [key, value] : sec.params.values()) {
       out << YAML::Key << key << YAML::Value;
@@ -439,6 +447,7 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema, std::ve
           throw ConfigError(sec.keys.begin()->second.key_loc, s.name,
                             "keys given but no back-end chosen; valid: " + join_names(s.family.names()));
         }
+        if (!s.default_backend.empty()) cfg.switch_off(s.name);
         continue;  // optional family not used by this config
       }
       const BackendInfo* info = s.family.find(backend);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ class ResolvedConfig {
   const ParamSet& params(const std::string& section) const { return this->section(section).params; }
   const std::map<std::string, ResolvedSection>& sections() const { return sections_; }
   std::map<std::string, ResolvedSection>& mutable_sections() { return sections_; }
+  /// Families with a default back-end that this config switched off (`backend: null`); written
+  /// back as `backend: null` so that the canonical YAML loads to the same config.
+  const std::set<std::string>& switched_off() const { return off_; }
+  void switch_off(const std::string& family) { off_.insert(family); }
 
   /// Canonical YAML: sections and keys sorted, doubles in shortest round-trip form.
   std::string to_yaml() const;
@@ -58,10 +63,11 @@ class ResolvedConfig {
 
   /// Files that contributed, base first.
   std::vector<std::string> sources;
-  bool operator==(const ResolvedConfig& o) const { return sections_ == o.sections_; }
+  bool operator==(const ResolvedConfig& o) const { return sections_ == o.sections_ && off_ == o.off_; }
 
  private:
   std::map<std::string, ResolvedSection> sections_;
+  std::set<std::string> off_;
 };
 
 struct ConfigLoadOptions {

@@ -227,6 +227,12 @@ TEST(ConfigYaml, RoundTripsThroughText) {
   const auto b = load_config_text(a.to_yaml(), "round", test_schema());
   EXPECT_EQ(a, b);
   EXPECT_EQ(a.hash(), b.hash());
+  // Found by fuzz_config: an empty back-end (the family switched off) must survive the trip too.
+  for (const char* text : {"assignment:\n  backend: \n", "assignment:\n  backend: null\n", "assignment:\n  backend: ~\n"}) {
+    const auto off = load_config_text(text, "off", test_schema());
+    const auto again = load_config_text(off.to_yaml(), "round", test_schema());
+    EXPECT_EQ(off, again) << text << "\n---\n" << off.to_yaml() << "---\n" << again.to_yaml();
+  }
 }
 
 }  // namespace
