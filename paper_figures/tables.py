@@ -19,6 +19,12 @@ def paper(d, m, digits):
     return "-" if v is None else f"{v:.{digits}f}"
 
 
+def quality_cells(g):
+    """Completeness, error (mm), energy per m² and COV of a group of runs, mean ± std."""
+    return [C.mean_std(g["completeness_pct"], 1), C.mean_std(pd.to_numeric(g["accuracy_m"], errors="coerce") * 1000.0, 2),
+            C.mean_std(g["energy_per_m2"], 3), C.mean_std(g["load_balance_cov"], 3)]
+
+
 def method_table(ctx, out, sweep_name, number, stem, what):
     s = ctx.sweep(sweep_name)
     runs = s.require(1)
@@ -29,9 +35,7 @@ def method_table(ctx, out, sweep_name, number, stem, what):
     rows = []
     for m in sorted(at["method"].unique(), key=C.method_sort_key):
         g = at[at["method"] == m]
-        rows.append([C.label(m), C.mean_std(g["completeness_pct"], 1),
-                     C.mean_std(pd.to_numeric(g["accuracy_m"], errors="coerce") * 1000.0, 2),
-                     C.mean_std(g["energy_per_m2"], 3), C.mean_std(g["load_balance_cov"], 3),
+        rows.append([C.label(m)] + quality_cells(g) + [
                      C.mean_std(g["frames"], 0), C.mean_std(g["intervals"], 1), C.mean_std(g["sim_time_s"], 0),
                      paper(PAPER_COMPLETENESS, m, 1), paper(PAPER_ENERGY_PER_M2, m, 3), paper(PAPER_COV, m, 3)])
     scenes = sorted(at["scene"].unique())
@@ -83,9 +87,7 @@ def table_eleven_methods(ctx, out):
         at = runs[runs["scene"] == scene]
         for m in sorted(at["method"].unique(), key=C.method_sort_key):
             g = at[at["method"] == m]
-            rows.append([C.scene_label(scene), C.label(m), C.mean_std(g["completeness_pct"], 1),
-                         C.mean_std(pd.to_numeric(g["accuracy_m"], errors="coerce") * 1000.0, 2),
-                         C.mean_std(g["energy_per_m2"], 3), C.mean_std(g["load_balance_cov"], 3),
+            rows.append([C.scene_label(scene), C.label(m)] + quality_cells(g) + [
                          C.fmt_value(float(pd.to_numeric(g["collisions"], errors="coerce").sum()), 0), str(len(g))])
     caption = f"All eleven methods per scene, mean ± std over seeds ({s.profile} profile)."
     out.text("table_eleven_methods_by_scene.md", C.markdown_table(headers, rows, caption))

@@ -120,7 +120,7 @@ class FrontierPointsTaskSource final : public TaskSource {
       for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
           const Cell c{c0.ix + dx, c0.iy + dy};
-          if (!geo.in_bounds(c) || !maps.floor.traversable[c] || !maps.floor.clear(c, min_clear)) continue;
+          if (!maps.floor.clear(c, min_clear)) continue;  // free, in bounds, clearance > 1.5 r >= r
           if (!context.robots.empty() && !reach[c]) continue;
           const double d = distance(geo.cell_center(c), centroid);
           if (d < bd) {
