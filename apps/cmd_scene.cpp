@@ -11,6 +11,7 @@
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "experiments/atomic_file.hpp"
 #include "experiments/topview.hpp"
 #include "robots/sim/mesh_builder.hpp"
@@ -93,8 +94,7 @@ void info(const SceneCliOptions& o) {
 void export_mesh(const SceneCliOptions& o) {
   const Scene s = load(o);
   const std::filesystem::path out(o.out);
-  std::string ext = out.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = to_lower(out.extension().string());
   if (ext != ".ply" && ext != ".obj")
     throw InvalidArgument("scene export: output must end in .ply or .obj");
   write_file_atomic(out, mesh_file_bytes(s.mesh, ext.substr(1)));

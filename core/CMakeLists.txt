@@ -8,6 +8,7 @@ omtscan_library(core
     registry.cpp
     rng.cpp
     solve_status.cpp
+    text.cpp
   PUBLIC_DEPS fmt::fmt spdlog::spdlog
   PRIVATE_DEPS yaml-cpp)
 

@@ -18,7 +18,7 @@ namespace {
 // Sanity bounds that keep every cell index representable.
 constexpr double kMinResolution = 1e-4;
 constexpr double kMaxResolution = 100.0;
-constexpr double kMaxCoordinate = 1e6;
+constexpr double kMaxAssignmentCoordinate = 1e6;
 
 class Reader {
  public:
@@ -56,11 +56,11 @@ class Reader {
     return v;
   }
 
-  // [x, y, theta] with x and y within kMaxCoordinate of 0.
+  // [x, y, theta] with x and y within kMaxAssignmentCoordinate of 0.
   std::vector<double> position(const YAML::Node& n, const std::string& what) const {
     std::vector<double> v = reals(n, 3, what);
-    if (std::abs(v[0]) > kMaxCoordinate || std::abs(v[1]) > kMaxCoordinate) {
-      fail(n, fmt::format("{}: x and y must be within {} m of 0", what, kMaxCoordinate));
+    if (std::abs(v[0]) > kMaxAssignmentCoordinate || std::abs(v[1]) > kMaxAssignmentCoordinate) {
+      fail(n, fmt::format("{}: x and y must be within {} m of 0", what, kMaxAssignmentCoordinate));
     }
     return v;
   }
@@ -94,8 +94,8 @@ class Reader {
            fmt::format("grid.resolution: must be in [{}, {}] m", kMinResolution, kMaxResolution));
     }
     for (double o : origin) {
-      if (std::abs(o) > kMaxCoordinate)
-        fail(grid["origin"], fmt::format("grid.origin: must be within {} m of 0", kMaxCoordinate));
+      if (std::abs(o) > kMaxAssignmentCoordinate)
+        fail(grid["origin"], fmt::format("grid.origin: must be within {} m of 0", kMaxAssignmentCoordinate));
     }
     const YAML::Node rows = require(grid, "rows", "grid");
     if (!rows.IsSequence() || rows.size() == 0)

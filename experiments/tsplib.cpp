@@ -18,7 +18,7 @@ namespace {
 
 // Coordinates beyond this magnitude are refused so that every distance stays an exact integer in
 // a double (TSPLIB data are far smaller).
-constexpr double kMaxCoordinate = 1e12;
+constexpr double kMaxTsplibCoordinate = 1e12;
 
 struct Line {
   int number = 0;         // 1-based
@@ -180,10 +180,10 @@ std::size_t read_coords(const Parser& ps, const std::vector<Line>& lines, std::s
       ps.fail(l.number, fmt::format("node {} outside 1..{}", *id, dimension));
     const auto x = parse_real(t[1]), y = parse_real(t[2]);
     if (!x || !y) ps.fail(l.number, fmt::format("coordinates of node {} are not numbers", *id));
-    if (!std::isfinite(*x) || !std::isfinite(*y) || std::abs(*x) > kMaxCoordinate ||
-        std::abs(*y) > kMaxCoordinate) {
+    if (!std::isfinite(*x) || !std::isfinite(*y) || std::abs(*x) > kMaxTsplibCoordinate ||
+        std::abs(*y) > kMaxTsplibCoordinate) {
       ps.fail(l.number, fmt::format("coordinates of node {} must be finite and within +-{:g}", *id,
-                                    kMaxCoordinate));
+                                    kMaxTsplibCoordinate));
     }
     if (seen[*id - 1]) ps.fail(l.number, fmt::format("node {} appears twice in {}", *id, section));
     seen[*id - 1] = 1;
@@ -264,9 +264,9 @@ std::size_t read_weights(const Parser& ps, const std::vector<Line>& lines, std::
       if (count == expected)
         ps.fail(l.number, fmt::format("more than the {} weights expected", expected));
       const auto v = parse_real(t[k]);
-      if (!v || !std::isfinite(*v) || *v < 0 || *v > kMaxCoordinate) {
+      if (!v || !std::isfinite(*v) || *v < 0 || *v > kMaxTsplibCoordinate) {
         ps.fail(l.number, fmt::format("weight '{}' must be a finite number in [0, {:g}]",
-                                      printable(t[k]), kMaxCoordinate));
+                                      printable(t[k]), kMaxTsplibCoordinate));
       }
       const auto [r, c] = cells[static_cast<std::size_t>(count)];
       const std::size_t rc = static_cast<std::size_t>(r) * n + c,

@@ -15,45 +15,45 @@ bool finite(Point2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
-[[noreturn]] void broken(const std::string& field, const std::string& why) {
+[[noreturn]] void smoothing_broken(const std::string& field, const std::string& why) {
   throw InvalidArgument("SmoothingProblem." + field + ": " + why);
 }
 
 void require_positive(double v, const char* field) {
   if (!(std::isfinite(v) && v > 0.0))
-    broken(field, fmt::format("must be finite and > 0, got {}", v));
+    smoothing_broken(field, fmt::format("must be finite and > 0, got {}", v));
 }
 
 void require_non_negative(double v, const char* field) {
   if (!(std::isfinite(v) && v >= 0.0))
-    broken(field, fmt::format("must be finite and >= 0, got {}", v));
+    smoothing_broken(field, fmt::format("must be finite and >= 0, got {}", v));
 }
 
 }  // namespace
 
 void SmoothingProblem::validate() const {
-  if (polyline.empty()) broken("polyline", "is empty (needs at least the robot position)");
+  if (polyline.empty()) smoothing_broken("polyline", "is empty (needs at least the robot position)");
   for (std::size_t i = 0; i < polyline.size(); ++i) {
-    if (!finite(polyline[i])) broken(fmt::format("polyline[{}]", i), "is not finite");
+    if (!finite(polyline[i])) smoothing_broken(fmt::format("polyline[{}]", i), "is not finite");
   }
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const SmoothingTask& t = tasks[k];
     if (t.sample >= polyline.size()) {
-      broken(fmt::format("tasks[{}].sample", k),
+      smoothing_broken(fmt::format("tasks[{}].sample", k),
              fmt::format("{} is beyond the last sample {}", t.sample, polyline.size() - 1));
     }
     if (k > 0 && t.sample < tasks[k - 1].sample) {
-      broken(fmt::format("tasks[{}].sample", k),
+      smoothing_broken(fmt::format("tasks[{}].sample", k),
              fmt::format("{} comes before the previous task's sample {}", t.sample,
                          tasks[k - 1].sample));
     }
-    if (!finite(t.anchor)) broken(fmt::format("tasks[{}].anchor", k), "is not finite");
-    if (!std::isfinite(t.theta)) broken(fmt::format("tasks[{}].theta", k), "is not finite");
+    if (!finite(t.anchor)) smoothing_broken(fmt::format("tasks[{}].anchor", k), "is not finite");
+    if (!std::isfinite(t.theta)) smoothing_broken(fmt::format("tasks[{}].theta", k), "is not finite");
   }
-  if (!eta) broken("eta", "is missing");
-  if (eta->grid().width() == 0 || eta->grid().height() == 0) broken("eta", "has an empty grid");
+  if (!eta) smoothing_broken("eta", "is missing");
+  if (eta->grid().width() == 0 || eta->grid().height() == 0) smoothing_broken("eta", "has an empty grid");
   if (traversable && !(traversable->geometry() == eta->grid().geometry())) {
-    broken("traversable", "must have the same grid geometry as eta");
+    smoothing_broken("traversable", "must have the same grid geometry as eta");
   }
   require_non_negative(lambda, "lambda");
   require_positive(eta_floor, "eta_floor");
@@ -61,7 +61,7 @@ void SmoothingProblem::validate() const {
   require_non_negative(clearance_margin, "clearance_margin");
   require_positive(speed, "speed");
   require_positive(max_yaw_rate, "max_yaw_rate");
-  if (!std::isfinite(start_yaw)) broken("start_yaw", "is not finite");
+  if (!std::isfinite(start_yaw)) smoothing_broken("start_yaw", "is not finite");
 }
 
 std::vector<Point2> resample_polyline(std::span<const Point2> line, double spacing) {

@@ -8,26 +8,11 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace omtscan {
 
 namespace {
-
-bool blank(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && blank(line[i])) ++i;
-    const std::size_t j = i;
-    while (i < line.size() && !blank(line[i])) ++i;
-    if (i > j) out.push_back(line.substr(j, i - j));
-  }
-  return out;
-}
 
 std::optional<SurfaceLabel> label_named(std::string_view s) {
   static constexpr std::pair<std::string_view, SurfaceLabel> kNames[] = {
@@ -65,7 +50,7 @@ TriangleMesh read_obj(std::span<const std::uint8_t> data, std::string_view name,
     ++line_no;
     if (const auto hash = line.find('#'); hash != std::string_view::npos)
       line = line.substr(0, hash);
-    const auto tok = split(line);
+    const auto tok = split_blanks(line);
     if (tok.empty()) continue;
     const SourceLocation where{file, line_no};
     if (tok[0] == "v") {

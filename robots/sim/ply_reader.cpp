@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace omtscan {
 
@@ -69,18 +70,6 @@ struct Element {
   int line = 0;
   std::vector<Property> props;
 };
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const std::size_t j = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > j) out.push_back(line.substr(j, i - j));
-  }
-  return out;
-}
 
 bool isspace_byte(std::uint8_t c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
@@ -194,7 +183,7 @@ TriangleMesh read_ply(std::span<const std::uint8_t> data, std::string_view name)
     pos = end + 1;
     ++line_no;
     const SourceLocation where{file, line_no};
-    const auto tok = split(line);
+    const auto tok = split_blanks(line);
     if (line_no == 1) {
       if (tok.size() != 1 || tok[0] != "ply")
         throw InputError(where, "not a PLY file (first line must be 'ply')");

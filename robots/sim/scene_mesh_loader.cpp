@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "core/param.hpp"
+#include "core/text.hpp"
 #include "robots/sim/mesh_builder.hpp"
 #include "robots/sim/obj_reader.hpp"
 #include "robots/sim/ply_reader.hpp"
@@ -26,16 +27,10 @@ namespace {
 
 constexpr int kMaxNodeDepth = 256;
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 std::string extension_of(const std::filesystem::path& p) {
   std::string e = p.extension().string();
   if (!e.empty() && e[0] == '.') e.erase(0, 1);
-  return lower(e);
+  return to_lower(e);
 }
 
 Affine3 to_affine(const aiMatrix4x4& m) {
@@ -224,7 +219,7 @@ TriangleMesh import_mesh_file(const std::filesystem::path& path, const MeshImpor
 
 TriangleMesh import_mesh_memory(std::span<const std::uint8_t> data, std::string_view extension,
                                 const MeshImportOptions& options, std::string_view name) {
-  const std::string ext = lower(extension);
+  const std::string ext = to_lower(extension);
   check_extension(ext, std::string(name));
   if (data.empty()) throw InputError({std::string(name)}, "mesh data is empty");
   check_scale(options);
@@ -288,7 +283,7 @@ Scene load_mesh_scene(const std::filesystem::path& path, const MeshSceneOptions&
 }
 
 std::string mesh_file_bytes(const TriangleMesh& mesh, std::string_view extension) {
-  const std::string ext = lower(extension);
+  const std::string ext = to_lower(extension);
   std::string out;
   if (ext == "ply") {
     out +=

@@ -32,6 +32,7 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/text.hpp"
 #include "robots/sim/mesh_builder.hpp"
 #include "robots/sim/scene_mesh_loader.hpp"
 
@@ -43,12 +44,6 @@ namespace {
 
 constexpr int kMaxModelDepth = 64;
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 std::string trim(std::string_view s) {
   std::size_t a = 0, b = s.size();
   while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
@@ -57,7 +52,7 @@ std::string trim(std::string_view s) {
 }
 
 bool starts_with_ci(std::string_view s, std::string_view prefix) {
-  return s.size() >= prefix.size() && lower(s.substr(0, prefix.size())) == prefix;
+  return s.size() >= prefix.size() && to_lower(s.substr(0, prefix.size())) == prefix;
 }
 
 bool is_remote(std::string_view uri) {
@@ -123,11 +118,11 @@ std::optional<Resolved> resolve_ci(const fs::path& root, const fs::path& rel) {
       continue;
     }
     if (!fs::is_directory(cur, ec)) return std::nullopt;
-    const std::string want = lower(s);
+    const std::string want = to_lower(s);
     std::optional<fs::path> hit;
     for (fs::directory_iterator it(cur, ec), end; !ec && it != end; it.increment(ec)) {
       const fs::path candidate = it->path();
-      if (lower(candidate.filename().string()) == want && (!hit || candidate < *hit))
+      if (to_lower(candidate.filename().string()) == want && (!hit || candidate < *hit))
         hit = candidate;
     }
     if (!hit) return std::nullopt;
@@ -262,7 +257,7 @@ class WorldReader {
     }
     for (const std::string& name : failed) {
       std::string alt = name;
-      if (const auto k = lower(alt).find("visual"); k != std::string::npos)
+      if (const auto k = to_lower(alt).find("visual"); k != std::string::npos)
         alt.replace(k, 6, "collision");
       const std::string pick = link.CollisionNameExists(name)  ? name
                                : link.CollisionNameExists(alt) ? alt
@@ -600,7 +595,7 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
 }  // namespace
 
 bool is_world_file(const fs::path& path) {
-  const std::string e = lower(path.extension().string());
+  const std::string e = to_lower(path.extension().string());
   return e == ".world" || e == ".sdf";
 }
 

@@ -10,12 +10,12 @@
 namespace omtscan::sim {
 namespace {
 
-struct World {
+struct StartWorld {
   Scene scene = test::box_room(0.05, 0.05, 6.05, 4.05);
   std::shared_ptr<const RayCaster> caster;
   GroundTruthMap map;
   std::unique_ptr<MeshDiscCollider> collider;
-  World() {
+  StartWorld() {
     test::add_box(scene.mesh, {1.6, 1.6, 0.0}, {2.0, 2.4, 0.9});  // next to the start point
     caster = std::make_shared<const RayCaster>(scene.mesh);
     map = ground_truth_map(scene);
@@ -24,7 +24,7 @@ struct World {
 };
 
 TEST(StartPositions, SeededApartClearAndNearTheStart) {
-  const World w;
+  const StartWorld w;
   const StartPlacementOptions o;
   const Point2 start{1.2, 2.0};
   Rng a(3), b(3), c(4);
@@ -46,7 +46,7 @@ TEST(StartPositions, SeededApartClearAndNearTheStart) {
 }
 
 TEST(StartPositions, ClearanceShrinksOnlyWhenTheRobotsDoNotFit) {
-  const World w;
+  const StartWorld w;
   const Point2 start{1.2, 2.0};  // 0.4 m from the cabinet
   StartPlacementOptions o;
   o.clearance_radius = 0.6;
@@ -66,7 +66,7 @@ TEST(StartPositions, ClearanceShrinksOnlyWhenTheRobotsDoNotFit) {
 }
 
 TEST(StartPositions, ClearErrorWhenImpossible) {
-  const World w;
+  const StartWorld w;
   const StartPlacementOptions o;
   Rng rng(1);
   // Forty discs do not fit within 1 m.
