@@ -27,15 +27,16 @@ void smooth_all(benchmark::State& state, const std::string& name, const omtscan:
   std::size_t samples = 0;
   for (const auto& p : problems()) samples += p.size();
   double before = 0, after = 0;
-  int fallbacks = 0;
+  int fallbacks = 0, iterations = 0;
   for (auto _ : state) {
     before = after = 0;
-    fallbacks = 0;
+    fallbacks = iterations = 0;
     for (const auto& p : problems()) {
       const omtscan::SmoothingResult r = smoother->smooth(p);
       before += r.energy_before;
       after += r.energy_after;
       fallbacks += r.summary.fallback_from.empty() ? 0 : 1;
+      iterations += r.summary.iterations;
       benchmark::DoNotOptimize(r.path.data());
     }
   }
@@ -43,6 +44,7 @@ void smooth_all(benchmark::State& state, const std::string& name, const omtscan:
   state.counters["samples"] = static_cast<double>(samples);
   state.counters["energy_ratio"] = after / before;
   state.counters["fallbacks"] = fallbacks;
+  state.counters["iterations_per_robot"] = static_cast<double>(iterations) / static_cast<double>(problems().size());
 }
 
 void BM_Smooth10Robots_ipopt(benchmark::State& s) {
@@ -50,6 +52,12 @@ void BM_Smooth10Robots_ipopt(benchmark::State& s) {
 }
 void BM_Smooth10Robots_ipopt_from_route(benchmark::State& s) {
   smooth_all(s, "ipopt", {{"warm_start", std::string("route")}});
+}
+void BM_Smooth10Robots_ipopt_monotone(benchmark::State& s) {
+  smooth_all(s, "ipopt", {{"mu_strategy", std::string("monotone")}, {"mu_init", 1e-4}});
+}
+void BM_Smooth10Robots_ipopt_one_iteration(benchmark::State& s) {
+  smooth_all(s, "ipopt", {{"max_iterations", std::int64_t{1}}});
 }
 void BM_Smooth10Robots_nlopt(benchmark::State& s) {
   smooth_all(s, "nlopt", {});
@@ -63,6 +71,8 @@ void BM_Smooth10Robots_none(benchmark::State& s) {
 
 BENCHMARK(BM_Smooth10Robots_ipopt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smooth10Robots_ipopt_from_route)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Smooth10Robots_ipopt_monotone)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Smooth10Robots_ipopt_one_iteration)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smooth10Robots_nlopt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smooth10Robots_cholmod)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smooth10Robots_none)->Unit(benchmark::kMillisecond);

@@ -293,6 +293,7 @@ SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
   }
   std::vector<Point2> start = problem.polyline;
   std::string start_note = "from the route";
+  bool near_minimum = false;  // started from the cholmod pass
   if (options_.warm_start == IpoptWarmStart::kCholmod) {
     // A few frozen-weight Gauss-Newton steps bring the start near the minimum; Ipopt then only
     // polishes it under the clearance constraints.
@@ -302,6 +303,7 @@ SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
     if (gn.summary.usable() && gn.path.size() == start.size()) {
       start = gn.path;
       start_note = fmt::format("from {} cholmod iterations", gn.summary.iterations);
+      near_minimum = true;
     }
   }
   auto* nlp = new SmoothingNlp(problem, std::move(start), options_.clearance_constraints,
@@ -315,6 +317,13 @@ SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
   o.SetNumericValue("tol", options_.tolerance);
   o.SetStringValue("hessian_approximation", "exact");
   o.SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
+  // Near the minimum already (warm start): a small first barrier keeps the iterates there instead
+  // of pushing them towards the analytic centre first (monotone strategy only).
+  if (!options_.adaptive_mu) o.SetNumericValue("mu_init", options_.mu_init);
+  // From the cholmod warm start (a near-minimum, constraints barely active) skip the
+  // least-squares multiplier estimate: one KKT factorisation less per solve, half the cost of a
+  // one-iteration solve here; the multipliers start at zero. From the raw route it pays off.
+  if (near_minimum) o.SetNumericValue("constr_mult_init_max", 0.0);
   // MUMPS defaults tuned for big systems: 1000 % extra workspace (allocated per factorisation)
   // and an automatic ordering; the KKT system of a path is banded, AMD suffices.
   o.SetIntegerValue("mumps_mem_percent", 5);

@@ -20,14 +20,17 @@ struct IpoptSmootherOptions {
   double tolerance = 1e-7;   // Ipopt tol
   bool clearance_constraints = true;
   /// Stop once the best feasible energy improved by less than stall_tolerance (relative) over
-  /// this many iterations (0: never); the best feasible iterate is returned either way.
-  int stall_iterations = 2;
+  /// this many iterations (0: never); the best feasible iterate is returned either way. 1 suits
+  /// the cholmod warm start (Ipopt only polishes); from the raw route the first Newton steps
+  /// creep over the kinks of eta and need 10-30.
+  int stall_iterations = 1;
   double stall_tolerance = 1e-5;
   bool adaptive_mu = true;  // Ipopt mu_strategy adaptive (else monotone)
+  double mu_init = 0.1;     // Ipopt mu_init (monotone only; Ipopt's default 0.1)
   /// kCholmod: the route after a few frozen-weight Gauss-Newton steps (see the note above);
   /// kRoute: the raw route itself.
   IpoptWarmStart warm_start = IpoptWarmStart::kCholmod;
-  int cholmod_iterations = 30;  // Gauss-Newton iterations of the cholmod warm start
+  int cholmod_iterations = 50;  // at most; the Gauss-Newton pass stops once converged
 };
 
 class IpoptSmoother final : public Smoother {

@@ -54,12 +54,14 @@ const Registry<Smoother>& smoother_registry() {
           P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
           P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
           P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
+          P::text("mu_strategy", "adaptive", {"adaptive", "monotone"}, "Ipopt barrier parameter update"),
+          P::real("mu_init", 0.1, 1e-12, 1e3, "Ipopt initial barrier parameter (monotone only)"),
           P::text("warm_start", "cholmod", {"cholmod", "route"},
                   "start from the route after cholmod_iterations Gauss-Newton steps, or from the "
                   "raw route"),
-          P::integer("cholmod_iterations", 30, 1, 100000,
-                     "Gauss-Newton steps of the cholmod warm start"),
-          P::integer("stall_iterations", 2, 0, 100000,
+          P::integer("cholmod_iterations", 50, 1, 100000,
+                     "at most this many Gauss-Newton steps of the cholmod warm start"),
+          P::integer("stall_iterations", 1, 0, 100000,
                      "stop when the best energy improved by less than stall_tolerance over this "
                      "many iterations (0: never)"),
           P::real("stall_tolerance", 1e-5, 0.0, 1.0,
@@ -69,6 +71,8 @@ const Registry<Smoother>& smoother_registry() {
           o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
           o.tolerance = p.get_double("tolerance");
           o.clearance_constraints = p.get_bool("clearance_constraints");
+          o.adaptive_mu = p.get_string("mu_strategy") == "adaptive";
+          o.mu_init = p.get_double("mu_init");
           o.warm_start = p.get_string("warm_start") == "route" ? IpoptWarmStart::kRoute
                                                                : IpoptWarmStart::kCholmod;
           o.cholmod_iterations = static_cast<int>(p.get_int("cholmod_iterations"));
