@@ -88,7 +88,7 @@ void add_experiment_command(CLI::App& app) {
       if (r.key != key) continue;
       RunnerOptions opts;
       opts.scan_program = *scan_program;
-      const RunRecord done = execute_run(r, *dir, m.timeout_s, opts);
+      const RunRecord done = execute_run(r, *dir, m, opts);
       fmt::print("{} {}: {}\n", key, to_string(done.state), done.reason);
       if (done.state != RunState::kOk) throw CLI::RuntimeError(3);
       return;

@@ -132,7 +132,9 @@ json metrics_json(const EpisodeMetrics& m) {
           {"wall_time_s", m.wall_time_s}, {"intervals", m.intervals}, {"collisions", m.collisions},
           {"fallbacks", m.fallbacks}, {"stale_events", m.stale_events},
           {"planning_time_ms_mean", m.planning_ms_mean}, {"planning_time_ms_max", m.planning_ms_max},
-          {"interval_duration_s_mean", m.interval_s_mean}, {"termination_reason", m.termination_reason}};
+          {"interval_duration_s_mean", m.interval_s_mean},
+          {"omt_objective_mean", std::isfinite(m.omt_objective_mean) ? json(m.omt_objective_mean) : json(nullptr)},
+          {"omt_objective_intervals", m.omt_objective_intervals}, {"termination_reason", m.termination_reason}};
 }
 
 EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& scene_spec, bool with_samples) {
@@ -322,7 +324,12 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
     m.fallbacks += static_cast<int>(rec.fallbacks.size());
     m.planning_ms_max = std::max(m.planning_ms_max, rec.times.total_ms());
     m.interval_s_mean += rec.t_end - rec.t_start;
+    if (rec.objective && std::isfinite(rec.objective->total())) {
+      m.omt_objective_mean = (m.omt_objective_intervals == 0 ? 0.0 : m.omt_objective_mean) + rec.objective->total();
+      ++m.omt_objective_intervals;
+    }
   }
+  if (m.omt_objective_intervals > 0) m.omt_objective_mean /= m.omt_objective_intervals;
   if (!r.intervals.empty()) {
     m.planning_ms_mean = r.planning_time_ms / static_cast<double>(r.intervals.size());
     m.interval_s_mean /= static_cast<double>(r.intervals.size());

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct EpisodeMetrics {
   int frames = 0, intervals = 0, collisions = 0, fallbacks = 0, stale_events = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
   double planning_ms_mean = 0.0, planning_ms_max = 0.0, interval_s_mean = 0.0;
+  // Mean OMT objective (compactness + approach + balance) over the intervals whose assignment has a
+  // finite one; NaN (null in run.json) when none has (joint dispatchers, or no assignment at all).
+  double omt_objective_mean = std::numeric_limits<double>::quiet_NaN();
+  int omt_objective_intervals = 0;
   double area_m2 = 0.0;
   std::string termination_reason;
 };

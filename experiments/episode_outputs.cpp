@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/version.hpp"
 #include "experiments/atomic_file.hpp"
@@ -34,6 +35,11 @@ std::string grid_csv(const Grid2D<T>& g, F value) {
 
 json geometry_json(const GridGeometry& g) {
   return {{"origin", {g.origin.x, g.origin.y}}, {"resolution", g.resolution}, {"width", g.width}, {"height", g.height}};
+}
+
+json objective_json(const std::optional<AssignmentObjective>& o) {
+  if (!o || !std::isfinite(o->total())) return nullptr;  // joint dispatch, or a task nobody can reach
+  return {{"compactness", o->compactness}, {"approach", o->approach}, {"balance", o->balance}, {"total", o->total()}};
 }
 
 }  // namespace
@@ -161,7 +167,8 @@ void write_episode_files(const EpisodeFiles& f) {
                          {"planning_ms", {{"maps", i.times.maps_ms}, {"tasks", i.times.tasks_ms},
                                           {"assign", i.times.assign_ms}, {"route", i.times.route_ms},
                                           {"smooth", i.times.smooth_ms}, {"total", i.times.total_ms()}}},
-                         {"fallbacks", i.fallbacks}, {"notes", i.notes}});
+                         {"objective", objective_json(i.objective)}, {"fallbacks", i.fallbacks},
+                         {"notes", i.notes}});
   }
   run["intervals"] = intervals;
   json events = json::array();

@@ -101,6 +101,7 @@ SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile
   m.sweep = sweep.name;
   m.profile = profile;
   m.timeout_s = sweep.profiles.at(profile).timeout_s;
+  m.keep_paths = sweep.keep_paths;
   std::set<std::string> seen;
   for (RunSpec& spec : expand_sweep(sweep, profile)) {
     const ResolvedConfig cfg = resolve_run_config(spec, schema, search_paths);  // errors surface before any run
@@ -110,7 +111,8 @@ SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile
     if (!seen.insert(r.key).second) continue;  // two grid points that resolve alike run once
     m.runs.push_back(std::move(r));
   }
-  json j{{"sweep", m.sweep}, {"profile", m.profile}, {"timeout_s", m.timeout_s}, {"runs", json::array()}};
+  json j{{"sweep", m.sweep},           {"profile", m.profile}, {"timeout_s", m.timeout_s},
+         {"keep_paths", m.keep_paths}, {"runs", json::array()}};
   for (const auto& r : m.runs) j["runs"].push_back({{"key", r.key}, {"spec", spec_json(r.spec)}});
   write_file_atomic(out_dir / "sweep.json", j.dump(2) + "\n");
   return m;
@@ -124,6 +126,7 @@ SweepManifest read_manifest(const fs::path& out_dir) {
     m.sweep = j.at("sweep").get<std::string>();
     m.profile = j.at("profile").get<std::string>();
     m.timeout_s = j.at("timeout_s").get<double>();
+    m.keep_paths = j.value("keep_paths", true);
     for (const auto& r : j.at("runs")) {
       RunRecord rec;
       rec.key = r.at("key").get<std::string>();
@@ -154,7 +157,9 @@ RunState read_run_state(const fs::path& out_dir, const std::string& key, std::st
   return has_result ? RunState::kOk : RunState::kPending;
 }
 
-RunRecord execute_run(const RunRecord& run, const fs::path& out_dir, double timeout_s, const RunnerOptions& options) {
+RunRecord execute_run(const RunRecord& run, const fs::path& out_dir, const SweepManifest& manifest,
+                      const RunnerOptions& options) {
+  const double timeout_s = manifest.timeout_s;
   RunRecord r = run;
   const fs::path dir = run_dir(out_dir, run.key);
   std::error_code ec;
@@ -200,6 +205,9 @@ RunRecord execute_run(const RunRecord& run, const fs::path& out_dir, double time
     r.reason = "exited 0 but wrote no run.json";
   } else {
     r.state = RunState::kOk;
+    if (!manifest.keep_paths) {
+      for (const char* f : {"paths.csv", "paths.png", "reconstruction.ply", "map.bt"}) fs::remove(dir / f, ec);
+    }
   }
   const json s{{"key", r.key}, {"status", to_string(r.state)}, {"reason", r.reason}, {"wall_time_s", r.wall_s},
                {"spec", spec_json(r.spec)}};
@@ -260,7 +268,7 @@ SweepSummary run_local(SweepManifest& manifest, const fs::path& out_dir, const R
           i = pending.front();
           pending.pop_front();
         }
-        RunRecord r = execute_run(manifest.runs[i], out_dir, manifest.timeout_s, options);
+        RunRecord r = execute_run(manifest.runs[i], out_dir, manifest, options);
         std::lock_guard lock(mutex);
         manifest.runs[i] = r;
         (r.state == RunState::kOk ? sum.ok : sum.failed)++;

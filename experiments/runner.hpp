@@ -29,6 +29,7 @@ struct SweepManifest {
   std::string sweep;
   std::string profile;
   double timeout_s = 1800.0;
+  bool keep_paths = true;  // false: a finished run keeps only run.json, status.json and its logs
   std::vector<RunRecord> runs;
 };
 
@@ -58,8 +59,9 @@ std::filesystem::path run_dir(const std::filesystem::path& out_dir, const std::s
 RunState read_run_state(const std::filesystem::path& out_dir, const std::string& key, std::string* reason = nullptr);
 
 /// Executes one run to completion in this process's child (used by the pool and by Slurm array
-/// tasks): spawn, wait with the timeout, write DIR/runs/<key>/status.json atomically.
-RunRecord execute_run(const RunRecord& run, const std::filesystem::path& out_dir, double timeout_s,
+/// tasks): spawn, wait with the manifest's timeout, drop the path and map files unless the
+/// manifest keeps them, write DIR/runs/<key>/status.json atomically.
+RunRecord execute_run(const RunRecord& run, const std::filesystem::path& out_dir, const SweepManifest& manifest,
                       const RunnerOptions& options);
 
 /// Runs every pending run of the manifest with a pool of options.jobs workers.

@@ -50,6 +50,14 @@ T number(const YAML::Node& n, const std::string& file, const std::string& key) {
   }
 }
 
+bool boolean(const YAML::Node& n, const std::string& file, const std::string& key) {
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(where(file, n), key, "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
+  }
+}
+
 template <class F>
 void for_each_key(const YAML::Node& map, const std::string& file, const std::string& what, F f) {
   if (!map.IsMap()) throw ConfigError(where(file, map), what, "expected a mapping");
@@ -177,7 +185,7 @@ SweepConfig parse(const YAML::Node& root, const std::string& file, const SceneCo
   for_each_key(root, file, "", [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
     if (k == "name") s.name = scalar(v, file, k);
     else if (k == "description") s.description = scalar(v, file, k);
-    else if (k == "keep_paths") s.keep_paths = v.as<bool>(true);
+    else if (k == "keep_paths") s.keep_paths = boolean(v, file, k);
     else if (k == "profiles") {
       for_each_key(v, file, k, [&](const std::string& pk, const YAML::Node&, const YAML::Node& pv) {
         s.profiles[pk] = parse_profile(pv, file, pk, ctx);

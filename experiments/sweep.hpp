@@ -38,7 +38,9 @@ struct SweepConfig {
   std::string description;
   std::map<std::string, SweepProfile> profiles;
   SlurmOptions slurm;
-  bool keep_paths = true;      // keep paths.csv / paths.png of each run
+  // Keep each run's paths and maps (paths.csv, paths.png, reconstruction.ply, map.bt: what the
+  // path figures draw). false keeps run.json and the logs only (5-6 MB less per run).
+  bool keep_paths = true;
 };
 
 /// How the scene specs of a sweep file are resolved. Besides plain specs (builtin:NAME,

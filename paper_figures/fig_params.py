@@ -86,11 +86,13 @@ def fig12_delta(ctx, out):
     s = ctx.sweep("delta")
     runs = s.require(2)
     runs = runs.assign(delta=grid_column(runs, "assignment.delta"))
-    objective = next((c for c in runs.columns if "objective" in c), None)
+    # run.json metrics.omt_objective_mean: the assignment's OMT objective, mean over intervals
+    has_objective = ("omt_objective_mean" in runs.columns
+                     and pd.to_numeric(runs["omt_objective_mean"], errors="coerce").notna().any())
     panels = [("energy_per_m2", "total energy per m² (m/m²)", "(a) energy"),
               ("load_balance_cov", "COV of per-robot path length", "(b) load balance")]
-    if objective:
-        panels.append((objective, objective, "(c) OMT objective"))
+    if has_objective:
+        panels.append(("omt_objective_mean", "OMT objective (mean per interval)", "(c) OMT objective"))
     else:
         panels.append(("completeness_pct", "completeness (%)", "(c) completeness (no objective recorded)"))
     fig, axes = plt.subplots(1, len(panels), figsize=(3.5 * len(panels), 3.2))

@@ -214,6 +214,7 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
     a = assigner_fallback_->assign(problem);
   }
   out.times.assign_ms = ms_since(t0);
+  if (a.summary.usable()) out.objective = AssignmentObjective{a.objective.compactness, a.objective.approach, a.objective.balance};
   t0 = Clock::now();
   for (std::size_t r = 0; r < robots.size() && r < a.assignment.tasks_of_robot.size(); ++r) {
     const std::vector<int>& mine = a.assignment.tasks_of_robot[r];

@@ -218,6 +218,7 @@ EpisodeResult ScanLoop::run() {
       planned[static_cast<std::size_t>(i)] = true;
     }
     rec.times = plan.times;
+    rec.objective = plan.objective;
     rec.fallbacks = plan.fallbacks;
     rec.notes = plan.notes;
     result.planning_time_ms += plan.times.total_ms();

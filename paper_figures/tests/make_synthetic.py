@@ -81,7 +81,8 @@ def fake_run(method, scene, robots, seed, labels):
         "interval_duration_s_mean": 10.0, "collisions": 0, "fallbacks": 0, "stale_events": 0,
         "planning_time_ms_mean": float(np.mean([e["planning_ms"]["total"] for e in intervals])),
         "planning_time_ms_max": float(max(e["planning_ms"]["total"] for e in intervals)),
-        "termination_reason": "no task above threshold",
+        "omt_objective_mean": 50.0 * robots + 2.0 * float(labels.get("assignment.delta", 1.0)) + rng.normal(0, 2),
+        "omt_objective_intervals": n_int, "termination_reason": "no task above threshold",
     }
     starts = [[0.3 * r, 0.0, 0.0] for r in range(robots)]
     run = {"status": "complete", "method": method, "seed": seed, "metrics": metrics, "timeline": timeline,

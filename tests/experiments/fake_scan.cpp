@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   }
   if (seed % 10 == 8) std::this_thread::sleep_for(std::chrono::hours(1));
   std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s));
+  // the files a real scan writes before run.json (the runner may drop them: keep_paths)
+  for (const char* f : {"paths.csv", "paths.png", "map.bt", "reconstruction.ply"}) {
+    std::ofstream(std::filesystem::path(out) / f) << "fake\n";
+  }
   const std::filesystem::path tmp = std::filesystem::path(out) / ".run.json.tmp";
   {
     std::ofstream f(tmp);

@@ -78,6 +78,25 @@ TEST_F(RunnerTest, SweepCompletesAndCsvMatchesRunFiles) {
   EXPECT_EQ(rows, 6);
 }
 
+TEST_F(RunnerTest, KeepPathsFalseLeavesOnlyTheResultAndLogs) {
+  for (const bool keep : {true, false}) {
+    const fs::path out = dir_ / (keep ? "kept" : "dropped");
+    SweepConfig sw = sweep("[1]");
+    sw.keep_paths = keep;
+    SweepManifest m = prepare_sweep(sw, "quick", out, run_config_schema(), {dir_});
+    EXPECT_EQ(read_manifest(out).keep_paths, keep);  // Slurm array tasks read it from sweep.json
+    ASSERT_EQ(run_local(m, out, options()).ok, 2);
+    for (const RunRecord& r : m.runs) {
+      const fs::path d = run_dir(out, r.key);
+      EXPECT_TRUE(fs::is_regular_file(d / "run.json"));
+      EXPECT_TRUE(fs::is_regular_file(d / "status.json"));
+      for (const char* f : {"paths.csv", "paths.png", "map.bt", "reconstruction.ply"}) {
+        EXPECT_EQ(fs::exists(d / f), keep) << f << " keep_paths=" << keep;
+      }
+    }
+  }
+}
+
 TEST_F(RunnerTest, CrashAndTimeoutAreRecordedAndTheSweepGoesOn) {
   const fs::path out = dir_ / "out";
   SweepManifest m = prepare_sweep(sweep("[1, 7, 8]"), "quick", out, run_config_schema(), {dir_});
@@ -176,6 +195,15 @@ TEST(SweepFile, ErrorsNameFileLineAndKey) {
     EXPECT_THAT(e.what(), HasSubstr("valid: methods, scenes"));
   }
   EXPECT_THROW(load_sweep_text("name: x\nprofiles:\n  quick:\n    methods: [full]\n", "s.yaml"), ConfigError);
+  try {
+    load_sweep_text("name: x\nkeep_paths: sometimes\nprofiles:\n  q:\n    methods: [a]\n    scenes: [b]\n"
+                    "    robots: [1]\n    seeds: [0]\n", "s.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.key(), "keep_paths");
+    EXPECT_THAT(e.what(), HasSubstr("expected true or false"));
+  }
   EXPECT_THROW(expand_sweep(load_sweep_text("profiles:\n  q:\n    methods: [a]\n    scenes: [b]\n    robots: [1]\n"
                                             "    seeds: [0]\n", "s.yaml"), "full"),
                UnknownNameError);
