@@ -14,6 +14,7 @@ void MapOptions::validate() const {
   require(std::isfinite(scanner_height) && scanner_height > 0.0, "scanner_height must be > 0");
   require(band_min >= 0.0 && band_max > band_min, "need 0 <= band_min < band_max");
   require(robot_radius > 0.0, "robot_radius must be > 0");
+  require(near_obstacle_cost >= 1 && near_obstacle_cost <= 255, "near_obstacle_cost must be in [1, 255]");
   if (region) {
     const auto& [x0, y0, x1, y1] = *region;
     require(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1) && x0 < x1 && y0 < y1,
@@ -46,6 +47,7 @@ MapOptions map_options_from_config(const ResolvedConfig& config) {
   o.band_min = maps.get_double("band_min");
   o.band_max = maps.get_double("band_max");
   o.robot_radius = config.params("robots").get_double("radius");
+  o.near_obstacle_cost = static_cast<int>(maps.get_int("near_obstacle_cost"));
   o.yaw_bins = static_cast<int>(maps.get_int("yaw_bins"));
   o.validness_sigma = maps.get_double("validness_sigma");
   o.d_min = maps.get_double("d_min");

@@ -16,6 +16,11 @@ struct MapOptions {
   double band_min = 0.1;        // obstacle height band, m
   double band_max = 1.5;
   double robot_radius = 0.18;    // m; traversable cells are farther than this from non-free cells
+  /// Cost factor of traversable cells whose centre is within robot_radius + one cell of an
+  /// occupied cell's centre (1..255; 1: none). An obstacle's surface can be half a cell nearer
+  /// than its cell's centre, so routes through such cells may graze it: they are taken only
+  /// where no clearer way is much shorter (a costmap's inflation, without closing gaps).
+  int near_obstacle_cost = 3;
   int yaw_bins = 72;             // validness view-angle bins (5 deg)
   double validness_sigma = 0.6;  // rad
   double d_min = 0.5;            // valid scanning range, m

@@ -47,6 +47,8 @@ ConfigSchema run_config_schema() {
                  P::real("tsdf_truncation", 0.15, 0.01, 5.0, "TSDF truncation distance, m"),
                  P::real("band_min", 0.1, 0.0, 5.0, "lower edge of the obstacle height band, m"),
                  P::real("band_max", 1.5, 0.0, 10.0, "upper edge of the obstacle height band, m"),
+                 P::integer("near_obstacle_cost", 3, 1, 255,
+                            "route cost factor of cells within robot radius + one cell of an obstacle (1: off)"),
                  P::integer("yaw_bins", 72, 4, 720, "view-angle discretisation of the validness map"),
                  P::real("validness_sigma", 0.6, 0.01, 10.0, "angle falloff sigma of validness, rad"),
                  P::real("d_min", 0.5, 0.0, 100.0, "valid scanning range from, m"),

@@ -72,11 +72,14 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     occupied[i] = t.floor[i] == static_cast<std::uint8_t>(FloorState::kOccupied);
   }
   t.clearance = euclidean_distance_transform(nonfree);
-  t.traversable = TraversableGrid(geo, 0);
-  for (std::size_t i = 0; i < t.floor.size(); ++i) {
-    t.traversable[i] = !nonfree[i] && t.clearance[i] > options.robot_radius;
-  }
   t.eta = DistanceField::from_occupancy(occupied);
+  t.traversable = TraversableGrid(geo, 0);
+  const double near = options.robot_radius + geo.resolution;
+  const auto near_cost = static_cast<std::uint8_t>(options.near_obstacle_cost);
+  for (std::size_t i = 0; i < t.floor.size(); ++i) {
+    if (nonfree[i] || !(t.clearance[i] > options.robot_radius)) continue;
+    t.traversable[i] = t.eta.grid()[i] < near ? near_cost : std::uint8_t{1};
+  }
   return t;
 }
 

@@ -62,8 +62,9 @@ GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> 
     // Orthogonal neighbours, and whether they are open (diagonals may not cut a blocked corner).
     const bool ol = xl && open_cell[ii - 1], orr = xr && open_cell[ii + 1];
     const bool od = yd && open_cell[ii - W], ou = yu && open_cell[ii + W];
+    const double fi = open_cell[ii];
     auto relax = [&](std::ptrdiff_t j, double step) {
-      const double nd = d + step;
+      const double nd = d + step * 0.5 * (fi + open_cell[j]);
       if (nd < dist[j]) {
         dist[j] = nd;
         label[j] = label[i];
@@ -95,7 +96,8 @@ std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>
     for (int k = 0; k < 8; ++k) {
       const Cell n{c.ix + kDx[k], c.iy + kDy[k]};
       if (!open(free, n) || !step_allowed(free, c, k) || !(distance[n] < distance[c])) continue;
-      const double through = distance[n] + (k < 4 ? h : h * std::sqrt(2.0));
+      const double step = (k < 4 ? h : h * std::sqrt(2.0)) * 0.5 * (static_cast<double>(free[c]) + static_cast<double>(free[n]));
+      const double through = distance[n] + step;
       if (through < best_through) {
         best_through = through;
         best = n;

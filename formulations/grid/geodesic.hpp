@@ -1,5 +1,5 @@
 // Geodesic distances on the 2D traversability grid: 8-connected Dijkstra (edge costs 1 and sqrt 2
-// times the resolution), single- and multi-source, nearest-source labels, and path extraction.
+// times the resolution, times the cells' cost factors), single- and multi-source, nearest-source labels, and path extraction.
 // This is the one implementation that assignment, routing, smoothing and the scanner share.
 #pragma once
 
@@ -17,7 +17,10 @@
 
 namespace omtscan {
 
-/// 1 where a robot centre may be (free and clear), 0 elsewhere.
+/// 0 where a robot centre may not be; elsewhere the cell's cost factor: 1 for ordinary free
+/// cells, k > 1 for cells a route should avoid if it can (e.g. close to an obstacle). A step
+/// between two open cells costs its length times the mean of their factors, so on a 0/1 grid
+/// distances are plain path lengths.
 using TraversableGrid = Grid2D<std::uint8_t>;
 
 inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
