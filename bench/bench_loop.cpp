@@ -3,6 +3,7 @@
 //   BM_PlanningInterval/10   R = 10, kappa = 6 on mp3d1_like at interval 4. Goal: <= 100 ms.
 //   BM_PlanningInterval/50   R = 50, kappa = 6 (up to 300 tasks) on a 300 m^2 apartment at interval 2,
 //                            importance threshold 0.1 m^2 so that the views source finds many.
+//   BM_PlanningInterval50Robots300Tasks  R = 50 with K = 300 task views on the same flat (interval 0).
 //   BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s wall.
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
@@ -11,6 +12,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "experiments/episode.hpp"
 #include "experiments/run_spec.hpp"
@@ -20,12 +22,12 @@ namespace {
 
 using namespace omtscan;
 
-ResolvedConfig config(const std::string& scene, int robots, int max_intervals) {
+ResolvedConfig config(const std::string& method, const std::string& scene, int robots, int max_intervals,
+                      std::vector<std::string> extra = {}) {
+  extra.push_back("loop.max_intervals=" + std::to_string(max_intervals));
   // Fifty robots do not fit within the default 1 m of the start point.
-  RunSpec spec{"full", scene, robots, 1,
-               {"loop.max_intervals=" + std::to_string(max_intervals), robots > 10 ? "robots.start_spread=4" : "robots.start_spread=1",
-                robots > 10 ? "loop.termination_threshold=0.1" : "loop.termination_threshold=1.5"},
-               {}};
+  extra.push_back(robots > 10 ? "robots.start_spread=4" : "robots.start_spread=1");
+  RunSpec spec{method, scene, robots, 1, extra, {}};
   return resolve_run_config(spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
 }
 
@@ -68,24 +70,42 @@ class ReplanObserver : public LoopObserver {
   bool ran_ = false;
 };
 
-void BM_PlanningInterval(benchmark::State& state) {
-  const int robots = static_cast<int>(state.range(0));
-  const bool large = robots > 10;
-  const int at = large ? 2 : 4;
-  const ResolvedConfig cfg = config(large ? "apartment:7:300" : "builtin:mp3d1_like", robots, at + 1);
+// Runs `method` on `scene` up to interval `at` and times the planning of that interval.
+void time_interval(benchmark::State& state, const std::string& method, const std::string& scene, int robots, int at,
+                   std::vector<std::string> extra) {
+  const ResolvedConfig cfg = config(method, scene, robots, at + 1, std::move(extra));
   EpisodeOptions opt;
-  opt.scene = large ? "apartment:7:300" : "builtin:mp3d1_like";
-  opt.method = "full";
+  opt.scene = scene;
+  opt.method = method;
   opt.progress = false;
   ReplanObserver obs(state, cfg, at);
   opt.observer = &obs;
   run_episode(cfg, opt);
   if (!obs.ran()) state.SkipWithError("the scan ended before the interval to time");
 }
+
+void BM_PlanningInterval(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  if (robots <= 10) {
+    time_interval(state, "full", "builtin:mp3d1_like", robots, 4, {});
+  } else {
+    time_interval(state, "full", "apartment:7:300", robots, 2, {"loop.termination_threshold=0.1"});
+  }
+}
 BENCHMARK(BM_PlanningInterval)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// Mid-scan, the task views of a 300 m^2 flat run out near 170-250 (each view covers much): this
+// plans the first interval after the 50 initial scans with every seen surface voxel a seed (poor
+// below 1000 frames, up to 2.4 m, no head cap) and a 0.01 m^2 threshold, so that K = 6 * 50 = 300
+// views are found and every stage gets 300 tasks.
+void BM_PlanningInterval50Robots300Tasks(benchmark::State& state) {
+  time_interval(state, "full", "apartment:7:300", 50, 0,
+                {"loop.termination_threshold=0.01", "tasks.poor_weight=1000", "tasks.max_heads=0", "tasks.z_max=2.4"});
+}
+BENCHMARK(BM_PlanningInterval50Robots300Tasks)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 void BM_Episode(benchmark::State& state) {
-  const ResolvedConfig cfg = config("builtin:suncg1_like", 3, 200);
+  const ResolvedConfig cfg = config("full", "builtin:suncg1_like", 3, 200);
   EpisodeOptions opt;
   opt.scene = "builtin:suncg1_like";
   opt.method = "full";
