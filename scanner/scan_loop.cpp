@@ -49,7 +49,7 @@ TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
 
 ScanLoop::ScanLoop(const ResolvedConfig& config, RobotTeam& team, ScanMaps& maps, LoopObserver* observer,
                    const PlanningMaps* reference)
-    : config_(config), team_(team), maps_(maps), observer_(observer), reference_(reference),
+    : team_(team), maps_(maps), observer_(observer), reference_(reference),
       planner_(config, static_cast<std::uint64_t>(config.params("run").get_int("seed"))) {
   const ParamSet& loop = config.params("loop");
   horizon_s_ = loop.get_double("horizon_s");

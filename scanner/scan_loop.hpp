@@ -98,7 +98,6 @@ class ScanLoop {
   void initial_scan(EpisodeResult& result);
   void mark_bumper(const RobotState& robot, Point2 attempted);
 
-  const ResolvedConfig& config_;
   RobotTeam& team_;
   ScanMaps& maps_;
   LoopObserver* observer_;
