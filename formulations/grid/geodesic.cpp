@@ -96,8 +96,9 @@ std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>
     for (int k = 0; k < 8; ++k) {
       const Cell n{c.ix + kDx[k], c.iy + kDy[k]};
       if (!open(free, n) || !step_allowed(free, c, k) || !(distance[n] < distance[c])) continue;
-      const double step = (k < 4 ? h : h * std::sqrt(2.0)) * 0.5 * (static_cast<double>(free[c]) + static_cast<double>(free[n]));
-      const double through = distance[n] + step;
+      const double length = k < 4 ? h : h * std::sqrt(2.0);
+      const double factor = 0.5 * (static_cast<double>(free[c]) + static_cast<double>(free[n]));
+      const double through = distance[n] + length * factor;  // the step cost Dijkstra used
       if (through < best_through) {
         best_through = through;
         best = n;
