@@ -184,26 +184,26 @@ TEST_F(RunnerTest, KilledMidSweepResumesWithoutRedoingFinishedRuns) {
   ::unsetenv("OMTSCAN_CONFIG_DIR");
 }
 
+// The ConfigError a sweep text raises: its line, key and a piece of its message.
+void ExpectSweepError(const std::string& text, int line, const std::string& key, const std::string& says) {
+  try {
+    load_sweep_text(text, "s.yaml");
+    ADD_FAILURE() << "no ConfigError for:\n" << text;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.where().line, line);
+    EXPECT_EQ(e.key(), key);
+    EXPECT_THAT(e.what(), HasSubstr(says));
+  }
+}
+
 TEST(SweepFile, ErrorsNameFileLineAndKey) {
-  try {
-    load_sweep_text("name: x\nprofiles:\n  quick:\n    methods: [full]\n    scenes: [a]\n    robots: [2]\n"
-                    "    seeds: [1]\n    kappa: 3\n", "s.yaml");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.where().line, 8);
-    EXPECT_EQ(e.key(), "quick.kappa");
-    EXPECT_THAT(e.what(), HasSubstr("valid: methods, scenes"));
-  }
+  ExpectSweepError("name: x\nprofiles:\n  quick:\n    methods: [full]\n    scenes: [a]\n    robots: [2]\n"
+                   "    seeds: [1]\n    kappa: 3\n",
+                   8, "quick.kappa", "valid: methods, scenes");
   EXPECT_THROW(load_sweep_text("name: x\nprofiles:\n  quick:\n    methods: [full]\n", "s.yaml"), ConfigError);
-  try {
-    load_sweep_text("name: x\nkeep_paths: sometimes\nprofiles:\n  q:\n    methods: [a]\n    scenes: [b]\n"
-                    "    robots: [1]\n    seeds: [0]\n", "s.yaml");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.where().line, 2);
-    EXPECT_EQ(e.key(), "keep_paths");
-    EXPECT_THAT(e.what(), HasSubstr("expected true or false"));
-  }
+  ExpectSweepError("name: x\nkeep_paths: sometimes\nprofiles:\n  q:\n    methods: [a]\n    scenes: [b]\n"
+                   "    robots: [1]\n    seeds: [0]\n",
+                   2, "keep_paths", "expected true or false");
   EXPECT_THROW(expand_sweep(load_sweep_text("profiles:\n  q:\n    methods: [a]\n    scenes: [b]\n    robots: [1]\n"
                                             "    seeds: [0]\n", "s.yaml"), "full"),
                UnknownNameError);
