@@ -320,16 +320,17 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.stale_events = static_cast<int>(std::count_if(r.events.begin(), r.events.end(), [](const RobotEvent& ev) {
     return ev.kind == RobotEvent::Kind::kStale;
   }));
+  double objective_sum = 0.0;
   for (const auto& rec : r.intervals) {
     m.fallbacks += static_cast<int>(rec.fallbacks.size());
     m.planning_ms_max = std::max(m.planning_ms_max, rec.times.total_ms());
     m.interval_s_mean += rec.t_end - rec.t_start;
     if (rec.objective && std::isfinite(rec.objective->total())) {
-      m.omt_objective_mean = (m.omt_objective_intervals == 0 ? 0.0 : m.omt_objective_mean) + rec.objective->total();
+      objective_sum += rec.objective->total();
       ++m.omt_objective_intervals;
     }
   }
-  if (m.omt_objective_intervals > 0) m.omt_objective_mean /= m.omt_objective_intervals;
+  if (m.omt_objective_intervals > 0) m.omt_objective_mean = objective_sum / m.omt_objective_intervals;
   if (!r.intervals.empty()) {
     m.planning_ms_mean = r.planning_time_ms / static_cast<double>(r.intervals.size());
     m.interval_s_mean /= static_cast<double>(r.intervals.size());

@@ -37,7 +37,7 @@ json geometry_json(const GridGeometry& g) {
   return {{"origin", {g.origin.x, g.origin.y}}, {"resolution", g.resolution}, {"width", g.width}, {"height", g.height}};
 }
 
-json objective_json(const std::optional<AssignmentObjective>& o) {
+json objective_json(const std::optional<ObjectiveTerms>& o) {
   if (!o || !std::isfinite(o->total())) return nullptr;  // joint dispatch, or a task nobody can reach
   return {{"compactness", o->compactness}, {"approach", o->approach}, {"balance", o->balance}, {"total", o->total()}};
 }

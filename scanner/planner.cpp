@@ -13,6 +13,7 @@
 #include "formulations/routing/routing_problem.hpp"
 #include "formulations/smoothing/smoothing_problem.hpp"
 #include "scanner/registries.hpp"
+#include "scanner/voxel_grid.hpp"
 #include "solvers/assignment/assigner.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/routing/dispatcher.hpp"
@@ -117,7 +118,8 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
     const double res = maps.state->resolution();
     const int r = static_cast<int>(std::ceil((settings_.radius + res) / g.resolution));
     for (const auto& [x, y] : maps.state->contact_cells()) {
-      const Cell c = g.world_to_cell({(x + 0.5) * res, (y + 0.5) * res});
+      const Vec3 centre = voxel_center({x, y, 0}, res);
+      const Cell c = g.world_to_cell({centre.x, centre.y});
       for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
           const Cell q{c.ix + dx, c.iy + dy};
@@ -214,7 +216,7 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
     a = assigner_fallback_->assign(problem);
   }
   out.times.assign_ms = ms_since(t0);
-  if (a.summary.usable()) out.objective = AssignmentObjective{a.objective.compactness, a.objective.approach, a.objective.balance};
+  if (a.summary.usable()) out.objective = a.objective;
   t0 = Clock::now();
   for (std::size_t r = 0; r < robots.size() && r < a.assignment.tasks_of_robot.size(); ++r) {
     const std::vector<int>& mine = a.assignment.tasks_of_robot[r];

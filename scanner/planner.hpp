@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "formulations/assignment/objective.hpp"
 #include "formulations/grid/geodesic.hpp"
 #include "scanner/planning_maps.hpp"
 #include "scanner/task_source.hpp"
@@ -41,12 +42,6 @@ struct StageTimes {
   double total_ms() const { return maps_ms + tasks_ms + assign_ms + route_ms + smooth_ms; }
 };
 
-/// The three terms of the OMT objective (formulations/assignment/objective.hpp) of one interval.
-struct AssignmentObjective {
-  double compactness = 0.0, approach = 0.0, balance = 0.0;
-  double total() const { return compactness + approach + balance; }
-};
-
 struct IntervalPlan {
   TaskSet tasks;                       // what the task source returned
   std::vector<int> robot_of_task;      // per task: robot index, -1 unassigned this interval
@@ -54,7 +49,7 @@ struct IntervalPlan {
   int unreachable_tasks = 0;           // tasks no active robot can reach (not dispatched)
   // The OMT objective of the interval's assignment (two-stage dispatch only; a joint dispatcher
   // has no assignment objective). Non-finite when a task went to a robot that cannot reach it.
-  std::optional<AssignmentObjective> objective;
+  std::optional<ObjectiveTerms> objective;
   std::vector<std::string> fallbacks;  // "assignment: lloyd_capacity -> greedy (reason)", ...
   std::vector<std::string> notes;      // other things worth recording
   StageTimes times;

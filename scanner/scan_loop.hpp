@@ -36,7 +36,7 @@ struct IntervalRecord {
   double importance_sum = 0.0;  // of the extracted tasks, m^2
   std::vector<int> tasks_per_robot;
   StageTimes times;             // planning time by stage (PT = times.total_ms())
-  std::optional<AssignmentObjective> objective;  // OMT objective of the assignment (two-stage only)
+  std::optional<ObjectiveTerms> objective;  // OMT objective of the assignment (two-stage only)
   int frames_total = 0;         // frames fused before planning; after execution, up to its end
   std::vector<std::string> fallbacks;
   std::vector<std::string> notes;

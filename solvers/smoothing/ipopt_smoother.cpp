@@ -317,8 +317,8 @@ SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
   o.SetNumericValue("tol", options_.tolerance);
   o.SetStringValue("hessian_approximation", "exact");
   o.SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
-  // Near the minimum already (warm start): a small first barrier keeps the iterates there instead
-  // of pushing them towards the analytic centre first (monotone strategy only).
+  // The first barrier parameter counts only for the monotone strategy (the adaptive one picks its
+  // own); below Ipopt's 0.1 it keeps a warm-started iterate near its start.
   if (!options_.adaptive_mu) o.SetNumericValue("mu_init", options_.mu_init);
   // From the cholmod warm start (a near-minimum, constraints barely active) skip the
   // least-squares multiplier estimate: one KKT factorisation less per solve, half the cost of a

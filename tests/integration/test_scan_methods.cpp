@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -62,6 +63,15 @@ TEST_P(ScanMethods, TerminatesOnItsOwnWithoutCollisions) {
   EXPECT_GT(r.metrics.energy_m, 1.0);
   EXPECT_EQ(r.path_lengths.size(), static_cast<std::size_t>(c.robots));
   EXPECT_GT(r.metrics.intervals, 1);
+  // The OMT objective is recorded for two-stage dispatch only (mtsp, amtsp dispatch jointly).
+  const bool joint = c.method == "mtsp" || c.method == "amtsp";
+  if (joint) {
+    EXPECT_EQ(r.metrics.omt_objective_intervals, 0);
+    EXPECT_TRUE(std::isnan(r.metrics.omt_objective_mean));
+  } else {
+    EXPECT_GT(r.metrics.omt_objective_intervals, 0);
+    EXPECT_GT(r.metrics.omt_objective_mean, 0.0);  // compactness > 0 once a robot has tasks
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -114,6 +124,24 @@ TEST(IntervalDumps, EveryIntervalHoldsItsMapsTasksAndRobots) {
   fs::remove_all(opt.out_dir);
   const EpisodeReport r = run_episode(cfg, opt);
   ASSERT_GE(r.metrics.intervals, 2);
+  {
+    // run.json: each interval's OMT objective and their mean among the metrics.
+    std::ifstream in(opt.out_dir / "run.json");
+    const nlohmann::json run = nlohmann::json::parse(in);
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& rec : run["intervals"]) {
+      if (rec["objective"].is_null()) continue;
+      const auto& o = rec["objective"];
+      EXPECT_NEAR(o["total"].get<double>(),
+                  o["compactness"].get<double>() + o["approach"].get<double>() + o["balance"].get<double>(), 1e-9);
+      sum += o["total"].get<double>();
+      ++n;
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_EQ(run["metrics"]["omt_objective_intervals"].get<int>(), n);
+    EXPECT_NEAR(run["metrics"]["omt_objective_mean"].get<double>(), sum / n, 1e-9);
+  }
   for (int i = 0; i < r.metrics.intervals; ++i) {
     const fs::path d = opt.out_dir / "intervals" / fmt::format("{:03d}", i);
     SCOPED_TRACE(d.string());
