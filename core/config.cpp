@@ -215,8 +215,10 @@ fs::path find_base(const std::string& base, const fs::path& dir, const ConfigLoa
     tried.push_back(dir / p);
     for (const auto& s : options.search_paths) tried.push_back(s / p);
   }
-  for (const auto& t : tried)
-    if (fs::is_regular_file(t)) return t;
+  for (const auto& t : tried) {
+    std::error_code ec;  // a name the OS refuses (too long, say) is simply not found
+    if (fs::is_regular_file(t, ec)) return t;
+  }
   std::string list;
   for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();
   throw ConfigError(where, "base", "base config '" + base + "' not found (looked for " + list + ")");

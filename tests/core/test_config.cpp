@@ -180,6 +180,15 @@ TEST_F(ConfigFiles, MissingAndCircularBases) {
     EXPECT_THAT(e.what(), HasSubstr("not found"));
   }
   EXPECT_THROW(load_config(dir_ / "absent.yaml", test_schema()), InputError);
+  // A name the file system refuses (ENAMETOOLONG; found by fuzz_config) is "not found" too.
+  const fs::path l = write("long.yaml", "base: " + std::string(5000, 'x') + ".yaml\n");
+  try {
+    load_config(l, test_schema());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_THAT(e.what(), HasSubstr("not found"));
+  }
 }
 
 TEST_F(ConfigFiles, SearchPathsFindPresets) {
