@@ -43,7 +43,8 @@ void print_metrics(const EpisodeReport& r, const std::string& out) {
   fmt::print("{:<28} {}  (mean {:.1f} s each)\n", "intervals", m.intervals, m.interval_s_mean);
   fmt::print("{:<28} {:.1f} ms mean, {:.1f} ms max\n", "planning time per interval", m.planning_ms_mean, m.planning_ms_max);
   fmt::print("{:<28} {:.1f} s simulated, {:.1f} s wall\n", "time", m.sim_time_s, m.wall_time_s);
-  fmt::print("{:<28} {} collisions, {} fallbacks, {} stale robots\n", "faults", m.collisions, m.fallbacks, m.stale_events);
+  fmt::print("{:<28} {} collisions, {} blocked-path replans, {} fallbacks, {} stale robots\n", "faults", m.collisions,
+             m.blocked_replans, m.fallbacks, m.stale_events);
   if (!out.empty()) fmt::print("\nresults in {}/ (run.json, paths.csv, map.bt, reconstruction.ply)\npaths picture: {}/paths.png\n", out, out);
 }
 

@@ -130,7 +130,7 @@ json metrics_json(const EpisodeMetrics& m) {
           {"accuracy_m", m.accuracy_m}, {"energy_m", m.energy_m}, {"energy_per_m2", m.energy_per_m2},
           {"load_balance_cov", m.load_balance_cov}, {"frames", m.frames}, {"sim_time_s", m.sim_time_s},
           {"wall_time_s", m.wall_time_s}, {"intervals", m.intervals}, {"collisions", m.collisions},
-          {"fallbacks", m.fallbacks}, {"stale_events", m.stale_events},
+          {"blocked_replans", m.blocked_replans}, {"fallbacks", m.fallbacks}, {"stale_events", m.stale_events},
           {"planning_time_ms_mean", m.planning_ms_mean}, {"planning_time_ms_max", m.planning_ms_max},
           {"interval_duration_s_mean", m.interval_s_mean},
           {"omt_objective_mean", std::isfinite(m.omt_objective_mean) ? json(m.omt_objective_mean) : json(nullptr)},
@@ -206,6 +206,14 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   to.motion.radius = robots.get_double("radius");
   to.motion.trigger_distance = loop.get_double("trigger_distance");
   to.motion.trigger_angle = loop.get_double("trigger_angle_deg") * kPi / 180.0;
+  const ParamSet& range = cfg.params("range_sensor");
+  to.range_sensor.enabled = range.get_bool("enabled");
+  to.range_sensor.height = range.get_double("height");
+  to.range_sensor.rings = static_cast<int>(range.get_int("rings"));
+  to.range_sensor.vertical_fov_deg = range.get_double("vertical_fov_deg");
+  to.range_sensor.beams = static_cast<int>(range.get_int("beams"));
+  to.range_sensor.max_range = range.get_double("max_range");
+  to.range_sensor.trigger_distance = range.get_double("trigger_distance");
   to.speeds = opt.speeds;
   to.stale_robot = opt.stale_robot;
   to.stale_after_s = opt.stale_after_s;
@@ -317,6 +325,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.frames = r.frames;
   m.intervals = static_cast<int>(r.intervals.size());
   m.collisions = r.collisions();
+  m.blocked_replans = r.blocked_replans();
   m.stale_events = static_cast<int>(std::count_if(r.events.begin(), r.events.end(), [](const RobotEvent& ev) {
     return ev.kind == RobotEvent::Kind::kStale;
   }));

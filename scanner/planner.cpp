@@ -110,22 +110,31 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
 
   t0 = Clock::now();
   // Robots navigate on what is known; with the scene known up front (UB) that is the complete map,
-  // less what the robots bumped into since (else a robot stuck at a contact replans into it).
+  // less what the robots bumped into or their range sensors hit since (the reference map, made
+  // at camera height, misses low furniture; a robot stuck at a contact would replan into it).
   const Traversability2D& nav = reference ? reference->floor : maps.floor;
   TraversableGrid nav_free = nav.traversable;
   if (reference && maps.state) {
     const GridGeometry& g = nav_free.geometry();
     const double res = maps.state->resolution();
-    const int r = static_cast<int>(std::ceil((settings_.radius + res) / g.resolution));
-    for (const auto& [x, y] : maps.state->contact_cells()) {
-      const Vec3 centre = voxel_center({x, y, 0}, res);
-      const Cell c = g.world_to_cell({centre.x, centre.y});
-      for (int dy = -r; dy <= r; ++dy)
-        for (int dx = -r; dx <= r; ++dx) {
-          const Cell q{c.ix + dx, c.iy + dy};
-          if (g.in_bounds(q) && std::hypot(dx, dy) * g.resolution <= settings_.radius + res) nav_free[q] = 0;
-        }
-    }
+    // Cells whose centres are within `reach` of a marked cell's centre are blocked: one cell more
+    // than the radius around contacts (the robot touched it), the radius itself around range hits
+    // (the traversability rule; more would close doorways, whose walls the sensor hits too).
+    const auto block = [&](const std::vector<std::pair<int, int>>& cells, double reach) {
+      const int r = static_cast<int>(std::ceil(reach / g.resolution));
+      for (const auto& [x, y] : cells) {
+        const Vec3 centre = voxel_center({x, y, 0}, res);
+        const Cell c = g.world_to_cell({centre.x, centre.y});
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dx = -r; dx <= r; ++dx) {
+            const Cell q{c.ix + dx, c.iy + dy};
+            const double d = std::hypot(dx, dy) * g.resolution;
+            if (g.in_bounds(q) && d <= reach) nav_free[q] = 0;
+          }
+      }
+    };
+    block(maps.state->contact_cells(), settings_.radius + res);
+    block(maps.state->obstacle_cells(), settings_.radius);
   }
   GeodesicOracle oracle(std::move(nav_free), settings_.snap_radius);
   {

@@ -38,6 +38,12 @@ void ScanMaps::mark_path(const std::vector<Point2>& path, double radius) {
 
 void ScanMaps::mark_contact(Point2 at) { pending_.merge(state_.mark_contact(at)); }
 
+bool ScanMaps::mark_obstacle(Point2 at) {
+  bool fresh = false;
+  pending_.merge(state_.mark_obstacle(at, &fresh));
+  return fresh;
+}
+
 void ScanMaps::sync() {
   if (pending_.empty() && validness_.geometry() == state_.floor_geometry()) return;
   last_stats_ = validness_.update(state_, pending_);

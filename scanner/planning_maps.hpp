@@ -34,6 +34,8 @@ class ScanMaps {
   void mark_footprint(Point2 centre, double radius);
   void mark_path(const std::vector<Point2>& path, double radius);
   void mark_contact(Point2 at);
+  /// A range-sensor hit (ScanState::mark_obstacle); returns whether its cell is newly marked.
+  bool mark_obstacle(Point2 at);
   /// Applies pending footprint changes to the validness map.
   void sync();
 

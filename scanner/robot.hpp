@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/vec3.hpp"
 #include "formulations/smoothing/camera_trajectory.hpp"
 #include "scanner/depth_frame.hpp"
 
@@ -23,7 +24,8 @@ struct RobotState {
 };
 
 struct RobotEvent {
-  enum class Kind { kCollision, kStale, kRecovered, kWarning };
+  // kBlocked: a range sensor saw an obstacle on the robot's planned path; it stopped, the loop replans.
+  enum class Kind { kCollision, kStale, kRecovered, kWarning, kBlocked };
   Kind kind = Kind::kWarning;
   int robot = -1;
   double t = 0.0;
@@ -32,8 +34,18 @@ struct RobotEvent {
 };
 std::string to_string(RobotEvent::Kind k);
 
+/// One sweep of a robot's range sensor (a lidar low on the robot): where its beams hit, in the
+/// world frame. Beams without a return inside the sensor's range are left out.
+struct RangeScan {
+  int robot = -1;
+  double t = 0.0;
+  Vec3 origin{};
+  std::vector<Vec3> hits;
+};
+
 struct TeamStep {
   std::vector<DepthFrame> frames;  // captured since the last step, in capture order
+  std::vector<RangeScan> scans;    // range sweeps since the last step (none without a sensor)
   std::vector<RobotEvent> events;
 };
 

@@ -41,6 +41,14 @@ ConfigSchema run_config_schema() {
                  P::real("min_range", 0.2, 0.0, 100.0, "depth kept for fusion from, m"),
                  P::real("max_range", 3.0, 0.01, 100.0, "depth kept for fusion up to, m"),
                  P::boolean("noise", true, "ICL-NUIM depth noise (Handa et al. 2014)")});
+  s.add_section("range_sensor", "lidar low on each simulated robot (VLP-16 style); hits in the obstacle band are occupied floor",
+                {P::boolean("enabled", true, "sweep it (the camera at h_s misses low furniture and table tops close by)"),
+                 P::real("height", 0.35, 0.0, 5.0, "sensor centre above the floor, m"),
+                 P::integer("rings", 16, 1, 1024, "beam elevations, evenly over the vertical field of view"),
+                 P::real("vertical_fov_deg", 30.0, 0.0, 179.0, "vertical field of view, deg"),
+                 P::integer("beams", 360, 1, 100000, "azimuths per ring, evenly over 360 deg"),
+                 P::real("max_range", 5.0, 0.01, 100.0, "beams without a return this near report nothing, m"),
+                 P::real("trigger_distance", 0.2, 0.0, 100.0, "sweep after moving this far, m")});
   s.add_section("maps", "occupancy, TSDF, 2D projection, validness",
                 {P::real("occupancy_resolution", 0.1, 0.01, 1.0, "OctoMap voxel size, m"),
                  P::real("tsdf_voxel", 0.05, 0.005, 1.0, "TSDF voxel size, m"),

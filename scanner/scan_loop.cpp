@@ -28,14 +28,20 @@ std::string to_string(RobotEvent::Kind k) {
     case RobotEvent::Kind::kStale: return "stale";
     case RobotEvent::Kind::kRecovered: return "recovered";
     case RobotEvent::Kind::kWarning: return "warning";
+    case RobotEvent::Kind::kBlocked: return "blocked";
   }
   return "?";
 }
 
-int EpisodeResult::collisions() const {
-  return static_cast<int>(std::count_if(events.begin(), events.end(),
-                                         [](const RobotEvent& e) { return e.kind == RobotEvent::Kind::kCollision; }));
+namespace {
+int count_events(const std::vector<RobotEvent>& events, RobotEvent::Kind kind) {
+  return static_cast<int>(std::count_if(events.begin(), events.end(), [kind](const RobotEvent& e) { return e.kind == kind; }));
 }
+}  // namespace
+
+int EpisodeResult::collisions() const { return count_events(events, RobotEvent::Kind::kCollision); }
+
+int EpisodeResult::blocked_replans() const { return count_events(events, RobotEvent::Kind::kBlocked); }
 
 TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
   TimedTrajectory t;
@@ -69,6 +75,15 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
     ++result.frames;
     if (f.robot >= 0 && static_cast<std::size_t>(f.robot) < result.frames_per_robot.size()) {
       ++result.frames_per_robot[static_cast<std::size_t>(f.robot)];
+    }
+  }
+  // Range hits inside the obstacle band: occupied floor cells (what the camera at h_s misses
+  // close by). Hits below it are the floor, above it nothing a robot can touch.
+  const MapOptions& mo = maps_.options();
+  for (const RangeScan& scan : step.scans) {
+    for (const Vec3& h : scan.hits) {
+      if (h.z < mo.band_min || h.z > mo.band_max) continue;
+      if (maps_.mark_obstacle({h.x, h.y})) fresh_hits_.push_back({h.x, h.y});
     }
   }
   for (RobotEvent& e : step.events) {
@@ -106,11 +121,46 @@ void ScanLoop::mark_bumper(const RobotState& robot, Point2 attempted) {
   }
 }
 
+std::optional<Point2> ScanLoop::blocking_hit(int i) const {
+  const auto k = static_cast<std::size_t>(i);
+  const TimedTrajectory& plan = plans_[k];
+  const double t = team_.now() - plan_t0_[k];
+  Point2 from = team_.state(i).pose.position();
+  for (const TrajectoryPoint& q : plan.points) {
+    if (q.t <= t) continue;
+    const Point2 to{q.x, q.y};
+    for (Point2 h : fresh_hits_) {
+      if (distance_to_segment(h, from, to) < radius_) return h;
+    }
+    from = to;
+  }
+  return std::nullopt;
+}
+
 void ScanLoop::execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result) {
   const double t0 = team_.now();
+  fresh_hits_.clear();  // the plan knew those
   while (team_.now() - t0 < horizon - 1e-9) {
     TeamStep step = team_.advance(dt_);
     fuse(step, result);
+    // An obstacle the plan did not know on a robot's way: stop it there and replan for everyone.
+    bool blocked = false;
+    if (!fresh_hits_.empty()) {
+      for (int i = 0; i < team_.size(); ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (!planned[k] || stale_[k] || team_.state(i).idle) continue;
+        if (const std::optional<Point2> h = blocking_hit(i)) {
+          team_.stop(i);
+          blocked = true;
+          result.events.push_back({RobotEvent::Kind::kBlocked, i, team_.now(), *h,
+                                   "range sensor: an obstacle on the planned path; stopped, replanning"});
+          log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning", i, h->x, h->y,
+                    team_.now());
+        }
+      }
+      fresh_hits_.clear();
+    }
+    if (blocked) break;
     bool any_finished = false, any_busy = false;
     for (int i = 0; i < team_.size(); ++i) {
       const RobotState s = team_.state(i);
@@ -161,6 +211,9 @@ EpisodeResult ScanLoop::run() {
   result.frames_per_robot.assign(n, 0);
   last_footprint_.assign(n, Point2{1e18, 1e18});
   stale_.assign(n, false);
+  plans_.assign(n, TimedTrajectory{});
+  plan_t0_.assign(n, 0.0);
+  fresh_hits_.clear();
   // Every robot's start is known free, whatever the camera saw.
   {
     TeamStep none;
@@ -237,6 +290,8 @@ EpisodeResult ScanLoop::run() {
     for (const RobotPlan& p : plan.plans) {
       const int i = team_index[static_cast<std::size_t>(p.robot)];
       team_.follow(i, p.smoothing.trajectory);
+      plans_[static_cast<std::size_t>(i)] = p.smoothing.trajectory;
+      plan_t0_[static_cast<std::size_t>(i)] = team_.now();
       for (int t : p.tasks) result.dispatched.push_back({interval, i, plan.tasks.tasks[static_cast<std::size_t>(t)]});
     }
     for (int i = 0; i < team_.size(); ++i) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,7 @@ struct EpisodeResult {
   IntervalPlan last_plan;               // the last non-empty plan (for pictures)
   std::vector<DispatchedView> dispatched;  // every task view handed to a robot, by interval
   int collisions() const;
+  int blocked_replans() const;  // intervals cut short by an obstacle seen on a planned path
 };
 
 /// Hooks for progress display, per-interval metrics, interval dumps and stopping.
@@ -97,6 +99,8 @@ class ScanLoop {
   void fuse(TeamStep& step, EpisodeResult& result);
   void initial_scan(EpisodeResult& result);
   void mark_bumper(const RobotState& robot, Point2 attempted);
+  /// A range hit first seen during execution that robot i's remaining planned path runs into.
+  std::optional<Point2> blocking_hit(int i) const;
 
   RobotTeam& team_;
   ScanMaps& maps_;
@@ -108,6 +112,9 @@ class ScanLoop {
   bool initial_scan_;
   std::vector<Point2> last_footprint_;
   std::vector<bool> stale_;
+  std::vector<TimedTrajectory> plans_;  // per robot: what it follows now ...
+  std::vector<double> plan_t0_;         // ... since this time
+  std::vector<Point2> fresh_hits_;      // range hits in newly marked cells since the plan
 };
 
 /// A turn in place through 2 pi at the yaw-rate limit (the initial scan).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.hpp"
 
@@ -101,18 +102,34 @@ std::vector<std::pair<int, int>> ScanState::footprint_cells() const { return unp
 
 std::vector<std::pair<int, int>> ScanState::contact_cells() const { return unpack_cells(contacts_); }
 
-MapChange ScanState::mark_contact(Point2 at) {
+std::vector<std::pair<int, int>> ScanState::obstacle_cells() const { return unpack_cells(obstacles_); }
+
+std::pair<int, int> ScanState::cover_column(Point2 at, const char* who) {
   if (!std::isfinite(at.x) || !std::isfinite(at.y)) {
-    throw InvalidArgument("ScanState::mark_contact: need a finite point");
+    throw InvalidArgument(std::string("ScanState::") + who + ": need a finite point");
   }
   const double inv = occupancy_.inv_resolution();
   const int x = voxel_coord(at.x, inv), y = voxel_coord(at.y, inv);
   const VoxelBox& box = occupancy_.states().box();
   const int z0 = box.empty() ? 0 : box.lo.z, z1 = box.empty() ? 1 : box.hi.z;
   occupancy_.ensure_covers({{x, y, z0}, {x + 1, y + 1, z1}});
+  return {x, y};
+}
+
+MapChange ScanState::mark_contact(Point2 at) {
+  const auto [x, y] = cover_column(at, "mark_contact");
   contacts_.insert(pack(x, y));
   MapChange change;
   change.footprints = true;
+  return change;
+}
+
+MapChange ScanState::mark_obstacle(Point2 at, bool* fresh) {
+  const auto [x, y] = cover_column(at, "mark_obstacle");
+  const bool inserted = obstacles_.insert(pack(x, y)).second;
+  if (fresh) *fresh = inserted;
+  MapChange change;
+  change.footprints = inserted;
   return change;
 }
 

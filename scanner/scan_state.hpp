@@ -51,6 +51,11 @@ class ScanState {
   /// Marks the floor cell containing `at` as occupied whatever the camera saw: a bumper contact
   /// (low obstacles right beside a robot are below the camera's field of view).
   MapChange mark_contact(Point2 at);
+  /// Marks the floor cell containing `at` as occupied: a range-sensor hit near the floor (the
+  /// camera at h_s misses low furniture close by). Footprints stay free over such cells (a robot
+  /// stood there), bumper contacts stay occupied. `fresh` (if given) is set to whether the cell
+  /// was not marked before.
+  MapChange mark_obstacle(Point2 at, bool* fresh = nullptr);
 
   /// The floor grid: the occupancy mirror's xy extent at the occupancy resolution; cell (i, j)
   /// is the column of voxels (box.lo.x + i, box.lo.y + j, *).
@@ -61,6 +66,8 @@ class ScanState {
   std::vector<std::pair<int, int>> footprint_cells() const;
   /// Every contact column (x, y), in no particular order.
   std::vector<std::pair<int, int>> contact_cells() const;
+  /// Every range-sensor obstacle column (x, y), in no particular order.
+  std::vector<std::pair<int, int>> obstacle_cells() const;
 
   /// W of an occupancy voxel: the largest TSDF weight among the TSDF voxels inside it (kept per
   /// occupancy voxel, refreshed for the TSDF blocks each frame updates).
@@ -83,6 +90,9 @@ class ScanState {
   void refresh_weights(const std::vector<VoxelIndex>& blocks);
   std::unordered_set<std::uint64_t> footprints_;
   std::unordered_set<std::uint64_t> contacts_;
+  std::unordered_set<std::uint64_t> obstacles_;
+  /// Grows the occupancy mirror over the column containing `at`; returns its (x, y).
+  std::pair<int, int> cover_column(Point2 at, const char* who);
   DenseVoxels<float> weights_{0.0f};  // W per occupancy voxel, over the occupancy mirror's box
   int frames_ = 0;
   double last_stamp_ = 0.0;

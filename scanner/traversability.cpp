@@ -38,6 +38,11 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
       out[Cell{i, j}] = static_cast<std::uint8_t>(f);
     }
   }
+  // A range sensor near the floor hit something here (low furniture the camera missed).
+  for (const auto& [x, y] : state.obstacle_cells()) {
+    const Cell c{x - box.lo.x, y - box.lo.y};
+    if (geo.in_bounds(c)) out[c] = static_cast<std::uint8_t>(FloorState::kOccupied);
+  }
   // Robots stood or drove here: known free whatever the camera saw (or could not see).
   for (const auto& [x, y] : state.footprint_cells()) {
     const Cell c{x - box.lo.x, y - box.lo.y};

@@ -7,6 +7,7 @@ omtscan_library(robots_sim
     obj_reader.cpp
     path_follower.cpp
     ply_reader.cpp
+    range_sensor.cpp
     ray_caster.cpp
     scene_builtin.cpp
     scene_mesh_loader.cpp

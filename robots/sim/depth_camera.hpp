@@ -55,6 +55,7 @@ class DepthCamera {
   const RayCaster& caster() const { return *caster_; }
   std::shared_ptr<const RayCaster> shared_caster() const { return caster_; }
   double camera_height() const { return floor_z_ + options_.mount_height; }
+  double floor_z() const { return floor_z_; }
 
   /// One image on the calling thread.
   DepthCapture capture(const CaptureRequest& request) const;

@@ -22,10 +22,11 @@ TimedPath to_timed_path(const TimedTrajectory& trajectory) {
 
 SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera, const DiscCollider& collider,
                  const SimTeamOptions& options, const Rng& rng)
-    : options_(options) {
+    : options_(options), camera_(&camera), last_sweep_(starts.size()) {
   if (!options.speeds.empty() && options.speeds.size() != starts.size()) {
     throw InvalidArgument("SimTeam: speeds must be empty or one per robot");
   }
+  if (options.range_sensor.enabled) options.range_sensor.validate();
   for (std::size_t i = 0; i < starts.size(); ++i) {
     MotionOptions m = options.motion;
     if (!options.speeds.empty()) m.speed = options.speeds[i];
@@ -58,6 +59,18 @@ void SimTeam::follow(int i, const TimedTrajectory& plan) {
 
 void SimTeam::stop(int i) { robots_.at(static_cast<std::size_t>(i))->stop(); }
 
+void SimTeam::sweep(TeamStep& out) {
+  const RangeSensorOptions& o = options_.range_sensor;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (stale(static_cast<int>(i))) continue;
+    const Pose2 at = robots_[i]->pose();
+    if (last_sweep_[i] && distance(*last_sweep_[i], at.position()) < o.trigger_distance) continue;
+    last_sweep_[i] = at.position();
+    out.scans.push_back({static_cast<int>(i), now_, Vec3{at.x, at.y, camera_->floor_z() + o.height},
+                         range_sweep(camera_->caster(), camera_->floor_z(), at, o)});
+  }
+}
+
 TeamStep SimTeam::advance(double dt) {
   TeamStep out;
   const int steps = std::max(1, static_cast<int>(std::lround(dt / options_.motion.dt)));
@@ -73,6 +86,7 @@ TeamStep SimTeam::advance(double dt) {
       out.events.push_back({RobotEvent::Kind::kCollision, c.robot, c.t, c.attempted,
                             "disc would overlap the ground truth; robot stopped"});
     }
+    if (options_.range_sensor.enabled) sweep(out);
   }
   return out;
 }

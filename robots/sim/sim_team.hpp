@@ -1,14 +1,17 @@
 // The simulated team behind the scan loop's RobotTeam interface: SimRobots on one scene, stepped
-// together at the motion dt, frames ray-cast in parallel, collisions reported as events. A fault
+// together at the motion dt, frames ray-cast in parallel, range sweeps at their rate, collisions
+// reported as events. A fault
 // can be injected (a robot whose pose stops updating) to exercise the loop's recovery.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/rng.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/ground_truth.hpp"
+#include "robots/sim/range_sensor.hpp"
 #include "robots/sim/sim_robot.hpp"
 #include "robots/sim/timed_path.hpp"
 #include "scanner/robot.hpp"
@@ -17,6 +20,7 @@ namespace omtscan::sim {
 
 struct SimTeamOptions {
   MotionOptions motion{};              // speed, yaw rate, dt, radius, triggers (all robots)
+  RangeSensorOptions range_sensor{};   // every robot's lidar (casts on the camera's scene)
   std::vector<double> speeds;          // optional per-robot speeds (heterogeneous teams)
   int stale_robot = -1;                // fault injection: this robot's pose stops updating ...
   double stale_after_s = 0.0;          // ... from this time on (it also stops moving)
@@ -41,8 +45,11 @@ class SimTeam : public RobotTeam {
   const SimRobot& robot(int i) const { return *robots_[static_cast<std::size_t>(i)]; }
 
  private:
+  void sweep(TeamStep& out);  // range sweeps of the robots whose sensor is due
   bool stale(int i) const { return i == options_.stale_robot && now_ >= options_.stale_after_s; }
   SimTeamOptions options_;
+  const DepthCamera* camera_;
+  std::vector<std::optional<Point2>> last_sweep_;  // per robot: where it last swept
   std::vector<std::unique_ptr<SimRobot>> robots_;
   std::vector<double> speeds_;
   double now_ = 0.0;

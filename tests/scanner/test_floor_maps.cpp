@@ -134,6 +134,30 @@ TEST(Floor, BumperContactsAreOccupiedEvenUnderAFootprint) {
   EXPECT_THROW(state.mark_contact({std::nan(""), 0.0}), InvalidArgument);
 }
 
+TEST(Floor, RangeHitsAreOccupiedButNotUnderAFootprint) {
+  BoxWorld world;
+  world.add_room(0.0, 0.0, 4.0, 4.0);
+  ScanState state;
+  state.integrate(world.render({1.0, 2.0, 0.0}));
+  state.mark_footprint({1.0, 2.0}, 0.18);
+  const Traversability2D before = Traversability2D::build(state, {});
+  const Point2 low_box{2.55, 2.05}, under_robot{1.05, 2.05};
+  ASSERT_EQ(before.floor[before.geometry().world_to_cell(low_box)], static_cast<std::uint8_t>(FloorState::kFree));
+  bool fresh = false;
+  state.mark_obstacle(low_box, &fresh);
+  EXPECT_TRUE(fresh);
+  state.mark_obstacle(low_box + Point2{0.02, 0.02}, &fresh);  // same cell
+  EXPECT_FALSE(fresh);
+  state.mark_obstacle(under_robot);
+  EXPECT_EQ(state.obstacle_cells().size(), 2u);
+  const Traversability2D after = Traversability2D::build(state, {});
+  EXPECT_EQ(after.floor[after.geometry().world_to_cell(low_box)], static_cast<std::uint8_t>(FloorState::kOccupied));
+  EXPECT_FALSE(after.traversable[after.geometry().world_to_cell(low_box + Point2{0.1, 0.0})]);
+  // A robot stood there: its footprint wins over a hit (the beam grazed something at its edge).
+  EXPECT_EQ(after.floor[after.geometry().world_to_cell(under_robot)], static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_THROW(state.mark_obstacle({0.0, std::nan("")}), InvalidArgument);
+}
+
 TEST(Floor, OutsideTheScanRegionIsAVirtualWall) {
   BoxWorld world;
   world.add_room(0.0, 0.0, 4.0, 4.0);
