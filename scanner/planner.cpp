@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -24,7 +25,9 @@ namespace omtscan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 // Unreachable pairs get a large finite cost: routing problems need finite distances, and the
 // solvers then never choose such an edge when another exists.
@@ -40,10 +43,11 @@ DistanceMatrix finite_matrix(const GeodesicOracle& oracle, const std::vector<Poi
 
 // The section's parameters, with `seed` set from the run seed when the back-end declares one.
 template <class Interface>
-std::unique_ptr<Interface> create_seeded(const Registry<Interface>& registry, const ResolvedSection& section,
-                                         std::uint64_t seed) {
+std::unique_ptr<Interface> create_seeded(const Registry<Interface>& registry,
+                                         const ResolvedSection& section, std::uint64_t seed) {
   ParamSet params = section.params;
-  if (params.has("seed")) params.set("seed", static_cast<std::int64_t>(seed & 0x7fffffffffffffffULL));
+  if (params.has("seed"))
+    params.set("seed", static_cast<std::int64_t>(seed & 0x7fffffffffffffffULL));
   return registry.create(section.backend, params);
 }
 
@@ -52,13 +56,15 @@ std::unique_ptr<Interface> create_seeded(const Registry<Interface>& registry, co
 void check_dispatch_combination(const ResolvedConfig& config) {
   const bool joint = config.has("dispatch");
   if (joint && (config.has("assignment") || config.has("routing"))) {
-    throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()}, "dispatch",
-                      fmt::format("dispatch '{}' assigns and routes jointly: it cannot be combined with an "
-                                  "assignment or routing back-end (set their backend: null)",
-                                  config.section("dispatch").backend));
+    throw ConfigError(
+        {config.sources.empty() ? std::string() : config.sources.back()}, "dispatch",
+        fmt::format("dispatch '{}' assigns and routes jointly: it cannot be combined with an "
+                    "assignment or routing back-end (set their backend: null)",
+                    config.section("dispatch").backend));
   }
   if (!joint && (!config.has("assignment") || !config.has("routing"))) {
-    throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()}, "assignment",
+    throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()},
+                      "assignment",
                       "choose assignment and routing back-ends, or one dispatch back-end");
   }
 }
@@ -74,7 +80,8 @@ Planner::Planner(const ResolvedConfig& config, std::uint64_t seed) : seed_(seed)
   settings_.lambda = path.get_double("lambda");
 
   if (!config.has("tasks")) throw ConfigError({}, "tasks.backend", "no task source chosen");
-  tasks_ = create_seeded(task_source_registry(), config.section("tasks"), Rng(seed).split("tasks").seed());
+  tasks_ = create_seeded(task_source_registry(), config.section("tasks"),
+                         Rng(seed).split("tasks").seed());
   check_dispatch_combination(config);
   if (config.has("dispatch")) {
     dispatcher_name_ = config.section("dispatch").backend;
@@ -88,13 +95,14 @@ Planner::Planner(const ResolvedConfig& config, std::uint64_t seed) : seed_(seed)
     if (sequencer_name_ != "nearest") sequencer_fallback_ = sequencer_registry().create("nearest");
   }
   if (!config.has("smoothing")) throw ConfigError({}, "smoothing.backend", "no smoother chosen");
-  smoother_ = smoother_registry().create(config.section("smoothing").backend, config.params("smoothing"));
+  smoother_ =
+      smoother_registry().create(config.section("smoothing").backend, config.params("smoothing"));
 }
 
 Planner::~Planner() = default;
 
-IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots, int interval,
-                           const PlanningMaps* reference) {
+IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
+                           int interval, const PlanningMaps* reference) {
   IntervalPlan out;
   if (robots.empty()) return out;
   auto t0 = Clock::now();
@@ -147,8 +155,14 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   std::vector<int> task_ids;
   for (std::size_t k = 0; k < n; ++k) {
     const Point2 p = out.tasks.tasks[k].view.position();
-    bool reachable = false;
-    for (const auto& r : robots) reachable = reachable || std::isfinite(oracle.distance(r.pose.position(), p));
+    // A view must stand on a traversable cell itself: the oracle snaps points up to snap_radius
+    // onto free space, but the path ends at the view, so a view inside space blocked since it was
+    // chosen (UB's reference views next to furniture the robots' sensors found) would lead the
+    // robot into it every interval.
+    const bool reachable = oracle.grid().value_at(p, 0) != 0 &&
+                           std::any_of(robots.begin(), robots.end(), [&](const PlannerRobot& r) {
+                             return std::isfinite(oracle.distance(r.pose.position(), p));
+                           });
     if (reachable) task_ids.push_back(static_cast<int>(k));
   }
   out.unreachable_tasks = static_cast<int>(n - task_ids.size());
@@ -181,7 +195,8 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
         kept.push_back(t);
       } else {
         out.robot_of_task[static_cast<std::size_t>(t)] = -1;
-        out.notes.push_back(fmt::format("robot {}: task {} unreachable from it, dropped", robot.id, t));
+        out.notes.push_back(
+            fmt::format("robot {}: task {} unreachable from it, dropped", robot.id, t));
       }
     }
     plan.tasks = kept;
@@ -191,16 +206,18 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
       plan.raw_route = problem.polyline;
       plan.smoothing = smoother_->smooth(problem);
       if (!plan.smoothing.summary.fallback_from.empty()) {
-        out.fallbacks.push_back(fmt::format("smoothing robot {}: {} -> {} ({})", robot.id,
-                                            plan.smoothing.summary.fallback_from, plan.smoothing.summary.backend,
-                                            plan.smoothing.summary.message));
+        out.fallbacks.push_back(fmt::format(
+            "smoothing robot {}: {} -> {} ({})", robot.id, plan.smoothing.summary.fallback_from,
+            plan.smoothing.summary.backend, plan.smoothing.summary.message));
       }
     } catch (const InvalidArgument& e) {
       out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", robot.id, e.what()));
       plan.tasks.clear();
     }
   }
-  std::erase_if(out.plans, [](const RobotPlan& p) { return p.tasks.empty() || p.smoothing.trajectory.points.empty(); });
+  std::erase_if(out.plans, [](const RobotPlan& p) {
+    return p.tasks.empty() || p.smoothing.trajectory.points.empty();
+  });
   out.times.smooth_ms = ms_since(t0);
   return out;
 }
@@ -220,8 +237,9 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
   // end the scan with work left, so the simpler back-end takes over for this interval.
   const bool nothing_assigned = a.summary.usable() && a.assignment.assigned_count() == 0;
   if ((!a.summary.usable() || nothing_assigned) && assigner_fallback_) {
-    out.fallbacks.push_back(fmt::format("assignment: {} -> greedy ({})", assigner_name_,
-                                        nothing_assigned ? std::string("assigned no task") : a.summary.brief()));
+    out.fallbacks.push_back(
+        fmt::format("assignment: {} -> greedy ({})", assigner_name_,
+                    nothing_assigned ? std::string("assigned no task") : a.summary.brief()));
     a = assigner_fallback_->assign(problem);
   }
   out.times.assign_ms = ms_since(t0);
@@ -231,7 +249,8 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
     const std::vector<int>& mine = a.assignment.tasks_of_robot[r];
     if (mine.empty()) continue;
     std::vector<Point2> points{robots[r].pose.position()};
-    for (int local : mine) points.push_back(problem.tasks[static_cast<std::size_t>(local)].view.position());
+    for (int local : mine)
+      points.push_back(problem.tasks[static_cast<std::size_t>(local)].view.position());
     RoutingProblem rp;
     rp.start = 0;
     for (std::size_t i = 1; i < points.size(); ++i) rp.tasks.push_back(static_cast<int>(i));
@@ -239,8 +258,8 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
     rp.distances = finite_matrix(oracle, points);
     RoutingResult route = sequencer_->sequence(rp);
     if (!route.summary.usable() && sequencer_fallback_) {
-      out.fallbacks.push_back(fmt::format("routing robot {}: {} -> nearest ({})", robots[r].id, sequencer_name_,
-                                          route.summary.brief()));
+      out.fallbacks.push_back(fmt::format("routing robot {}: {} -> nearest ({})", robots[r].id,
+                                          sequencer_name_, route.summary.brief()));
       route = sequencer_fallback_->sequence(rp);
     }
     if (!route.summary.usable()) continue;
@@ -257,8 +276,9 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
   out.times.route_ms = ms_since(t0);
 }
 
-void Planner::dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots, const GeodesicOracle& oracle,
-                             const std::vector<int>& task_ids, int interval) {
+void Planner::dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                             const GeodesicOracle& oracle, const std::vector<int>& task_ids,
+                             int interval) {
   auto t0 = Clock::now();
   MultiRoutingProblem mp;
   std::vector<Point2> points;
@@ -279,15 +299,16 @@ void Planner::dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>&
   const DispatchResult d = dispatcher->dispatch(mp);
   out.times.assign_ms = ms_since(t0);
   if (!d.summary.usable()) {
-    out.fallbacks.push_back(fmt::format("dispatch: {} failed ({}); no plan this interval", dispatcher_name_,
-                                        d.summary.brief()));
+    out.fallbacks.push_back(fmt::format("dispatch: {} failed ({}); no plan this interval",
+                                        dispatcher_name_, d.summary.brief()));
     return;
   }
   for (std::size_t r = 0; r < d.routes.size(); ++r) {
     RobotPlan plan;
     plan.robot = static_cast<int>(r);
     for (std::size_t j = 1; j < d.routes[r].size(); ++j) {
-      const int task = task_ids[static_cast<std::size_t>(d.routes[r][j] - static_cast<int>(robots.size()))];
+      const int task =
+          task_ids[static_cast<std::size_t>(d.routes[r][j] - static_cast<int>(robots.size()))];
       plan.tasks.push_back(task);
       out.robot_of_task[static_cast<std::size_t>(task)] = static_cast<int>(r);
     }

@@ -3,6 +3,7 @@
 // loop asks the team to advance (a simulator steps, a ROS team waits).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct RobotEvent {
   double t = 0.0;
   Point2 where{};
   std::string what;
+  /// Collisions: unit vector from the robot towards what it touched (its bumper side), if known.
+  std::optional<Point2> contact_direction;
 };
 std::string to_string(RobotEvent::Kind k);
 

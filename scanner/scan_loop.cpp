@@ -89,7 +89,7 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
   for (RobotEvent& e : step.events) {
     if (e.kind == RobotEvent::Kind::kCollision) {
       log::warn("robot {} collided at ({:.2f}, {:.2f}), t = {:.1f} s: {}", e.robot, e.where.x, e.where.y, e.t, e.what);
-      if (e.robot >= 0 && e.robot < team_.size()) mark_bumper(team_.state(e.robot), e.where);
+      if (e.robot >= 0 && e.robot < team_.size()) mark_bumper(team_.state(e.robot), e);
     }
     result.events.push_back(std::move(e));
   }
@@ -108,16 +108,18 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
   }
 }
 
-// The obstacle a robot ran into is the front of its disc at the attempted position: an arc of
-// bumper points there becomes occupied floor, so the next plan goes around it instead of into it.
-void ScanLoop::mark_bumper(const RobotState& robot, Point2 attempted) {
-  Point2 dir = attempted - robot.pose.position();
+// The obstacle a robot ran into is on its disc's edge towards the bumper side that touched (or,
+// when the team cannot tell, towards the attempted position): an arc of bumper points there
+// becomes occupied floor, so the next plan goes around it instead of into it.
+void ScanLoop::mark_bumper(const RobotState& robot, const RobotEvent& collision) {
+  Point2 dir = collision.contact_direction.value_or(collision.where - robot.pose.position());
   const double len = dir.norm();
   dir = len > 1e-6 ? dir / len : Point2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)};
   const double heading = std::atan2(dir.y, dir.x);
+  const Point2 centre = robot.pose.position();
   for (double off : {-0.7, -0.35, 0.0, 0.35, 0.7}) {
     const double a = heading + off;
-    maps_.mark_contact(attempted + Point2{std::cos(a), std::sin(a)} * (robot.radius + 0.02));
+    maps_.mark_contact(centre + Point2{std::cos(a), std::sin(a)} * (robot.radius + 0.02));
   }
 }
 
@@ -153,7 +155,7 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
           team_.stop(i);
           blocked = true;
           result.events.push_back({RobotEvent::Kind::kBlocked, i, team_.now(), *h,
-                                   "range sensor: an obstacle on the planned path; stopped, replanning"});
+                                   "range sensor: an obstacle on the planned path; stopped, replanning", std::nullopt});
           log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning", i, h->x, h->y,
                     team_.now());
         }
@@ -168,11 +170,12 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
         stale_[static_cast<std::size_t>(i)] = true;
         team_.stop(i);
         result.events.push_back({RobotEvent::Kind::kStale, i, team_.now(), s.pose.position(),
-                                 "pose stopped updating; stopped and dropped from planning"});
+                                 "pose stopped updating; stopped and dropped from planning", std::nullopt});
         log::warn("robot {} stopped reporting its pose; replanning without it", i);
       } else if (s.responsive && stale_[static_cast<std::size_t>(i)]) {
         stale_[static_cast<std::size_t>(i)] = false;
-        result.events.push_back({RobotEvent::Kind::kRecovered, i, team_.now(), s.pose.position(), "pose is back"});
+        result.events.push_back({RobotEvent::Kind::kRecovered, i, team_.now(), s.pose.position(), "pose is back",
+                                 std::nullopt});
       }
       if (!planned[static_cast<std::size_t>(i)] || stale_[static_cast<std::size_t>(i)]) continue;
       if (s.idle) any_finished = true;

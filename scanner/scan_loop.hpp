@@ -98,7 +98,7 @@ class ScanLoop {
   void execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result);
   void fuse(TeamStep& step, EpisodeResult& result);
   void initial_scan(EpisodeResult& result);
-  void mark_bumper(const RobotState& robot, Point2 attempted);
+  void mark_bumper(const RobotState& robot, const RobotEvent& collision);
   /// A range hit first seen during execution that robot i's remaining planned path runs into.
   std::optional<Point2> blocking_hit(int i) const;
 

@@ -134,6 +134,20 @@ std::optional<FrameTrigger> PathFollower::check_triggers(bool at_task_view, int 
   return FrameTrigger{time_, pose_, reasons, at_task_view ? sample : -1};
 }
 
+Point2 PathFollower::contact_direction(Point2 attempted) const {
+  // Probe a small move in 16 directions, like the sides of a bumper.
+  constexpr int kProbes = 16;
+  constexpr double kProbe = 0.02;  // m
+  Point2 sum{};
+  for (int k = 0; k < kProbes; ++k) {
+    const double a = kTwoPi * k / kProbes;
+    const Point2 d{std::cos(a), std::sin(a)};
+    if (collider_->collides(pose_.position() + d * kProbe, options_.radius)) sum += d;
+  }
+  if (sum.norm() < 1e-9) sum = attempted - pose_.position();
+  return sum.norm() > 1e-12 ? sum / sum.norm() : Point2{std::cos(pose_.theta), std::sin(pose_.theta)};
+}
+
 StepResult PathFollower::step() {
   StepResult result;
   const double dt = options_.dt;
@@ -155,7 +169,7 @@ StepResult PathFollower::step() {
     const Point2 p_new = position_at(tau_new);
     const double moved = length_at(tau_new) - s_now;  // along the path, corners included
     if (p_new != pose_.position() && collider_->collides(p_new, options_.radius)) {
-      CollisionEvent ev{-1, time_, p_new, pose_.position()};
+      CollisionEvent ev{-1, time_, p_new, pose_.position(), contact_direction(p_new)};
       collisions_.push_back(ev);
       result.collision = ev;
       blocked_ = true;

@@ -54,6 +54,9 @@ struct CollisionEvent {
   double t = 0.0;
   Point2 attempted{};   // the disc centre that would have overlapped an obstacle
   Point2 stopped_at{};  // where the robot stays
+  /// Unit vector from stopped_at towards what the disc touched (its bumper side): the mean of the
+  /// probed directions in which a small move would overlap, else towards `attempted`.
+  Point2 contact_direction{};
 };
 
 struct StepResult {
@@ -92,6 +95,7 @@ class PathFollower {
   std::size_t frames_triggered() const { return frames_triggered_; }
 
  private:
+  Point2 contact_direction(Point2 attempted) const;
   double length_at(double tau) const;
   double tau_at_length(double s) const;
   Point2 position_at(double tau) const;

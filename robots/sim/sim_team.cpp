@@ -84,7 +84,7 @@ TeamStep SimTeam::advance(double dt) {
     for (DepthCapture& c : r.frames) out.frames.push_back(std::move(c.frame));
     for (const CollisionEvent& c : r.collisions) {
       out.events.push_back({RobotEvent::Kind::kCollision, c.robot, c.t, c.attempted,
-                            "disc would overlap the ground truth; robot stopped"});
+                            "disc would overlap the ground truth; robot stopped", c.contact_direction});
     }
     if (options_.range_sensor.enabled) sweep(out);
   }

@@ -118,7 +118,7 @@ void TurtlebotRobot::warn(const std::string& what) {
   if (warnings_recorded_ < kMaxRecordedWarnings) {
     ++warnings_recorded_;
     const Point2 at = filter_.has_pose() ? filter_.pose().position() : Point2{};
-    events_.push_back({RobotEvent::Kind::kWarning, id_, rel(ros::Time::now()), at, what});
+    events_.push_back({RobotEvent::Kind::kWarning, id_, rel(ros::Time::now()), at, what, std::nullopt});
   }
 }
 
@@ -244,7 +244,7 @@ void TurtlebotRobot::on_bumper(const std_msgs::Bool::ConstPtr& m) {
   if (m->data && !bumper_) {
     const Point2 at = filter_.has_pose() ? filter_.pose().position() : Point2{};
     events_.push_back(
-        {RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at, "bumper pressed"});
+        {RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at, "bumper pressed", std::nullopt});
     ROS_WARN("%s: bumper pressed at (%.2f, %.2f)", name_.c_str(), at.x, at.y);
   }
   bumper_ = m->data;

@@ -43,6 +43,7 @@ TEST(SimRobot, DrivingIntoTheCabinetIsReportedAndFramesAreCaptured) {
   EXPECT_GT(ev.attempted.x + 0.18, 3.0);
   EXPECT_TRUE(robot.blocked());
   EXPECT_NEAR(robot.odometer(), robot.pose().x - 1.0, 1e-9);
+  EXPECT_GT(ev.contact_direction.x, 0.99);  // the bumper's front touched
   // About one frame per 0.2 m driven, each stamped and from the robot's pose at that time.
   EXPECT_GE(frames.size(), 7u);
   EXPECT_EQ(robot.frames_captured(), frames.size());
@@ -54,6 +55,20 @@ TEST(SimRobot, DrivingIntoTheCabinetIsReportedAndFramesAreCaptured) {
     EXPECT_NEAR(c.frame.origin.z, 1.1, 1e-12);
     EXPECT_FALSE(c.points.empty());  // the cabinet and the far wall are in range
   }
+}
+
+TEST(SimRobot, GrazingACornerReportsTheSideThatTouched) {
+  World w;
+  // Driving +y past the cabinet's west face (x = 3.0, y from 1.5) with 0.17 m to spare sideways:
+  // the disc meets the corner (3.0, 1.5), to the right of the direction of travel.
+  SimRobot robot(1, {2.83, 0.5, 0.0}, *w.camera, *w.collider, Rng(1).split("robot/1/noise"));
+  robot.follow(line({2.83, 0.5}, {2.83, 3.5}, 0.3, 0.0));
+  for (int i = 0; i < 400 && robot.collisions().empty(); ++i) robot.advance();
+  ASSERT_EQ(robot.collisions().size(), 1u);
+  const Point2 d = robot.collisions()[0].contact_direction;
+  EXPECT_NEAR(d.norm(), 1.0, 1e-9);
+  EXPECT_GT(d.x, 0.5);  // towards the cabinet, not straight ahead along the path
+  EXPECT_GT(d.y, 0.0);
 }
 
 TEST(SimRobot, DrivingIntoAWallIsReported) {
