@@ -33,13 +33,15 @@ struct Point2 {
 constexpr Point2 operator*(double s, Point2 p) { return p * s; }
 inline double distance(Point2 a, Point2 b) { return (a - b).norm(); }
 constexpr double squared_distance(Point2 a, Point2 b) { return (a - b).squared_norm(); }
-/// Distance from p to the segment a-b (to a when a == b).
-inline double distance_to_segment(Point2 p, Point2 a, Point2 b) {
+/// The point of the segment a-b nearest to p (a when a == b).
+inline Point2 closest_point_on_segment(Point2 p, Point2 a, Point2 b) {
   const Point2 ab = b - a;
   const double len2 = ab.squared_norm();
   const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + ab * s);
+  return a + ab * s;
 }
+/// Distance from p to the segment a-b.
+inline double distance_to_segment(Point2 p, Point2 a, Point2 b) { return distance(p, closest_point_on_segment(p, a, b)); }
 
 /// Wraps an angle to (-pi, pi].
 double wrap_angle(double a);

@@ -84,6 +84,10 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
     for (const Vec3& h : scan.hits) {
       if (h.z < mo.band_min || h.z > mo.band_max) continue;
       if (maps_.mark_obstacle({h.x, h.y})) fresh_hits_.push_back({h.x, h.y});
+      if (scan.robot >= 0 && scan.robot < team_.size() &&
+          distance(Point2{h.x, h.y}, Point2{scan.origin.x, scan.origin.y}) < kOwnSweepLookahead + radius_) {
+        sweep_hits_[static_cast<std::size_t>(scan.robot)].push_back({h.x, h.y});
+      }
     }
   }
   for (RobotEvent& e : step.events) {
@@ -123,17 +127,29 @@ void ScanLoop::mark_bumper(const RobotState& robot, const RobotEvent& collision)
   }
 }
 
-std::optional<Point2> ScanLoop::blocking_hit(int i) const {
+std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
   const auto k = static_cast<std::size_t>(i);
   const TimedTrajectory& plan = plans_[k];
   const double t = team_.now() - plan_t0_[k];
+  const std::vector<Point2>& own = sweep_hits_[k];
   Point2 from = team_.state(i).pose.position();
+  double ahead = 0.0;
+  // Newly marked cells anywhere along the rest of the path; the robot's own latest sweep (exact
+  // surface points, finer than the cells the route keeps its clearance from) over the next metre.
+  const auto conflict = [&](const std::vector<Point2>& hits, Point2 a, Point2 b) -> std::optional<PathConflict> {
+    for (Point2 h : hits) {
+      if (distance_to_segment(h, a, b) < radius_) return PathConflict{h, a, b};
+    }
+    return std::nullopt;
+  };
   for (const TrajectoryPoint& q : plan.points) {
     if (q.t <= t) continue;
     const Point2 to{q.x, q.y};
-    for (Point2 h : fresh_hits_) {
-      if (distance_to_segment(h, from, to) < radius_) return h;
+    if (auto c = conflict(fresh_hits_, from, to)) return c;
+    if (ahead < kOwnSweepLookahead) {
+      if (auto c = conflict(own, from, to)) return c;
     }
+    ahead += distance(from, to);
     from = to;
   }
   return std::nullopt;
@@ -142,26 +158,37 @@ std::optional<Point2> ScanLoop::blocking_hit(int i) const {
 void ScanLoop::execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result) {
   const double t0 = team_.now();
   fresh_hits_.clear();  // the plan knew those
+  for (auto& hits : sweep_hits_) hits.clear();
   while (team_.now() - t0 < horizon - 1e-9) {
     TeamStep step = team_.advance(dt_);
     fuse(step, result);
     // An obstacle the plan did not know on a robot's way: stop it there and replan for everyone.
     bool blocked = false;
-    if (!fresh_hits_.empty()) {
+    bool any_hits = !fresh_hits_.empty();
+    for (const auto& hits : sweep_hits_) any_hits = any_hits || !hits.empty();
+    if (any_hits) {
       for (int i = 0; i < team_.size(); ++i) {
         const auto k = static_cast<std::size_t>(i);
         if (!planned[k] || stale_[k] || team_.state(i).idle) continue;
-        if (const std::optional<Point2> h = blocking_hit(i)) {
+        if (const std::optional<PathConflict> c = blocking_hit(i)) {
           team_.stop(i);
           blocked = true;
-          result.events.push_back({RobotEvent::Kind::kBlocked, i, team_.now(), *h,
+          // The route's clearance is kept from cell centres; the surface it would touch may lie in
+          // a cell already occupied. Occupy the floor just off that surface towards the path, so
+          // that the next route keeps off it (a gap too narrow for the disc closes, rightly).
+          const Point2 h = c->hit;
+          const Point2 q = closest_point_on_segment(h, c->from, c->to);
+          const double d = distance(h, q);
+          if (d > 1e-9) maps_.mark_contact(h + (q - h) * (std::min(kContactInset, 0.5 * d) / d));
+          result.events.push_back({RobotEvent::Kind::kBlocked, i, team_.now(), h,
                                    "range sensor: an obstacle on the planned path; stopped, replanning", std::nullopt});
-          log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning", i, h->x, h->y,
+          log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning", i, h.x, h.y,
                     team_.now());
         }
       }
-      fresh_hits_.clear();
     }
+    fresh_hits_.clear();
+    for (auto& hits : sweep_hits_) hits.clear();
     if (blocked) break;
     bool any_finished = false, any_busy = false;
     for (int i = 0; i < team_.size(); ++i) {
@@ -217,6 +244,7 @@ EpisodeResult ScanLoop::run() {
   plans_.assign(n, TimedTrajectory{});
   plan_t0_.assign(n, 0.0);
   fresh_hits_.clear();
+  sweep_hits_.assign(n, {});
   // Every robot's start is known free, whatever the camera saw.
   {
     TeamStep none;

@@ -99,8 +99,14 @@ class ScanLoop {
   void fuse(TeamStep& step, EpisodeResult& result);
   void initial_scan(EpisodeResult& result);
   void mark_bumper(const RobotState& robot, const RobotEvent& collision);
-  /// A range hit first seen during execution that robot i's remaining planned path runs into.
-  std::optional<Point2> blocking_hit(int i) const;
+  /// A range hit that robot i's remaining planned path would touch (within its radius of a path
+  /// segment): one in a cell first marked during execution, or one of its own latest sweep.
+  struct PathConflict {
+    Point2 hit, from, to;  // the hit and the path segment
+  };
+  static constexpr double kOwnSweepLookahead = 1.0;  // m of path checked against the robot's own sweep
+  static constexpr double kContactInset = 0.05;      // m from the hit towards the path, marked occupied
+  std::optional<PathConflict> blocking_hit(int i) const;
 
   RobotTeam& team_;
   ScanMaps& maps_;
@@ -115,6 +121,7 @@ class ScanLoop {
   std::vector<TimedTrajectory> plans_;  // per robot: what it follows now ...
   std::vector<double> plan_t0_;         // ... since this time
   std::vector<Point2> fresh_hits_;      // range hits in newly marked cells since the plan
+  std::vector<std::vector<Point2>> sweep_hits_;  // per robot: its sweep's in-band hits this step
 };
 
 /// A turn in place through 2 pi at the yaw-rate limit (the initial scan).
