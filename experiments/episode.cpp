@@ -326,9 +326,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.intervals = static_cast<int>(r.intervals.size());
   m.collisions = r.collisions();
   m.blocked_replans = r.blocked_replans();
-  m.stale_events = static_cast<int>(std::count_if(r.events.begin(), r.events.end(), [](const RobotEvent& ev) {
-    return ev.kind == RobotEvent::Kind::kStale;
-  }));
+  m.stale_events = r.count(RobotEvent::Kind::kStale);
   double objective_sum = 0.0;
   for (const auto& rec : r.intervals) {
     m.fallbacks += static_cast<int>(rec.fallbacks.size());

@@ -33,15 +33,9 @@ std::string to_string(RobotEvent::Kind k) {
   return "?";
 }
 
-namespace {
-int count_events(const std::vector<RobotEvent>& events, RobotEvent::Kind kind) {
+int EpisodeResult::count(RobotEvent::Kind kind) const {
   return static_cast<int>(std::count_if(events.begin(), events.end(), [kind](const RobotEvent& e) { return e.kind == kind; }));
 }
-}  // namespace
-
-int EpisodeResult::collisions() const { return count_events(events, RobotEvent::Kind::kCollision); }
-
-int EpisodeResult::blocked_replans() const { return count_events(events, RobotEvent::Kind::kBlocked); }
 
 TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
   TimedTrajectory t;

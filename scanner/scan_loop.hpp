@@ -67,8 +67,10 @@ struct EpisodeResult {
   double planning_time_ms = 0.0;        // summed over intervals
   IntervalPlan last_plan;               // the last non-empty plan (for pictures)
   std::vector<DispatchedView> dispatched;  // every task view handed to a robot, by interval
-  int collisions() const;
-  int blocked_replans() const;  // intervals cut short by an obstacle seen on a planned path
+  int count(RobotEvent::Kind kind) const;
+  int collisions() const { return count(RobotEvent::Kind::kCollision); }
+  /// Intervals cut short by an obstacle seen on a planned path.
+  int blocked_replans() const { return count(RobotEvent::Kind::kBlocked); }
 };
 
 /// Hooks for progress display, per-interval metrics, interval dumps and stopping.

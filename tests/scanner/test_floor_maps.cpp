@@ -118,12 +118,18 @@ TEST(Floor, FootprintsAreFreeAndLetTheRobotLeave) {
   EXPECT_LT(oracle.distance({1.0, 2.0}, {2.5, 2.0}), 1.6);
 }
 
-TEST(Floor, BumperContactsAreOccupiedEvenUnderAFootprint) {
+// A 4 x 4 m room seen by one frame of a robot standing at (1, 2), its footprint marked.
+ScanState room_seen_by_a_robot_at_1_2() {
   BoxWorld world;
   world.add_room(0.0, 0.0, 4.0, 4.0);
   ScanState state;
   state.integrate(world.render({1.0, 2.0, 0.0}));
   state.mark_footprint({1.0, 2.0}, 0.18);
+  return state;
+}
+
+TEST(Floor, BumperContactsAreOccupiedEvenUnderAFootprint) {
+  ScanState state = room_seen_by_a_robot_at_1_2();
   const Traversability2D before = Traversability2D::build(state, {});
   const Cell hit = before.geometry().world_to_cell({1.05, 2.05});
   ASSERT_EQ(before.floor[hit], static_cast<std::uint8_t>(FloorState::kFree));
@@ -135,11 +141,7 @@ TEST(Floor, BumperContactsAreOccupiedEvenUnderAFootprint) {
 }
 
 TEST(Floor, RangeHitsAreOccupiedButNotUnderAFootprint) {
-  BoxWorld world;
-  world.add_room(0.0, 0.0, 4.0, 4.0);
-  ScanState state;
-  state.integrate(world.render({1.0, 2.0, 0.0}));
-  state.mark_footprint({1.0, 2.0}, 0.18);
+  ScanState state = room_seen_by_a_robot_at_1_2();
   const Traversability2D before = Traversability2D::build(state, {});
   const Point2 low_box{2.55, 2.05}, under_robot{1.05, 2.05};
   ASSERT_EQ(before.floor[before.geometry().world_to_cell(low_box)], static_cast<std::uint8_t>(FloorState::kFree));
