@@ -1,6 +1,7 @@
 omtscan_library(scanner
   SOURCES
     camera_model.cpp
+    depth_edge_filter.cpp
     frontier_task_source.cpp
     importance.cpp
     known_scene_task_source.cpp

@@ -69,6 +69,7 @@ ScanStateOptions scan_state_options_from_config(const ResolvedConfig& config) {
   o.occupancy.max_range = o.tsdf.max_range = sensor.get_double("max_range");
   o.tsdf.voxel_size = maps.get_double("tsdf_voxel");
   o.tsdf.truncation = maps.get_double("tsdf_truncation");
+  o.edge_max_jump = sensor.get_double("edge_filter");
   o.validate();
   return o;
 }

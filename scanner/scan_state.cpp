@@ -5,12 +5,16 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "scanner/depth_edge_filter.hpp"
 
 namespace omtscan {
 
 void ScanStateOptions::validate() const {
   occupancy.validate();
   tsdf.validate();
+  if (!(edge_max_jump >= 0.0) || !std::isfinite(edge_max_jump)) {
+    throw InvalidArgument("ScanStateOptions: edge_max_jump must be finite and >= 0");
+  }
 }
 
 void MapChange::merge(const MapChange& other) {
@@ -24,8 +28,14 @@ ScanState::ScanState(ScanStateOptions options)
       occupancy_(options_.occupancy),
       tsdf_(options_.tsdf) {}
 
-MapChange ScanState::integrate(const DepthFrame& frame) {
+MapChange ScanState::integrate(const DepthFrame& raw) {
   MapChange change;
+  DepthFrame filtered;
+  if (options_.edge_max_jump > 0.0) {
+    filtered = raw;
+    drop_edge_pixels(filtered.depth, filtered.width(), filtered.height(), options_.edge_max_jump);
+  }
+  const DepthFrame& frame = options_.edge_max_jump > 0.0 ? filtered : raw;
   OccupancyUpdate occ = occupancy_.insert(frame);
   TsdfUpdate ts = tsdf_.integrate(frame);
   refresh_weights(ts.blocks);

@@ -20,6 +20,10 @@ namespace omtscan {
 struct ScanStateOptions {
   OccupancyOptions occupancy{};
   TsdfOptions tsdf{};
+  /// Pixels with a neighbour this much farther or nearer (fraction of the nearer depth) are mixed
+  /// pixels at a depth edge and are not fused (depth_edge_filter.hpp); 0: fuse every pixel.
+  double edge_max_jump = 0.1;
+  /// Throws InvalidArgument naming the broken field.
   void validate() const;
 };
 
@@ -41,7 +45,7 @@ class ScanState {
   const TsdfVolume& tsdf() const { return tsdf_; }
   double resolution() const { return occupancy_.resolution(); }
 
-  /// Fuses one depth frame into occupancy and TSDF.
+  /// Fuses one depth frame into occupancy and TSDF, without its edge pixels (edge_max_jump).
   MapChange integrate(const DepthFrame& frame);
   /// Marks the floor cells whose centres lie within `radius` of `centre` (and the cell containing
   /// it) as known free.

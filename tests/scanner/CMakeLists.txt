@@ -1,5 +1,6 @@
 omtscan_test(test_scanner
   SOURCES
+    test_depth_edge_filter.cpp
     test_floor_maps.cpp
     test_occupancy_tsdf.cpp
     test_task_sources.cpp
