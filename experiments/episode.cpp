@@ -2,19 +2,18 @@
 
 #include <fmt/format.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/rng.hpp"
 #include "core/version.hpp"
 #include "experiments/atomic_file.hpp"
-#include "experiments/metrics.hpp"
 #include "experiments/episode_outputs.hpp"
+#include "experiments/metrics.hpp"
 #include "robots/sim/ground_truth.hpp"
 #include "robots/sim/scene_spec.hpp"
 #include "robots/sim/sim_team.hpp"
@@ -65,8 +64,10 @@ MapOptions episode_map_options(const ResolvedConfig& cfg, const Scene* scene) {
 
 // Reference maps of the whole scene for the known_scene task source (UB): noise-free frames from a
 // lattice of reachable poses, 12 yaws each, fused like any other frames.
-std::unique_ptr<ScanMaps> build_reference(const ResolvedConfig& cfg, const sim::DepthCamera& clean_camera,
-                                          const sim::ReachableArea& reach, const MapOptions& map_options) {
+std::unique_ptr<ScanMaps> build_reference(const ResolvedConfig& cfg,
+                                          const sim::DepthCamera& clean_camera,
+                                          const sim::ReachableArea& reach,
+                                          const MapOptions& map_options) {
   auto ref = std::make_unique<ScanMaps>(scan_state_options_from_config(cfg), map_options);
   const GridGeometry& g = reach.centres.geometry();
   const int step = std::max(1, static_cast<int>(std::lround(1.5 / g.resolution)));
@@ -90,13 +91,20 @@ std::unique_ptr<ScanMaps> build_reference(const ResolvedConfig& cfg, const sim::
 
 class EpisodeObserver : public LoopObserver {
  public:
-  EpisodeObserver(const EpisodeOptions& opt, const ScanMaps& maps, const sim::SurfaceSamples& scannable,
-                  const sim::SurfaceSamples& all, const sim::RayCaster& caster, std::vector<TimelinePoint>& timeline,
+  EpisodeObserver(const EpisodeOptions& opt, const ScanMaps& maps,
+                  const sim::SurfaceSamples& scannable, const sim::SurfaceSamples& all,
+                  const sim::RayCaster& caster, std::vector<TimelinePoint>& timeline,
                   IntervalDumper* dumper)
-      : opt_(opt), maps_(maps), scannable_(scannable), all_(all), caster_(caster), timeline_(timeline),
+      : opt_(opt),
+        maps_(maps),
+        scannable_(scannable),
+        all_(all),
+        caster_(caster),
+        timeline_(timeline),
         dumper_(dumper) {}
 
-  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan, const PlanningMaps& maps) override {
+  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
+               const PlanningMaps& maps) override {
     if (dumper_) dumper_->dump(rec, plan, maps);
   }
 
@@ -105,9 +113,11 @@ class EpisodeObserver : public LoopObserver {
     const ReconstructionQuality q = reconstruction_quality(scannable_, all_, pts, caster_);
     timeline_.push_back({rec.index, rec.t_end, rec.frames_total, q.completeness_pct, q.accuracy_m});
     if (opt_.progress) {
-      log::info("interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | completeness {:5.1f}% | PT {:.0f} ms",
-                rec.index, rec.t_end, rec.frames_total, rec.tasks, rec.assigned, q.completeness_pct,
-                rec.times.total_ms());
+      log::info(
+          "interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | completeness "
+          "{:5.1f}% | PT {:.0f} ms",
+          rec.index, rec.t_end, rec.frames_total, rec.tasks, rec.assigned, q.completeness_pct,
+          rec.times.total_ms());
     }
   }
 
@@ -126,18 +136,44 @@ class EpisodeObserver : public LoopObserver {
 }  // namespace
 
 json metrics_json(const EpisodeMetrics& m) {
-  return {{"completeness_pct", m.completeness_pct}, {"completeness_all_pct", m.completeness_all_pct},
-          {"accuracy_m", m.accuracy_m}, {"energy_m", m.energy_m}, {"energy_per_m2", m.energy_per_m2},
-          {"load_balance_cov", m.load_balance_cov}, {"frames", m.frames}, {"sim_time_s", m.sim_time_s},
-          {"wall_time_s", m.wall_time_s}, {"intervals", m.intervals}, {"collisions", m.collisions},
-          {"blocked_replans", m.blocked_replans}, {"fallbacks", m.fallbacks}, {"stale_events", m.stale_events},
-          {"planning_time_ms_mean", m.planning_ms_mean}, {"planning_time_ms_max", m.planning_ms_max},
+  return {{"completeness_pct", m.completeness_pct},
+          {"completeness_all_pct", m.completeness_all_pct},
+          {"accuracy_m", m.accuracy_m},
+          {"energy_m", m.energy_m},
+          {"energy_per_m2", m.energy_per_m2},
+          {"load_balance_cov", m.load_balance_cov},
+          {"frames", m.frames},
+          {"sim_time_s", m.sim_time_s},
+          {"wall_time_s", m.wall_time_s},
+          {"intervals", m.intervals},
+          {"collisions", m.collisions},
+          {"blocked_replans", m.blocked_replans},
+          {"fallbacks", m.fallbacks},
+          {"stale_events", m.stale_events},
+          {"planning_time_ms_mean", m.planning_ms_mean},
+          {"planning_time_ms_max", m.planning_ms_max},
           {"interval_duration_s_mean", m.interval_s_mean},
-          {"omt_objective_mean", std::isfinite(m.omt_objective_mean) ? json(m.omt_objective_mean) : json(nullptr)},
-          {"omt_objective_intervals", m.omt_objective_intervals}, {"termination_reason", m.termination_reason}};
+          {"omt_objective_mean",
+           std::isfinite(m.omt_objective_mean) ? json(m.omt_objective_mean) : json(nullptr)},
+          {"omt_objective_intervals", m.omt_objective_intervals},
+          {"termination_reason", m.termination_reason}};
 }
 
-EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& scene_spec, bool with_samples) {
+sim::RangeSensorOptions range_sensor_options(const ResolvedConfig& cfg) {
+  const ParamSet& range = cfg.params("range_sensor");
+  sim::RangeSensorOptions o;
+  o.enabled = range.get_bool("enabled");
+  o.height = range.get_double("height");
+  o.rings = static_cast<int>(range.get_int("rings"));
+  o.vertical_fov_deg = range.get_double("vertical_fov_deg");
+  o.beams = static_cast<int>(range.get_int("beams"));
+  o.max_range = range.get_double("max_range");
+  o.trigger_distance = range.get_double("trigger_distance");
+  return o;
+}
+
+EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& scene_spec,
+                                bool with_samples) {
   const ParamSet& robots = cfg.params("robots");
   const ParamSet& sensor = cfg.params("sensor");
   const ParamSet& maps_p = cfg.params("maps");
@@ -169,7 +205,8 @@ EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& sc
   w.gt_map = sim::ground_truth_map(w.scene, *w.caster, mo);
   const Point2 start = w.scene.start_points.at(0);
   w.reach = sim::reachable_free_area(w.gt_map, start, radius);
-  w.collider = std::make_shared<const sim::MeshDiscCollider>(w.caster, w.scene.floor_z, mo.band_lo, mo.band_hi);
+  w.collider = std::make_shared<const sim::MeshDiscCollider>(w.caster, w.scene.floor_z, mo.band_lo,
+                                                             mo.band_hi);
   sim::StartPlacementOptions po;
   po.spread = robots.get_double("start_spread");
   po.robot_radius = radius;
@@ -206,14 +243,7 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   to.motion.radius = robots.get_double("radius");
   to.motion.trigger_distance = loop.get_double("trigger_distance");
   to.motion.trigger_angle = loop.get_double("trigger_angle_deg") * kPi / 180.0;
-  const ParamSet& range = cfg.params("range_sensor");
-  to.range_sensor.enabled = range.get_bool("enabled");
-  to.range_sensor.height = range.get_double("height");
-  to.range_sensor.rings = static_cast<int>(range.get_int("rings"));
-  to.range_sensor.vertical_fov_deg = range.get_double("vertical_fov_deg");
-  to.range_sensor.beams = static_cast<int>(range.get_int("beams"));
-  to.range_sensor.max_range = range.get_double("max_range");
-  to.range_sensor.trigger_distance = range.get_double("trigger_distance");
+  to.range_sensor = range_sensor_options(cfg);
   to.speeds = opt.speeds;
   to.stale_robot = opt.stale_robot;
   to.stale_after_s = opt.stale_after_s;
@@ -228,11 +258,14 @@ namespace {
 class ObserverPair : public LoopObserver {
  public:
   ObserverPair(LoopObserver* a, LoopObserver* b) : a_(a), b_(b) {}
-  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan, const PlanningMaps& maps) override {
-    for (LoopObserver* o : {a_, b_}) if (o) o->on_plan(rec, plan, maps);
+  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
+               const PlanningMaps& maps) override {
+    for (LoopObserver* o : {a_, b_})
+      if (o) o->on_plan(rec, plan, maps);
   }
   void on_interval(const IntervalRecord& rec) override {
-    for (LoopObserver* o : {a_, b_}) if (o) o->on_interval(rec);
+    for (LoopObserver* o : {a_, b_})
+      if (o) o->on_interval(rec);
   }
   bool should_stop() override { return (a_ && a_->should_stop()) || (b_ && b_->should_stop()); }
 
@@ -247,8 +280,9 @@ class ProgressObserver : public LoopObserver {
   explicit ProgressObserver(const EpisodeOptions& opt) : opt_(opt) {}
   void on_interval(const IntervalRecord& rec) override {
     if (opt_.progress) {
-      log::info("interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | PT {:.0f} ms", rec.index,
-                rec.t_end, rec.frames_total, rec.tasks, rec.assigned, rec.times.total_ms());
+      log::info(
+          "interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | PT {:.0f} ms",
+          rec.index, rec.t_end, rec.frames_total, rec.tasks, rec.assigned, rec.times.total_ms());
     }
   }
   bool should_stop() override { return opt_.should_stop && opt_.should_stop(); }
@@ -260,13 +294,14 @@ class ProgressObserver : public LoopObserver {
 // The scanned floor in the ground-truth map's encoding (unknown = outside), for paths.png.
 sim::GroundTruthMap scanned_floor_map(ScanMaps& maps) {
   const PlanningMaps pm = maps.planning_maps();
-  return pm.floor.floor;  // FloorState {unknown, free, occupied} = MapCell {outside, free, occupied}
+  return pm.floor
+      .floor;  // FloorState {unknown, free, occupied} = MapCell {outside, free, occupied}
 }
 
 }  // namespace
 
-EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOptions& opt, RobotTeam& team,
-                                    const EpisodeWorld* world) {
+EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOptions& opt,
+                                    RobotTeam& team, const EpisodeWorld* world) {
   const auto wall0 = Clock::now();
   check_dispatch_combination(cfg);
   EpisodeReport report;
@@ -278,7 +313,9 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   std::unique_ptr<ScanMaps> reference_maps;
   std::optional<PlanningMaps> reference;
   if (cfg.section("tasks").backend == "known_scene") {
-    if (!world) throw InvalidArgument("the known_scene task source (method ub) needs the scene's ground truth");
+    if (!world)
+      throw InvalidArgument(
+          "the known_scene task source (method ub) needs the scene's ground truth");
     sim::DepthCameraOptions clean = world->camera;
     clean.noise.enabled = false;
     const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
@@ -287,11 +324,12 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   }
 
   std::unique_ptr<IntervalDumper> dumper;
-  if (opt.dump_intervals && !opt.out_dir.empty()) dumper = std::make_unique<IntervalDumper>(opt.out_dir / "intervals");
+  if (opt.dump_intervals && !opt.out_dir.empty())
+    dumper = std::make_unique<IntervalDumper>(opt.out_dir / "intervals");
   std::unique_ptr<LoopObserver> own;
   if (world) {
-    own = std::make_unique<EpisodeObserver>(opt, maps, world->scannable, world->all, *world->caster, report.timeline,
-                                            dumper.get());
+    own = std::make_unique<EpisodeObserver>(opt, maps, world->scannable, world->all, *world->caster,
+                                            report.timeline, dumper.get());
   } else {
     own = std::make_unique<ProgressObserver>(opt);
   }
@@ -304,7 +342,8 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   EpisodeMetrics& m = report.metrics;
   if (world) {
     const std::vector<Vec3> pts = surface_positions(maps);
-    const ReconstructionQuality q = reconstruction_quality(world->scannable, world->all, pts, *world->caster);
+    const ReconstructionQuality q =
+        reconstruction_quality(world->scannable, world->all, pts, *world->caster);
     m.completeness_pct = q.completeness_pct;
     m.completeness_all_pct = q.completeness_all_pct;
     m.accuracy_m = q.accuracy_m;
@@ -337,7 +376,8 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
       ++m.omt_objective_intervals;
     }
   }
-  if (m.omt_objective_intervals > 0) m.omt_objective_mean = objective_sum / m.omt_objective_intervals;
+  if (m.omt_objective_intervals > 0)
+    m.omt_objective_mean = objective_sum / m.omt_objective_intervals;
   if (!r.intervals.empty()) {
     m.planning_ms_mean = r.planning_time_ms / static_cast<double>(r.intervals.size());
     m.interval_s_mean /= static_cast<double>(r.intervals.size());
@@ -349,7 +389,8 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   if (!opt.out_dir.empty()) {
     Scene no_scene;
     no_scene.name = "scanned (no ground truth)";
-    EpisodeFiles files{cfg, opt, world ? world->scene : no_scene, world ? world->gt_map : floor, report, maps};
+    EpisodeFiles files{cfg,    opt, world ? world->scene : no_scene, world ? world->gt_map : floor,
+                       report, maps};
     write_episode_files(files);
   }
   return report;

@@ -7,30 +7,30 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "core/config.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/ground_truth.hpp"
+#include "robots/sim/range_sensor.hpp"
 #include "robots/sim/scene.hpp"
 #include "scanner/scan_loop.hpp"
 
 namespace omtscan {
 
 struct EpisodeOptions {
-  std::string scene;                      // scene spec (robots/sim/scene_spec.hpp)
-  std::string method;                     // recorded in run.json
-  std::filesystem::path out_dir;          // empty: write nothing
-  bool dump_intervals = false;            // per-interval data files for the figure scripts
-  bool progress = true;                   // one line per interval on stderr
-  int stale_robot = -1;                   // fault injection (tests): a robot whose pose stops ...
-  double stale_after_s = 0.0;             // ... updating from this simulated time on
-  std::vector<double> speeds;             // heterogeneous teams: one speed per robot
-  std::function<bool()> should_stop;      // polled between steps (SIGINT)
-  LoopObserver* observer = nullptr;       // also told of every plan and interval (ROS markers)
+  std::string scene;                  // scene spec (robots/sim/scene_spec.hpp)
+  std::string method;                 // recorded in run.json
+  std::filesystem::path out_dir;      // empty: write nothing
+  bool dump_intervals = false;        // per-interval data files for the figure scripts
+  bool progress = true;               // one line per interval on stderr
+  int stale_robot = -1;               // fault injection (tests): a robot whose pose stops ...
+  double stale_after_s = 0.0;         // ... updating from this simulated time on
+  std::vector<double> speeds;         // heterogeneous teams: one speed per robot
+  std::function<bool()> should_stop;  // polled between steps (SIGINT)
+  LoopObserver* observer = nullptr;   // also told of every plan and interval (ROS markers)
 };
 
 struct TimelinePoint {
@@ -44,7 +44,8 @@ struct TimelinePoint {
 struct EpisodeMetrics {
   double completeness_pct = 0.0, completeness_all_pct = 0.0, accuracy_m = 0.0;
   double energy_m = 0.0, energy_per_m2 = 0.0, load_balance_cov = 0.0;
-  int frames = 0, intervals = 0, collisions = 0, blocked_replans = 0, fallbacks = 0, stale_events = 0;
+  int frames = 0, intervals = 0, collisions = 0, blocked_replans = 0, fallbacks = 0,
+      stale_events = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
   double planning_ms_mean = 0.0, planning_ms_max = 0.0, interval_s_mean = 0.0;
   // Mean OMT objective (compactness + approach + balance) over the intervals whose assignment has a
@@ -74,10 +75,13 @@ struct EpisodeWorld {
   sim::GroundTruthMap gt_map;
   sim::ReachableArea reach;
   std::shared_ptr<const sim::MeshDiscCollider> collider;
-  std::vector<Pose2> starts;        // robots.count poses placed by the run seed
-  sim::SurfaceSamples scannable;    // floor and ceiling left out (completeness)
-  sim::SurfaceSamples all;          // everything (completeness with floor and ceiling)
+  std::vector<Pose2> starts;      // robots.count poses placed by the run seed
+  sim::SurfaceSamples scannable;  // floor and ceiling left out (completeness)
+  sim::SurfaceSamples all;        // everything (completeness with floor and ceiling)
 };
+
+/// The `range_sensor` section of a run config (the simulated robots' lidar; the fake Turtlebot's).
+sim::RangeSensorOptions range_sensor_options(const ResolvedConfig& config);
 
 /// Loads the scene and derives the world. Throws Error subclasses for a bad scene or config.
 EpisodeWorld load_episode_world(const ResolvedConfig& config, const std::string& scene_spec,
@@ -85,15 +89,16 @@ EpisodeWorld load_episode_world(const ResolvedConfig& config, const std::string&
 
 /// Runs the episode in simulation (SimTeam on load_episode_world) and (with out_dir) writes its
 /// files. Throws Error subclasses for bad input (scene, config); ordinary trouble during the run
-/// (collisions, unreachable tasks, solver fallbacks, a stale robot) is recorded and the run goes on.
+/// (collisions, unreachable tasks, solver fallbacks, a stale robot) is recorded and the run goes
+/// on.
 EpisodeReport run_episode(const ResolvedConfig& config, const EpisodeOptions& options);
 
 /// The scan loop with any team (simulated or ROS), then metrics and files. With `world` the
 /// reconstruction is measured against its ground truth; without (real robots) completeness and
 /// accuracy stay 0, the area is the scanned free floor and paths.png draws the scanned floor.
 /// Starts are the team's poses when the loop begins.
-EpisodeReport run_episode_with_team(const ResolvedConfig& config, const EpisodeOptions& options, RobotTeam& team,
-                                    const EpisodeWorld* world);
+EpisodeReport run_episode_with_team(const ResolvedConfig& config, const EpisodeOptions& options,
+                                    RobotTeam& team, const EpisodeWorld* world);
 
 /// The metrics object of run.json.
 nlohmann::json metrics_json(const EpisodeMetrics& m);

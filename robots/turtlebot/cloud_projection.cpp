@@ -65,6 +65,20 @@ double read_field(const std::uint8_t* p, int type) {
   return d;
 }
 
+// Calls fn(point) for every finite point of a cloud whose layout passed check_cloud_layout.
+template <class Fn>
+void for_each_finite_point(const CloudLayout& c, Fn&& fn) {
+  for (std::uint32_t row = 0; row < c.height; ++row) {
+    const std::uint8_t* rp = c.data.data() + static_cast<std::size_t>(row) * c.row_step;
+    for (std::uint32_t col = 0; col < c.width; ++col) {
+      const std::uint8_t* p = rp + static_cast<std::size_t>(col) * c.point_step;
+      const Vec3 pc{read_field(p + c.x_offset, c.x_type), read_field(p + c.y_offset, c.y_type),
+                    read_field(p + c.z_offset, c.z_type)};
+      if (std::isfinite(pc.x) && std::isfinite(pc.y) && std::isfinite(pc.z)) fn(pc);
+    }
+  }
+}
+
 }  // namespace
 
 std::string check_cloud_layout(const CloudLayout& c, const ProjectionOptions& o) {
@@ -119,26 +133,19 @@ ProjectionResult project_cloud(const CloudLayout& c, const RigidTransform& T,
   const double cs = std::cos(f.yaw), sn = std::sin(f.yaw);
   const double fx = o.camera.sim_fx(), fy = o.camera.sim_fy(), cx = o.camera.sim_cx(),
                cy = o.camera.sim_cy();
-  for (std::uint32_t row = 0; row < c.height; ++row) {
-    const std::uint8_t* rp = c.data.data() + static_cast<std::size_t>(row) * c.row_step;
-    for (std::uint32_t col = 0; col < c.width; ++col) {
-      const std::uint8_t* p = rp + static_cast<std::size_t>(col) * c.point_step;
-      const Vec3 pc{read_field(p + c.x_offset, c.x_type), read_field(p + c.y_offset, c.y_type),
-                    read_field(p + c.z_offset, c.z_type)};
-      if (!std::isfinite(pc.x) || !std::isfinite(pc.y) || !std::isfinite(pc.z)) continue;
-      ++out.finite;
-      const Vec3 d = T.apply(pc) - f.origin;
-      const double zc = d.x * cs + d.y * sn;  // along the heading
-      if (zc <= 1e-6) continue;
-      const double xc = d.x * sn - d.y * cs;  // right
-      const double yc = -d.z;                 // down
-      const double u = xc / zc * fx + cx, v = yc / zc * fy + cy;
-      if (!(u >= 0.0 && u < w && v >= 0.0 && v < h)) continue;
-      ++out.used;
-      float& px = f.depth[static_cast<std::size_t>(v) * w + static_cast<std::size_t>(u)];
-      px = std::min(px, static_cast<float>(zc));
-    }
-  }
+  for_each_finite_point(c, [&](const Vec3& pc) {
+    ++out.finite;
+    const Vec3 d = T.apply(pc) - f.origin;
+    const double zc = d.x * cs + d.y * sn;  // along the heading
+    if (zc <= 1e-6) return;
+    const double xc = d.x * sn - d.y * cs;  // right
+    const double yc = -d.z;                 // down
+    const double u = xc / zc * fx + cx, v = yc / zc * fy + cy;
+    if (!(u >= 0.0 && u < w && v >= 0.0 && v < h)) return;
+    ++out.used;
+    float& px = f.depth[static_cast<std::size_t>(v) * w + static_cast<std::size_t>(u)];
+    px = std::min(px, static_cast<float>(zc));
+  });
   if (out.finite == 0) {
     out.rejected = fmt::format("cloud of {} points has no finite point", c.points());
     return out;
@@ -148,6 +155,36 @@ ProjectionResult project_cloud(const CloudLayout& c, const RigidTransform& T,
   }
   out.frame = std::move(f);
   return out;
+}
+
+RangeHits range_hits(const CloudLayout& c, const RigidTransform& T, double max_range,
+                     std::size_t max_points) {
+  RangeHits out;
+  if (c.points() == 0) return out;  // a sweep without any return
+  ProjectionOptions limits;
+  limits.max_points = max_points;
+  if (std::string why = check_cloud_layout(c, limits); !why.empty()) {
+    out.rejected = std::move(why);
+    return out;
+  }
+  for_each_finite_point(c, [&](const Vec3& p) {
+    if (p.x * p.x + p.y * p.y + p.z * p.z < max_range * max_range) out.hits.push_back(T.apply(p));
+  });
+  return out;
+}
+
+std::vector<float> points_in_sensor_frame(std::span<const Vec3> world, const Pose2& at,
+                                          double height) {
+  std::vector<float> xyz;
+  xyz.reserve(world.size() * 3);
+  const double c = std::cos(at.theta), s = std::sin(at.theta);
+  for (const Vec3& h : world) {
+    const double dx = h.x - at.x, dy = h.y - at.y;
+    xyz.push_back(static_cast<float>(c * dx + s * dy));
+    xyz.push_back(static_cast<float>(-s * dx + c * dy));
+    xyz.push_back(static_cast<float>(h.z - height));
+  }
+  return xyz;
 }
 
 }  // namespace omtscan::turtlebot

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "core/vec3.hpp"
 #include "scanner/camera_model.hpp"
 #include "scanner/depth_frame.hpp"
@@ -78,6 +79,19 @@ double optical_heading(const RigidTransform& camera_to_world);
 /// Why a cloud cannot be used as it is laid out (empty, oversized, fields missing or not float,
 /// sizes inconsistent, foreign byte order); empty when it can.
 std::string check_cloud_layout(const CloudLayout& cloud, const ProjectionOptions& options);
+
+/// A range sensor's sweep (a lidar's PointCloud2, any layout, in the sensor's frame) in the world:
+/// every finite point closer than max_range to the sensor, transformed by `sensor_to_world`.
+struct RangeHits {
+  std::vector<Vec3> hits;  // world frame
+  std::string rejected;    // why the cloud was not used (its layout); empty when it was
+};
+RangeHits range_hits(const CloudLayout& cloud, const RigidTransform& sensor_to_world,
+                     double max_range, std::size_t max_points);
+/// The inverse for a level sensor at `at`, `height` above the floor (x forward, z up): world
+/// points as x, y, z floats in its frame (the fake Turtlebot publishes these).
+std::vector<float> points_in_sensor_frame(std::span<const Vec3> world, const Pose2& at,
+                                          double height);
 
 /// Checks the layout (fields, sizes, point count, byte order), transforms every finite point with
 /// `camera_to_world` and re-projects it. Rejects empty clouds, clouds without a finite point,

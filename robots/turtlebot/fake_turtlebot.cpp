@@ -2,7 +2,9 @@
 // ROS path runs on one machine. Loads the scene like `omtscan scan` does (same seed: same start
 // poses), drives a FakeBase from cmd_vel and the camera pan from camera_yaw/command, and publishes
 // TF (map -> base -> camera link -> optical frame), odometry in the map frame, the bumper, and
-// organised PointCloud2 depth clouds ray-cast with the simulator's depth camera (noise included).
+// organised PointCloud2 depth clouds ray-cast with the simulator's depth camera (noise included),
+// and (range_sensor.enabled, topics.range_cloud set) the simulated robots' lidar sweeps as
+// unorganised clouds in {ns}/range_link, one at the start and per trigger distance driven.
 // One fake (~publish_clock) publishes /clock at ~clock_rate times real time; every fake runs on
 // that clock (use_sim_time). Topic and frame names come from the same deployment file as
 // omtscan_ros, with {ns} = ~robot.
@@ -44,6 +46,7 @@
 #include "experiments/episode.hpp"
 #include "experiments/run_spec.hpp"
 #include "robots/sim/depth_camera.hpp"
+#include "robots/sim/range_sensor.hpp"
 #include "robots/turtlebot/cloud_projection.hpp"
 #include "robots/turtlebot/fake_base.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
@@ -87,13 +90,14 @@ geometry_msgs::TransformStamped transform(const std::string& parent, const std::
   return m;
 }
 
-// An organised cloud in the optical frame (x right, y down, z forward); NaN where nothing returned.
-sensor_msgs::PointCloud2 to_cloud(const DepthFrame& f, const std::string& frame, ros::Time stamp) {
+// An unorganised x, y, z cloud (FLOAT32) of `points` in `frame`.
+sensor_msgs::PointCloud2 to_cloud(const std::vector<float>& xyz, std::uint32_t width,
+                                  std::uint32_t height, const std::string& frame, ros::Time stamp) {
   sensor_msgs::PointCloud2 c;
   c.header.frame_id = frame;
   c.header.stamp = stamp;
-  c.width = static_cast<std::uint32_t>(f.width());
-  c.height = static_cast<std::uint32_t>(f.height());
+  c.width = width;
+  c.height = height;
   c.is_bigendian = false;
   c.is_dense = false;
   c.point_step = 12;
@@ -106,10 +110,15 @@ sensor_msgs::PointCloud2 to_cloud(const DepthFrame& f, const std::string& frame,
     pf.count = 1;
     c.fields.push_back(pf);
   }
-  const std::vector<float> xyz = optical_points(f);
   c.data.resize(xyz.size() * sizeof(float));
   std::memcpy(c.data.data(), xyz.data(), c.data.size());
   return c;
+}
+
+// An organised cloud in the optical frame (x right, y down, z forward); NaN where nothing returned.
+sensor_msgs::PointCloud2 to_cloud(const DepthFrame& f, const std::string& frame, ros::Time stamp) {
+  return to_cloud(optical_points(f), static_cast<std::uint32_t>(f.width()),
+                  static_cast<std::uint32_t>(f.height()), frame, stamp);
 }
 
 std::vector<std::string> split_names(const std::string& s) {
@@ -189,6 +198,10 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const std::string map_frame = tc.frame(tc.map_frame, 0), base_frame = tc.frame(tc.base_frame, 0);
   const std::string optical_frame = tc.frame(tc.camera_frame, 0);
   const std::string link_frame = optical_frame + "_link";  // the pan unit's body frame (x forward)
+  const std::string range_frame = tc.frame("{ns}/range_link", 0);
+  const sim::RangeSensorOptions range_options = range_sensor_options(cfg);
+  const bool sweeps = range_options.enabled && !tc.topics.range_cloud.empty();
+  if (sweeps) range_options.validate();
   ROS_INFO("fake %s: %s, start (%.2f, %.2f, %.2f), frames %s -> %s -> %s", robot.c_str(),
            world.scene.name.c_str(), start.x, start.y, start.theta, map_frame.c_str(),
            base_frame.c_str(), optical_frame.c_str());
@@ -241,15 +254,22 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   tf2_ros::TransformBroadcaster tf;
   tf2_ros::StaticTransformBroadcaster static_tf;
-  static_tf.sendTransform(transform(link_frame, optical_frame, ros::Time(0), 0, 0, 0, [] {
-    geometry_msgs::Quaternion q;  // body (x forward, z up) -> optical (z forward, y down)
-    q.x = -0.5, q.y = 0.5, q.z = -0.5, q.w = 0.5;
-    return q;
-  }()));
+  static_tf.sendTransform(std::vector<geometry_msgs::TransformStamped>{
+      transform(
+          link_frame, optical_frame, ros::Time(0), 0, 0, 0,
+          [] {
+            geometry_msgs::Quaternion q;  // body (x forward, z up) -> optical (z forward, y down)
+            q.x = -0.5, q.y = 0.5, q.z = -0.5, q.w = 0.5;
+            return q;
+          }()),
+      transform(base_frame, range_frame, ros::Time(0), 0, 0, range_options.height, yaw_q(0.0))});
   ros::Publisher heartbeat_pub = nh.advertise<std_msgs::Float64>(robot + "/fake/heartbeat", 5);
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>(tc.resolve(tc.topics.odometry, 0), 5);
   ros::Publisher cloud_pub =
       nh.advertise<sensor_msgs::PointCloud2>(tc.resolve(tc.topics.cloud, 0), 1);
+  ros::Publisher range_pub;
+  if (sweeps)
+    range_pub = nh.advertise<sensor_msgs::PointCloud2>(tc.resolve(tc.topics.range_cloud, 0), 2);
   ros::Publisher bumper_pub;
   if (!tc.topics.bumper.empty())
     bumper_pub = nh.advertise<std_msgs::Bool>(tc.resolve(tc.topics.bumper, 0), 5, true);
@@ -272,8 +292,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }
   const double t_start = ros::Time::now().toSec();
   double last_physics = t_start, pose_until = t_start;
-  long clouds = 0, poses = 0;
-  std::optional<Pose2> fault_pose;  // where the robot was when its pose stopped
+  long clouds = 0, poses = 0, range_scans = 0;
+  std::optional<Point2> last_sweep;  // where the last range sweep was taken
+  std::optional<Pose2> fault_pose;   // where the robot was when its pose stopped
   bool last_bumper = false;
   if (bumper_pub) {
     std_msgs::Bool b;
@@ -352,9 +373,33 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     ++clouds;
   });
 
+  // Range sweeps where the base stands at the last TF sent, as the simulated team takes them.
+  ros::Timer sweep_timer;
+  if (sweeps) {
+    sweep_timer = nh.createTimer(ros::Duration(1.0 / physics_rate), [&](const ros::TimerEvent&) {
+      Pose2 at;
+      ros::Time stamp;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        at = base.pose();
+        stamp = ros::Time(last_physics);
+      }
+      if (last_sweep && distance(at.position(), *last_sweep) < range_options.trigger_distance)
+        return;
+      if (range_pub.getNumSubscribers() == 0) return;
+      const std::vector<Vec3> hits =
+          sim::range_sweep(*world.caster, world.scene.floor_z, at, range_options);
+      range_pub.publish(to_cloud(points_in_sensor_frame(hits, at, range_options.height),
+                                 static_cast<std::uint32_t>(hits.size()), 1, range_frame, stamp));
+      last_sweep = at.position();
+      ++range_scans;
+    });
+  }
+
   while (!g_stop && ros::ok())
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
   physics.stop();
+  sweep_timer.stop();
   capture.stop();
   if (clock_thread.joinable()) clock_thread.join();
 
@@ -366,6 +411,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                      {"collisions", base.collisions()},
                      {"odometer_m", base.odometer()},
                      {"clouds", clouds},
+                     {"range_scans", range_scans},
                      {"pose_messages", poses},
                      {"poses_until_s", pose_until - t_start},
                      {"sim_time_s", ros::Time::now().toSec() - t_start},

@@ -182,10 +182,10 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const RobotCounters c = team.counters(i);
     ROS_INFO(
         "omtscan_ros: %s: poses %ld accepted %ld rejected, clouds %ld (%ld rejected), %ld frames, "
-        "task views %d "
-        "(%d skipped)",
+        "range scans %ld (%ld rejected), task views %d (%d skipped)",
         team.name(i).c_str(), c.poses_accepted, c.poses_rejected, c.clouds_received,
-        c.clouds_rejected, c.frames, c.task_views_done, c.task_views_skipped);
+        c.clouds_rejected, c.frames, c.range_scans, c.range_scans_rejected, c.task_views_done,
+        c.task_views_skipped);
   }
   ROS_INFO("omtscan_ros: results in %s", out.c_str());
   return rep.result.termination == omtscan::Termination::kStopped ? 130 : 0;

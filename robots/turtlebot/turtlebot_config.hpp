@@ -27,6 +27,9 @@ struct TopicNames {
   std::string goal = "{ns}/move_base_simple/goal";
   std::string camera_yaw = "{ns}/camera_yaw/command";
   std::string bumper = "{ns}/bumper";  // std_msgs/Bool, true while pressed; empty: none
+  /// sensor_msgs/PointCloud2 sweeps of a lidar low on the robot (any frame; hits in the obstacle
+  /// band become occupied floor, as the simulated robots' range sensor); empty: none.
+  std::string range_cloud = "{ns}/range/points";
 };
 
 struct FollowerOptions {

@@ -98,6 +98,13 @@ TurtlebotRobot::TurtlebotRobot(int id, const TeamOptions& o, ros::NodeHandle& nh
   if (!c.topics.bumper.empty()) {
     bumper_sub_ = nh.subscribe(c.resolve(c.topics.bumper, id), 5, &TurtlebotRobot::on_bumper, this);
   }
+  if (!c.topics.range_cloud.empty()) {
+    ros::SubscribeOptions ro = ros::SubscribeOptions::create<sensor_msgs::PointCloud2>(
+        c.resolve(c.topics.range_cloud, id), 2,
+        [this](const sensor_msgs::PointCloud2::ConstPtr& m) { on_range_cloud(m); },
+        ros::VoidConstPtr(), cloud_queue);
+    range_sub_ = nh.subscribe(ro);
+  }
   ros::SubscribeOptions so = ros::SubscribeOptions::create<sensor_msgs::PointCloud2>(
       c.resolve(c.topics.cloud, id), 1,
       [this](const sensor_msgs::PointCloud2::ConstPtr& m) { on_cloud(m); }, ros::VoidConstPtr(),
@@ -118,7 +125,8 @@ void TurtlebotRobot::warn(const std::string& what) {
   if (warnings_recorded_ < kMaxRecordedWarnings) {
     ++warnings_recorded_;
     const Point2 at = filter_.has_pose() ? filter_.pose().position() : Point2{};
-    events_.push_back({RobotEvent::Kind::kWarning, id_, rel(ros::Time::now()), at, what, std::nullopt});
+    events_.push_back(
+        {RobotEvent::Kind::kWarning, id_, rel(ros::Time::now()), at, what, std::nullopt});
   }
 }
 
@@ -243,11 +251,57 @@ void TurtlebotRobot::on_bumper(const std_msgs::Bool::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mu_);
   if (m->data && !bumper_) {
     const Point2 at = filter_.has_pose() ? filter_.pose().position() : Point2{};
-    events_.push_back(
-        {RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at, "bumper pressed", std::nullopt});
+    events_.push_back({RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at,
+                       "bumper pressed", std::nullopt});
     ROS_WARN("%s: bumper pressed at (%.2f, %.2f)", name_.c_str(), at.x, at.y);
   }
   bumper_ = m->data;
+}
+
+std::optional<geometry_msgs::TransformStamped> TurtlebotRobot::transform_at(
+    const std::string& frame, const ros::Time& stamp) {
+  // Wait for the transform at the cloud's stamp (TF may arrive a little after the cloud), but
+  // never longer than cloud_tf_timeout_s of ROS time after the stamp, nor 1 s of wall time (a
+  // clock that stopped), nor past shutdown.
+  const ros::WallTime w0 = ros::WallTime::now();
+  while (!tf_.canTransform(map_frame_, frame, stamp) && !closing_ &&
+         (ros::Time::now() - stamp).toSec() < options_.config.robustness.cloud_tf_timeout_s &&
+         (ros::WallTime::now() - w0).toSec() < 1.0) {
+    ros::WallDuration(0.002).sleep();
+  }
+  if (closing_) return std::nullopt;
+  try {
+    return tf_.lookupTransform(map_frame_, frame, stamp);
+  } catch (const tf2::TransformException&) {
+    return std::nullopt;
+  }
+}
+
+void TurtlebotRobot::on_range_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
+  const CloudLayout layout = layout_of(*m);
+  const std::optional<geometry_msgs::TransformStamped> T =
+      transform_at(m->header.frame_id, m->header.stamp);
+  if (closing_) return;
+  std::string rejected;
+  RangeHits r;
+  if (!T || !finite(T->transform)) {
+    rejected = fmt::format("no transform {} -> {} at its stamp", m->header.frame_id, map_frame_);
+  } else {
+    r = range_hits(layout, rigid(T->transform), options_.range_max_range,
+                   static_cast<std::size_t>(options_.config.robustness.max_cloud_points));
+    rejected = r.rejected;
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!rejected.empty()) {
+    ++counters_.range_scans_rejected;
+    warn(fmt::format("{}: range scan rejected: {}", name_, rejected));
+    return;
+  }
+  // Like depth clouds: nothing from a robot whose pose is not trusted now.
+  if (!filter_.has_pose() || filter_.stale(rel(ros::Time::now()))) return;
+  ++counters_.range_scans;
+  const geometry_msgs::Vector3& o = T->transform.translation;
+  scans_.push_back({id_, rel(m->header.stamp), Vec3{o.x, o.y, o.z}, std::move(r.hits)});
 }
 
 void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
@@ -262,27 +316,17 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
       return;
     }
   }
-  // Wait for the transform at the cloud's stamp (TF may arrive a little after the cloud), but
-  // never longer than cloud_tf_timeout_s of ROS time after the stamp, nor 1 s of wall time (a
-  // clock that stopped), nor past shutdown.
-  geometry_msgs::TransformStamped T;
-  const ros::WallTime w0 = ros::WallTime::now();
-  while (!tf_.canTransform(map_frame_, m->header.frame_id, m->header.stamp) && !closing_ &&
-         (ros::Time::now() - m->header.stamp).toSec() <
-             options_.config.robustness.cloud_tf_timeout_s &&
-         (ros::WallTime::now() - w0).toSec() < 1.0) {
-    ros::WallDuration(0.002).sleep();
-  }
+  const std::optional<geometry_msgs::TransformStamped> tf_at =
+      transform_at(m->header.frame_id, m->header.stamp);
   if (closing_) return;
-  try {
-    T = tf_.lookupTransform(map_frame_, m->header.frame_id, m->header.stamp);
-  } catch (const tf2::TransformException& e) {
+  if (!tf_at) {
     std::lock_guard<std::mutex> lock(mu_);
     ++counters_.clouds_rejected;
     warn(fmt::format("{}: cloud rejected: no transform {} -> {} at its stamp", name_,
                      m->header.frame_id, map_frame_));
     return;
   }
+  const geometry_msgs::TransformStamped& T = *tf_at;
   const RigidTransform rt = rigid(T.transform);
   const Pose2 cam{rt.t.x, rt.t.y, optical_heading(rt)};
   const double stamp = rel(m->header.stamp);
@@ -396,6 +440,8 @@ void TurtlebotRobot::drain(TeamStep& out) {
   std::lock_guard<std::mutex> lock(mu_);
   for (DepthFrame& f : frames_) out.frames.push_back(std::move(f));
   for (RobotEvent& e : events_) out.events.push_back(std::move(e));
+  for (RangeScan& s : scans_) out.scans.push_back(std::move(s));
+  scans_.clear();
   frames_.clear();
   events_.clear();
 }

@@ -1,10 +1,12 @@
 // One Turtlebot behind ROS topics (see turtlebot_team.hpp). Pose: TF map -> base (latest) or
 // nav_msgs/Odometry, through a PoseFilter (NaN and jumps rejected with a warning); the camera
-// heading from TF map -> camera frame. Clouds: transformed with TF at their stamp, kept when the
-// fusion trigger fires (moved / turned since the last frame, or at a task view), re-projected into
-// the camera model. Control: a timer at follower.control_rate_hz publishes the tracker's command,
-// or zero while the pose is stale. Callbacks run on ROS spinner threads; every public method is
-// thread-safe. Internal header: includes ROS.
+// heading from TF map -> camera frame. Range-sensor clouds (a low lidar): every sweep transformed
+// with TF at its stamp into world points for the loop's obstacle map. Depth clouds: transformed
+// with TF at their stamp, kept when the fusion trigger fires (moved / turned since the last frame,
+// or at a task view), re-projected into the camera model. Control: a timer at
+// follower.control_rate_hz publishes the tracker's command, or zero while the pose is stale.
+// Callbacks run on ROS spinner threads; every public method is thread-safe. Internal header:
+// includes ROS.
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
@@ -51,6 +53,10 @@ class TurtlebotRobot {
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void on_bumper(const std_msgs::Bool::ConstPtr& msg);
+  void on_range_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  /// map <- frame at `stamp`, waiting for it as on_cloud explains; empty when it did not come.
+  std::optional<geometry_msgs::TransformStamped> transform_at(const std::string& frame,
+                                                              const ros::Time& stamp);
   void offer_pose(double stamp, Pose2 base, std::optional<double> camera_yaw);  // holds mu_
   void publish_stop();
   void warn(const std::string& what);  // holds mu_: throttled log line and a recorded event
@@ -63,7 +69,7 @@ class TurtlebotRobot {
   double t0_;
   std::string map_frame_, base_frame_, camera_frame_;
   ros::Publisher cmd_pub_, pan_pub_, path_pub_, goal_pub_;
-  ros::Subscriber odom_sub_, cloud_sub_, bumper_sub_;
+  ros::Subscriber odom_sub_, cloud_sub_, bumper_sub_, range_sub_;
   ros::Timer control_timer_;
 
   std::atomic<bool> closing_{false};
@@ -78,6 +84,7 @@ class TurtlebotRobot {
   std::optional<Pose2> last_frame_;  // camera pose (x, y, yaw) of the last fused frame
   std::optional<TrackerGoal> last_goal_;
   std::vector<DepthFrame> frames_;
+  std::vector<RangeScan> scans_;
   std::vector<RobotEvent> events_;
   RobotCounters counters_;
   int warnings_recorded_ = 0;

@@ -27,6 +27,7 @@ TeamOptions team_options(const TurtlebotConfig& config, const ResolvedConfig& ru
   const ParamSet& l = run.params("loop");
   o.trigger_distance = l.get_double("trigger_distance");
   o.trigger_angle = l.get_double("trigger_angle_deg") * kPi / 180.0;
+  o.range_max_range = run.params("range_sensor").get_double("max_range");
   return o;
 }
 

@@ -24,6 +24,7 @@ struct TeamOptions {
   double max_range = 3.0;
   double trigger_distance = 0.2;   // fuse a frame after moving this far, m
   double trigger_angle = kPi / 3;  // ... or turning this far, rad (always at a task view)
+  double range_max_range = 5.0;    // range-sensor points this far from the sensor are dropped, m
 };
 
 /// The team options of a deployment and a resolved run config (sensor and loop sections).
@@ -33,6 +34,7 @@ TeamOptions team_options(const TurtlebotConfig& config, const ResolvedConfig& ru
 struct RobotCounters {
   long poses_accepted = 0, poses_rejected = 0;
   long clouds_received = 0, clouds_rejected = 0, frames = 0;
+  long range_scans = 0, range_scans_rejected = 0;
   int task_views_done = 0, task_views_skipped = 0;
 };
 

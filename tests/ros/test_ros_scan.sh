@@ -98,7 +98,7 @@ echo "roslaunch ended after $(($(date +%s) - started)) s"
 grep -E "interval +[0-9]+ \||omtscan_ros: |fake tb[0-9]: [0-9]+ collisions" "$work/launch.log" | sed 's/\x1b\[[0-9;]*m//g' || true
 
 "$py" - "$mode" "$work" "$robots" <<'PY'
-import glob, json, math, os, sys
+import glob, json, math, os, re, sys
 mode, work, robots = sys.argv[1], sys.argv[2], int(sys.argv[3])
 out = os.path.join(work, "ros")
 def fail(msg):
@@ -113,7 +113,15 @@ if len(fakes) != robots:
 for name, j in fakes.items():
     if j["collisions"] != 0:
         fail(f"{name} collided {j['collisions']} times")
-    print(f"{name}: {j['odometer_m']:.1f} m driven, {j['clouds']} clouds, 0 collisions")
+    if j["range_scans"] == 0:
+        fail(f"{name} published no range sweep")
+    print(f"{name}: {j['odometer_m']:.1f} m driven, {j['clouds']} clouds, {j['range_scans']} range sweeps, "
+          f"0 collisions")
+# omtscan_ros's closing counters: every robot's range sweeps reached the loop.
+log = re.sub(r"\x1b\[[0-9;]*m", "", open(os.path.join(work, "launch.log")).read())
+used = {n: int(k) for n, k in re.findall(r"omtscan_ros: (tb[0-9]+): .*range scans ([0-9]+) ", log)}
+if sorted(used) != sorted(fakes) or min(used.values()) == 0:
+    fail(f"range scans taken in by omtscan_ros: {used}")
 for f in ("map.bt", "reconstruction.ply", "paths.csv"):
     if not os.path.getsize(os.path.join(out, f)):
         fail(f"{f} is empty")

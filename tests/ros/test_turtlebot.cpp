@@ -278,6 +278,29 @@ TEST(CloudProjection, CloseReturnsKeepTheirDepthSoTheyNeverClearSpace) {
   EXPECT_NEAR(r.frame->depth[centre], 0.1f, 1e-6);
 }
 
+TEST(CloudProjection, RangeSweepsRoundTripThroughTheSensorFrame) {
+  // A lidar 0.35 m up at (1, 2) heading 0.5 rad: what the fake publishes, read back by the robot.
+  const Pose2 at{1.0, 2.0, 0.5};
+  const std::vector<Vec3> world{
+      {2.0, 2.0, 0.3}, {0.5, 3.1, 0.05}, {1.0, 2.0, 1.2}, {9.0, 2.0, 0.3}};
+  std::vector<float> xyz = points_in_sensor_frame(world, at, 0.35);
+  xyz.insert(xyz.end(), 3, std::numeric_limits<float>::quiet_NaN());  // a beam without a return
+  RigidTransform T =
+      RigidTransform::from_quaternion(0, 0, std::sin(0.25), std::cos(0.25), {1.0, 2.0, 0.35});
+  const RangeHits r = range_hits(layout_of(xyz, 5, 1), T, 5.0, 1000);
+  ASSERT_EQ(r.rejected, "");
+  ASSERT_EQ(r.hits.size(), 3u);  // the point 8 m away is beyond the range; NaN is none
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.hits[i].x, world[i].x, 1e-5);
+    EXPECT_NEAR(r.hits[i].y, world[i].y, 1e-5);
+    EXPECT_NEAR(r.hits[i].z, world[i].z, 1e-5);
+  }
+  EXPECT_TRUE(range_hits(layout_of({}, 0, 0), T, 5.0, 1000).hits.empty());  // no return at all
+  EXPECT_EQ(range_hits(layout_of({}, 0, 0), T, 5.0, 1000).rejected, "");
+  EXPECT_NE(range_hits(layout_of(xyz, 5, 1), T, 5.0, 2).rejected.find("oversized"),
+            std::string::npos);
+}
+
 // ---- tracker + fake base ------------------------------------------------------------------
 
 struct NoObstacles : sim::DiscCollider {

@@ -17,6 +17,7 @@ topics:
   goal: "{ns}/move_base_simple/goal"              # robot.control: move_base
   camera_yaw: "{ns}/camera_yaw/command"           # std_msgs/Float64, pan angle relative to the base, rad
   bumper: "{ns}/bumper"                           # std_msgs/Bool; "" when there is none
+  range_cloud: "{ns}/range/points"                # sensor_msgs/PointCloud2 of a low lidar (e.g. a VLP-16's velodyne_points); "" when there is none
 
 robot:
   speed: 0.3             # m/s
