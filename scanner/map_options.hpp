@@ -15,11 +15,13 @@ struct MapOptions {
   double scanner_height = 1.1;  // h_s, m
   double band_min = 0.1;        // obstacle height band, m
   double band_max = 1.5;
-  double robot_radius = 0.18;    // m; traversable cells are farther than this from non-free cells
-  /// Cost factor of traversable cells whose centre is within robot_radius + one cell of an
-  /// occupied cell's centre (1..255; 1: none). An obstacle's surface can be half a cell nearer
-  /// than its cell's centre, so routes through such cells may graze it: they are taken only
-  /// where no clearer way is much shorter (a costmap's inflation, without closing gaps).
+  /// m; traversable cells are farther than this from unknown cells' centres and from every point
+  /// of an occupied cell (their centres farther than nav_clearance(), radius + half a cell
+  /// diagonal, from its centre: an obstacle's surface can lie anywhere inside its cell).
+  double robot_radius = 0.18;
+  /// Cost factor of traversable cells whose centre is within nav_clearance() + one cell of an
+  /// occupied cell's centre (1..255; 1: none): routes keep off walls where no clearer way is
+  /// much shorter (a costmap's inflation, without closing gaps).
   int near_obstacle_cost = 3;
   int yaw_bins = 72;             // validness view-angle bins (5 deg)
   double validness_sigma = 0.6;  // rad
@@ -36,6 +38,13 @@ struct MapOptions {
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
 };
+
+/// The clearance a robot's centre keeps from the centres of non-free cells of size `resolution`:
+/// its radius plus half a cell diagonal (with 0.18 m and 0.1 m cells: 0.251 m; the same cells
+/// as measuring to the nearest point of each cell's square).
+inline double nav_clearance(double robot_radius, double resolution) {
+  return robot_radius + resolution * 0.7071067811865476;
+}
 
 /// The depth camera of the `sensor` section (native size, focal lengths, simulation downsample).
 CameraModel camera_model_from_config(const ResolvedConfig& config);

@@ -181,7 +181,7 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   SmoothingSettings ss;
   ss.spacing = settings_.path_spacing;
   ss.lambda = settings_.lambda;
-  ss.clearance = settings_.radius;
+  ss.clearance = nav_clearance(settings_.radius, nav.eta.grid().resolution());
   ss.max_yaw_rate = settings_.max_yaw_rate;
   for (RobotPlan& plan : out.plans) {
     const PlannerRobot& robot = robots[static_cast<std::size_t>(plan.robot)];

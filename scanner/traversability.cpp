@@ -54,7 +54,8 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
     for (int j = 0; j < geo.height; ++j) {
       for (int i = 0; i < geo.width; ++i) {
         const Point2 p = geo.cell_center({i, j});
-        if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1) out[Cell{i, j}] = static_cast<std::uint8_t>(FloorState::kOccupied);
+        if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1)
+          out[Cell{i, j}] = static_cast<std::uint8_t>(FloorState::kOccupied);
       }
     }
   }
@@ -79,10 +80,15 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
   t.clearance = euclidean_distance_transform(nonfree);
   t.eta = DistanceField::from_occupancy(occupied);
   t.traversable = TraversableGrid(geo, 0);
-  const double near = options.robot_radius + geo.resolution;
+  const double keep = nav_clearance(options.robot_radius, geo.resolution);
+  const double near = keep + geo.resolution;
   const auto near_cost = static_cast<std::uint8_t>(options.near_obstacle_cost);
   for (std::size_t i = 0; i < t.floor.size(); ++i) {
-    if (nonfree[i] || !(t.clearance[i] > options.robot_radius)) continue;
+    // An occupied cell's surface can lie anywhere in it: keep the radius plus half its diagonal
+    // from its centre. Unknown cells hold no known surface: the radius from their centres (so
+    // that a robot's footprint, all that is known free beside it at first, lets it leave).
+    if (nonfree[i] || !(t.clearance[i] > options.robot_radius) || !(t.eta.grid()[i] > keep))
+      continue;
     t.traversable[i] = t.eta.grid()[i] < near ? near_cost : std::uint8_t{1};
   }
   return t;

@@ -47,25 +47,30 @@ TEST_F(RoomWithObstacle, FloorStatesFromTheHeightBand) {
   EXPECT_EQ(at({-1.0, 3.0}), F::kUnknown);    // outside the room
 }
 
-TEST_F(RoomWithObstacle, InflationByTheRobotRadius) {
-  // Non-free cells at 24..35; cell centres within 0.18 m of them (one ring incl. diagonals) are
-  // blocked, the next ring (0.2 m) is traversable.
+TEST_F(RoomWithObstacle, InflationByTheRobotRadiusFromEveryPointOfAnOccupiedCell) {
+  // Occupied cells at 24..35. A robot of radius 0.18 must clear every point of them, i.e. keep
+  // 0.18 + 0.0707 from their centres: the first two rings (0.1, 0.2 m; 0.224 m at a knight's
+  // move) are blocked, the diagonal at (2, 2) cells (0.283 m) and the third ring are traversable.
   EXPECT_FALSE(trav.traversable[cell({2.35, 3.05})]);
-  EXPECT_TRUE(trav.traversable[cell({2.25, 3.05})]);
+  EXPECT_FALSE(trav.traversable[cell({2.25, 3.05})]);  // 0.2 m: its disc would reach 2.43
+  EXPECT_TRUE(trav.traversable[cell({2.15, 3.05})]);
+  EXPECT_FALSE(trav.traversable[cell({2.25, 2.35})]);  // (2, 1) cells off the corner
   EXPECT_FALSE(trav.traversable[cell({2.35, 2.35})]);
   EXPECT_TRUE(trav.traversable[cell({2.25, 2.25})]);
   EXPECT_NEAR(trav.clearance[cell({2.25, 3.05})], 0.2, 1e-9);
-  EXPECT_FALSE(trav.traversable[cell({0.05, 3.05})]);  // wall at -0.05: clearance 0.1
-  EXPECT_TRUE(trav.traversable[cell({0.15, 3.05})]);   // clearance 0.2
+  EXPECT_NEAR(nav_clearance(0.18, 0.1), 0.18 + 0.05 * std::sqrt(2.0), 1e-12);
+  EXPECT_FALSE(trav.traversable[cell({0.15, 3.05})]);  // wall cell centred at -0.05: 0.2 m
+  EXPECT_TRUE(trav.traversable[cell({0.25, 3.05})]);   // 0.3 m
 }
 
 TEST_F(RoomWithObstacle, GeodesicAroundTheObstacleMatchesHandComputation) {
-  // World cells (15, 29) -> (44, 29) around the blocked square 23..36 (both axes) on the
-  // 8-connected grid without corner cutting. Below is shorter (row 29 is nearer row 22 than 37):
-  // 7 diagonals to (22, 22), 15 straight along row 22 to (37, 22), 7 diagonals up: 15 + 14 sqrt 2.
+  // World cells (15, 29) -> (44, 29) around the blocked square 22..37 (both axes, its corner
+  // cells free) on the 8-connected grid without corner cutting. Below is shorter (row 29 is
+  // nearer row 21 than 38): 7 diagonals to (22, 22), one step down to row 21, 15 straight along
+  // it to (37, 21), one up, 7 diagonals up: 17 + 14 sqrt 2.
   const GeodesicOracle oracle(trav.traversable);
   const Point2 a{1.55, 2.95}, b{4.45, 2.95};
-  const double expected = (15.0 + 14.0 * std::sqrt(2.0)) * 0.1;
+  const double expected = (17.0 + 14.0 * std::sqrt(2.0)) * 0.1;
   EXPECT_NEAR(oracle.distance(a, b), expected, 0.1);
   const std::vector<Point2> path = oracle.path(a, b);
   ASSERT_GE(path.size(), 2u);
@@ -135,7 +140,8 @@ TEST(Floor, BumperContactsAreOccupiedEvenUnderAFootprint) {
   ASSERT_EQ(before.floor[hit], static_cast<std::uint8_t>(FloorState::kFree));
   state.mark_contact({1.05, 2.05});
   const Traversability2D after = Traversability2D::build(state, {});
-  EXPECT_EQ(after.floor[after.geometry().world_to_cell({1.05, 2.05})], static_cast<std::uint8_t>(FloorState::kOccupied));
+  EXPECT_EQ(after.floor[after.geometry().world_to_cell({1.05, 2.05})],
+            static_cast<std::uint8_t>(FloorState::kOccupied));
   EXPECT_NEAR(after.eta.value({1.05, 2.05}), 0.0, 1e-9);
   EXPECT_THROW(state.mark_contact({std::nan(""), 0.0}), InvalidArgument);
 }
@@ -144,7 +150,8 @@ TEST(Floor, RangeHitsAreOccupiedButNotUnderAFootprint) {
   ScanState state = room_seen_by_a_robot_at_1_2();
   const Traversability2D before = Traversability2D::build(state, {});
   const Point2 low_box{2.55, 2.05}, under_robot{1.05, 2.05};
-  ASSERT_EQ(before.floor[before.geometry().world_to_cell(low_box)], static_cast<std::uint8_t>(FloorState::kFree));
+  ASSERT_EQ(before.floor[before.geometry().world_to_cell(low_box)],
+            static_cast<std::uint8_t>(FloorState::kFree));
   bool fresh = false;
   state.mark_obstacle(low_box, &fresh);
   EXPECT_TRUE(fresh);
@@ -153,10 +160,12 @@ TEST(Floor, RangeHitsAreOccupiedButNotUnderAFootprint) {
   state.mark_obstacle(under_robot);
   EXPECT_EQ(state.obstacle_cells().size(), 2u);
   const Traversability2D after = Traversability2D::build(state, {});
-  EXPECT_EQ(after.floor[after.geometry().world_to_cell(low_box)], static_cast<std::uint8_t>(FloorState::kOccupied));
+  EXPECT_EQ(after.floor[after.geometry().world_to_cell(low_box)],
+            static_cast<std::uint8_t>(FloorState::kOccupied));
   EXPECT_FALSE(after.traversable[after.geometry().world_to_cell(low_box + Point2{0.1, 0.0})]);
   // A robot stood there: its footprint wins over a hit (the beam grazed something at its edge).
-  EXPECT_EQ(after.floor[after.geometry().world_to_cell(under_robot)], static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_EQ(after.floor[after.geometry().world_to_cell(under_robot)],
+            static_cast<std::uint8_t>(FloorState::kFree));
   EXPECT_THROW(state.mark_obstacle({0.0, std::nan("")}), InvalidArgument);
 }
 
@@ -168,7 +177,8 @@ TEST(Floor, OutsideTheScanRegionIsAVirtualWall) {
   MapOptions all;
   MapOptions half;
   half.region = std::array<double, 4>{0.0, 0.0, 2.5, 4.0};
-  const Traversability2D a = Traversability2D::build(state, all), h = Traversability2D::build(state, half);
+  const Traversability2D a = Traversability2D::build(state, all),
+                         h = Traversability2D::build(state, half);
   const Cell east = a.geometry().world_to_cell({3.25, 2.05});
   EXPECT_EQ(a.floor[east], static_cast<std::uint8_t>(FloorState::kFree));
   EXPECT_EQ(h.floor[east], static_cast<std::uint8_t>(FloorState::kOccupied));
