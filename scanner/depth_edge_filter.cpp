@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "core/error.hpp"
+#include "scanner/depth_frame.hpp"
 
 namespace omtscan {
 
@@ -22,16 +23,21 @@ int drop_edge_pixels(std::vector<float>& depth, int width, int height, double ma
     for (int u = 0; u < width; ++u) {
       const float d = at(u, v);
       if (!(d > 0.0f)) continue;
-      bool edge = false;
-      for (int dv = -1; dv <= 1 && !edge; ++dv) {
-        for (int du = -1; du <= 1 && !edge; ++du) {
+      bool nearer = false, farther = false;
+      for (int dv = -1; dv <= 1 && !(nearer && farther); ++dv) {
+        for (int du = -1; du <= 1; ++du) {
           const int nu = u + du, nv = v + dv;
           if ((du == 0 && dv == 0) || nu < 0 || nv < 0 || nu >= width || nv >= height) continue;
           const float q = at(nu, nv);
-          if (!(q > 0.0f)) continue;
-          edge = std::abs(d - q) > max_jump * std::min(d, q);
+          if (q < 0.0f) continue;  // dropped before
+          if (!(q > 0.0f)) {
+            farther = true;  // no return: beyond the range (or nothing there)
+          } else if (std::abs(d - q) > max_jump * std::min(d, q)) {
+            (q < d ? nearer : farther) = true;
+          }
         }
       }
+      const bool edge = nearer && farther;
       if (edge) {
         drop[static_cast<std::size_t>(v) * width + u] = 1;
         ++dropped;
@@ -39,7 +45,7 @@ int drop_edge_pixels(std::vector<float>& depth, int width, int height, double ma
     }
   }
   for (std::size_t i = 0; i < depth.size(); ++i) {
-    if (drop[i]) depth[i] = 0.0f;
+    if (drop[i]) depth[i] = kDroppedDepth;
   }
   return dropped;
 }

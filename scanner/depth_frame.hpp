@@ -13,14 +13,19 @@
 
 namespace omtscan {
 
+/// Depth of a pixel a filter dropped (depth_edge_filter.hpp): fusion skips it.
+inline constexpr float kDroppedDepth = -1.0f;
+
 struct DepthFrame {
   int robot = -1;
   double stamp_s = 0.0;
-  Vec3 origin{};             // camera centre, world frame (z = mount height)
-  double yaw = 0.0;          // world heading of the optical axis
-  CameraModel camera{};      // the image is camera.sim_width() x camera.sim_height()
-  std::vector<float> depth;  // row-major, metres along the optical axis; 0 = no return in range
-  bool at_task_view = false; // captured because a task view was reached
+  Vec3 origin{};         // camera centre, world frame (z = mount height)
+  double yaw = 0.0;      // world heading of the optical axis
+  CameraModel camera{};  // the image is camera.sim_width() x camera.sim_height()
+  /// Row-major, metres along the optical axis; 0 = no return in range (free space along the ray
+  /// up to the range); kDroppedDepth = a pixel not to be used (neither a return nor free space).
+  std::vector<float> depth;
+  bool at_task_view = false;  // captured because a task view was reached
 
   int width() const { return camera.sim_width(); }
   int height() const { return camera.sim_height(); }

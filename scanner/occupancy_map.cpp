@@ -93,6 +93,7 @@ OccupancyUpdate OccupancyMap::insert(const DepthFrame& frame) {
       const double xc = (u + 0.5 - cx) / fx;
       const Vec3 r{c + xc * s, s - xc * c, -yc};  // same as DepthFrame::ray, trig hoisted
       const double d = frame.depth[static_cast<std::size_t>(v) * w + u];
+      if (d < 0.0) continue;  // dropped (kDroppedDepth): no evidence either way
       if (d >= options_.min_range && d <= options_.max_range) {
         hits.push_back(frame.origin + r * d);
       } else if (d <= 0.0 || d > options_.max_range || !std::isfinite(d)) {

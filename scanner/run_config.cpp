@@ -42,7 +42,7 @@ ConfigSchema run_config_schema() {
                  P::real("max_range", 3.0, 0.01, 100.0, "depth kept for fusion up to, m"),
                  P::boolean("noise", true, "ICL-NUIM depth noise (Handa et al. 2014)"),
                  P::real("edge_filter", 0.1, 0.0, 10.0,
-                         "drop pixels whose depth jumps by more than this fraction to a neighbour's (mixed pixels at edges; 0: off)")});
+                         "drop pixels between a nearer and a farther neighbour, both off by more than this fraction (mixed pixels at edges; 0: off)")});
   s.add_section("range_sensor", "lidar low on each simulated robot (VLP-16 style); hits in the obstacle band are occupied floor",
                 {P::boolean("enabled", true, "sweep it (the camera at h_s misses low furniture and table tops close by)"),
                  P::real("height", 0.35, 0.0, 5.0, "sensor centre above the floor, m"),

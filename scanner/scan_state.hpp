@@ -20,8 +20,9 @@ namespace omtscan {
 struct ScanStateOptions {
   OccupancyOptions occupancy{};
   TsdfOptions tsdf{};
-  /// Pixels with a neighbour this much farther or nearer (fraction of the nearer depth) are mixed
-  /// pixels at a depth edge and are not fused (depth_edge_filter.hpp); 0: fuse every pixel.
+  /// Pixels with a neighbour this much nearer and another this much farther (fractions of the
+  /// nearer depth) are mixed pixels at a depth edge and are not fused (depth_edge_filter.hpp);
+  /// 0: fuse every pixel.
   double edge_max_jump = 0.1;
   /// Throws InvalidArgument naming the broken field.
   void validate() const;

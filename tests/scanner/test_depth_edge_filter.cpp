@@ -2,6 +2,7 @@
 // a doorway seen obliquely through noisy depth stays open on the floor map.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -24,22 +25,25 @@ std::vector<float> image(const std::vector<float>& row) {
   return d;
 }
 
-TEST(DepthEdgeFilter, DropsTheMixedPixelAndBothSidesOfTheJump) {
+TEST(DepthEdgeFilter, DropsTheMixedPixelAndKeepsBothSidesOfTheJump) {
   // Near surface at 2 m, far at 4 m, one mixed pixel at 2.4 m between them.
   std::vector<float> d = image({2.0f, 2.0f, 2.0f, 2.4f, 4.0f, 4.0f, 4.0f, 4.0f});
-  EXPECT_EQ(drop_edge_pixels(d, kW, kH, 0.1), 3 * kH);
+  EXPECT_EQ(drop_edge_pixels(d, kW, kH, 0.1), kH);
   for (int v = 0; v < kH; ++v) {
     const float* r = &d[static_cast<std::size_t>(v) * kW];
-    EXPECT_FLOAT_EQ(r[1], 2.0f);
-    EXPECT_FLOAT_EQ(r[2], 0.0f);  // true edge pixel, next to the mixed one (20 % jump)
-    EXPECT_FLOAT_EQ(r[3], 0.0f);  // the mixed pixel
-    EXPECT_FLOAT_EQ(r[4], 0.0f);  // far side of the jump
-    EXPECT_FLOAT_EQ(r[5], 4.0f);
+    EXPECT_FLOAT_EQ(r[2], 2.0f);           // true edge pixel: a jump on one side only
+    EXPECT_FLOAT_EQ(r[3], kDroppedDepth);  // the mixed pixel: nearer and farther neighbours
+    EXPECT_FLOAT_EQ(r[4], 4.0f);           // far side of the jump
   }
+  // The far side beyond the range (no return) counts as farther.
+  std::vector<float> open = image({2.0f, 2.0f, 2.0f, 2.4f, 0.0f, 0.0f, 0.0f, 0.0f});
+  EXPECT_EQ(drop_edge_pixels(open, kW, kH, 0.1), kH);
+  EXPECT_FLOAT_EQ(open[2], 2.0f);
+  EXPECT_FLOAT_EQ(open[3], kDroppedDepth);
 }
 
-TEST(DepthEdgeFilter, KeepsSlopesBelowTheThresholdAndIgnoresMissingReturns) {
-  // A surface seen obliquely: 5 % more depth per pixel; a no-return pixel beside it.
+TEST(DepthEdgeFilter, KeepsSlopesBelowTheThreshold) {
+  // A surface seen obliquely: 5 % more depth per pixel; a no-return pixel (beyond the range) last.
   std::vector<float> row;
   for (int u = 0; u < kW - 1; ++u) row.push_back(static_cast<float>(2.0 * std::pow(1.05, u)));
   row.push_back(0.0f);
@@ -47,7 +51,8 @@ TEST(DepthEdgeFilter, KeepsSlopesBelowTheThresholdAndIgnoresMissingReturns) {
   const std::vector<float> before = d;
   EXPECT_EQ(drop_edge_pixels(d, kW, kH, 0.1), 0);
   EXPECT_EQ(d, before);
-  EXPECT_EQ(drop_edge_pixels(d, kW, kH, 0.04), (kW - 1) * kH);  // 5 % > 4 %: every valid pixel
+  // 5 % > 4 %: every pixel with a valid neighbour on both sides (the last one: no return beyond).
+  EXPECT_EQ(drop_edge_pixels(d, kW, kH, 0.04), (kW - 2) * kH);
 }
 
 TEST(DepthEdgeFilter, ZeroKeepsEverythingAndABadSizeThrows) {
@@ -58,6 +63,22 @@ TEST(DepthEdgeFilter, ZeroKeepsEverythingAndABadSizeThrows) {
   ScanStateOptions o;
   o.edge_max_jump = -0.1;
   EXPECT_THROW(o.validate(), InvalidArgument);
+}
+
+TEST(DepthEdgeFilter, ADroppedPixelNeitherHitsNorClears) {
+  // A "no return" pixel clears its ray up to the range; a dropped one must leave the map alone,
+  // or a mixed pixel at a jamb would erase the surface behind it.
+  test::BoxWorld world;
+  world.add_room(0.0, 0.0, 4.0, 4.0);
+  DepthFrame f = world.render({1.0, 2.0, 0.0});
+  ScanStateOptions o;
+  o.edge_max_jump = 0.0;
+  std::fill(f.depth.begin(), f.depth.end(), kDroppedDepth);
+  ScanState dropped(o);
+  EXPECT_TRUE(dropped.integrate(f).occupancy.empty());
+  std::fill(f.depth.begin(), f.depth.end(), 0.0f);
+  ScanState none(o);
+  EXPECT_FALSE(none.integrate(f).occupancy.empty());
 }
 
 // Two 3 x 6 m rooms joined by a 0.9 m doorway (y 2.55..3.45) in a wall at x 2.95..3.05, seen by a
