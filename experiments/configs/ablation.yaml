@@ -10,7 +10,7 @@ profiles:
     robots: [2, 4]
     seeds: [1, 2]
     set:
-      loop.max_intervals: 10
+      loop.max_intervals: 6
     timeout_s: 300
   full:
     methods: [full, no_tv, no_tsp, no_lloyd, no_refine, no_po]

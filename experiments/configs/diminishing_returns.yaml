@@ -10,7 +10,7 @@ profiles:
     robots: [1, 5, 9]
     seeds: [1]
     set:
-      loop.max_intervals: 12
+      loop.max_intervals: 8
     timeout_s: 300
   full:
     methods: [full, mtsp, seg, grd]

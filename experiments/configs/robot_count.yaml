@@ -11,7 +11,7 @@ profiles:
     robots: [1, 4, 10]
     seeds: [1]
     set:
-      loop.max_intervals: 25
+      loop.max_intervals: 15
     timeout_s: 300
   full:
     methods: [full]
