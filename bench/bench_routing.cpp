@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -129,6 +130,86 @@ void print_tsplib_table() {
              pol <= 5.0 ? "MET" : "MISSED");
 }
 
+// The exact open path from node 0 through all others with a free end (Held-Karp), for the small
+// instances the planner hands each robot.
+double held_karp_open(const DistanceMatrix& d) {
+  const int n = static_cast<int>(d.size()) - 1;  // tasks 1..n
+  const std::size_t full = (std::size_t{1} << n) - 1;
+  std::vector<double> dp((full + 1) * static_cast<std::size_t>(n), 1e300);
+  auto at = [&](std::size_t mask, int j) -> double& { return dp[mask * n + j]; };
+  for (int j = 0; j < n; ++j) at(std::size_t{1} << j, j) = d(0, j + 1);
+  for (std::size_t mask = 1; mask <= full; ++mask) {
+    for (int j = 0; j < n; ++j) {
+      if (!(mask >> j & 1) || at(mask, j) >= 1e299) continue;
+      for (int k = 0; k < n; ++k) {
+        if (mask >> k & 1) continue;
+        double& next = at(mask | std::size_t{1} << k, k);
+        next = std::min(next, at(mask, j) + d(j + 1, k + 1));
+      }
+    }
+  }
+  double best = 1e300;
+  for (int j = 0; j < n; ++j) best = std::min(best, at(full, j));
+  return best;
+}
+
+// Open paths of the sizes one robot gets per interval (kappa = 6: about 6 tasks), with a free end,
+// against the exact optimum: whether the TSP order (the full method) beats nearest-first (NoTSP) at
+// these sizes. Two layouts: tasks over the whole 20 x 20 m floor with the robot anywhere, and one
+// compact 6 x 6 m cluster with the robot 3-8 m outside it (what the OMT assignment hands out).
+void print_open_path_table() {
+  struct Case {
+    std::string label, backend, variant;
+    std::vector<std::string> polish;
+  };
+  const std::vector<Case> cases = {
+      {"chr paper", "christofides", "paper", {}},
+      {"chr hoogeveen", "christofides", "hoogeveen", {}},
+      {"chr paper+pol", "christofides", "paper", {"two_opt", "or_opt"}},
+      {"nearest", "nearest", "", {}},
+      {"nearest+pol", "nearest", "", {"two_opt", "or_opt"}}};
+  std::vector<std::unique_ptr<Sequencer>> seqs;
+  for (const auto& c : cases) {
+    ParamSet p;
+    if (!c.variant.empty()) p.set("variant", c.variant);
+    if (!c.polish.empty()) p.set("polish", c.polish);
+    seqs.push_back(sequencer_registry().create(c.backend, p));
+  }
+  constexpr int kInstances = 300;
+  fmt::print(
+      "\nOpen paths from the robot, free end: mean gap to the exact optimum (Held-Karp), %, "
+      "{} instances per row (seed 11)\n{:<8} {:>5}",
+      kInstances, "layout", "tasks");
+  for (const auto& c : cases) fmt::print(" | {:>13}", c.label);
+  fmt::print("\n");
+  Rng rng(11);
+  for (const std::string layout : {"floor", "cluster"}) {
+    for (int m : {4, 6, 8, 10, 12}) {
+      std::vector<double> gap(cases.size(), 0.0);
+      for (int inst = 0; inst < kInstances; ++inst) {
+        std::vector<Point2> pts;
+        if (layout == "floor") {
+          for (int i = 0; i <= m; ++i)
+            pts.push_back({rng.uniform(0.0, 20.0), rng.uniform(0.0, 20.0)});
+        } else {
+          const double a = rng.uniform(0.0, 6.283185307179586), r = rng.uniform(6.0, 11.0);
+          pts.push_back({3.0 + r * std::cos(a), 3.0 + r * std::sin(a)});
+          for (int i = 0; i < m; ++i) pts.push_back({rng.uniform(0.0, 6.0), rng.uniform(0.0, 6.0)});
+        }
+        RoutingProblem p;
+        p.distances = DistanceMatrix::euclidean(pts);
+        for (int i = 1; i <= m; ++i) p.tasks.push_back(i);
+        const double opt = held_karp_open(p.distances);
+        for (std::size_t k = 0; k < cases.size(); ++k)
+          gap[k] += 100.0 * (seqs[k]->sequence(p).length - opt) / opt;
+      }
+      fmt::print("{:<8} {:>5}", layout, m);
+      for (double g : gap) fmt::print(" | {:>13.2f}", g / kInstances);
+      fmt::print("\n");
+    }
+  }
+}
+
 // A robot and `tasks` task views scattered over a 20 x 20 m floor (the planner's scale).
 RoutingProblem open_path_problem(int tasks, std::uint64_t seed) {
   Rng rng(seed);
@@ -235,6 +316,7 @@ BENCHMARK_CAPTURE(BM_Dispatch60x10, amtsp, std::string("amtsp"))->Unit(benchmark
 // Google Benchmark 1.7.1 ("+m,r" asm constraint) GCC 12 handed back corrupted doubles here.
 int main(int argc, char** argv) {
   print_tsplib_table();
+  print_open_path_table();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -19,3 +19,9 @@ if(EXISTS "${OMTSCAN_SHARED_DATA}/tsplib/berlin52.tsp")
   add_test(NAME cli_tsp_unknown_solver COMMAND omtscan tsp "${OMTSCAN_SHARED_DATA}/tsplib/berlin52.tsp" --solver nope)
   set_tests_properties(cli_tsp_unknown_solver PROPERTIES LABELS integration WILL_FAIL TRUE)
 endif()
+# The routing the method presets resolve to, against exact optima at the planner's sizes.
+omtscan_test(test_preset_routing
+  SOURCES
+    test_preset_routing.cpp
+  DEPS omtscan::experiments)
+target_compile_definitions(test_preset_routing PRIVATE OMTSCAN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
