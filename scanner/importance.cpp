@@ -12,6 +12,8 @@ namespace omtscan {
 
 namespace {
 
+constexpr double kSqrt3 = 1.7320508075688772;
+
 // Open-addressing set of voxel keys, cleared in O(1) by a generation counter; one per thread.
 class KeySet {
  public:
@@ -119,6 +121,12 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
       const Vec3 r{c + xc * s, s - xc * c, -yc};
       const double rn = r.norm();
       const double min_t = maps.min_range * rn, max_t = maps.max_range * rn;
+      // The fusion clears a no-return ray up to, not into, the voxel of its end point (octomap's
+      // computeRayKeys), along one ray per end voxel to its centre (discretised insertion): the
+      // voxels a pixel ray enters within a voxel diagonal of its end may stay unknown however
+      // often the view is taken. Counting them kept a view into open space above the threshold
+      // for ever (a robot standing on it was sent back every interval); they do not count.
+      const double unknown_t = max_t - kSqrt3 * res;
       const double d[3] = {r.x / rn, r.y / rn, r.z / rn}, o[3] = {origin.x, origin.y, origin.z};
       ++out.rays;
       // 3D DDA (as walk_voxels) with integer coordinates and the linear index side by side.
@@ -172,6 +180,7 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
           if (st == kFree) continue;
           const bool counted = t >= min_t && iz >= z_lo && iz <= z_hi;
           if (st != kOcc) {
+            if (t > unknown_t) break;  // near the end of a no-return ray: see unknown_t
             if (counted && stamps[li] != call) {
               stamps[li] = call;
               sum += 1.0;
@@ -210,6 +219,7 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
         const bool counted = t >= min_t && idx[2] >= z_lo && idx[2] <= z_hi && in_region(idx[0], idx[1]);
         const VoxelIndex vx{idx[0], idx[1], idx[2]};
         if (st != kOcc) {  // unknown (or outside every observation)
+          if (t > unknown_t) break;  // near the end of a no-return ray: see unknown_t
           if (counted && first_time(inside, li, vx)) {
             sum += 1.0;
             ++out.unknown_voxels;

@@ -293,6 +293,9 @@ void Planner::dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>&
     mp.task_positions.push_back(p);
   }
   mp.distances = finite_matrix(oracle, points);
+  // The objective is the problem's, not the solver's: the planner poses it from the config.
+  const ParamSet& dp = config_->params("dispatch");
+  if (dp.has("objective")) mp.objective = multi_objective_names().parse(dp.get_string("objective"));
   // A fresh stream per interval keeps the genetic search reproducible and independent of history.
   const std::uint64_t seed = Rng(seed_).split(fmt::format("dispatch/{}", interval)).seed();
   const auto dispatcher = create_seeded(dispatcher_registry(), config_->section("dispatch"), seed);

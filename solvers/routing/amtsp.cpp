@@ -214,6 +214,9 @@ BackendInfo amtsp_backend_info() {
                           "cap per clustering"),
        ParamSpec::text("sequencer", d.sequencer, {"christofides", "nearest"},
                        "sequencer that prices and orders each cluster"),
+       ParamSpec::text("objective", "min_sum", multi_objective_names().names(),
+                       "what the planner asks of the joint routes: min_sum = total length, "
+                       "min_max = the longest route"),
        ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt,
                           "random seed")}};
 }

@@ -163,6 +163,9 @@ BackendInfo genetic_mtsp_backend_info() {
            ParamSpec::integer("generations", d.generations, 1, 1e8, "cap on generations"),
            ParamSpec::integer("stall_generations", d.stall_generations, 1, 1e8,
                               "stop after this many generations without improvement"),
+           ParamSpec::text("objective", "min_sum", multi_objective_names().names(),
+                           "what the planner asks of the joint routes: min_sum = total length, "
+                           "min_max = the longest route"),
            ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt,
                               "random seed")}};
 }

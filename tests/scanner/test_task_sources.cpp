@@ -235,6 +235,26 @@ TEST(Importance, CountsUnknownFullyAndScannedSurfacesByWeight) {
   EXPECT_DOUBLE_EQ(voxel_uncertainty(VoxelState::kOccupied, 3.0), 0.25);
 }
 
+// A view into open space (nothing within range) is spent once taken: the estimate must not count
+// what the fusion of that very frame cannot observe. It once counted the voxel at the end of each
+// no-return ray, which the fusion leaves unknown (as octomap does), so such a view stayed above
+// the threshold and a robot standing on it was sent back to it every interval (and the voxels just
+// before it, which the fusion's one ray per end voxel can miss).
+TEST(Importance, AViewIntoOpenSpaceIsSpentOnceTaken) {
+  BoxWorld world;  // nothing at all: every pixel is a no-return
+  const MapOptions o;
+  for (const Pose2& view :
+       {Pose2{0.0, 0.0, 0.0}, Pose2{0.31, -0.17, 0.7}, Pose2{1.05, 2.22, -1.48}}) {
+    ScanState state;
+    const double before = view_importance(state, o, view).importance;
+    state.integrate(world.render(view));
+    const ImportanceResult after = view_importance(state, o, view);
+    EXPECT_GT(before, 1.5) << view.x << " " << view.y;
+    EXPECT_LT(after.importance, 0.01 * before)
+        << view.x << " " << view.y << ": " << after.unknown_voxels << " unknown voxels left";
+  }
+}
+
 // The optimised traversal of view_importance against a plain reference on walk_voxels.
 double reference_importance(const ScanState& state, const MapOptions& maps, const Pose2& view,
                             int stride) {
@@ -255,6 +275,10 @@ double reference_importance(const ScanState& state, const MapOptions& maps, cons
                     if (x == start) return true;
                     const VoxelState st = occ.state(x);
                     if (st == VoxelState::kFree) return true;
+                    // Unknown voxels entered within a voxel diagonal of the end: never cleared.
+                    if (st == VoxelState::kUnknown &&
+                        t > maps.max_range * rn - std::sqrt(3.0) * occ.resolution())
+                      return false;
                     const bool counted = t >= maps.min_range * rn && x.z >= 1 && x.z <= 14;
                     if (st == VoxelState::kUnknown) {
                       if (counted) gains[{x.x, x.y, x.z}] = 1.0;
