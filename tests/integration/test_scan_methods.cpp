@@ -1,9 +1,9 @@
 // Whole scans through the loop: every method preset on the two small hand-made scenes.
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,17 +25,22 @@ struct ScanCase {
 };
 
 // Readable parameters in test output and ctest names.
-void PrintTo(const ScanCase& c, std::ostream* os) { *os << c.method << " on " << c.scene << ", " << c.robots << " robots"; }
+void PrintTo(const ScanCase& c, std::ostream* os) {
+  *os << c.method << " on " << c.scene << ", " << c.robots << " robots";
+}
 
 std::string case_name(const ::testing::TestParamInfo<ScanCase>& info) {
-  std::string s = info.param.method + "_" + info.param.scene.substr(info.param.scene.find(':') + 1) + "_" +
+  std::string s = info.param.method + "_" +
+                  info.param.scene.substr(info.param.scene.find(':') + 1) + "_" +
                   std::to_string(info.param.robots);
   for (char& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return s;
 }
 
-std::vector<std::filesystem::path> presets() { return {std::filesystem::path(OMTSCAN_CONFIG_DIR)}; }
+std::vector<std::filesystem::path> presets() {
+  return {std::filesystem::path(OMTSCAN_CONFIG_DIR)};
+}
 
 EpisodeReport run(const ScanCase& c, std::uint64_t seed) {
   RunSpec spec{c.method, c.scene, c.robots, seed, {"loop.max_intervals=60"}, {}};
@@ -74,25 +79,33 @@ TEST_P(ScanMethods, TerminatesOnItsOwnWithoutCollisions) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EmptySquare, ScanMethods,
-    ::testing::Values(ScanCase{"full", "builtin:empty_square", 2}, ScanCase{"no_tv", "builtin:empty_square", 2},
-                      ScanCase{"no_tsp", "builtin:empty_square", 3}, ScanCase{"no_lloyd", "builtin:empty_square", 2},
-                      ScanCase{"no_refine", "builtin:empty_square", 3}, ScanCase{"no_po", "builtin:empty_square", 2},
-                      ScanCase{"grd", "builtin:empty_square", 4}, ScanCase{"seg", "builtin:empty_square", 2},
-                      ScanCase{"mtsp", "builtin:empty_square", 3}, ScanCase{"amtsp", "builtin:empty_square", 2},
-                      ScanCase{"ub", "builtin:empty_square", 2}),
-    case_name);
+INSTANTIATE_TEST_SUITE_P(EmptySquare, ScanMethods,
+                         ::testing::Values(ScanCase{"full", "builtin:empty_square", 2},
+                                           ScanCase{"no_tv", "builtin:empty_square", 2},
+                                           ScanCase{"no_tsp", "builtin:empty_square", 3},
+                                           ScanCase{"no_lloyd", "builtin:empty_square", 2},
+                                           ScanCase{"no_refine", "builtin:empty_square", 3},
+                                           ScanCase{"no_po", "builtin:empty_square", 2},
+                                           ScanCase{"grd", "builtin:empty_square", 4},
+                                           ScanCase{"seg", "builtin:empty_square", 2},
+                                           ScanCase{"mtsp", "builtin:empty_square", 3},
+                                           ScanCase{"amtsp", "builtin:empty_square", 2},
+                                           ScanCase{"ub", "builtin:empty_square", 2}),
+                         case_name);
 
-INSTANTIATE_TEST_SUITE_P(
-    NarrowCross, ScanMethods,
-    ::testing::Values(ScanCase{"full", "builtin:narrow_cross", 3}, ScanCase{"no_tv", "builtin:narrow_cross", 2},
-                      ScanCase{"no_tsp", "builtin:narrow_cross", 2}, ScanCase{"no_lloyd", "builtin:narrow_cross", 4},
-                      ScanCase{"no_refine", "builtin:narrow_cross", 2}, ScanCase{"no_po", "builtin:narrow_cross", 3},
-                      ScanCase{"grd", "builtin:narrow_cross", 2}, ScanCase{"seg", "builtin:narrow_cross", 4},
-                      ScanCase{"mtsp", "builtin:narrow_cross", 2}, ScanCase{"amtsp", "builtin:narrow_cross", 3},
-                      ScanCase{"ub", "builtin:narrow_cross", 2}),
-    case_name);
+INSTANTIATE_TEST_SUITE_P(NarrowCross, ScanMethods,
+                         ::testing::Values(ScanCase{"full", "builtin:narrow_cross", 3},
+                                           ScanCase{"no_tv", "builtin:narrow_cross", 2},
+                                           ScanCase{"no_tsp", "builtin:narrow_cross", 2},
+                                           ScanCase{"no_lloyd", "builtin:narrow_cross", 4},
+                                           ScanCase{"no_refine", "builtin:narrow_cross", 2},
+                                           ScanCase{"no_po", "builtin:narrow_cross", 3},
+                                           ScanCase{"grd", "builtin:narrow_cross", 2},
+                                           ScanCase{"seg", "builtin:narrow_cross", 4},
+                                           ScanCase{"mtsp", "builtin:narrow_cross", 2},
+                                           ScanCase{"amtsp", "builtin:narrow_cross", 3},
+                                           ScanCase{"ub", "builtin:narrow_cross", 2}),
+                         case_name);
 
 TEST(ScanReproducibility, SameSeedSameMetrics) {
   const ScanCase c{"full", "builtin:narrow_cross", 2};
@@ -133,8 +146,10 @@ TEST(IntervalDumps, EveryIntervalHoldsItsMapsTasksAndRobots) {
     for (const auto& rec : run["intervals"]) {
       if (rec["objective"].is_null()) continue;
       const auto& o = rec["objective"];
-      EXPECT_NEAR(o["total"].get<double>(),
-                  o["compactness"].get<double>() + o["approach"].get<double>() + o["balance"].get<double>(), 1e-9);
+      EXPECT_NEAR(
+          o["total"].get<double>(),
+          o["compactness"].get<double>() + o["approach"].get<double>() + o["balance"].get<double>(),
+          1e-9);
       sum += o["total"].get<double>();
       ++n;
     }
@@ -145,7 +160,8 @@ TEST(IntervalDumps, EveryIntervalHoldsItsMapsTasksAndRobots) {
   for (int i = 0; i < r.metrics.intervals; ++i) {
     const fs::path d = opt.out_dir / "intervals" / fmt::format("{:03d}", i);
     SCOPED_TRACE(d.string());
-    for (const char* f : {"meta.json", "floor.csv", "uncertainty.csv", "validness_000.csv", "tasks.csv", "routes.csv"}) {
+    for (const char* f : {"meta.json", "floor.csv", "uncertainty.csv", "validness_000.csv",
+                          "tasks.csv", "routes.csv"}) {
       EXPECT_TRUE(fs::is_regular_file(d / f)) << f;
     }
     std::ifstream meta_in(d / "meta.json");
@@ -192,6 +208,37 @@ TEST(ScanFaults, StaleRobotIsDroppedAndTheOthersFinish) {
   // The stale robot stopped early; the others kept driving.
   EXPECT_LT(r.path_lengths[1], r.path_lengths[0]);
   EXPECT_LT(r.path_lengths[1], r.path_lengths[2]);
+}
+
+// dispatch.objective reaches the joint dispatcher's problem: min_sum leaves robots idle when the
+// others are closer (measured, empty_square, 4 robots, seed 1, first 3 intervals: task counts
+// [0 16 4 4] [8 16 0 0] [1 23 0 0]), min_max spreads the work ([5 7 6 6] [5 8 8 3] [6 6 5 7]).
+TEST(ScanConfig, DispatchObjectiveReachesTheJointDispatcher) {
+  auto spread = [](const std::string& objective) {
+    RunSpec spec{"mtsp",
+                 "builtin:empty_square",
+                 4,
+                 1,
+                 {"loop.max_intervals=3", "dispatch.objective=" + objective},
+                 {}};
+    const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
+    EpisodeOptions opt;
+    opt.scene = spec.scene;
+    opt.progress = false;
+    const EpisodeReport rep = run_episode(cfg, opt);
+    int total = 0;
+    for (const IntervalRecord& iv : rep.result.intervals) {
+      if (iv.tasks_per_robot.empty()) continue;
+      const auto [lo, hi] =
+          std::minmax_element(iv.tasks_per_robot.begin(), iv.tasks_per_robot.end());
+      total += *hi - *lo;
+    }
+    return total;
+  };
+  const int min_sum = spread("min_sum"), min_max = spread("min_max");
+  EXPECT_LT(min_max, min_sum) << "summed max - min tasks per robot over the intervals";
+  RunSpec bad{"mtsp", "builtin:empty_square", 4, 1, {"dispatch.objective=fastest"}, {}};
+  EXPECT_THROW(resolve_run_config(bad, run_config_schema(), presets()), ConfigError);
 }
 
 TEST(ScanConfig, JointDispatcherPlusAssignerIsRejected) {
