@@ -42,8 +42,9 @@ std::vector<std::filesystem::path> presets() {
   return {std::filesystem::path(OMTSCAN_CONFIG_DIR)};
 }
 
-EpisodeReport run(const ScanCase& c, std::uint64_t seed) {
-  RunSpec spec{c.method, c.scene, c.robots, seed, {"loop.max_intervals=60"}, {}};
+EpisodeReport run(const ScanCase& c, std::uint64_t seed,
+                  std::vector<std::string> overrides = {"loop.max_intervals=60"}) {
+  RunSpec spec{c.method, c.scene, c.robots, seed, std::move(overrides), {}};
   const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
   EpisodeOptions opt;
   opt.scene = c.scene;
@@ -79,32 +80,25 @@ TEST_P(ScanMethods, TerminatesOnItsOwnWithoutCollisions) {
   }
 }
 
+// Every preset on a scene, each with its own robot count (2-4, spread over the presets).
+std::vector<ScanCase> every_preset(const std::string& scene, const std::vector<int>& robots) {
+  static const std::vector<std::string> kPresets = {"full",      "no_tv", "no_tsp", "no_lloyd",
+                                                    "no_refine", "no_po", "grd",    "seg",
+                                                    "mtsp",      "amtsp", "ub"};
+  std::vector<ScanCase> out;
+  for (std::size_t k = 0; k < kPresets.size(); ++k)
+    out.push_back({kPresets[k], scene, robots.at(k)});
+  return out;
+}
+
 INSTANTIATE_TEST_SUITE_P(EmptySquare, ScanMethods,
-                         ::testing::Values(ScanCase{"full", "builtin:empty_square", 2},
-                                           ScanCase{"no_tv", "builtin:empty_square", 2},
-                                           ScanCase{"no_tsp", "builtin:empty_square", 3},
-                                           ScanCase{"no_lloyd", "builtin:empty_square", 2},
-                                           ScanCase{"no_refine", "builtin:empty_square", 3},
-                                           ScanCase{"no_po", "builtin:empty_square", 2},
-                                           ScanCase{"grd", "builtin:empty_square", 4},
-                                           ScanCase{"seg", "builtin:empty_square", 2},
-                                           ScanCase{"mtsp", "builtin:empty_square", 3},
-                                           ScanCase{"amtsp", "builtin:empty_square", 2},
-                                           ScanCase{"ub", "builtin:empty_square", 2}),
+                         ::testing::ValuesIn(every_preset("builtin:empty_square",
+                                                          {2, 2, 3, 2, 3, 2, 4, 2, 3, 2, 2})),
                          case_name);
 
 INSTANTIATE_TEST_SUITE_P(NarrowCross, ScanMethods,
-                         ::testing::Values(ScanCase{"full", "builtin:narrow_cross", 3},
-                                           ScanCase{"no_tv", "builtin:narrow_cross", 2},
-                                           ScanCase{"no_tsp", "builtin:narrow_cross", 2},
-                                           ScanCase{"no_lloyd", "builtin:narrow_cross", 4},
-                                           ScanCase{"no_refine", "builtin:narrow_cross", 2},
-                                           ScanCase{"no_po", "builtin:narrow_cross", 3},
-                                           ScanCase{"grd", "builtin:narrow_cross", 2},
-                                           ScanCase{"seg", "builtin:narrow_cross", 4},
-                                           ScanCase{"mtsp", "builtin:narrow_cross", 2},
-                                           ScanCase{"amtsp", "builtin:narrow_cross", 3},
-                                           ScanCase{"ub", "builtin:narrow_cross", 2}),
+                         ::testing::ValuesIn(every_preset("builtin:narrow_cross",
+                                                          {3, 2, 2, 4, 2, 3, 2, 4, 2, 3, 2})),
                          case_name);
 
 TEST(ScanReproducibility, SameSeedSameMetrics) {
@@ -215,17 +209,8 @@ TEST(ScanFaults, StaleRobotIsDroppedAndTheOthersFinish) {
 // [0 16 4 4] [8 16 0 0] [1 23 0 0]), min_max spreads the work ([5 7 6 6] [5 8 8 3] [6 6 5 7]).
 TEST(ScanConfig, DispatchObjectiveReachesTheJointDispatcher) {
   auto spread = [](const std::string& objective) {
-    RunSpec spec{"mtsp",
-                 "builtin:empty_square",
-                 4,
-                 1,
-                 {"loop.max_intervals=3", "dispatch.objective=" + objective},
-                 {}};
-    const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
-    EpisodeOptions opt;
-    opt.scene = spec.scene;
-    opt.progress = false;
-    const EpisodeReport rep = run_episode(cfg, opt);
+    const EpisodeReport rep = run({"mtsp", "builtin:empty_square", 4}, 1,
+                                  {"loop.max_intervals=3", "dispatch.objective=" + objective});
     int total = 0;
     for (const IntervalRecord& iv : rep.result.intervals) {
       if (iv.tasks_per_robot.empty()) continue;
