@@ -32,10 +32,16 @@ struct GridGeometry {
   Cell cell_of_index(std::size_t i) const {
     return {static_cast<int>(i % static_cast<std::size_t>(width)), static_cast<int>(i / static_cast<std::size_t>(width))};
   }
-  /// The cell containing a world point (may be out of bounds).
+  /// The cell containing a world point (may be out of bounds). Indices saturate at +-2^30, so a
+  /// far-away or NaN point lands out of bounds instead of overflowing the cast (undefined).
   Cell world_to_cell(Point2 p) const {
-    return {static_cast<int>(std::floor((p.x - origin.x) / resolution)),
-            static_cast<int>(std::floor((p.y - origin.y) / resolution))};
+    return {saturated_index((p.x - origin.x) / resolution), saturated_index((p.y - origin.y) / resolution)};
+  }
+  static int saturated_index(double v) {
+    constexpr double kLimit = 1 << 30;
+    if (!(v > -kLimit)) return -(1 << 30);
+    if (v >= kLimit) return 1 << 30;
+    return static_cast<int>(std::floor(v));
   }
   /// Continuous cell coordinates: cell centres sit at integer + 0.5.
   Point2 world_to_grid(Point2 p) const { return (p - origin) / resolution; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -40,8 +41,8 @@ void AssignmentProblem::validate() const {
   if (!capacities.empty()) {
     if (capacities.size() != robots.size()) {
       assignment_broken("capacities", "must be empty or hold one value per robot (" +
-                               std::to_string(robots.size()) + "), got " +
-                               std::to_string(capacities.size()));
+                                          std::to_string(robots.size()) + "), got " +
+                                          std::to_string(capacities.size()));
     }
     for (std::size_t r = 0; r < capacities.size(); ++r) {
       if (!(std::isfinite(capacities[r]) && capacities[r] >= 0.0)) {
@@ -69,7 +70,10 @@ std::vector<double> AssignmentProblem::resolved_capacities() const {
 
 int capacity_limit(double capacity) {
   if (!(capacity > 0.0)) return 0;
-  return static_cast<int>(std::ceil(capacity - 1e-9));
+  // A capacity beyond int's range is no limit; casting it would be undefined (found by fuzzing).
+  constexpr int kNoLimit = std::numeric_limits<int>::max();
+  const double c = std::ceil(capacity - 1e-9);
+  return c >= static_cast<double>(kNoLimit) ? kNoLimit : static_cast<int>(c);
 }
 
 }  // namespace omtscan

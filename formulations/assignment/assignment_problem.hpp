@@ -39,7 +39,8 @@ struct AssignmentProblem {
 /// The paper's capacities C_r = (K / R) * (v_r / v_max); empty for no robots.
 std::vector<double> speed_capacities(const std::vector<AssignmentRobot>& robots, std::size_t tasks);
 
-/// The largest task count within a capacity: ceil(C) (with a tolerance, so 6.0000000001 -> 6).
+/// The largest task count within a capacity: ceil(C) (with a tolerance, so 6.0000000001 -> 6);
+/// INT_MAX for a capacity beyond int's range.
 /// Back-ends that claim to respect capacities keep |Omega_r| <= capacity_limit(C_r).
 int capacity_limit(double capacity);
 

@@ -7,6 +7,8 @@
 #include <memory>
 #include <queue>
 
+#include "core/error.hpp"
+
 namespace omtscan {
 
 namespace {
@@ -14,7 +16,9 @@ namespace {
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
-bool open(const TraversableGrid& g, Cell c) { return g.in_bounds(c) && g[c] != 0; }
+bool open(const TraversableGrid& g, Cell c) {
+  return g.in_bounds(c) && g[c] != 0;
+}
 
 // A diagonal step needs both orthogonal neighbours open so that paths never clip a corner.
 bool step_allowed(const TraversableGrid& g, Cell c, int k) {
@@ -56,7 +60,8 @@ GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> 
     const std::size_t i = heap.back().second;
     heap.pop_back();
     if (d > dist[i]) continue;
-    const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w)),
+              y = static_cast<int>(i / static_cast<std::size_t>(w));
     const bool xl = x > 0, xr = x + 1 < w, yd = y > 0, yu = y + 1 < h;
     const std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(i);
     // Orthogonal neighbours, and whether they are open (diagonals may not cut a blocked corner).
@@ -83,7 +88,8 @@ GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> 
   return f;
 }
 
-std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>& distance, Cell from) {
+std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>& distance,
+                               Cell from) {
   std::vector<Cell> path;
   if (!distance.in_bounds(from) || !std::isfinite(distance[from])) return path;
   const double h = distance.resolution();
@@ -115,12 +121,17 @@ std::optional<Cell> nearest_free_cell(const TraversableGrid& free, Point2 p, dou
   const GridGeometry& geo = free.geometry();
   const Cell c0 = geo.world_to_cell(p);
   if (open(free, c0)) return c0;
-  const int r = static_cast<int>(std::ceil(max_radius_m / geo.resolution));
+  if (!(max_radius_m >= 0.0)) return std::nullopt;
+  // Only the part of the search square inside the grid is scanned, so a huge radius or a point
+  // far off the grid costs at most one pass over the grid.
+  const double r = std::ceil(std::min(max_radius_m / geo.resolution, 4.0 * (1 << 30)));
+  const auto lo = [r](int c0) { return static_cast<int>(std::max(0.0, c0 - r)); };
+  const auto hi = [r](int c0, int n) { return static_cast<int>(std::min(n - 1.0, c0 + r)); };
   std::optional<Cell> best;
   double best_d2 = std::numeric_limits<double>::infinity();
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const Cell c{c0.ix + dx, c0.iy + dy};
+  for (int iy = lo(c0.iy); iy <= hi(c0.iy, geo.height); ++iy) {
+    for (int ix = lo(c0.ix); ix <= hi(c0.ix, geo.width); ++ix) {
+      const Cell c{ix, iy};
       if (!open(free, c)) continue;
       const double d2 = squared_distance(geo.cell_center(c), p);
       if (d2 < best_d2 && d2 <= max_radius_m * max_radius_m + 1e-12) {
@@ -133,7 +144,12 @@ std::optional<Cell> nearest_free_cell(const TraversableGrid& free, Point2 p, dou
 }
 
 GeodesicOracle::GeodesicOracle(TraversableGrid free, double snap_radius_m)
-    : free_(std::move(free)), snap_radius_m_(snap_radius_m), unreachable_(free_.geometry(), kUnreachable) {}
+    : free_(std::move(free)),
+      snap_radius_m_(snap_radius_m),
+      unreachable_(free_.geometry(), kUnreachable) {
+  if (!(std::isfinite(snap_radius_m) && snap_radius_m >= 0.0))
+    throw InvalidArgument("GeodesicOracle: snap_radius_m must be finite and >= 0");
+}
 
 const Grid2D<double>* GeodesicOracle::field_for(Cell c) const {
   const std::size_t key = free_.geometry().index(c);
@@ -159,7 +175,8 @@ void GeodesicOracle::prefetch(std::span<const Point2> points) const {
       if (c && !cache_.count(free_.geometry().index(*c))) missing.push_back(*c);
     }
   }
-  std::sort(missing.begin(), missing.end(), [](Cell a, Cell b) { return a.iy != b.iy ? a.iy < b.iy : a.ix < b.ix; });
+  std::sort(missing.begin(), missing.end(),
+            [](Cell a, Cell b) { return a.iy != b.iy ? a.iy < b.iy : a.ix < b.ix; });
   missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
   tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t i) { field_for(missing[i]); });
 }

@@ -58,7 +58,9 @@ AssignmentResult MinCostFlowAssigner::solve(const AssignmentGeodesics& geo) cons
     const Assignment a = Assignment::from_labels(sol.robot_of_task, geo.robots());
     const ObjectiveTerms obj = evaluate_objective(geo, a);
     history.push_back(obj.total());
-    if (!(obj.total() >= best_total)) {  // also takes the first (possibly infinite) iterate
+    // The first iterate is always kept: its objective may be infinite (an unreachable task, or a
+    // capacity so large that the balance term overflows), and inf >= inf would drop it.
+    if (it == 1 || obj.total() < best_total) {
       best_total = obj.total();
       best.assignment = a;
       best.linear_optimum = sol.cost;

@@ -10,11 +10,18 @@ std::vector<int> proportional_quotas(const std::vector<double>& weights, int tot
   const std::size_t n = weights.size();
   std::vector<int> q(n, 0);
   if (n == 0 || total <= 0) return q;
+  // Weights scaled by the largest first, so huge finite ones cannot overflow the sum into inf/inf.
+  double w_max = 0.0;
+  for (double w : weights) w_max = std::max(w_max, w);
+  std::vector<double> scaled(n, 0.0);
   double sum = 0.0;
-  for (double w : weights) sum += std::max(0.0, w);
+  for (std::size_t i = 0; i < n; ++i) {
+    scaled[i] = w_max > 0.0 ? std::max(0.0, weights[i]) / w_max : 0.0;
+    sum += scaled[i];
+  }
   std::vector<double> share(n);
   for (std::size_t i = 0; i < n; ++i) {
-    share[i] = sum > 0.0 ? total * std::max(0.0, weights[i]) / sum : static_cast<double>(total) / n;
+    share[i] = sum > 0.0 ? total * scaled[i] / sum : static_cast<double>(total) / n;
   }
   int given = 0;
   for (std::size_t i = 0; i < n; ++i) {

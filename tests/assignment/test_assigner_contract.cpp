@@ -154,6 +154,16 @@ TEST_P(AssignerContract, RobotAndTaskOffTheFreeSpace) {
   EXPECT_EQ(r.assignment.labels(s.problem.tasks.size()).back(), -1);
 }
 
+// Capacities far beyond int's range mean "no limit"; casting them was undefined (fuzzer find).
+TEST_P(AssignerContract, HugeCapacitiesAreNoLimit) {
+  Scene s = test::random_room(4, 3, 12);
+  s.problem.capacities = {2.5e71, 1.7e308, 1e10};
+  const AssignmentResult r = run(s.problem);
+  test::ExpectValidAssignment(s.problem, r);
+  EXPECT_TRUE(r.summary.usable()) << r.summary.brief();
+  EXPECT_GT(r.assignment.assigned_count(), 0u);
+}
+
 TEST_P(AssignerContract, InvalidProblemIsReportedNotThrown) {
   Scene s = test::random_room(1, 2, 4);
   s.problem.robots[1].speed = 0.0;

@@ -245,6 +245,8 @@ TEST(ProportionalQuotas, SumAndProportion) {
   EXPECT_EQ(proportional_quotas({100.0, 1.0}, 1), (std::vector<int>{1, 0}));
   EXPECT_EQ(proportional_quotas({0.0, 0.0}, 4), (std::vector<int>{2, 2}));
   EXPECT_EQ(proportional_quotas({}, 4), (std::vector<int>{}));
+  // Huge finite weights must not overflow their sum (inf / inf made the shares NaN).
+  EXPECT_EQ(proportional_quotas({1.7e308, 1.7e308, 0.85e308}, 10), (std::vector<int>{4, 4, 2}));
   Rng rng(2);
   for (int k = 0; k < 50; ++k) {
     std::vector<double> w(static_cast<std::size_t>(rng.integer(1, 6)));

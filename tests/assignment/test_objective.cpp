@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "formulations/assignment/objective.hpp"
@@ -24,6 +25,9 @@ TEST(AssignmentProblem, CapacitiesFollowThePaper) {
   EXPECT_EQ(capacity_limit(6.5), 7);
   EXPECT_EQ(capacity_limit(60.0 / 10.0), 6);
   EXPECT_EQ(capacity_limit(0.0), 0);
+  EXPECT_EQ(capacity_limit(2.5e71), std::numeric_limits<int>::max());  // no limit, not UB
+  EXPECT_EQ(capacity_limit(2147483646.5), std::numeric_limits<int>::max());
+  EXPECT_EQ(capacity_limit(2147483645.5), 2147483646);
 }
 
 TEST(AssignmentProblem, ExplicitCapacitiesWin) {

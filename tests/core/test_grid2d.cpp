@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/grid2d.hpp"
 
 namespace omtscan {
@@ -21,6 +23,14 @@ TEST(GridGeometry, WorldCellRoundTrip) {
   const Point2 center = g.cell_center({3, 4});
   EXPECT_NEAR(center.x, -2.0 + 0.35, 1e-12);
   EXPECT_NEAR(center.y, 1.0 + 0.45, 1e-12);
+}
+
+TEST(GridGeometry, FarAndNanPointsSaturateOutOfBounds) {
+  const GridGeometry g{{0, 0}, 0.05, 10, 10};
+  EXPECT_EQ(g.world_to_cell({1e300, -1e300}), (Cell{1 << 30, -(1 << 30)}));
+  EXPECT_EQ(g.world_to_cell({std::nan(""), 0.07}), (Cell{-(1 << 30), 1}));
+  EXPECT_FALSE(g.checked_cell({1e12, 0.0}).has_value());
+  EXPECT_EQ(g.world_to_cell({-0.01, 0.0}), (Cell{-1, 0}));  // still floor, not truncation
 }
 
 TEST(GridGeometry, BoundsChecks) {

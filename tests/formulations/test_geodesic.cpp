@@ -1,14 +1,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "core/error.hpp"
 #include "formulations/grid/geodesic.hpp"
 
 namespace omtscan {
 namespace {
 
-Cell C(int x, int y) { return {x, y}; }
-Point2 P(double x, double y) { return {x, y}; }
+Cell C(int x, int y) {
+  return {x, y};
+}
+Point2 P(double x, double y) {
+  return {x, y};
+}
 
 // 20 x 20 cells of 0.1 m with a wall at ix = 10 from iy = 0 to 14 (a gap above).
 TraversableGrid wall_grid() {
@@ -32,12 +38,12 @@ TEST(Geodesic, GoesAroundAWall) {
   const GeodesicField f = geodesic_field(g, src);
   // The path must pass the gap above the wall; Euclidean via the wall end bounds it below.
   const double d = f.distance[Cell{15, 0}];
-  const double straight = 1.0;                         // through the wall
-  const double lower = 2 * std::hypot(0.5, 1.5);       // Euclidean via the wall's end point
+  const double straight = 1.0;                    // through the wall
+  const double lower = 2 * std::hypot(0.5, 1.5);  // Euclidean via the wall's end point
   EXPECT_GT(d, straight);
   EXPECT_GE(d, lower - 1e-9);
   EXPECT_LE(d, lower * 1.12);  // octile, no corner cutting: within ~12% of Euclidean
-  EXPECT_TRUE(std::isinf(f.distance[C(10, 5)]));    // wall cells are unreachable
+  EXPECT_TRUE(std::isinf(f.distance[C(10, 5)]));  // wall cells are unreachable
 }
 
 TEST(Geodesic, HandComputedAroundAnObstacle) {
@@ -93,6 +99,22 @@ TEST(Geodesic, UnreachableAndSnapping) {
   EXPECT_EQ(m[0], 0.0);
   EXPECT_NEAR(m[1], m[3], 1e-12);
   EXPECT_TRUE(std::isinf(m[2]));
+}
+
+// Far, huge or NaN inputs are answered (off the grid: nothing), never by an overflowing cast or a
+// search over 10^12 cells; the oracle rejects a snap radius it could not use.
+TEST(Geodesic, SnappingSurvivesExtremeInputs) {
+  TraversableGrid g(GridGeometry{{0, 0}, 0.1, 20, 10}, 1);
+  g[Cell{0, 0}] = 0;
+  EXPECT_FALSE(nearest_free_cell(g, P(1e300, -1e300), 0.5).has_value());
+  EXPECT_FALSE(nearest_free_cell(g, P(std::nan(""), 0.5), 0.5).has_value());
+  EXPECT_FALSE(nearest_free_cell(g, P(0.05, 0.05), -1.0).has_value());
+  // A radius of 10^6 m scans only the grid and still finds the nearest free cell.
+  EXPECT_EQ(nearest_free_cell(g, P(0.05, 0.05), 1e6), (Cell{1, 0}));
+  EXPECT_EQ(nearest_free_cell(g, P(-3.0, 0.55), 1e300), (Cell{0, 5}));
+  EXPECT_FALSE(nearest_free_cell(g, P(-3.0, 0.55), 2.9).has_value());
+  EXPECT_THROW(GeodesicOracle(g, -0.1), InvalidArgument);
+  EXPECT_THROW(GeodesicOracle(g, std::numeric_limits<double>::infinity()), InvalidArgument);
 }
 
 }  // namespace
