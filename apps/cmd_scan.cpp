@@ -45,6 +45,8 @@ void print_metrics(const EpisodeReport& r, const std::string& out) {
   fmt::print("{:<28} {:.1f} s simulated, {:.1f} s wall\n", "time", m.sim_time_s, m.wall_time_s);
   fmt::print("{:<28} {} collisions, {} blocked-path replans, {} fallbacks, {} stale robots\n", "faults", m.collisions,
              m.blocked_replans, m.fallbacks, m.stale_events);
+  fmt::print("{:<28} {} (discs overlapping; robots do not block each other in simulation)\n", "robot-robot contacts",
+             m.robot_contacts);
   if (!out.empty()) fmt::print("\nresults in {}/ (run.json, paths.csv, map.bt, reconstruction.ply)\npaths picture: {}/paths.png\n", out, out);
 }
 

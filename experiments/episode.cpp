@@ -147,6 +147,7 @@ json metrics_json(const EpisodeMetrics& m) {
           {"wall_time_s", m.wall_time_s},
           {"intervals", m.intervals},
           {"collisions", m.collisions},
+          {"robot_contacts", m.robot_contacts},
           {"blocked_replans", m.blocked_replans},
           {"fallbacks", m.fallbacks},
           {"stale_events", m.stale_events},
@@ -364,6 +365,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.frames = r.frames;
   m.intervals = static_cast<int>(r.intervals.size());
   m.collisions = r.collisions();
+  m.robot_contacts = r.robot_contacts();
   m.blocked_replans = r.blocked_replans();
   m.stale_events = r.count(RobotEvent::Kind::kStale);
   double objective_sum = 0.0;

@@ -26,7 +26,9 @@ struct RobotState {
 
 struct RobotEvent {
   // kBlocked: a range sensor saw an obstacle on the robot's planned path; it stopped, the loop replans.
-  enum class Kind { kCollision, kStale, kRecovered, kWarning, kBlocked };
+  // kRobotContact: this robot's disc began to overlap another's (`where` is the midpoint); nothing
+  // stops, it is recorded because the simulated team does not model robots blocking each other.
+  enum class Kind { kCollision, kStale, kRecovered, kWarning, kBlocked, kRobotContact };
   Kind kind = Kind::kWarning;
   int robot = -1;
   double t = 0.0;

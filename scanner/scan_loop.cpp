@@ -29,6 +29,7 @@ std::string to_string(RobotEvent::Kind k) {
     case RobotEvent::Kind::kRecovered: return "recovered";
     case RobotEvent::Kind::kWarning: return "warning";
     case RobotEvent::Kind::kBlocked: return "blocked";
+    case RobotEvent::Kind::kRobotContact: return "robot contact";
   }
   return "?";
 }

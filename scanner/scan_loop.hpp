@@ -71,6 +71,8 @@ struct EpisodeResult {
   int collisions() const { return count(RobotEvent::Kind::kCollision); }
   /// Intervals cut short by an obstacle seen on a planned path.
   int blocked_replans() const { return count(RobotEvent::Kind::kBlocked); }
+  /// Times two robots' discs began to overlap (the simulator lets them pass).
+  int robot_contacts() const { return count(RobotEvent::Kind::kRobotContact); }
 };
 
 /// Hooks for progress display, per-interval metrics, interval dumps and stopping.

@@ -1,5 +1,7 @@
 #include "robots/sim/sim_team.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -20,9 +22,12 @@ TimedPath to_timed_path(const TimedTrajectory& trajectory) {
   return path;
 }
 
-SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera, const DiscCollider& collider,
-                 const SimTeamOptions& options, const Rng& rng)
-    : options_(options), camera_(&camera), last_sweep_(starts.size()) {
+SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
+                 const DiscCollider& collider, const SimTeamOptions& options, const Rng& rng)
+    : options_(options),
+      camera_(&camera),
+      last_sweep_(starts.size()),
+      touching_(starts.size() * starts.size(), 0) {
   if (!options.speeds.empty() && options.speeds.size() != starts.size()) {
     throw InvalidArgument("SimTeam: speeds must be empty or one per robot");
   }
@@ -32,7 +37,8 @@ SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera, co
     if (!options.speeds.empty()) m.speed = options.speeds[i];
     speeds_.push_back(m.speed);
     robots_.push_back(std::make_unique<SimRobot>(static_cast<int>(i), starts[i], camera, collider,
-                                                 rng.split("robot/" + std::to_string(i) + "/noise"), m));
+                                                 rng.split("robot/" + std::to_string(i) + "/noise"),
+                                                 m));
   }
 }
 
@@ -57,7 +63,9 @@ void SimTeam::follow(int i, const TimedTrajectory& plan) {
   robots_.at(static_cast<std::size_t>(i))->follow(to_timed_path(plan));
 }
 
-void SimTeam::stop(int i) { robots_.at(static_cast<std::size_t>(i))->stop(); }
+void SimTeam::stop(int i) {
+  robots_.at(static_cast<std::size_t>(i))->stop();
+}
 
 void SimTeam::sweep(TeamStep& out) {
   const RangeSensorOptions& o = options_.range_sensor;
@@ -68,6 +76,29 @@ void SimTeam::sweep(TeamStep& out) {
     last_sweep_[i] = at.position();
     out.scans.push_back({static_cast<int>(i), now_, Vec3{at.x, at.y, camera_->floor_z() + o.height},
                          range_sweep(camera_->caster(), camera_->floor_z(), at, o)});
+  }
+}
+
+void SimTeam::robot_contacts(TeamStep& out) {
+  const std::size_t n = robots_.size();
+  const double reach = 2.0 * options_.motion.radius;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 a = robots_[i]->pose().position();
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Point2 b = robots_[j]->pose().position();
+      const double d = distance(a, b);
+      char& was = touching_[i * n + j];
+      const bool now = d < reach;
+      if (now && !was) {
+        out.events.push_back(
+            {RobotEvent::Kind::kRobotContact, static_cast<int>(i), now_, (a + b) * 0.5,
+             fmt::format("robots {} and {} overlap ({:.2f} m apart, discs need {:.2f} m); "
+                         "the simulator lets them pass",
+                         i, j, d, reach),
+             d > 0.0 ? std::optional<Point2>((b - a) / d) : std::nullopt});
+      }
+      was = now ? 1 : 0;
+    }
   }
 }
 
@@ -84,8 +115,10 @@ TeamStep SimTeam::advance(double dt) {
     for (DepthCapture& c : r.frames) out.frames.push_back(std::move(c.frame));
     for (const CollisionEvent& c : r.collisions) {
       out.events.push_back({RobotEvent::Kind::kCollision, c.robot, c.t, c.attempted,
-                            "disc would overlap the ground truth; robot stopped", c.contact_direction});
+                            "disc would overlap the ground truth; robot stopped",
+                            c.contact_direction});
     }
+    robot_contacts(out);
     if (options_.range_sensor.enabled) sweep(out);
   }
   return out;

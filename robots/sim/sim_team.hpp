@@ -1,6 +1,6 @@
 // The simulated team behind the scan loop's RobotTeam interface: SimRobots on one scene, stepped
 // together at the motion dt, frames ray-cast in parallel, range sweeps at their rate, collisions
-// reported as events. A fault
+// with the scene and contacts between robots reported as events. A fault
 // can be injected (a robot whose pose stops updating) to exercise the loop's recovery.
 #pragma once
 
@@ -19,11 +19,11 @@
 namespace omtscan::sim {
 
 struct SimTeamOptions {
-  MotionOptions motion{};              // speed, yaw rate, dt, radius, triggers (all robots)
-  RangeSensorOptions range_sensor{};   // every robot's lidar (casts on the camera's scene)
-  std::vector<double> speeds;          // optional per-robot speeds (heterogeneous teams)
-  int stale_robot = -1;                // fault injection: this robot's pose stops updating ...
-  double stale_after_s = 0.0;          // ... from this time on (it also stops moving)
+  MotionOptions motion{};             // speed, yaw rate, dt, radius, triggers (all robots)
+  RangeSensorOptions range_sensor{};  // every robot's lidar (casts on the camera's scene)
+  std::vector<double> speeds;         // optional per-robot speeds (heterogeneous teams)
+  int stale_robot = -1;               // fault injection: this robot's pose stops updating ...
+  double stale_after_s = 0.0;         // ... from this time on (it also stops moving)
 };
 
 /// The loop's trajectory as the simulator's timed path (task points become task-view samples).
@@ -46,12 +46,16 @@ class SimTeam : public RobotTeam {
 
  private:
   void sweep(TeamStep& out);  // range sweeps of the robots whose sensor is due
+  // Robots do not block each other here (they pass through); where two discs begin to overlap a
+  // kRobotContact event records what a real team would have bumped into.
+  void robot_contacts(TeamStep& out);
   bool stale(int i) const { return i == options_.stale_robot && now_ >= options_.stale_after_s; }
   SimTeamOptions options_;
   const DepthCamera* camera_;
   std::vector<std::optional<Point2>> last_sweep_;  // per robot: where it last swept
   std::vector<std::unique_ptr<SimRobot>> robots_;
   std::vector<double> speeds_;
+  std::vector<char> touching_;  // R x R, pair (i, j) with i < j overlapping at the last step
   double now_ = 0.0;
 };
 

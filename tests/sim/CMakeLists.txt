@@ -6,6 +6,7 @@ omtscan_test(test_sensing
     test_path_follower.cpp
     test_range_sensor.cpp
     test_sim_robot.cpp
+    test_sim_team.cpp
     test_start_positions.cpp
   DEPS omtscan::robots_sim)
 omtscan_test(test_scenes
