@@ -2,9 +2,9 @@
 // kRobotContact event when two discs begin to overlap, none while they stay overlapped.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "robots/sim/sim_team.hpp"
