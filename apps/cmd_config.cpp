@@ -38,7 +38,8 @@ void add_config_command(CLI::App& app) {
     opts.search_paths = config_search_paths();
     opts.overrides = *overrides;
     const ResolvedConfig cfg = load_config(*file, run_config_schema(), opts);
-    fmt::print("# resolved from: {}\n# hash: {}\n{}", join_names(cfg.sources), cfg.hash(), cfg.to_yaml());
+    fmt::print("# resolved from: {}\n# hash: {}\n{}", join_names(cfg.sources), cfg.hash(),
+               cfg.to_yaml());
   });
 }
 

@@ -34,22 +34,26 @@ int run_sweep(const RunArgs& a) {
   }
   const fs::path out(a.out);
   if (fs::exists(out / "sweep.json") && !a.resume) {
-    throw Error(out.string() + " already holds a sweep; pass --resume to finish it, or choose another --out");
+    throw Error(out.string() +
+                " already holds a sweep; pass --resume to finish it, or choose another --out");
   }
   const SweepConfig sweep = load_sweep(a.config);
-  SweepManifest m = prepare_sweep(sweep, a.profile, out, run_config_schema(), config_search_paths());
-  log::info("sweep '{}' profile '{}': {} runs into {} ({} backend)", sweep.name, a.profile, m.runs.size(),
-            out.string(), a.backend);
+  SweepManifest m =
+      prepare_sweep(sweep, a.profile, out, run_config_schema(), config_search_paths());
+  log::info("sweep '{}' profile '{}': {} runs into {} ({} backend)", sweep.name, a.profile,
+            m.runs.size(), out.string(), a.backend);
   RunnerOptions opts;
   opts.jobs = a.jobs;
   opts.resume = a.resume;
   opts.scan_program = a.scan_program;
-  const SweepSummary s = a.backend == "slurm" ? run_slurm(m, sweep.slurm, out, opts) : run_local(m, out, opts);
+  const SweepSummary s =
+      a.backend == "slurm" ? run_slurm(m, sweep.slurm, out, opts) : run_local(m, out, opts);
   const fs::path csv = collect_results(out);
   fmt::print("{}\nsummary: {}\n", s.brief(), csv.string());
   for (const auto& r : m.runs) {
-    if (r.state == RunState::kFailed) fmt::print("failed: {} {} {} R={} seed={}: {}\n", r.key, r.spec.method,
-                                                 r.spec.scene, r.spec.robots, r.spec.seed, r.reason);
+    if (r.state == RunState::kFailed)
+      fmt::print("failed: {} {} {} R={} seed={}: {}\n", r.key, r.spec.method, r.spec.scene,
+                 r.spec.robots, r.spec.seed, r.reason);
   }
   return s.failed > 0 ? 3 : 0;
 }
@@ -62,13 +66,20 @@ void add_experiment_command(CLI::App& app) {
 
   auto args = std::make_shared<RunArgs>();
   auto* run = exp->add_subcommand("run", "run every run of a sweep profile (resumable)");
-  run->add_option("config", args->config, "sweep YAML (experiments/configs/*.yaml)")->required()->check(CLI::ExistingFile);
-  run->add_option("--profile", args->profile, "profile of the sweep (quick, full, ...)")->capture_default_str();
+  run->add_option("config", args->config, "sweep YAML (experiments/configs/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--profile", args->profile, "profile of the sweep (quick, full, ...)")
+      ->capture_default_str();
   run->add_option("--out", args->out, "result folder")->required();
-  run->add_option("--jobs,-j", args->jobs, "parallel runs (local backend)")->capture_default_str()->check(CLI::Range(1, 256));
-  run->add_option("--backend", args->backend, "local (worker pool) or slurm (sbatch --array)")->capture_default_str();
+  run->add_option("--jobs,-j", args->jobs, "parallel runs (local backend)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  run->add_option("--backend", args->backend, "local (worker pool) or slurm (sbatch --array)")
+      ->capture_default_str();
   run->add_flag("--resume", args->resume, "keep finished runs of an existing result folder");
-  run->add_option("--scan-program", args->scan_program, "program that runs one scan (default: this omtscan)");
+  run->add_option("--scan-program", args->scan_program,
+                  "program that runs one scan (default: this omtscan)");
   run->callback([args] {
     const int rc = run_sweep(*args);
     if (rc != 0) throw CLI::RuntimeError(rc);
@@ -77,10 +88,12 @@ void add_experiment_command(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto index = std::make_shared<int>(0);
   auto scan_program = std::make_shared<std::string>();
-  auto* one = exp->add_subcommand("run-one", "run one array task of a prepared sweep (used by Slurm)");
+  auto* one =
+      exp->add_subcommand("run-one", "run one array task of a prepared sweep (used by Slurm)");
   one->add_option("dir", *dir, "result folder with sweep.json")->required();
   one->add_option("--index", *index, "array task index")->required();
-  one->add_option("--scan-program", *scan_program, "program that runs one scan (default: this omtscan)");
+  one->add_option("--scan-program", *scan_program,
+                  "program that runs one scan (default: this omtscan)");
   one->callback([dir, index, scan_program] {
     const SweepManifest m = read_manifest(*dir);
     const std::string key = slurm_task_key(*dir, *index);

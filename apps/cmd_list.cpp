@@ -10,7 +10,8 @@ namespace {
 
 void print_params(const std::vector<ParamSpec>& params, int indent) {
   for (const auto& p : params) {
-    fmt::print("{:{}}{:<24} {}\n{:{}}{:<24} {}\n", "", indent, p.name, p.summary(), "", indent, "", p.description);
+    fmt::print("{:{}}{:<24} {}\n{:{}}{:<24} {}\n", "", indent, p.name, p.summary(), "", indent, "",
+               p.description);
   }
 }
 

@@ -16,7 +16,9 @@ namespace omtscan::app {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted = true; }
+extern "C" void on_sigint(int) {
+  g_interrupted = true;
+}
 
 struct ScanArgs {
   std::string scene = "builtin:suncg1_like";
@@ -35,37 +37,54 @@ struct ScanArgs {
 void print_metrics(const EpisodeReport& r, const std::string& out) {
   const EpisodeMetrics& m = r.metrics;
   fmt::print("\n{:<28} {}\n", "termination", m.termination_reason);
-  fmt::print("{:<28} {:.1f} %  (with floor/ceiling {:.1f} %)\n", "completeness", m.completeness_pct, m.completeness_all_pct);
+  fmt::print("{:<28} {:.1f} %  (with floor/ceiling {:.1f} %)\n", "completeness", m.completeness_pct,
+             m.completeness_all_pct);
   fmt::print("{:<28} {:.4f} m\n", "accuracy (mean distance)", m.accuracy_m);
-  fmt::print("{:<28} {:.1f} m  ({:.3f} m per m^2 of {:.1f} m^2)\n", "total energy", m.energy_m, m.energy_per_m2, m.area_m2);
+  fmt::print("{:<28} {:.1f} m  ({:.3f} m per m^2 of {:.1f} m^2)\n", "total energy", m.energy_m,
+             m.energy_per_m2, m.area_m2);
   fmt::print("{:<28} {:.3f}\n", "load balance (COV)", m.load_balance_cov);
   fmt::print("{:<28} {}\n", "frames (redundancy)", m.frames);
   fmt::print("{:<28} {}  (mean {:.1f} s each)\n", "intervals", m.intervals, m.interval_s_mean);
-  fmt::print("{:<28} {:.1f} ms mean, {:.1f} ms max\n", "planning time per interval", m.planning_ms_mean, m.planning_ms_max);
+  fmt::print("{:<28} {:.1f} ms mean, {:.1f} ms max\n", "planning time per interval",
+             m.planning_ms_mean, m.planning_ms_max);
   fmt::print("{:<28} {:.1f} s simulated, {:.1f} s wall\n", "time", m.sim_time_s, m.wall_time_s);
-  fmt::print("{:<28} {} collisions, {} blocked-path replans, {} fallbacks, {} stale robots\n", "faults", m.collisions,
-             m.blocked_replans, m.fallbacks, m.stale_events);
-  fmt::print("{:<28} {} (discs overlapping; robots do not block each other in simulation)\n", "robot-robot contacts",
-             m.robot_contacts);
-  if (!out.empty()) fmt::print("\nresults in {}/ (run.json, paths.csv, map.bt, reconstruction.ply)\npaths picture: {}/paths.png\n", out, out);
+  fmt::print("{:<28} {} collisions, {} blocked-path replans, {} fallbacks, {} stale robots\n",
+             "faults", m.collisions, m.blocked_replans, m.fallbacks, m.stale_events);
+  fmt::print("{:<28} {} (discs overlapping; robots do not block each other in simulation)\n",
+             "robot-robot contacts", m.robot_contacts);
+  if (!out.empty())
+    fmt::print(
+        "\nresults in {}/ (run.json, paths.csv, map.bt, reconstruction.ply)\npaths picture: "
+        "{}/paths.png\n",
+        out, out);
 }
 
 }  // namespace
 
 void add_scan_command(CLI::App& app) {
   auto a = std::make_shared<ScanArgs>();
-  auto* cmd = app.add_subcommand("scan", "run one simulated multi-robot scan and write its results");
-  cmd->add_option("--scene", a->scene, "scene spec: builtin:NAME, apartment:SEED:AREA, a mesh or a .world")->capture_default_str();
-  cmd->add_option("--method", a->method, "method preset (configs/methods/NAME.yaml)")->capture_default_str();
-  cmd->add_option("--config", a->config, "a config file instead of a preset")->check(CLI::ExistingFile);
-  cmd->add_option("--robots", a->robots, "number of robots (default: the config's robots.count)")->check(CLI::Range(1, 1000));
+  auto* cmd =
+      app.add_subcommand("scan", "run one simulated multi-robot scan and write its results");
+  cmd->add_option("--scene", a->scene,
+                  "scene spec: builtin:NAME, apartment:SEED:AREA, a mesh or a .world")
+      ->capture_default_str();
+  cmd->add_option("--method", a->method, "method preset (configs/methods/NAME.yaml)")
+      ->capture_default_str();
+  cmd->add_option("--config", a->config, "a config file instead of a preset")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--robots", a->robots, "number of robots (default: the config's robots.count)")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", a->seed, "seed of every random stream")->capture_default_str();
   cmd->add_option("--out", a->out, "result folder")->capture_default_str();
   cmd->add_option("--set", a->overrides, "override section.key=value (repeatable)");
-  cmd->add_flag("--dump-intervals", a->dump_intervals, "write per-interval maps, tasks and paths for the figures");
-  cmd->add_option("--stale-robot", a->stale_robot, "fault injection: this robot's pose stops updating")->group("");
+  cmd->add_flag("--dump-intervals", a->dump_intervals,
+                "write per-interval maps, tasks and paths for the figures");
+  cmd->add_option("--stale-robot", a->stale_robot,
+                  "fault injection: this robot's pose stops updating")
+      ->group("");
   cmd->add_option("--stale-after", a->stale_after, "... from this simulated time on, s")->group("");
-  cmd->add_option("--speeds", a->speeds, "per-robot speeds, m/s (heterogeneous team)")->delimiter(',');
+  cmd->add_option("--speeds", a->speeds, "per-robot speeds, m/s (heterogeneous team)")
+      ->delimiter(',');
   cmd->callback([a] {
     RunSpec spec;
     spec.method = a->config.empty() ? a->method : a->config;

@@ -1,7 +1,7 @@
 // omtscan: the command-line program. Thin: parses, loads config, calls the libraries.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
@@ -14,13 +14,15 @@ int main(int argc, char** argv) {
   CLI::App app{"omtscan: multi-robot collaborative dense scanning of unknown indoor scenes"};
   app.set_version_flag("--version", std::string("omtscan ") + omtscan::kVersion);
   app.require_subcommand(1);
-  app.fallthrough();  // global flags (-q, -v) may also follow the subcommand, as the runner passes them
+  app.fallthrough();  // global flags (-q, -v) may also follow the subcommand, as the runner passes
+                      // them
   bool verbose = false, quiet = false;
   app.add_flag("-v,--verbose", verbose, "more log output");
   app.add_flag("-q,--quiet", quiet, "errors only");
   app.parse_complete_callback([&] {
-    omtscan::init_logging(quiet ? omtscan::Verbosity::kQuiet
-                                : verbose ? omtscan::Verbosity::kVerbose : omtscan::Verbosity::kNormal);
+    omtscan::init_logging(quiet     ? omtscan::Verbosity::kQuiet
+                          : verbose ? omtscan::Verbosity::kVerbose
+                                    : omtscan::Verbosity::kNormal);
   });
 
   omtscan::app::add_list_command(app);

@@ -1,10 +1,12 @@
 // The scan loop as a whole (issue 8): one planning interval with every stage (2D maps, task views,
 // OMT assignment, Christofides paths, Ipopt smoothing) mid-scan, and a whole episode.
 //   BM_PlanningInterval/10   R = 10, kappa = 6 on mp3d1_like at interval 4. Goal: <= 100 ms.
-//   BM_PlanningInterval/50   R = 50, kappa = 6 (up to 300 tasks) on a 300 m^2 apartment at interval 2,
+//   BM_PlanningInterval/50   R = 50, kappa = 6 (up to 300 tasks) on a 300 m^2 apartment at interval
+//   2,
 //                            importance threshold 0.1 m^2 so that the views source finds many.
-//   BM_PlanningInterval50Robots300Tasks  R = 50 with K = 300 task views on the same flat (interval 0).
-//   BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s wall.
+//   BM_PlanningInterval50Robots300Tasks  R = 50 with K = 300 task views on the same flat (interval
+//   0). BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s
+//   wall.
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
 // Counters: the stage split of the timed plans (ms, mean per plan), tasks and robots.
@@ -22,8 +24,8 @@ namespace {
 
 using namespace omtscan;
 
-ResolvedConfig config(const std::string& method, const std::string& scene, int robots, int max_intervals,
-                      std::vector<std::string> extra = {}) {
+ResolvedConfig config(const std::string& method, const std::string& scene, int robots,
+                      int max_intervals, std::vector<std::string> extra = {}) {
   extra.push_back("loop.max_intervals=" + std::to_string(max_intervals));
   // Fifty robots do not fit within the default 1 m of the start point.
   extra.push_back(robots > 10 ? "robots.start_spread=4" : "robots.start_spread=1");
@@ -36,7 +38,8 @@ class ReplanObserver : public LoopObserver {
  public:
   ReplanObserver(benchmark::State& state, const ResolvedConfig& cfg, int at)
       : state_(state), cfg_(cfg), at_(at) {}
-  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan, const PlanningMaps& maps) override {
+  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
+               const PlanningMaps& maps) override {
     if (rec.index != at_) return;
     (void)plan;
     Planner planner(cfg_, 1);
@@ -71,8 +74,8 @@ class ReplanObserver : public LoopObserver {
 };
 
 // Runs `method` on `scene` up to interval `at` and times the planning of that interval.
-void time_interval(benchmark::State& state, const std::string& method, const std::string& scene, int robots, int at,
-                   std::vector<std::string> extra) {
+void time_interval(benchmark::State& state, const std::string& method, const std::string& scene,
+                   int robots, int at, std::vector<std::string> extra) {
   const ResolvedConfig cfg = config(method, scene, robots, at + 1, std::move(extra));
   EpisodeOptions opt;
   opt.scene = scene;
@@ -100,7 +103,8 @@ BENCHMARK(BM_PlanningInterval)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond)-
 // views are found and every stage gets 300 tasks.
 void BM_PlanningInterval50Robots300Tasks(benchmark::State& state) {
   time_interval(state, "full", "apartment:7:300", 50, 0,
-                {"loop.termination_threshold=0.01", "tasks.poor_weight=1000", "tasks.max_heads=0", "tasks.z_max=2.4"});
+                {"loop.termination_threshold=0.01", "tasks.poor_weight=1000", "tasks.max_heads=0",
+                 "tasks.z_max=2.4"});
 }
 BENCHMARK(BM_PlanningInterval50Robots300Tasks)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

@@ -44,7 +44,8 @@ void smooth_all(benchmark::State& state, const std::string& name, const omtscan:
   state.counters["samples"] = static_cast<double>(samples);
   state.counters["energy_ratio"] = after / before;
   state.counters["fallbacks"] = fallbacks;
-  state.counters["iterations_per_robot"] = static_cast<double>(iterations) / static_cast<double>(problems().size());
+  state.counters["iterations_per_robot"] =
+      static_cast<double>(iterations) / static_cast<double>(problems().size());
 }
 
 void BM_Smooth10Robots_ipopt(benchmark::State& s) {

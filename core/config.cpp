@@ -112,7 +112,9 @@ std::string ResolvedConfig::to_yaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
-std::string ResolvedConfig::hash() const { return fmt::format("{:016x}", fnv1a64(to_yaml())); }
+std::string ResolvedConfig::hash() const {
+  return fmt::format("{:016x}", fnv1a64(to_yaml()));
+}
 
 // ---------------------------------------------------------------------------------------------
 // Loading: files become raw layers (nodes with locations), layers merge, the result is checked.
@@ -143,7 +145,8 @@ std::string describe(const YAML::Node& n);
 
 // Keys must be plain names; YAML allows complex keys ("? [a, b]"), configs do not.
 std::string key_name(const YAML::Node& key, const std::string& file) {
-  if (!key.IsScalar()) throw ConfigError(loc_of(file, key), "", "a key must be a name, got " + describe(key));
+  if (!key.IsScalar())
+    throw ConfigError(loc_of(file, key), "", "a key must be a name, got " + describe(key));
   return key.Scalar();
 }
 
@@ -162,8 +165,11 @@ void merge_into(RawConfig& base, RawConfig overlay) {
       continue;
     }
     RawSection& b = it->second;
-    auto name_of = [](const RawValue& v) { return v.node.IsScalar() ? v.node.Scalar() : std::string("~"); };
-    const bool backend_changes = sec.backend && b.backend && name_of(*sec.backend) != name_of(*b.backend);
+    auto name_of = [](const RawValue& v) {
+      return v.node.IsScalar() ? v.node.Scalar() : std::string("~");
+    };
+    const bool backend_changes =
+        sec.backend && b.backend && name_of(*sec.backend) != name_of(*b.backend);
     if (backend_changes) {
       b = std::move(sec);  // another back-end: the base's parameters no longer apply
       continue;
@@ -197,7 +203,8 @@ RawConfig load_file_layer(const fs::path& file, const ConfigLoadOptions& options
   try {
     root = YAML::Load(buf.str());
   } catch (const YAML::Exception& e) {
-    throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+    throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1},
+                     "YAML syntax error: " + e.msg);
   }
   stack.push_back(canon);
   RawConfig raw = parse_layer(root, file.string(), file.parent_path(), options, stack, sources);
@@ -221,7 +228,8 @@ fs::path find_base(const std::string& base, const fs::path& dir, const ConfigLoa
   }
   std::string list;
   for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();
-  throw ConfigError(where, "base", "base config '" + base + "' not found (looked for " + list + ")");
+  throw ConfigError(where, "base",
+                    "base config '" + base + "' not found (looked for " + list + ")");
 }
 
 RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs::path& dir,
@@ -233,11 +241,13 @@ RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs:
     return raw;
   }
   if (!root.IsMap()) {
-    throw ConfigError(loc_of(name, root), "", "a config must be a mapping of sections, got " + describe(root));
+    throw ConfigError(loc_of(name, root), "",
+                      "a config must be a mapping of sections, got " + describe(root));
   }
   // The base comes first so that this file's keys override it.
   if (const YAML::Node base = root["base"]; base) {
-    if (!base.IsScalar()) throw ConfigError(loc_of(name, base), "base", "expected a file name, got " + describe(base));
+    if (!base.IsScalar())
+      throw ConfigError(loc_of(name, base), "base", "expected a file name, got " + describe(base));
     const SourceLocation where = loc_of(name, base);
     const fs::path file = find_base(base.Scalar(), dir, options, where);
     raw = load_file_layer(file, options, stack, sources, where);
@@ -249,7 +259,8 @@ RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs:
     const std::string key = key_name(it->first, name);
     const SourceLocation key_loc = loc_of(name, it->first);
     // YAML leaves duplicate keys to the reader; which one wins would be an accident here.
-    if (!seen_sections.insert(key).second) throw ConfigError(key_loc, key, "appears twice in this file");
+    if (!seen_sections.insert(key).second)
+      throw ConfigError(key_loc, key, "appears twice in this file");
     if (key == "base") continue;
     if (key == "description") {
       if (!it->second.IsScalar()) throw ConfigError(loc_of(name, it->second), key, "expected text");
@@ -268,8 +279,10 @@ RawConfig parse_layer(const YAML::Node& root, const std::string& name, const fs:
       }
       RawValue v{kv->second, loc_of(name, kv->first), loc_of(name, kv->second)};
       if (v.value_loc.line == 0) v.value_loc = v.key_loc;
-      if (k == "backend") sec.backend = std::move(v);
-      else sec.keys[k] = std::move(v);
+      if (k == "backend")
+        sec.backend = std::move(v);
+      else
+        sec.keys[k] = std::move(v);
     }
     mine[key] = std::move(sec);
   }
@@ -283,7 +296,8 @@ RawConfig parse_overrides(const std::vector<std::string>& overrides) {
     const SourceLocation where{"<command line: " + o + ">"};
     const auto eq = o.find('=');
     const auto dot = o.find('.');
-    if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 ||
+        dot + 1 == eq) {
       throw ConfigError(where, o, "an override must read section.key=value");
     }
     const std::string section = o.substr(0, dot);
@@ -315,11 +329,16 @@ bool valid_utf8(const std::string& s) {
   for (std::size_t i = 0; i < s.size();) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     std::size_t extra = 0;
-    if (c < 0x80) extra = 0;
-    else if (c >= 0xC2 && c <= 0xDF) extra = 1;
-    else if (c >= 0xE0 && c <= 0xEF) extra = 2;
-    else if (c >= 0xF0 && c <= 0xF4) extra = 3;
-    else return false;
+    if (c < 0x80)
+      extra = 0;
+    else if (c >= 0xC2 && c <= 0xDF)
+      extra = 1;
+    else if (c >= 0xE0 && c <= 0xEF)
+      extra = 2;
+    else if (c >= 0xF0 && c <= 0xF4)
+      extra = 3;
+    else
+      return false;
     if (i + extra >= s.size() && extra > 0) return false;
     for (std::size_t k = 1; k <= extra; ++k) {
       if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
@@ -381,7 +400,8 @@ ParamValue convert(const RawValue& raw, const ParamSpec& spec, const std::string
         out.push_back(checked_text(n, raw, key));
       } else if (n.IsSequence()) {
         for (const auto& e : n) {
-          if (!e.IsScalar()) throw ConfigError(loc_of(raw.value_loc.file, e), key, "expected a list of names");
+          if (!e.IsScalar())
+            throw ConfigError(loc_of(raw.value_loc.file, e), key, "expected a list of names");
           out.push_back(checked_text(e, raw, key));
         }
       } else if (!n.IsNull()) {
@@ -420,12 +440,14 @@ ParamSet convert_section(const RawSection& raw, const std::vector<ParamSpec>& sp
   return out;
 }
 
-ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema, std::vector<std::string> sources) {
+ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema,
+                       std::vector<std::string> sources) {
   ResolvedConfig cfg;
   cfg.sources = std::move(sources);
   for (const auto& [name, sec] : raw) {
     if (!schema.find(name)) {
-      throw ConfigError(sec.loc, name, "unknown section; valid: " + join_names(schema.section_names()));
+      throw ConfigError(sec.loc, name,
+                        "unknown section; valid: " + join_names(schema.section_names()));
     }
   }
   for (const auto& s : schema.sections()) {
@@ -439,15 +461,17 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema, std::ve
         if (sec.backend->node.IsNull()) {
           backend.clear();  // `backend: null` switches an optional family off
         } else if (!sec.backend->node.IsScalar()) {
-          throw ConfigError(sec.backend->value_loc, s.name + ".backend", "expected a back-end name");
+          throw ConfigError(sec.backend->value_loc, s.name + ".backend",
+                            "expected a back-end name");
         } else {
           backend = sec.backend->node.Scalar();
         }
       }
       if (backend.empty()) {
         if (!sec.keys.empty()) {
-          throw ConfigError(sec.keys.begin()->second.key_loc, s.name,
-                            "keys given but no back-end chosen; valid: " + join_names(s.family.names()));
+          throw ConfigError(
+              sec.keys.begin()->second.key_loc, s.name,
+              "keys given but no back-end chosen; valid: " + join_names(s.family.names()));
         }
         if (!s.default_backend.empty()) cfg.switch_off(s.name);
         continue;  // optional family not used by this config
@@ -460,9 +484,12 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema, std::ve
                                       join_names(s.family.names())));
       }
       out.backend = backend;
-      out.params = convert_section(sec, info->params, s.name, s.family.family + " '" + backend + "'");
+      out.params =
+          convert_section(sec, info->params, s.name, s.family.family + " '" + backend + "'");
     } else {
-      if (sec.backend) throw ConfigError(sec.backend->key_loc, s.name + ".backend", "this section has no back-ends");
+      if (sec.backend)
+        throw ConfigError(sec.backend->key_loc, s.name + ".backend",
+                          "this section has no back-ends");
       out.params = convert_section(sec, s.params, s.name, "section '" + s.name + "'");
     }
     cfg.mutable_sections()[s.name] = std::move(out);
@@ -472,8 +499,9 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema, std::ve
 
 }  // namespace
 
-ResolvedConfig load_config_text(const std::string& text, const std::string& name, const ConfigSchema& schema,
-                                const ConfigLoadOptions& options, const fs::path& dir) {
+ResolvedConfig load_config_text(const std::string& text, const std::string& name,
+                                const ConfigSchema& schema, const ConfigLoadOptions& options,
+                                const fs::path& dir) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -487,7 +515,8 @@ ResolvedConfig load_config_text(const std::string& text, const std::string& name
   return resolve(raw, schema, std::move(sources));
 }
 
-ResolvedConfig load_config(const fs::path& file, const ConfigSchema& schema, const ConfigLoadOptions& options) {
+ResolvedConfig load_config(const fs::path& file, const ConfigSchema& schema,
+                           const ConfigLoadOptions& options) {
   std::vector<fs::path> stack;
   std::vector<std::string> sources;
   RawConfig raw = load_file_layer(file, options, stack, sources, {});

@@ -18,14 +18,15 @@ struct SectionSchema {
   std::string name;
   std::string description;
   bool is_family = false;
-  FamilyInfo family;             // for family sections: the back-ends and their parameters
-  std::string default_backend;   // family section absent -> this back-end; empty -> section optional
-  std::vector<ParamSpec> params; // for fixed sections
+  FamilyInfo family;            // for family sections: the back-ends and their parameters
+  std::string default_backend;  // family section absent -> this back-end; empty -> section optional
+  std::vector<ParamSpec> params;  // for fixed sections
 };
 
 class ConfigSchema {
  public:
-  ConfigSchema& add_section(std::string name, std::string description, std::vector<ParamSpec> params);
+  ConfigSchema& add_section(std::string name, std::string description,
+                            std::vector<ParamSpec> params);
   ConfigSchema& add_family(std::string name, std::string description, FamilyInfo family,
                            std::string default_backend);
   const SectionSchema* find(const std::string& name) const;
@@ -63,7 +64,9 @@ class ResolvedConfig {
 
   /// Files that contributed, base first.
   std::vector<std::string> sources;
-  bool operator==(const ResolvedConfig& o) const { return sections_ == o.sections_ && off_ == o.off_; }
+  bool operator==(const ResolvedConfig& o) const {
+    return sections_ == o.sections_ && off_ == o.off_;
+  }
 
  private:
   std::map<std::string, ResolvedSection> sections_;

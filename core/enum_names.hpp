@@ -20,7 +20,8 @@ class EnumNames {
   E parse(std::string_view name) const {
     for (const auto& [e, n] : table_)
       if (n == name) return e;
-    throw UnknownNameError("unknown " + what_ + " '" + std::string(name) + "'; valid: " + join_names(names()));
+    throw UnknownNameError("unknown " + what_ + " '" + std::string(name) +
+                           "'; valid: " + join_names(names()));
   }
   const std::string& name(E e) const {
     for (const auto& [v, n] : table_)

@@ -20,8 +20,16 @@ struct Point2 {
   constexpr Point2 operator-(Point2 o) const { return {x - o.x, y - o.y}; }
   constexpr Point2 operator*(double s) const { return {x * s, y * s}; }
   constexpr Point2 operator/(double s) const { return {x / s, y / s}; }
-  constexpr Point2& operator+=(Point2 o) { x += o.x; y += o.y; return *this; }
-  constexpr Point2& operator-=(Point2 o) { x -= o.x; y -= o.y; return *this; }
+  constexpr Point2& operator+=(Point2 o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  constexpr Point2& operator-=(Point2 o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
   constexpr bool operator==(const Point2&) const = default;
 
   constexpr double dot(Point2 o) const { return x * o.x + y * o.y; }
@@ -30,9 +38,15 @@ struct Point2 {
   double norm() const { return std::hypot(x, y); }
 };
 
-constexpr Point2 operator*(double s, Point2 p) { return p * s; }
-inline double distance(Point2 a, Point2 b) { return (a - b).norm(); }
-constexpr double squared_distance(Point2 a, Point2 b) { return (a - b).squared_norm(); }
+constexpr Point2 operator*(double s, Point2 p) {
+  return p * s;
+}
+inline double distance(Point2 a, Point2 b) {
+  return (a - b).norm();
+}
+constexpr double squared_distance(Point2 a, Point2 b) {
+  return (a - b).squared_norm();
+}
 /// The point of the segment a-b nearest to p (a when a == b).
 inline Point2 closest_point_on_segment(Point2 p, Point2 a, Point2 b) {
   const Point2 ab = b - a;
@@ -41,13 +55,17 @@ inline Point2 closest_point_on_segment(Point2 p, Point2 a, Point2 b) {
   return a + ab * s;
 }
 /// Distance from p to the segment a-b.
-inline double distance_to_segment(Point2 p, Point2 a, Point2 b) { return distance(p, closest_point_on_segment(p, a, b)); }
+inline double distance_to_segment(Point2 p, Point2 a, Point2 b) {
+  return distance(p, closest_point_on_segment(p, a, b));
+}
 
 /// Wraps an angle to (-pi, pi].
 double wrap_angle(double a);
 
 /// Signed smallest rotation from a to b, in (-pi, pi].
-inline double angle_diff(double to, double from) { return wrap_angle(to - from); }
+inline double angle_diff(double to, double from) {
+  return wrap_angle(to - from);
+}
 
 /// Unwraps a sequence of angles so consecutive values differ by at most pi (like numpy.unwrap).
 /// The first value is kept as given.
@@ -73,6 +91,8 @@ struct Pose2 {
   bool operator==(const Pose2&) const = default;
 };
 
-inline Pose2 operator*(const Pose2& a, const Pose2& b) { return a.compose(b); }
+inline Pose2 operator*(const Pose2& a, const Pose2& b) {
+  return a.compose(b);
+}
 
 }  // namespace omtscan

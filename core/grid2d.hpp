@@ -19,23 +19,28 @@ struct Cell {
 
 /// Placement of a grid: the world position of the corner of cell (0, 0), the cell size, the size.
 struct GridGeometry {
-  Point2 origin{};         // world coordinates of the lower-left corner of cell (0, 0)
-  double resolution = 0.1; // cell edge length in metres
-  int width = 0;           // cells along x
-  int height = 0;          // cells along y
+  Point2 origin{};          // world coordinates of the lower-left corner of cell (0, 0)
+  double resolution = 0.1;  // cell edge length in metres
+  int width = 0;            // cells along x
+  int height = 0;           // cells along y
 
   bool in_bounds(Cell c) const { return c.ix >= 0 && c.iy >= 0 && c.ix < width && c.iy < height; }
-  std::size_t size() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+  std::size_t size() const {
+    return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  }
   std::size_t index(Cell c) const {
-    return static_cast<std::size_t>(c.iy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.ix);
+    return static_cast<std::size_t>(c.iy) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(c.ix);
   }
   Cell cell_of_index(std::size_t i) const {
-    return {static_cast<int>(i % static_cast<std::size_t>(width)), static_cast<int>(i / static_cast<std::size_t>(width))};
+    return {static_cast<int>(i % static_cast<std::size_t>(width)),
+            static_cast<int>(i / static_cast<std::size_t>(width))};
   }
   /// The cell containing a world point (may be out of bounds). Indices saturate at +-2^30, so a
   /// far-away or NaN point lands out of bounds instead of overflowing the cast (undefined).
   Cell world_to_cell(Point2 p) const {
-    return {saturated_index((p.x - origin.x) / resolution), saturated_index((p.y - origin.y) / resolution)};
+    return {saturated_index((p.x - origin.x) / resolution),
+            saturated_index((p.y - origin.y) / resolution)};
   }
   static int saturated_index(double v) {
     constexpr double kLimit = 1 << 30;
@@ -61,7 +66,8 @@ template <class T>
 class Grid2D {
  public:
   Grid2D() = default;
-  Grid2D(GridGeometry geometry, T fill = T{}) : geom_(checked(geometry)), data_(geometry.size(), fill) {}
+  Grid2D(GridGeometry geometry, T fill = T{})
+      : geom_(checked(geometry)), data_(geometry.size(), fill) {}
 
   const GridGeometry& geometry() const { return geom_; }
   int width() const { return geom_.width; }
@@ -77,8 +83,14 @@ class Grid2D {
   const T& operator[](std::size_t i) const { return data_[i]; }
 
   /// Checked access: throws InvalidArgument outside the grid.
-  T& at(Cell c) { check(c); return data_[geom_.index(c)]; }
-  const T& at(Cell c) const { check(c); return data_[geom_.index(c)]; }
+  T& at(Cell c) {
+    check(c);
+    return data_[geom_.index(c)];
+  }
+  const T& at(Cell c) const {
+    check(c);
+    return data_[geom_.index(c)];
+  }
   /// The value under a world point, or fallback outside the grid.
   T value_at(Point2 p, T fallback) const {
     const Cell c = geom_.world_to_cell(p);

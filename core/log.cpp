@@ -10,10 +10,18 @@ void init_logging(Verbosity v) {
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("[%^%l%$] %v");
   switch (v) {
-    case Verbosity::kQuiet: spdlog::set_level(spdlog::level::err); break;
-    case Verbosity::kNormal: spdlog::set_level(spdlog::level::info); break;
-    case Verbosity::kVerbose: spdlog::set_level(spdlog::level::debug); break;
-    case Verbosity::kDebug: spdlog::set_level(spdlog::level::trace); break;
+    case Verbosity::kQuiet:
+      spdlog::set_level(spdlog::level::err);
+      break;
+    case Verbosity::kNormal:
+      spdlog::set_level(spdlog::level::info);
+      break;
+    case Verbosity::kVerbose:
+      spdlog::set_level(spdlog::level::debug);
+      break;
+    case Verbosity::kDebug:
+      spdlog::set_level(spdlog::level::trace);
+      break;
   }
 }
 

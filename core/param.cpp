@@ -11,11 +11,16 @@ namespace omtscan {
 
 std::string to_string(ParamType t) {
   switch (t) {
-    case ParamType::kBool: return "bool";
-    case ParamType::kInt: return "int";
-    case ParamType::kDouble: return "double";
-    case ParamType::kString: return "string";
-    case ParamType::kStringList: return "string list";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kDouble:
+      return "double";
+    case ParamType::kString:
+      return "string";
+    case ParamType::kStringList:
+      return "string list";
   }
   return "?";
 }
@@ -52,13 +57,16 @@ std::string format_value(const ParamValue& v) {
     std::string operator()(std::int64_t i) const { return std::to_string(i); }
     std::string operator()(double d) const { return format_double(d); }
     std::string operator()(const std::string& s) const { return s; }
-    std::string operator()(const std::vector<std::string>& l) const { return "[" + join_names(l) + "]"; }
+    std::string operator()(const std::vector<std::string>& l) const {
+      return "[" + join_names(l) + "]";
+    }
   };
   return std::visit(Visitor{}, v);
 }
 
 ParamSpec ParamSpec::boolean(std::string name, bool def, std::string description) {
-  return {std::move(name), ParamType::kBool, def, std::nullopt, std::nullopt, {}, std::move(description)};
+  return {std::move(name),       ParamType::kBool, def, std::nullopt, std::nullopt, {},
+          std::move(description)};
 }
 ParamSpec ParamSpec::integer(std::string name, std::int64_t def, std::optional<double> min,
                              std::optional<double> max, std::string description) {
@@ -70,20 +78,20 @@ ParamSpec ParamSpec::real(std::string name, double def, std::optional<double> mi
 }
 ParamSpec ParamSpec::text(std::string name, std::string def, std::vector<std::string> choices,
                           std::string description) {
-  return {std::move(name), ParamType::kString, std::move(def), std::nullopt, std::nullopt,
-          std::move(choices), std::move(description)};
+  return {std::move(name), ParamType::kString, std::move(def),        std::nullopt,
+          std::nullopt,    std::move(choices), std::move(description)};
 }
 ParamSpec ParamSpec::text_list(std::string name, std::vector<std::string> def,
                                std::vector<std::string> choices, std::string description) {
-  return {std::move(name), ParamType::kStringList, std::move(def), std::nullopt, std::nullopt,
-          std::move(choices), std::move(description)};
+  return {std::move(name), ParamType::kStringList, std::move(def),        std::nullopt,
+          std::nullopt,    std::move(choices),     std::move(description)};
 }
 
 std::string ParamSpec::check(const ParamValue& v) const {
   auto range_error = [&](double x) -> std::string {
     if ((min && x < *min) || (max && x > *max) || std::isnan(x)) {
-      return fmt::format("must be in [{}, {}], got {}", format_bound(min, true), format_bound(max, false),
-                         format_value(v));
+      return fmt::format("must be in [{}, {}], got {}", format_bound(min, true),
+                         format_bound(max, false), format_value(v));
     }
     return {};
   };
@@ -98,7 +106,8 @@ std::string ParamSpec::check(const ParamValue& v) const {
       if (!std::holds_alternative<std::int64_t>(v)) return "expected an integer";
       return range_error(static_cast<double>(std::get<std::int64_t>(v)));
     case ParamType::kDouble:
-      if (std::holds_alternative<std::int64_t>(v)) return range_error(static_cast<double>(std::get<std::int64_t>(v)));
+      if (std::holds_alternative<std::int64_t>(v))
+        return range_error(static_cast<double>(std::get<std::int64_t>(v)));
       if (!std::holds_alternative<double>(v)) return "expected a number";
       return range_error(std::get<double>(v));
     case ParamType::kString:
@@ -117,7 +126,8 @@ std::string ParamSpec::check(const ParamValue& v) const {
 std::string ParamSpec::summary() const {
   std::string s = to_string(type);
   if (type == ParamType::kInt || type == ParamType::kDouble) {
-    if (min || max) s += fmt::format(" in [{}, {}]", format_bound(min, true), format_bound(max, false));
+    if (min || max)
+      s += fmt::format(" in [{}, {}]", format_bound(min, true), format_bound(max, false));
   }
   if (!choices.empty()) s += " of {" + join_names(choices) + "}";
   s += ", default " + format_value(default_value);
@@ -137,8 +147,12 @@ static const T& typed(const ParamSet& p, const std::string& name, const char* ty
   throw InvalidArgument("parameter '" + name + "' is not a " + type);
 }
 
-bool ParamSet::get_bool(const std::string& name) const { return typed<bool>(*this, name, "bool"); }
-std::int64_t ParamSet::get_int(const std::string& name) const { return typed<std::int64_t>(*this, name, "int"); }
+bool ParamSet::get_bool(const std::string& name) const {
+  return typed<bool>(*this, name, "bool");
+}
+std::int64_t ParamSet::get_int(const std::string& name) const {
+  return typed<std::int64_t>(*this, name, "int");
+}
 double ParamSet::get_double(const std::string& name) const {
   const ParamValue& v = get(name);
   if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
@@ -182,10 +196,12 @@ ParamSet resolve_params(const BackendInfo& backend, const ParamSet& given) {
     if (!spec) {
       throw ConfigError({}, name,
                         fmt::format("unknown parameter of '{}'; valid: {}", backend.name,
-                                    backend.params.empty() ? std::string("(none)") : join_names(backend.param_names())));
+                                    backend.params.empty() ? std::string("(none)")
+                                                           : join_names(backend.param_names())));
     }
     if (auto e = spec->check(value); !e.empty()) throw ConfigError({}, name, e);
-    // Store doubles as doubles even when written as integers, so hashes do not depend on "1" vs "1.0".
+    // Store doubles as doubles even when written as integers, so hashes do not depend on "1" vs
+    // "1.0".
     if (spec->type == ParamType::kDouble && std::holds_alternative<std::int64_t>(value)) {
       out.set(name, static_cast<double>(std::get<std::int64_t>(value)));
     } else {

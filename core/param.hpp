@@ -23,9 +23,9 @@ struct ParamSpec {
   std::string name;
   ParamType type = ParamType::kDouble;
   ParamValue default_value = 0.0;
-  std::optional<double> min;          // inclusive, numeric types only
-  std::optional<double> max;          // inclusive, numeric types only
-  std::vector<std::string> choices;   // for strings and string lists: the allowed words
+  std::optional<double> min;         // inclusive, numeric types only
+  std::optional<double> max;         // inclusive, numeric types only
+  std::vector<std::string> choices;  // for strings and string lists: the allowed words
   std::string description;
 
   static ParamSpec boolean(std::string name, bool def, std::string description);
@@ -78,7 +78,7 @@ struct BackendInfo {
 
 /// One family of interchangeable back-ends (assigners, sequencers, ...).
 struct FamilyInfo {
-  std::string family;       // "assigner"
+  std::string family;  // "assigner"
   std::string description;
   std::vector<BackendInfo> backends;
   const BackendInfo* find(const std::string& name) const;

@@ -42,7 +42,8 @@ class Registry {
   /// UnknownNameError listing the valid names, or ConfigError for a bad parameter.
   std::unique_ptr<Interface> create(std::string_view name, const ParamSet& params = {}) const {
     for (std::size_t i = 0; i < info_.backends.size(); ++i) {
-      if (info_.backends[i].name == name) return factories_[i](resolve_params(info_.backends[i], params));
+      if (info_.backends[i].name == name)
+        return factories_[i](resolve_params(info_.backends[i], params));
     }
     detail::throw_unknown_backend(info_, name);
   }

@@ -6,11 +6,16 @@ namespace omtscan {
 
 std::string_view to_string(SolveStatus s) {
   switch (s) {
-    case SolveStatus::kSuccess: return "success";
-    case SolveStatus::kApproximate: return "approximate";
-    case SolveStatus::kNoSolution: return "no_solution";
-    case SolveStatus::kFailed: return "failed";
-    case SolveStatus::kInvalidInput: return "invalid_input";
+    case SolveStatus::kSuccess:
+      return "success";
+    case SolveStatus::kApproximate:
+      return "approximate";
+    case SolveStatus::kNoSolution:
+      return "no_solution";
+    case SolveStatus::kFailed:
+      return "failed";
+    case SolveStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }

@@ -7,11 +7,11 @@
 namespace omtscan {
 
 enum class SolveStatus {
-  kSuccess,        // converged / optimal within the back-end's own criteria
-  kApproximate,    // usable, but stopped on an iteration cap or stall before converging
-  kNoSolution,     // ordinary outcome: nothing feasible (e.g. no reachable task)
-  kFailed,         // the back-end broke down (numerical failure, library error)
-  kInvalidInput,   // the problem failed validation
+  kSuccess,       // converged / optimal within the back-end's own criteria
+  kApproximate,   // usable, but stopped on an iteration cap or stall before converging
+  kNoSolution,    // ordinary outcome: nothing feasible (e.g. no reachable task)
+  kFailed,        // the back-end broke down (numerical failure, library error)
+  kInvalidInput,  // the problem failed validation
 };
 
 std::string_view to_string(SolveStatus s);
@@ -19,12 +19,14 @@ std::string_view to_string(SolveStatus s);
 struct SolveSummary {
   SolveStatus status = SolveStatus::kFailed;
   std::string message;
-  std::string backend;     // which back-end produced the result (after any fallback)
+  std::string backend;  // which back-end produced the result (after any fallback)
   int iterations = 0;
-  double time_s = 0.0;     // filled by the caller that timed the call; solvers own no clock
+  double time_s = 0.0;        // filled by the caller that timed the call; solvers own no clock
   std::string fallback_from;  // non-empty when a simpler back-end took over from this one
 
-  bool usable() const { return status == SolveStatus::kSuccess || status == SolveStatus::kApproximate; }
+  bool usable() const {
+    return status == SolveStatus::kSuccess || status == SolveStatus::kApproximate;
+  }
   /// One line: "backend: status (iterations, time) message".
   std::string brief() const;
 

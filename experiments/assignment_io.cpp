@@ -95,7 +95,8 @@ class Reader {
     }
     for (double o : origin) {
       if (std::abs(o) > kMaxAssignmentCoordinate)
-        fail(grid["origin"], fmt::format("grid.origin: must be within {} m of 0", kMaxAssignmentCoordinate));
+        fail(grid["origin"],
+             fmt::format("grid.origin: must be within {} m of 0", kMaxAssignmentCoordinate));
     }
     const YAML::Node rows = require(grid, "rows", "grid");
     if (!rows.IsSequence() || rows.size() == 0)

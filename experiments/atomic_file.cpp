@@ -16,9 +16,12 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   namespace fs = std::filesystem;
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  std::string tmpl = (path.parent_path() / ("." + path.filename().string() + ".tmpXXXXXX")).string();
+  std::string tmpl =
+      (path.parent_path() / ("." + path.filename().string() + ".tmpXXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw Error("cannot create a temporary file beside " + path.string() + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw Error("cannot create a temporary file beside " + path.string() + ": " +
+                std::strerror(errno));
   std::size_t done = 0;
   while (done < content.size()) {
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);

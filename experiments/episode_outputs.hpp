@@ -29,8 +29,9 @@ void write_episode_files(const EpisodeFiles& f);
 
 /// The top view of a run: the ground-truth plan, each robot's driven path in its colour, start
 /// circles, end dots, task views as arrows (paper Figs. 17/18 style).
-void draw_paths_png(const std::filesystem::path& path, const sim::GroundTruthMap& gt_map, const EpisodeResult& r,
-                    const std::vector<Pose2>& starts, const std::string& title);
+void draw_paths_png(const std::filesystem::path& path, const sim::GroundTruthMap& gt_map,
+                    const EpisodeResult& r, const std::vector<Pose2>& starts,
+                    const std::string& title);
 
 /// Writes DIR/NNN/{tasks.csv, routes.csv, floor.csv, validness_*.csv, meta.json} for interval NNN:
 /// the data behind the paper's Figs. 4, 5, 8 and 9.

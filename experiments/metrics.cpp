@@ -12,15 +12,20 @@ namespace omtscan {
 namespace {
 
 std::uint64_t cell_key(long x, long y, long z) {
-  auto u = [](long v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(v))) & 0x1FFFFF; };
+  auto u = [](long v) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(v))) &
+           0x1FFFFF;
+  };
   return (u(x) << 42) | (u(y) << 21) | u(z);
 }
 
 }  // namespace
 
-double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points, double distance) {
+double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,
+                             double distance) {
   if (samples.samples.empty() || !(samples.total_area > 0)) return 0.0;
-  // Uniform grid with cells of `distance`: a neighbour within `distance` lies in the 27 cells around.
+  // Uniform grid with cells of `distance`: a neighbour within `distance` lies in the 27 cells
+  // around.
   const double inv = 1.0 / distance;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
   grid.reserve(points.size());
@@ -50,17 +55,22 @@ double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const
   return covered / samples.total_area;
 }
 
-ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable, const sim::SurfaceSamples& gt_all,
-                                             std::span<const Vec3> reconstructed, const sim::RayCaster& caster,
+ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable,
+                                             const sim::SurfaceSamples& gt_all,
+                                             std::span<const Vec3> reconstructed,
+                                             const sim::RayCaster& caster,
                                              const QualityOptions& options) {
   ReconstructionQuality q;
   q.reconstructed_points = reconstructed.size();
-  q.completeness_pct = 100.0 * covered_area_fraction(gt_scannable, reconstructed, options.inlier_distance);
-  q.completeness_all_pct = 100.0 * covered_area_fraction(gt_all, reconstructed, options.inlier_distance);
+  q.completeness_pct =
+      100.0 * covered_area_fraction(gt_scannable, reconstructed, options.inlier_distance);
+  q.completeness_all_pct =
+      100.0 * covered_area_fraction(gt_all, reconstructed, options.inlier_distance);
   if (!reconstructed.empty()) {
     // TSDF zero crossings sit on a regular voxel lattice, so each point stands for about the same
     // surface area: the plain mean is the area-weighted one.
-    const std::vector<double> d = sim::surface_distances(caster, reconstructed, options.accuracy_cap);
+    const std::vector<double> d =
+        sim::surface_distances(caster, reconstructed, options.accuracy_cap);
     double sum = 0.0;
     for (double v : d) sum += std::min(v, options.accuracy_cap);
     q.accuracy_m = sum / static_cast<double>(d.size());

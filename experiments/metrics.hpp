@@ -15,25 +15,30 @@ class RayCaster;
 }  // namespace sim
 
 struct ReconstructionQuality {
-  double completeness_pct = 0.0;      // area share of GT samples (floor/ceiling excluded) near the reconstruction
+  double completeness_pct =
+      0.0;  // area share of GT samples (floor/ceiling excluded) near the reconstruction
   double completeness_all_pct = 0.0;  // the same with floor and ceiling
   double accuracy_m = 0.0;            // mean distance from reconstructed points to the GT surface
   std::size_t reconstructed_points = 0;
 };
 
 struct QualityOptions {
-  double inlier_distance = 0.15;  // a GT sample counts as scanned with a reconstructed point this close
-  double accuracy_cap = 1.0;      // distances are capped here so that stray points cannot dominate
+  double inlier_distance =
+      0.15;                   // a GT sample counts as scanned with a reconstructed point this close
+  double accuracy_cap = 1.0;  // distances are capped here so that stray points cannot dominate
 };
 
-/// Area-weighted completeness of both GT sample sets and the mean GT-surface distance of the points.
+/// Area-weighted completeness of both GT sample sets and the mean GT-surface distance of the
+/// points.
 ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable,
                                              const sim::SurfaceSamples& gt_all,
-                                             std::span<const Vec3> reconstructed, const sim::RayCaster& caster,
+                                             std::span<const Vec3> reconstructed,
+                                             const sim::RayCaster& caster,
                                              const QualityOptions& options = {});
 
 /// Share (0..1) of area-weighted samples with a point within `distance` (uniform hash grid).
-double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points, double distance);
+double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,
+                             double distance);
 
 struct EnergyMetrics {
   double energy_m = 0.0;          // summed path length of all robots

@@ -12,8 +12,9 @@ namespace omtscan {
 namespace fs = std::filesystem;
 
 std::vector<std::string> RunSpec::scan_args(const fs::path& out_dir) const {
-  std::vector<std::string> a{"--scene", scene, "--method", method, "--seed", std::to_string(seed),
-                             "--out", out_dir.string()};
+  std::vector<std::string> a{"--scene", scene,           "--method",
+                             method,    "--seed",        std::to_string(seed),
+                             "--out",   out_dir.string()};
   if (robots > 0) {
     a.push_back("--robots");
     a.push_back(std::to_string(robots));
@@ -26,7 +27,8 @@ std::vector<std::string> RunSpec::scan_args(const fs::path& out_dir) const {
 }
 
 fs::path find_method_file(const std::string& method, const std::vector<fs::path>& search_paths) {
-  if (method.ends_with(".yaml") || method.ends_with(".yml") || method.find('/') != std::string::npos) {
+  if (method.ends_with(".yaml") || method.ends_with(".yml") ||
+      method.find('/') != std::string::npos) {
     if (fs::is_regular_file(method)) return method;
     throw InputError({method}, "method config file not found");
   }
@@ -34,7 +36,8 @@ fs::path find_method_file(const std::string& method, const std::vector<fs::path>
     const fs::path p = dir / "methods" / (method + ".yaml");
     if (fs::is_regular_file(p)) return p;
   }
-  throw UnknownNameError(fmt::format("unknown method '{}'; valid: {}", method, join_names(method_names(search_paths))));
+  throw UnknownNameError(fmt::format("unknown method '{}'; valid: {}", method,
+                                     join_names(method_names(search_paths))));
 }
 
 std::vector<std::string> method_names(const std::vector<fs::path>& search_paths) {

@@ -14,19 +14,19 @@
 namespace omtscan {
 
 struct RunSpec {
-  std::string method;                  // preset name ("full") or a path to a YAML config
-  std::string scene;                   // scene spec ("builtin:empty_square", a world path, ...)
-  int robots = 3;                      // 0: keep the method's robots.count
+  std::string method;  // preset name ("full") or a path to a YAML config
+  std::string scene;   // scene spec ("builtin:empty_square", a world path, ...)
+  int robots = 3;      // 0: keep the method's robots.count
   std::uint64_t seed = 0;
-  std::vector<std::string> overrides;  // "section.key=value"
+  std::vector<std::string> overrides;         // "section.key=value"
   std::map<std::string, std::string> labels;  // grid values of this run, e.g. {"tasks.kappa": "4"}
 
   /// Arguments for `omtscan scan` (without the program and `scan` itself), output into out_dir.
   std::vector<std::string> scan_args(const std::filesystem::path& out_dir) const;
 };
 
-/// The file of a method: NAME.yaml under methods/ in the search paths, or `method` itself when it is
-/// a path to an existing file. Throws UnknownNameError listing the presets found.
+/// The file of a method: NAME.yaml under methods/ in the search paths, or `method` itself when it
+/// is a path to an existing file. Throws UnknownNameError listing the presets found.
 std::filesystem::path find_method_file(const std::string& method,
                                        const std::vector<std::filesystem::path>& search_paths);
 

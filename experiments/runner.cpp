@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -27,9 +26,12 @@ using json = nlohmann::json;
 
 std::string to_string(RunState s) {
   switch (s) {
-    case RunState::kPending: return "pending";
-    case RunState::kOk: return "ok";
-    case RunState::kFailed: return "failed";
+    case RunState::kPending:
+      return "pending";
+    case RunState::kOk:
+      return "ok";
+    case RunState::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -51,8 +53,8 @@ std::string format_duration(double s) {
 }
 
 json spec_json(const RunSpec& s) {
-  return {{"method", s.method}, {"scene", s.scene}, {"robots", s.robots}, {"seed", s.seed},
-          {"overrides", s.overrides}, {"labels", s.labels}};
+  return {{"method", s.method}, {"scene", s.scene},         {"robots", s.robots},
+          {"seed", s.seed},     {"overrides", s.overrides}, {"labels", s.labels}};
 }
 
 RunSpec spec_from_json(const json& j) {
@@ -90,13 +92,17 @@ std::string tail_of(const fs::path& p, std::size_t max_chars) {
 }  // namespace
 
 std::string SweepSummary::brief() const {
-  return fmt::format("{} runs: {} ok ({} skipped), {} failed, {}", total, ok, skipped, failed, format_duration(wall_s));
+  return fmt::format("{} runs: {} ok ({} skipped), {} failed, {}", total, ok, skipped, failed,
+                     format_duration(wall_s));
 }
 
-fs::path run_dir(const fs::path& out_dir, const std::string& key) { return out_dir / "runs" / key; }
+fs::path run_dir(const fs::path& out_dir, const std::string& key) {
+  return out_dir / "runs" / key;
+}
 
-SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile, const fs::path& out_dir,
-                            const ConfigSchema& schema, const std::vector<fs::path>& search_paths) {
+SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile,
+                            const fs::path& out_dir, const ConfigSchema& schema,
+                            const std::vector<fs::path>& search_paths) {
   SweepManifest m;
   m.sweep = sweep.name;
   m.profile = profile;
@@ -104,15 +110,19 @@ SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile
   m.keep_paths = sweep.keep_paths;
   std::set<std::string> seen;
   for (RunSpec& spec : expand_sweep(sweep, profile)) {
-    const ResolvedConfig cfg = resolve_run_config(spec, schema, search_paths);  // errors surface before any run
+    const ResolvedConfig cfg =
+        resolve_run_config(spec, schema, search_paths);  // errors surface before any run
     RunRecord r;
     r.key = run_key(cfg, spec.scene);
     r.spec = std::move(spec);
     if (!seen.insert(r.key).second) continue;  // two grid points that resolve alike run once
     m.runs.push_back(std::move(r));
   }
-  json j{{"sweep", m.sweep},           {"profile", m.profile}, {"timeout_s", m.timeout_s},
-         {"keep_paths", m.keep_paths}, {"runs", json::array()}};
+  json j{{"sweep", m.sweep},
+         {"profile", m.profile},
+         {"timeout_s", m.timeout_s},
+         {"keep_paths", m.keep_paths},
+         {"runs", json::array()}};
   for (const auto& r : m.runs) j["runs"].push_back({{"key", r.key}, {"spec", spec_json(r.spec)}});
   write_file_atomic(out_dir / "sweep.json", j.dump(2) + "\n");
   return m;
@@ -165,7 +175,8 @@ RunRecord execute_run(const RunRecord& run, const fs::path& out_dir, const Sweep
   std::error_code ec;
   fs::remove_all(dir, ec);  // a previous attempt's partial output must not be mistaken for this one
   fs::create_directories(dir);
-  std::vector<std::string> argv{options.scan_program.empty() ? self_executable().string() : options.scan_program.string()};
+  std::vector<std::string> argv{options.scan_program.empty() ? self_executable().string()
+                                                             : options.scan_program.string()};
   argv.insert(argv.end(), options.scan_subcommand.begin(), options.scan_subcommand.end());
   const auto args = run.spec.scan_args(dir);
   argv.insert(argv.end(), args.begin(), args.end());
@@ -206,16 +217,21 @@ RunRecord execute_run(const RunRecord& run, const fs::path& out_dir, const Sweep
   } else {
     r.state = RunState::kOk;
     if (!manifest.keep_paths) {
-      for (const char* f : {"paths.csv", "paths.png", "reconstruction.ply", "map.bt"}) fs::remove(dir / f, ec);
+      for (const char* f : {"paths.csv", "paths.png", "reconstruction.ply", "map.bt"})
+        fs::remove(dir / f, ec);
     }
   }
-  const json s{{"key", r.key}, {"status", to_string(r.state)}, {"reason", r.reason}, {"wall_time_s", r.wall_s},
+  const json s{{"key", r.key},
+               {"status", to_string(r.state)},
+               {"reason", r.reason},
+               {"wall_time_s", r.wall_s},
                {"spec", spec_json(r.spec)}};
   write_file_atomic(dir / "status.json", s.dump(2) + "\n");
   return r;
 }
 
-SweepSummary run_local(SweepManifest& manifest, const fs::path& out_dir, const RunnerOptions& options) {
+SweepSummary run_local(SweepManifest& manifest, const fs::path& out_dir,
+                       const RunnerOptions& options) {
   SweepSummary sum;
   sum.total = static_cast<int>(manifest.runs.size());
   const auto t0 = Clock::now();
@@ -242,15 +258,17 @@ SweepSummary run_local(SweepManifest& manifest, const fs::path& out_dir, const R
     const int width = 30;
     const int fill = sum.total ? done * width / sum.total : width;
     const std::string bar = std::string(fill, '#') + std::string(width - fill, '.');
-    const std::string line = fmt::format("[{}] {}/{} done, {} failed, ETA {}", bar, done, sum.total, sum.failed,
-                                         todo == 0 ? "0s" : format_duration(eta));
+    const std::string line = fmt::format("[{}] {}/{} done, {} failed, ETA {}", bar, done, sum.total,
+                                         sum.failed, todo == 0 ? "0s" : format_duration(eta));
     if (tty) {
       std::fprintf(stderr, "\r%s", line.c_str());
       if (todo == 0) std::fprintf(stderr, "\n");
     } else {
       std::fprintf(stderr, "%s%s\n", line.c_str(),
-                   just ? fmt::format("  ({} {} {}: {})", just->spec.method, just->spec.scene, just->key,
-                                      just->state == RunState::kOk ? "ok" : just->reason).c_str() : "");
+                   just ? fmt::format("  ({} {} {}: {})", just->spec.method, just->spec.scene,
+                                      just->key, just->state == RunState::kOk ? "ok" : just->reason)
+                              .c_str()
+                        : "");
     }
     std::fflush(stderr);
   };
@@ -321,7 +339,8 @@ fs::path collect_results(const fs::path& out_dir) {
     if (states[i] == RunState::kOk) {
       const json run = read_json(run_dir(out_dir, r.key) / "run.json");
       if (run.contains("metrics")) flatten(run["metrics"], "", metrics[i]);
-      if (run.contains("scene") && run["scene"].is_object()) flatten(run["scene"], "scene", metrics[i]);
+      if (run.contains("scene") && run["scene"].is_object())
+        flatten(run["scene"], "scene", metrics[i]);
       for (const auto& [k, v] : metrics[i]) metric_keys.insert(k);
     }
   }
@@ -332,13 +351,14 @@ fs::path collect_results(const fs::path& out_dir) {
   csv += "\n";
   for (std::size_t i = 0; i < m.runs.size(); ++i) {
     const RunRecord& r = m.runs[i];
-    csv += fmt::format("{},{},{},{},{}", r.key, csv_field(r.spec.method), csv_field(r.spec.scene), r.spec.robots,
-                       r.spec.seed);
+    csv += fmt::format("{},{},{},{},{}", r.key, csv_field(r.spec.method), csv_field(r.spec.scene),
+                       r.spec.robots, r.spec.seed);
     for (const auto& k : label_keys) {
       auto it = r.spec.labels.find(k);
       csv += "," + csv_field(it == r.spec.labels.end() ? "" : it->second);
     }
-    csv += "," + to_string(states[i]) + "," + csv_field(states[i] == RunState::kFailed ? reasons[i] : "");
+    csv += "," + to_string(states[i]) + "," +
+           csv_field(states[i] == RunState::kFailed ? reasons[i] : "");
     for (const auto& k : metric_keys) {
       auto it = metrics[i].find(k);
       csv += "," + csv_field(it == metrics[i].end() ? "" : it->second);

@@ -21,7 +21,7 @@ struct RunRecord {
   std::string key;
   RunSpec spec;
   RunState state = RunState::kPending;
-  std::string reason;   // why it failed
+  std::string reason;  // why it failed
   double wall_s = 0.0;
 };
 
@@ -35,10 +35,10 @@ struct SweepManifest {
 
 struct RunnerOptions {
   int jobs = 1;
-  std::filesystem::path scan_program;          // empty: this executable
+  std::filesystem::path scan_program;  // empty: this executable
   std::vector<std::string> scan_subcommand{"scan"};
-  bool progress = true;                        // a progress line on stderr
-  bool resume = false;                         // keep finished runs; without it, an existing DIR is an error
+  bool progress = true;  // a progress line on stderr
+  bool resume = false;   // keep finished runs; without it, an existing DIR is an error
 };
 
 struct SweepSummary {
@@ -56,18 +56,21 @@ SweepManifest read_manifest(const std::filesystem::path& out_dir);
 
 std::filesystem::path run_dir(const std::filesystem::path& out_dir, const std::string& key);
 /// The recorded state of a run (ok needs both status.json and run.json).
-RunState read_run_state(const std::filesystem::path& out_dir, const std::string& key, std::string* reason = nullptr);
+RunState read_run_state(const std::filesystem::path& out_dir, const std::string& key,
+                        std::string* reason = nullptr);
 
 /// Executes one run to completion in this process's child (used by the pool and by Slurm array
 /// tasks): spawn, wait with the manifest's timeout, drop the path and map files unless the
 /// manifest keeps them, write DIR/runs/<key>/status.json atomically.
-RunRecord execute_run(const RunRecord& run, const std::filesystem::path& out_dir, const SweepManifest& manifest,
-                      const RunnerOptions& options);
+RunRecord execute_run(const RunRecord& run, const std::filesystem::path& out_dir,
+                      const SweepManifest& manifest, const RunnerOptions& options);
 
 /// Runs every pending run of the manifest with a pool of options.jobs workers.
-SweepSummary run_local(SweepManifest& manifest, const std::filesystem::path& out_dir, const RunnerOptions& options);
+SweepSummary run_local(SweepManifest& manifest, const std::filesystem::path& out_dir,
+                       const RunnerOptions& options);
 
-/// Writes DIR/summary.csv (one row per run: spec, labels, state, every metric) and returns its path.
+/// Writes DIR/summary.csv (one row per run: spec, labels, state, every metric) and returns its
+/// path.
 std::filesystem::path collect_results(const std::filesystem::path& out_dir);
 
 }  // namespace omtscan

@@ -38,8 +38,9 @@ std::string capture(const std::string& cmd, int* rc) {
 
 }  // namespace
 
-SlurmRun write_slurm_array(const SweepManifest& manifest, const SlurmOptions& slurm, const fs::path& out_dir,
-                           const fs::path& omtscan_program, const fs::path& scan_program, bool resume) {
+SlurmRun write_slurm_array(const SweepManifest& manifest, const SlurmOptions& slurm,
+                           const fs::path& out_dir, const fs::path& omtscan_program,
+                           const fs::path& scan_program, bool resume) {
   const fs::path dir = fs::absolute(out_dir);
   std::string keys;
   int n = 0;
@@ -53,7 +54,9 @@ SlurmRun write_slurm_array(const SweepManifest& manifest, const SlurmOptions& sl
   run.script = dir / "slurm" / "array.sbatch";
   std::string s = "#!/bin/bash\n";
   s += fmt::format("#SBATCH --job-name=omtscan-{}\n", manifest.sweep);
-  if (n > 0) s += fmt::format("#SBATCH --array=0-{}{}\n", n - 1, slurm.max_parallel > 0 ? fmt::format("%{}", slurm.max_parallel) : "");
+  if (n > 0)
+    s += fmt::format("#SBATCH --array=0-{}{}\n", n - 1,
+                     slurm.max_parallel > 0 ? fmt::format("%{}", slurm.max_parallel) : "");
   s += fmt::format("#SBATCH --cpus-per-task={}\n", slurm.cpus_per_task);
   s += fmt::format("#SBATCH --mem={}\n", slurm.mem);
   s += fmt::format("#SBATCH --time={}\n", slurm.time);
@@ -63,9 +66,12 @@ SlurmRun write_slurm_array(const SweepManifest& manifest, const SlurmOptions& sl
   s += "set -eu\n";
   s += fmt::format("exec {} experiment run-one {} --index \"$SLURM_ARRAY_TASK_ID\"{}\n",
                    shell_quote(fs::absolute(omtscan_program).string()), shell_quote(dir.string()),
-                   scan_program.empty() ? "" : " --scan-program " + shell_quote(fs::absolute(scan_program).string()));
+                   scan_program.empty()
+                       ? ""
+                       : " --scan-program " + shell_quote(fs::absolute(scan_program).string()));
   write_file_atomic(run.script, s);
-  fs::permissions(run.script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(run.script,
+                  fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
   return run;
 }
 
@@ -83,7 +89,8 @@ std::string slurm_task_key(const fs::path& out_dir, int index) {
 SweepSummary run_slurm(SweepManifest& manifest, const SlurmOptions& slurm, const fs::path& out_dir,
                        const RunnerOptions& options, double poll_s) {
   const auto t0 = std::chrono::steady_clock::now();
-  SlurmRun run = write_slurm_array(manifest, slurm, out_dir, self_executable(), options.scan_program, options.resume);
+  SlurmRun run = write_slurm_array(manifest, slurm, out_dir, self_executable(),
+                                   options.scan_program, options.resume);
   SweepSummary sum;
   sum.total = static_cast<int>(manifest.runs.size());
   std::ifstream pending(fs::absolute(out_dir) / "slurm" / "pending.txt");

@@ -31,7 +31,8 @@ ExitStatus decode(int status) {
 }
 }  // namespace
 
-Subprocess Subprocess::spawn(const std::vector<std::string>& argv, const std::filesystem::path& stdout_file,
+Subprocess Subprocess::spawn(const std::vector<std::string>& argv,
+                             const std::filesystem::path& stdout_file,
                              const std::filesystem::path& stderr_file) {
   if (argv.empty()) throw InvalidArgument("Subprocess::spawn: empty argv");
   // Prepare everything that allocates before fork.
@@ -114,6 +115,8 @@ void Subprocess::kill() {
   if (pid_ > 0) ::kill(-pid_, SIGKILL);
 }
 
-std::filesystem::path self_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
+std::filesystem::path self_executable() {
+  return std::filesystem::read_symlink("/proc/self/exe");
+}
 
 }  // namespace omtscan

@@ -23,7 +23,8 @@ class Subprocess {
  public:
   /// Starts argv[0] (looked up on PATH when it has no '/') with stdout and stderr sent to files.
   /// Throws Error when the program cannot be started.
-  static Subprocess spawn(const std::vector<std::string>& argv, const std::filesystem::path& stdout_file,
+  static Subprocess spawn(const std::vector<std::string>& argv,
+                          const std::filesystem::path& stdout_file,
                           const std::filesystem::path& stderr_file);
   Subprocess(Subprocess&& o) noexcept : pid_(o.pid_) { o.pid_ = -1; }
   Subprocess& operator=(Subprocess&& o) noexcept;

@@ -28,7 +28,8 @@ std::string scalar(const YAML::Node& n, const std::string& file, const std::stri
   return n.Scalar();
 }
 
-std::vector<std::string> scalars(const YAML::Node& n, const std::string& file, const std::string& key) {
+std::vector<std::string> scalars(const YAML::Node& n, const std::string& file,
+                                 const std::string& key) {
   std::vector<std::string> out;
   if (n.IsScalar()) {
     out.push_back(n.Scalar());
@@ -46,7 +47,8 @@ T number(const YAML::Node& n, const std::string& file, const std::string& key) {
   try {
     return n.as<T>();
   } catch (const YAML::Exception&) {
-    throw ConfigError(where(file, n), key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
+    throw ConfigError(where(file, n), key,
+                      "expected a number, got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
   }
 }
 
@@ -54,7 +56,8 @@ bool boolean(const YAML::Node& n, const std::string& file, const std::string& ke
   try {
     return n.as<bool>();
   } catch (const YAML::Exception&) {
-    throw ConfigError(where(file, n), key, "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
+    throw ConfigError(where(file, n), key,
+                      "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
   }
 }
 
@@ -62,7 +65,8 @@ template <class F>
 void for_each_key(const YAML::Node& map, const std::string& file, const std::string& what, F f) {
   if (!map.IsMap()) throw ConfigError(where(file, map), what, "expected a mapping");
   for (auto it = map.begin(); it != map.end(); ++it) {
-    if (!it->first.IsScalar()) throw ConfigError(where(file, it->first), what, "a key must be a name");
+    if (!it->first.IsScalar())
+      throw ConfigError(where(file, it->first), what, "a key must be a name");
     f(it->first.Scalar(), it->first, it->second);
   }
 }
@@ -133,47 +137,58 @@ std::vector<std::string> expand_scenes(const YAML::Node& v, const std::string& f
 SweepProfile parse_profile(const YAML::Node& node, const std::string& file,
                            const std::string& pname, const SceneContext& ctx) {
   SweepProfile p;
-  for_each_key(node, file, pname, [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
-    const std::string full = pname + "." + k;
-    if (k == "methods") p.methods = scalars(v, file, full);
-    else if (k == "scenes") p.scenes = expand_scenes(v, file, full, ctx);
-    else if (k == "robots") {
-      for (const auto& s : scalars(v, file, full)) {
-        const int r = std::atoi(s.c_str());
-        if (r < 1 || std::to_string(r) != s) throw ConfigError(where(file, v), full, "robot counts must be integers >= 1");
-        p.robots.push_back(r);
-      }
-    } else if (k == "seeds") {
-      for (const auto& s : scalars(v, file, full)) {
-        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) {
-          throw ConfigError(where(file, v), full, "seeds must be integers >= 0");
+  for_each_key(
+      node, file, pname, [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
+        const std::string full = pname + "." + k;
+        if (k == "methods")
+          p.methods = scalars(v, file, full);
+        else if (k == "scenes")
+          p.scenes = expand_scenes(v, file, full, ctx);
+        else if (k == "robots") {
+          for (const auto& s : scalars(v, file, full)) {
+            const int r = std::atoi(s.c_str());
+            if (r < 1 || std::to_string(r) != s)
+              throw ConfigError(where(file, v), full, "robot counts must be integers >= 1");
+            p.robots.push_back(r);
+          }
+        } else if (k == "seeds") {
+          for (const auto& s : scalars(v, file, full)) {
+            if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) {
+              throw ConfigError(where(file, v), full, "seeds must be integers >= 0");
+            }
+            p.seeds.push_back(std::stoull(s));
+          }
+        } else if (k == "grid") {
+          for_each_key(v, file, full,
+                       [&](const std::string& gk, const YAML::Node& gkey, const YAML::Node& gv) {
+                         if (gk.find('.') == std::string::npos) {
+                           throw ConfigError(where(file, gkey), full + "." + gk,
+                                             "grid keys read section.key");
+                         }
+                         p.grid.emplace_back(gk, scalars(gv, file, full + "." + gk));
+                       });
+        } else if (k == "set") {
+          for_each_key(v, file, full,
+                       [&](const std::string& sk, const YAML::Node& skey, const YAML::Node& sv) {
+                         if (sk.find('.') == std::string::npos) {
+                           throw ConfigError(where(file, skey), full + "." + sk,
+                                             "keys read section.key");
+                         }
+                         p.set.push_back(sk + "=" + scalar(sv, file, full + "." + sk));
+                       });
+        } else if (k == "timeout_s") {
+          p.timeout_s = number<double>(v, file, full);
+          if (!(p.timeout_s > 0)) throw ConfigError(where(file, v), full, "must be > 0");
+        } else {
+          unknown_key(file, key, full,
+                      {"methods", "scenes", "robots", "seeds", "grid", "set", "timeout_s"});
         }
-        p.seeds.push_back(std::stoull(s));
-      }
-    } else if (k == "grid") {
-      for_each_key(v, file, full, [&](const std::string& gk, const YAML::Node& gkey, const YAML::Node& gv) {
-        if (gk.find('.') == std::string::npos) {
-          throw ConfigError(where(file, gkey), full + "." + gk, "grid keys read section.key");
-        }
-        p.grid.emplace_back(gk, scalars(gv, file, full + "." + gk));
       });
-    } else if (k == "set") {
-      for_each_key(v, file, full, [&](const std::string& sk, const YAML::Node& skey, const YAML::Node& sv) {
-        if (sk.find('.') == std::string::npos) {
-          throw ConfigError(where(file, skey), full + "." + sk, "keys read section.key");
-        }
-        p.set.push_back(sk + "=" + scalar(sv, file, full + "." + sk));
-      });
-    } else if (k == "timeout_s") {
-      p.timeout_s = number<double>(v, file, full);
-      if (!(p.timeout_s > 0)) throw ConfigError(where(file, v), full, "must be > 0");
-    } else {
-      unknown_key(file, key, full, {"methods", "scenes", "robots", "seeds", "grid", "set", "timeout_s"});
-    }
-  });
-  for (const auto& [k, v] : std::vector<std::pair<const char*, bool>>{
-           {"methods", p.methods.empty()}, {"scenes", p.scenes.empty()}, {"robots", p.robots.empty()},
-           {"seeds", p.seeds.empty()}}) {
+  for (const auto& [k, v] :
+       std::vector<std::pair<const char*, bool>>{{"methods", p.methods.empty()},
+                                                 {"scenes", p.scenes.empty()},
+                                                 {"robots", p.robots.empty()},
+                                                 {"seeds", p.seeds.empty()}}) {
     if (v) throw ConfigError(where(file, node), pname + "." + k, "is required");
   }
   return p;
@@ -182,30 +197,46 @@ SweepProfile parse_profile(const YAML::Node& node, const std::string& file,
 SweepConfig parse(const YAML::Node& root, const std::string& file, const SceneContext& ctx) {
   SweepConfig s;
   if (!root.IsMap()) throw ConfigError(where(file, root), "", "a sweep must be a mapping");
-  for_each_key(root, file, "", [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
-    if (k == "name") s.name = scalar(v, file, k);
-    else if (k == "description") s.description = scalar(v, file, k);
-    else if (k == "keep_paths") s.keep_paths = boolean(v, file, k);
-    else if (k == "profiles") {
-      for_each_key(v, file, k, [&](const std::string& pk, const YAML::Node&, const YAML::Node& pv) {
-        s.profiles[pk] = parse_profile(pv, file, pk, ctx);
+  for_each_key(
+      root, file, "", [&](const std::string& k, const YAML::Node& key, const YAML::Node& v) {
+        if (k == "name")
+          s.name = scalar(v, file, k);
+        else if (k == "description")
+          s.description = scalar(v, file, k);
+        else if (k == "keep_paths")
+          s.keep_paths = boolean(v, file, k);
+        else if (k == "profiles") {
+          for_each_key(v, file, k,
+                       [&](const std::string& pk, const YAML::Node&, const YAML::Node& pv) {
+                         s.profiles[pk] = parse_profile(pv, file, pk, ctx);
+                       });
+        } else if (k == "slurm") {
+          for_each_key(
+              v, file, k, [&](const std::string& sk, const YAML::Node& skey, const YAML::Node& sv) {
+                const std::string full = "slurm." + sk;
+                if (sk == "partition")
+                  s.slurm.partition = scalar(sv, file, full);
+                else if (sk == "cpus_per_task")
+                  s.slurm.cpus_per_task = number<int>(sv, file, full);
+                else if (sk == "mem")
+                  s.slurm.mem = scalar(sv, file, full);
+                else if (sk == "time")
+                  s.slurm.time = scalar(sv, file, full);
+                else if (sk == "max_parallel")
+                  s.slurm.max_parallel = number<int>(sv, file, full);
+                else if (sk == "extra")
+                  s.slurm.extra = scalars(sv, file, full);
+                else
+                  unknown_key(
+                      file, skey, full,
+                      {"partition", "cpus_per_task", "mem", "time", "max_parallel", "extra"});
+              });
+        } else {
+          unknown_key(file, key, k, {"name", "description", "keep_paths", "profiles", "slurm"});
+        }
       });
-    } else if (k == "slurm") {
-      for_each_key(v, file, k, [&](const std::string& sk, const YAML::Node& skey, const YAML::Node& sv) {
-        const std::string full = "slurm." + sk;
-        if (sk == "partition") s.slurm.partition = scalar(sv, file, full);
-        else if (sk == "cpus_per_task") s.slurm.cpus_per_task = number<int>(sv, file, full);
-        else if (sk == "mem") s.slurm.mem = scalar(sv, file, full);
-        else if (sk == "time") s.slurm.time = scalar(sv, file, full);
-        else if (sk == "max_parallel") s.slurm.max_parallel = number<int>(sv, file, full);
-        else if (sk == "extra") s.slurm.extra = scalars(sv, file, full);
-        else unknown_key(file, skey, full, {"partition", "cpus_per_task", "mem", "time", "max_parallel", "extra"});
-      });
-    } else {
-      unknown_key(file, key, k, {"name", "description", "keep_paths", "profiles", "slurm"});
-    }
-  });
-  if (s.profiles.empty()) throw ConfigError(where(file, root), "profiles", "a sweep needs at least one profile");
+  if (s.profiles.empty())
+    throw ConfigError(where(file, root), "profiles", "a sweep needs at least one profile");
   if (s.name.empty()) s.name = fs::path(file).stem().string();
   return s;
 }
@@ -328,7 +359,8 @@ std::vector<RunSpec> expand_sweep(const SweepConfig& sweep, const std::string& p
   if (it == sweep.profiles.end()) {
     std::vector<std::string> names;
     for (const auto& [n, p] : sweep.profiles) names.push_back(n);
-    throw UnknownNameError(fmt::format("sweep '{}' has no profile '{}'; valid: {}", sweep.name, profile, join_names(names)));
+    throw UnknownNameError(fmt::format("sweep '{}' has no profile '{}'; valid: {}", sweep.name,
+                                       profile, join_names(names)));
   }
   const SweepProfile& p = it->second;
   // Cartesian product of the grid, in declaration order.

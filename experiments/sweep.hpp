@@ -25,11 +25,11 @@ struct SweepProfile {
 };
 
 struct SlurmOptions {
-  std::string partition;       // empty: the cluster's default
+  std::string partition;  // empty: the cluster's default
   int cpus_per_task = 1;
   std::string mem = "4G";
   std::string time = "02:00:00";
-  int max_parallel = 0;        // %N on the array; 0 = no limit
+  int max_parallel = 0;            // %N on the array; 0 = no limit
   std::vector<std::string> extra;  // more #SBATCH lines, verbatim
 };
 

@@ -14,9 +14,15 @@ namespace omtscan {
 
 Rgb palette_color(int index) {
   // Tableau 10.
-  static constexpr std::array<Rgb, 10> kColors{{{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17},
-                                                {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
-                                                {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}, {0.74, 0.74, 0.13},
+  static constexpr std::array<Rgb, 10> kColors{{{0.12, 0.47, 0.71},
+                                                {1.00, 0.50, 0.05},
+                                                {0.17, 0.63, 0.17},
+                                                {0.84, 0.15, 0.16},
+                                                {0.58, 0.40, 0.74},
+                                                {0.55, 0.34, 0.29},
+                                                {0.89, 0.47, 0.76},
+                                                {0.50, 0.50, 0.50},
+                                                {0.74, 0.74, 0.13},
                                                 {0.09, 0.75, 0.81}}};
   const int n = static_cast<int>(kColors.size());
   const Rgb base = kColors[((index % n) + n) % n];
@@ -27,8 +33,11 @@ Rgb palette_color(int index) {
 
 Rgb colormap(double t) {
   // Five viridis anchors, linearly interpolated.
-  static constexpr std::array<Rgb, 5> kAnchors{{{0.267, 0.005, 0.329}, {0.230, 0.322, 0.546}, {0.128, 0.567, 0.551},
-                                                {0.369, 0.789, 0.383}, {0.993, 0.906, 0.144}}};
+  static constexpr std::array<Rgb, 5> kAnchors{{{0.267, 0.005, 0.329},
+                                                {0.230, 0.322, 0.546},
+                                                {0.128, 0.567, 0.551},
+                                                {0.369, 0.789, 0.383},
+                                                {0.993, 0.906, 0.144}}};
   t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0) * 4.0;
   const int i = std::min(static_cast<int>(t), 3);
   const double f = t - i;
@@ -42,7 +51,9 @@ struct TopView::Impl {
 };
 
 TopView::TopView(Point2 lo, Point2 hi, double pixels_per_metre, double margin_m)
-    : lo_(lo - Point2{margin_m, margin_m}), hi_(hi + Point2{margin_m, margin_m}), scale_(pixels_per_metre),
+    : lo_(lo - Point2{margin_m, margin_m}),
+      hi_(hi + Point2{margin_m, margin_m}),
+      scale_(pixels_per_metre),
       impl_(std::make_unique<Impl>()) {
   if (!(hi.x >= lo.x) || !(hi.y >= lo.y) || !(pixels_per_metre > 0)) {
     throw InvalidArgument("TopView: empty or inverted extent");
@@ -74,7 +85,8 @@ void TopView::draw_cell(const GridGeometry& g, Cell c, Rgb colour, double alpha)
   const double x0 = g.origin.x + c.ix * g.resolution, y1 = g.origin.y + (c.iy + 1) * g.resolution;
   cairo_set_source_rgba(impl_->cr, colour.r, colour.g, colour.b, alpha);
   // Slight overlap avoids hairline seams between cells.
-  cairo_rectangle(impl_->cr, px(x0), py(y1), g.resolution * scale_ + 0.5, g.resolution * scale_ + 0.5);
+  cairo_rectangle(impl_->cr, px(x0), py(y1), g.resolution * scale_ + 0.5,
+                  g.resolution * scale_ + 0.5);
   cairo_fill(impl_->cr);
 }
 
@@ -103,7 +115,8 @@ void TopView::draw_polygon(std::span<const Point2> pts, Rgb fill, double alpha) 
   cairo_fill(cr);
 }
 
-void TopView::draw_circle(Point2 c, double radius_m, Rgb colour, bool filled, double line_m, double alpha) {
+void TopView::draw_circle(Point2 c, double radius_m, Rgb colour, bool filled, double line_m,
+                          double alpha) {
   cairo_t* cr = impl_->cr;
   cairo_set_source_rgba(cr, colour.r, colour.g, colour.b, alpha);
   cairo_new_path(cr);
@@ -130,7 +143,8 @@ void TopView::draw_text(Point2 p, const std::string& text, Rgb colour, double si
   draw_text_px(px(p.x), py(p.y), text, colour, size_px);
 }
 
-void TopView::draw_text_px(double x, double y, const std::string& text, Rgb colour, double size_px) {
+void TopView::draw_text_px(double x, double y, const std::string& text, Rgb colour,
+                           double size_px) {
   cairo_t* cr = impl_->cr;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size_px);
@@ -150,10 +164,12 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
 void TopView::write_png(const std::filesystem::path& path) const {
   cairo_surface_flush(impl_->surface);
   std::vector<unsigned char> bytes;
-  if (cairo_surface_write_to_png_stream(impl_->surface, append_bytes, &bytes) != CAIRO_STATUS_SUCCESS) {
+  if (cairo_surface_write_to_png_stream(impl_->surface, append_bytes, &bytes) !=
+      CAIRO_STATUS_SUCCESS) {
     throw Error("cannot encode PNG for " + path.string());
   }
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_file_atomic(path,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace omtscan

@@ -48,7 +48,8 @@ class TopView {
   void draw_polyline(std::span<const Point2> pts, Rgb colour, double width_m, double alpha = 1.0);
   void draw_segment(Point2 a, Point2 b, Rgb colour, double width_m, double alpha = 1.0);
   void draw_polygon(std::span<const Point2> pts, Rgb fill, double alpha = 1.0);
-  void draw_circle(Point2 c, double radius_m, Rgb colour, bool filled, double line_m = 0.03, double alpha = 1.0);
+  void draw_circle(Point2 c, double radius_m, Rgb colour, bool filled, double line_m = 0.03,
+                   double alpha = 1.0);
   /// An arrow from p along theta, length in metres (task views).
   void draw_arrow(Point2 p, double theta, double length_m, Rgb colour, double width_m = 0.03);
   /// Text at a world point, size in pixels.

@@ -6,8 +6,12 @@
 
 namespace omtscan {
 
-double CameraModel::hfov() const { return 2.0 * std::atan(0.5 * width / fx); }
-double CameraModel::vfov() const { return 2.0 * std::atan(0.5 * height / fy); }
+double CameraModel::hfov() const {
+  return 2.0 * std::atan(0.5 * width / fx);
+}
+double CameraModel::vfov() const {
+  return 2.0 * std::atan(0.5 * height / fy);
+}
 
 void CameraModel::validate() const {
   if (width <= 0 || height <= 0) throw InvalidArgument("CameraModel: width and height must be > 0");

@@ -6,11 +6,11 @@
 namespace omtscan {
 
 struct CameraModel {
-  int width = 640;          // native
+  int width = 640;  // native
   int height = 480;
-  double fx = 570.3;        // native focal lengths, px
+  double fx = 570.3;  // native focal lengths, px
   double fy = 570.3;
-  int downsample = 4;       // simulate at 160 x 120 by default
+  int downsample = 4;  // simulate at 160 x 120 by default
 
   int sim_width() const { return width / downsample; }
   int sim_height() const { return height / downsample; }

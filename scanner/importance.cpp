@@ -111,7 +111,9 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
     rx0 = voxel_coord((*maps.region)[0], inv), ry0 = voxel_coord((*maps.region)[1], inv);
     rx1 = voxel_coord((*maps.region)[2], inv), ry1 = voxel_coord((*maps.region)[3], inv);
   }
-  auto in_region = [&](int x, int y) { return !has_region || (x >= rx0 && x <= rx1 && y >= ry0 && y <= ry1); };
+  auto in_region = [&](int x, int y) {
+    return !has_region || (x >= rx0 && x <= rx1 && y >= ry0 && y <= ry1);
+  };
   std::vector<VoxelIndex> surfaces;
   double sum = 0.0;
   for (int v = stride / 2; v < h; v += stride) {
@@ -150,7 +152,8 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
       std::size_t li = inside ? grid.index(start) : 0;
       // Fast path: both ends in the mirror box (it is convex), so every voxel on the way is too.
       const VoxelIndex end_voxel = voxel_of(origin + Vec3{d[0], d[1], d[2]} * max_t, inv);
-      if (inside && box.contains(end_voxel) && in_region(start.x, start.y) && in_region(end_voxel.x, end_voxel.y)) {
+      if (inside && box.contains(end_voxel) && in_region(start.x, start.y) &&
+          in_region(end_voxel.x, end_voxel.y)) {
         // Scalar form of the same traversal (no indexed arrays in the loop).
         double tx = t_max[0], ty = t_max[1], tz = t_max[2];
         const double dtx = t_delta[0], dty = t_delta[1], dtz = t_delta[2];
@@ -216,9 +219,10 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
         }
         const std::uint8_t st = inside ? grid[li] : std::uint8_t{0};
         if (st == kFree) continue;
-        const bool counted = t >= min_t && idx[2] >= z_lo && idx[2] <= z_hi && in_region(idx[0], idx[1]);
+        const bool counted =
+            t >= min_t && idx[2] >= z_lo && idx[2] <= z_hi && in_region(idx[0], idx[1]);
         const VoxelIndex vx{idx[0], idx[1], idx[2]};
-        if (st != kOcc) {  // unknown (or outside every observation)
+        if (st != kOcc) {            // unknown (or outside every observation)
           if (t > unknown_t) break;  // near the end of a no-return ray: see unknown_t
           if (counted && first_time(inside, li, vx)) {
             sum += 1.0;

@@ -84,7 +84,8 @@ BackendInfo known_scene_task_source_info() {
   params.push_back(importance_stride_param());
   params.push_back(P::real("z_min", 0.1, 0.0, 10.0, "lowest surface voxel centre to cover, m"));
   params.push_back(P::real("z_max", 1.5, 0.0, 10.0, "highest surface voxel centre to cover, m"));
-  return {"known_scene", "views covering every surface of the ground-truth map, extracted once (UB)",
+  return {"known_scene",
+          "views covering every surface of the ground-truth map, extracted once (UB)",
           std::move(params)};
 }
 

@@ -14,10 +14,12 @@ void MapOptions::validate() const {
   require(std::isfinite(scanner_height) && scanner_height > 0.0, "scanner_height must be > 0");
   require(band_min >= 0.0 && band_max > band_min, "need 0 <= band_min < band_max");
   require(robot_radius > 0.0, "robot_radius must be > 0");
-  require(near_obstacle_cost >= 1 && near_obstacle_cost <= 255, "near_obstacle_cost must be in [1, 255]");
+  require(near_obstacle_cost >= 1 && near_obstacle_cost <= 255,
+          "near_obstacle_cost must be in [1, 255]");
   if (region) {
     const auto& [x0, y0, x1, y1] = *region;
-    require(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1) && x0 < x1 && y0 < y1,
+    require(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1) &&
+                x0 < x1 && y0 < y1,
             "region must be finite with x0 < x1 and y0 < y1");
   }
   require(yaw_bins >= 4, "yaw_bins must be >= 4");

@@ -25,16 +25,16 @@ class Sequencer;
 class Dispatcher;
 
 struct PlannerRobot {
-  int id = 0;       // index in the team
+  int id = 0;  // index in the team
   Pose2 pose{};
   double speed = 0.3;
 };
 
 struct RobotPlan {
   int robot = 0;
-  std::vector<int> tasks;          // indices into IntervalPlan::tasks.tasks, in visiting order
-  std::vector<Point2> raw_route;   // the sampled grid route before smoothing
-  SmoothingResult smoothing;       // smoothed path and camera trajectory
+  std::vector<int> tasks;         // indices into IntervalPlan::tasks.tasks, in visiting order
+  std::vector<Point2> raw_route;  // the sampled grid route before smoothing
+  SmoothingResult smoothing;      // smoothed path and camera trajectory
 };
 
 struct StageTimes {
@@ -43,10 +43,10 @@ struct StageTimes {
 };
 
 struct IntervalPlan {
-  TaskSet tasks;                       // what the task source returned
-  std::vector<int> robot_of_task;      // per task: robot index, -1 unassigned this interval
-  std::vector<RobotPlan> plans;        // robots with work
-  int unreachable_tasks = 0;           // tasks no active robot can reach (not dispatched)
+  TaskSet tasks;                   // what the task source returned
+  std::vector<int> robot_of_task;  // per task: robot index, -1 unassigned this interval
+  std::vector<RobotPlan> plans;    // robots with work
+  int unreachable_tasks = 0;       // tasks no active robot can reach (not dispatched)
   // The OMT objective of the interval's assignment (two-stage dispatch only; a joint dispatcher
   // has no assignment objective). Non-finite when a task went to a robot that cannot reach it.
   std::optional<ObjectiveTerms> objective;
@@ -57,12 +57,12 @@ struct IntervalPlan {
 };
 
 struct PlannerSettings {
-  double path_spacing = 0.1;   // smoothing sample spacing, m
-  double lambda = 10.0;        // task anchor weight
-  double radius = 0.18;        // robot radius = required clearance, m
+  double path_spacing = 0.1;  // smoothing sample spacing, m
+  double lambda = 10.0;       // task anchor weight
+  double radius = 0.18;       // robot radius = required clearance, m
   double max_yaw_rate = kPi / 2;
-  double threshold = 1.5;      // termination threshold, m^2
-  double snap_radius = 0.5;    // points this close to free space are snapped onto it, m
+  double threshold = 1.5;    // termination threshold, m^2
+  double snap_radius = 0.5;  // points this close to free space are snapped onto it, m
 };
 
 /// Throws ConfigError unless the config has either a dispatch back-end, or assignment and routing
@@ -85,10 +85,10 @@ class Planner {
                     const PlanningMaps* reference = nullptr);
 
  private:
-  void dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots, const GeodesicOracle& oracle,
-                      const std::vector<int>& task_ids, int interval);
-  void dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRobot>& robots, const GeodesicOracle& oracle,
-                          const std::vector<int>& task_ids);
+  void dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                      const GeodesicOracle& oracle, const std::vector<int>& task_ids, int interval);
+  void dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                          const GeodesicOracle& oracle, const std::vector<int>& task_ids);
 
   PlannerSettings settings_;
   std::uint64_t seed_;

@@ -36,7 +36,9 @@ void ScanMaps::mark_path(const std::vector<Point2>& path, double radius) {
   pending_.merge(state_.mark_path(path, radius));
 }
 
-void ScanMaps::mark_contact(Point2 at) { pending_.merge(state_.mark_contact(at)); }
+void ScanMaps::mark_contact(Point2 at) {
+  pending_.merge(state_.mark_contact(at));
+}
 
 bool ScanMaps::mark_obstacle(Point2 at) {
   bool fresh = false;

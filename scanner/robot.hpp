@@ -16,7 +16,7 @@ namespace omtscan {
 
 struct RobotState {
   int id = 0;
-  Pose2 pose{};            // position and camera yaw (theta)
+  Pose2 pose{};             // position and camera yaw (theta)
   double odometer_m = 0.0;  // distance travelled so far
   bool idle = true;         // no plan, or the plan is finished
   bool responsive = true;   // pose updates arrive (false: stale, the loop stops and drops it)
@@ -25,9 +25,10 @@ struct RobotState {
 };
 
 struct RobotEvent {
-  // kBlocked: a range sensor saw an obstacle on the robot's planned path; it stopped, the loop replans.
-  // kRobotContact: this robot's disc began to overlap another's (`where` is the midpoint); nothing
-  // stops, it is recorded because the simulated team does not model robots blocking each other.
+  // kBlocked: a range sensor saw an obstacle on the robot's planned path; it stopped, the loop
+  // replans. kRobotContact: this robot's disc began to overlap another's (`where` is the midpoint);
+  // nothing stops, it is recorded because the simulated team does not model robots blocking each
+  // other.
   enum class Kind { kCollision, kStale, kRecovered, kWarning, kBlocked, kRobotContact };
   Kind kind = Kind::kWarning;
   int robot = -1;

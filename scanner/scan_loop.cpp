@@ -13,29 +13,41 @@ namespace omtscan {
 
 std::string to_string(Termination t) {
   switch (t) {
-    case Termination::kNoTaskAboveThreshold: return "no task above threshold";
-    case Termination::kIntervalCap: return "interval cap";
-    case Termination::kTimeCap: return "simulated time cap";
-    case Termination::kNoActiveRobot: return "no active robot";
-    case Termination::kStopped: return "stopped";
+    case Termination::kNoTaskAboveThreshold:
+      return "no task above threshold";
+    case Termination::kIntervalCap:
+      return "interval cap";
+    case Termination::kTimeCap:
+      return "simulated time cap";
+    case Termination::kNoActiveRobot:
+      return "no active robot";
+    case Termination::kStopped:
+      return "stopped";
   }
   return "?";
 }
 
 std::string to_string(RobotEvent::Kind k) {
   switch (k) {
-    case RobotEvent::Kind::kCollision: return "collision";
-    case RobotEvent::Kind::kStale: return "stale";
-    case RobotEvent::Kind::kRecovered: return "recovered";
-    case RobotEvent::Kind::kWarning: return "warning";
-    case RobotEvent::Kind::kBlocked: return "blocked";
-    case RobotEvent::Kind::kRobotContact: return "robot contact";
+    case RobotEvent::Kind::kCollision:
+      return "collision";
+    case RobotEvent::Kind::kStale:
+      return "stale";
+    case RobotEvent::Kind::kRecovered:
+      return "recovered";
+    case RobotEvent::Kind::kWarning:
+      return "warning";
+    case RobotEvent::Kind::kBlocked:
+      return "blocked";
+    case RobotEvent::Kind::kRobotContact:
+      return "robot contact";
   }
   return "?";
 }
 
 int EpisodeResult::count(RobotEvent::Kind kind) const {
-  return static_cast<int>(std::count_if(events.begin(), events.end(), [kind](const RobotEvent& e) { return e.kind == kind; }));
+  return static_cast<int>(std::count_if(events.begin(), events.end(),
+                                        [kind](const RobotEvent& e) { return e.kind == kind; }));
 }
 
 TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
@@ -48,9 +60,12 @@ TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
   return t;
 }
 
-ScanLoop::ScanLoop(const ResolvedConfig& config, RobotTeam& team, ScanMaps& maps, LoopObserver* observer,
-                   const PlanningMaps* reference)
-    : team_(team), maps_(maps), observer_(observer), reference_(reference),
+ScanLoop::ScanLoop(const ResolvedConfig& config, RobotTeam& team, ScanMaps& maps,
+                   LoopObserver* observer, const PlanningMaps* reference)
+    : team_(team),
+      maps_(maps),
+      observer_(observer),
+      reference_(reference),
       planner_(config, static_cast<std::uint64_t>(config.params("run").get_int("seed"))) {
   const ParamSet& loop = config.params("loop");
   horizon_s_ = loop.get_double("horizon_s");
@@ -80,14 +95,16 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
       if (h.z < mo.band_min || h.z > mo.band_max) continue;
       if (maps_.mark_obstacle({h.x, h.y})) fresh_hits_.push_back({h.x, h.y});
       if (scan.robot >= 0 && scan.robot < team_.size() &&
-          distance(Point2{h.x, h.y}, Point2{scan.origin.x, scan.origin.y}) < kOwnSweepLookahead + radius_) {
+          distance(Point2{h.x, h.y}, Point2{scan.origin.x, scan.origin.y}) <
+              kOwnSweepLookahead + radius_) {
         sweep_hits_[static_cast<std::size_t>(scan.robot)].push_back({h.x, h.y});
       }
     }
   }
   for (RobotEvent& e : step.events) {
     if (e.kind == RobotEvent::Kind::kCollision) {
-      log::warn("robot {} collided at ({:.2f}, {:.2f}), t = {:.1f} s: {}", e.robot, e.where.x, e.where.y, e.t, e.what);
+      log::warn("robot {} collided at ({:.2f}, {:.2f}), t = {:.1f} s: {}", e.robot, e.where.x,
+                e.where.y, e.t, e.what);
       if (e.robot >= 0 && e.robot < team_.size()) mark_bumper(team_.state(e.robot), e);
     }
     result.events.push_back(std::move(e));
@@ -131,7 +148,8 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
   double ahead = 0.0;
   // Newly marked cells anywhere along the rest of the path; the robot's own latest sweep (exact
   // surface points, finer than the cells the route keeps its clearance from) over the next metre.
-  const auto conflict = [&](const std::vector<Point2>& hits, Point2 a, Point2 b) -> std::optional<PathConflict> {
+  const auto conflict = [&](const std::vector<Point2>& hits, Point2 a,
+                            Point2 b) -> std::optional<PathConflict> {
     for (Point2 h : hits) {
       if (distance_to_segment(h, a, b) < radius_) return PathConflict{h, a, b};
     }
@@ -175,10 +193,11 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
           const Point2 q = closest_point_on_segment(h, c->from, c->to);
           const double d = distance(h, q);
           if (d > 1e-9) maps_.mark_contact(h + (q - h) * (std::min(kContactInset, 0.5 * d) / d));
-          result.events.push_back({RobotEvent::Kind::kBlocked, i, team_.now(), h,
-                                   "range sensor: an obstacle on the planned path; stopped, replanning", std::nullopt});
-          log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning", i, h.x, h.y,
-                    team_.now());
+          result.events.push_back(
+              {RobotEvent::Kind::kBlocked, i, team_.now(), h,
+               "range sensor: an obstacle on the planned path; stopped, replanning", std::nullopt});
+          log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning",
+                    i, h.x, h.y, team_.now());
         }
       }
     }
@@ -192,16 +211,19 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
         stale_[static_cast<std::size_t>(i)] = true;
         team_.stop(i);
         result.events.push_back({RobotEvent::Kind::kStale, i, team_.now(), s.pose.position(),
-                                 "pose stopped updating; stopped and dropped from planning", std::nullopt});
+                                 "pose stopped updating; stopped and dropped from planning",
+                                 std::nullopt});
         log::warn("robot {} stopped reporting its pose; replanning without it", i);
       } else if (s.responsive && stale_[static_cast<std::size_t>(i)]) {
         stale_[static_cast<std::size_t>(i)] = false;
-        result.events.push_back({RobotEvent::Kind::kRecovered, i, team_.now(), s.pose.position(), "pose is back",
-                                 std::nullopt});
+        result.events.push_back({RobotEvent::Kind::kRecovered, i, team_.now(), s.pose.position(),
+                                 "pose is back", std::nullopt});
       }
       if (!planned[static_cast<std::size_t>(i)] || stale_[static_cast<std::size_t>(i)]) continue;
-      if (s.idle) any_finished = true;
-      else any_busy = true;
+      if (s.idle)
+        any_finished = true;
+      else
+        any_busy = true;
     }
     if (any_finished || !any_busy) break;  // replan as soon as any robot has done its tasks
     if (observer_ && observer_->should_stop()) break;
@@ -225,7 +247,8 @@ void ScanLoop::initial_scan(EpisodeResult& result) {
     TeamStep step = team_.advance(dt_);
     fuse(step, result);
     bool busy = false;
-    for (int i = 0; i < team_.size(); ++i) busy = busy || (planned[static_cast<std::size_t>(i)] && !team_.state(i).idle);
+    for (int i = 0; i < team_.size(); ++i)
+      busy = busy || (planned[static_cast<std::size_t>(i)] && !team_.state(i).idle);
     if (!busy) break;
   }
 }
@@ -282,7 +305,9 @@ EpisodeResult ScanLoop::run() {
     rec.robots = robots;
     const auto t_maps = std::chrono::steady_clock::now();
     const PlanningMaps maps = maps_.planning_maps();
-    const double maps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_maps).count();
+    const double maps_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_maps)
+            .count();
     IntervalPlan plan = planner_.plan(maps, robots, interval, reference_);
     plan.times.maps_ms += maps_ms;
     rec.tasks = static_cast<int>(plan.tasks.tasks.size());
@@ -304,9 +329,11 @@ EpisodeResult ScanLoop::run() {
     if (observer_) observer_->on_plan(rec, plan, maps);
     if (plan.plans.empty()) {
       result.termination = Termination::kNoTaskAboveThreshold;
-      result.termination_detail = plan.no_tasks()
-          ? "no task view above the importance threshold"
-          : fmt::format("{} task views above the threshold, none reachable by a robot", plan.tasks.tasks.size());
+      result.termination_detail =
+          plan.no_tasks()
+              ? "no task view above the importance threshold"
+              : fmt::format("{} task views above the threshold, none reachable by a robot",
+                            plan.tasks.tasks.size());
       rec.t_end = team_.now();
       rec.frames_total = result.frames;
       result.intervals.push_back(rec);
@@ -318,7 +345,8 @@ EpisodeResult ScanLoop::run() {
       team_.follow(i, p.smoothing.trajectory);
       plans_[static_cast<std::size_t>(i)] = p.smoothing.trajectory;
       plan_t0_[static_cast<std::size_t>(i)] = team_.now();
-      for (int t : p.tasks) result.dispatched.push_back({interval, i, plan.tasks.tasks[static_cast<std::size_t>(t)]});
+      for (int t : p.tasks)
+        result.dispatched.push_back({interval, i, plan.tasks.tasks[static_cast<std::size_t>(t)]});
     }
     for (int i = 0; i < team_.size(); ++i) {
       if (!planned[static_cast<std::size_t>(i)]) team_.stop(i);  // robots without tasks wait

@@ -21,7 +21,7 @@ enum class Termination {
   kIntervalCap,
   kTimeCap,
   kNoActiveRobot,
-  kStopped,               // the observer asked to stop (SIGINT, ROS shutdown)
+  kStopped,  // the observer asked to stop (SIGINT, ROS shutdown)
 };
 std::string to_string(Termination t);
 
@@ -31,14 +31,14 @@ struct IntervalRecord {
   double t_end = 0.0;
   int active_robots = 0;
   std::vector<PlannerRobot> robots;  // the active robots as planned for (poses at t_start)
-  int tasks = 0;                // extracted
-  int assigned = 0;             // dispatched to a robot this interval
+  int tasks = 0;                     // extracted
+  int assigned = 0;                  // dispatched to a robot this interval
   int unreachable = 0;
   double importance_sum = 0.0;  // of the extracted tasks, m^2
   std::vector<int> tasks_per_robot;
-  StageTimes times;             // planning time by stage (PT = times.total_ms())
+  StageTimes times;                         // planning time by stage (PT = times.total_ms())
   std::optional<ObjectiveTerms> objective;  // OMT objective of the assignment (two-stage only)
-  int frames_total = 0;         // frames fused before planning; after execution, up to its end
+  int frames_total = 0;  // frames fused before planning; after execution, up to its end
   std::vector<std::string> fallbacks;
   std::vector<std::string> notes;
 };
@@ -60,12 +60,12 @@ struct EpisodeResult {
   std::string termination_detail;
   std::vector<IntervalRecord> intervals;
   std::vector<RobotEvent> events;
-  std::vector<PathSample> driven;      // every robot's pose at every step it moved or turned
+  std::vector<PathSample> driven;  // every robot's pose at every step it moved or turned
   std::vector<int> frames_per_robot;
   int frames = 0;
   double sim_time_s = 0.0;
-  double planning_time_ms = 0.0;        // summed over intervals
-  IntervalPlan last_plan;               // the last non-empty plan (for pictures)
+  double planning_time_ms = 0.0;           // summed over intervals
+  IntervalPlan last_plan;                  // the last non-empty plan (for pictures)
   std::vector<DispatchedView> dispatched;  // every task view handed to a robot, by interval
   int count(RobotEvent::Kind kind) const;
   int collisions() const { return count(RobotEvent::Kind::kCollision); }
@@ -80,8 +80,11 @@ class LoopObserver {
  public:
   virtual ~LoopObserver() = default;
   /// After planning interval `record.index` (before it is executed).
-  virtual void on_plan(const IntervalRecord& record, const IntervalPlan& plan, const PlanningMaps& maps) {
-    (void)record; (void)plan; (void)maps;
+  virtual void on_plan(const IntervalRecord& record, const IntervalPlan& plan,
+                       const PlanningMaps& maps) {
+    (void)record;
+    (void)plan;
+    (void)maps;
   }
   /// After the interval was executed (frames fused).
   virtual void on_interval(const IntervalRecord& record) { (void)record; }
@@ -93,8 +96,8 @@ class ScanMaps;
 class ScanLoop {
  public:
   /// `reference`: the complete scene's maps for the known_scene task source (UB), else null.
-  ScanLoop(const ResolvedConfig& config, RobotTeam& team, ScanMaps& maps, LoopObserver* observer = nullptr,
-           const PlanningMaps* reference = nullptr);
+  ScanLoop(const ResolvedConfig& config, RobotTeam& team, ScanMaps& maps,
+           LoopObserver* observer = nullptr, const PlanningMaps* reference = nullptr);
   ~ScanLoop();
   EpisodeResult run();
 
@@ -108,8 +111,9 @@ class ScanLoop {
   struct PathConflict {
     Point2 hit, from, to;  // the hit and the path segment
   };
-  static constexpr double kOwnSweepLookahead = 1.0;  // m of path checked against the robot's own sweep
-  static constexpr double kContactInset = 0.05;      // m from the hit towards the path, marked occupied
+  static constexpr double kOwnSweepLookahead =
+      1.0;                                       // m of path checked against the robot's own sweep
+  static constexpr double kContactInset = 0.05;  // m from the hit towards the path, marked occupied
   std::optional<PathConflict> blocking_hit(int i) const;
 
   RobotTeam& team_;
@@ -122,9 +126,9 @@ class ScanLoop {
   bool initial_scan_;
   std::vector<Point2> last_footprint_;
   std::vector<bool> stale_;
-  std::vector<TimedTrajectory> plans_;  // per robot: what it follows now ...
-  std::vector<double> plan_t0_;         // ... since this time
-  std::vector<Point2> fresh_hits_;      // range hits in newly marked cells since the plan
+  std::vector<TimedTrajectory> plans_;           // per robot: what it follows now ...
+  std::vector<double> plan_t0_;                  // ... since this time
+  std::vector<Point2> fresh_hits_;               // range hits in newly marked cells since the plan
   std::vector<std::vector<Point2>> sweep_hits_;  // per robot: its sweep's in-band hits this step
 };
 

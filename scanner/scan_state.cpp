@@ -108,11 +108,17 @@ std::vector<std::pair<int, int>> unpack_cells(const std::unordered_set<std::uint
 }
 }  // namespace
 
-std::vector<std::pair<int, int>> ScanState::footprint_cells() const { return unpack_cells(footprints_); }
+std::vector<std::pair<int, int>> ScanState::footprint_cells() const {
+  return unpack_cells(footprints_);
+}
 
-std::vector<std::pair<int, int>> ScanState::contact_cells() const { return unpack_cells(contacts_); }
+std::vector<std::pair<int, int>> ScanState::contact_cells() const {
+  return unpack_cells(contacts_);
+}
 
-std::vector<std::pair<int, int>> ScanState::obstacle_cells() const { return unpack_cells(obstacles_); }
+std::vector<std::pair<int, int>> ScanState::obstacle_cells() const {
+  return unpack_cells(obstacles_);
+}
 
 std::pair<int, int> ScanState::cover_column(Point2 at, const char* who) {
   if (!std::isfinite(at.x) || !std::isfinite(at.y)) {

@@ -33,7 +33,8 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
 struct Traversability2D {
   Grid2D<std::uint8_t> floor;   // FloorState per cell
   Grid2D<double> clearance;     // m from the cell centre to the nearest non-free cell centre
-  TraversableGrid traversable;  // free, clearance > robot radius and eta > nav_clearance(): 1, or near_obstacle_cost near an obstacle
+  TraversableGrid traversable;  // free, clearance > robot radius and eta > nav_clearance(): 1, or
+                                // near_obstacle_cost near an obstacle
   DistanceField eta;            // outside distance: m to the nearest occupied cell (0 on them)
 
   static Traversability2D build(const ScanState& state, const MapOptions& options);

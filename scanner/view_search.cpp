@@ -302,11 +302,14 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
 
 std::vector<ParamSpec> view_search_params() {
   using P = ParamSpec;
-  return {P::real("clearance_factor", 1.5, 1.0, 10.0, "view positions need clearance > factor * robot radius"),
+  return {P::real("clearance_factor", 1.5, 1.0, 10.0,
+                  "view positions need clearance > factor * robot radius"),
           P::real("preferred_distance", 1.5, 0.0, 10.0,
                   "tie-break among equally valid views: distance to the target, m"),
-          P::real("fov_margin", 0.8, 0.1, 1.0, "targets must lie within this share of the half fields of view"),
-          P::integer("max_candidates", 64, 1, 1000000, "visibility checks per target before giving it up")};
+          P::real("fov_margin", 0.8, 0.1, 1.0,
+                  "targets must lie within this share of the half fields of view"),
+          P::integer("max_candidates", 64, 1, 1000000,
+                     "visibility checks per target before giving it up")};
 }
 
 void read_view_search_params(const ParamSet& p, ViewSearchOptions& o) {

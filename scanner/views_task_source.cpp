@@ -61,18 +61,24 @@ class ViewsTaskSource final : public TaskSource {
 
 BackendInfo views_task_source_info() {
   using P = ParamSpec;
-  std::vector<ParamSpec> params{P::integer("kappa", 6, 1, 1000, "task views per robot and interval (K = kappa * R)"),
-                                P::real("poor_weight", 3.0, 0.0, 1e6,
-                                        "surface voxels seen by fewer frames than this are poorly scanned")};
+  std::vector<ParamSpec> params{
+      P::integer("kappa", 6, 1, 1000, "task views per robot and interval (K = kappa * R)"),
+      P::real("poor_weight", 3.0, 0.0, 1e6,
+              "surface voxels seen by fewer frames than this are poorly scanned")};
   for (ParamSpec& v : view_search_params()) params.push_back(std::move(v));
   params.push_back(P::integer("max_heads", 4000, 0, 1000000000,
                               "queue heads examined per extraction at most (0 = no cap)"));
-  params.push_back(P::boolean("occlusion_aware", true, "frustum removal only removes voxels the view actually sees"));
+  params.push_back(P::boolean("occlusion_aware", true,
+                              "frustum removal only removes voxels the view actually sees"));
   params.push_back(importance_stride_param());
-  params.push_back(P::real("z_min", 0.1, 0.0, 10.0, "lowest voxel centre that seeds views and counts for importance, m"));
-  params.push_back(P::real("z_max", 1.5, 0.0, 10.0, "highest voxel centre that seeds views and counts for importance, m"));
-  return {"views", "task views by priority-queue extraction over frontier and poorly scanned voxels (the paper)",
-          std::move(params)};
+  params.push_back(P::real("z_min", 0.1, 0.0, 10.0,
+                           "lowest voxel centre that seeds views and counts for importance, m"));
+  params.push_back(P::real("z_max", 1.5, 0.0, 10.0,
+                           "highest voxel centre that seeds views and counts for importance, m"));
+  return {
+      "views",
+      "task views by priority-queue extraction over frontier and poorly scanned voxels (the paper)",
+      std::move(params)};
 }
 
 std::unique_ptr<TaskSource> make_views_task_source(const ParamSet& params) {

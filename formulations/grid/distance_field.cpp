@@ -10,7 +10,8 @@ namespace omtscan {
 namespace {
 
 // 1D squared distance transform of f (Felzenszwalb & Huttenlocher 2012), in cell units.
-void dt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
+void dt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
+          std::vector<double>& z) {
   const int n = static_cast<int>(f.size());
   constexpr double kInf = std::numeric_limits<double>::infinity();
   int k = 0;
@@ -43,7 +44,8 @@ void dt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>
 
 }  // namespace
 
-Grid2D<double> euclidean_distance_transform(const Grid2D<std::uint8_t>& occupied, double empty_value) {
+Grid2D<double> euclidean_distance_transform(const Grid2D<std::uint8_t>& occupied,
+                                            double empty_value) {
   const GridGeometry& geo = occupied.geometry();
   const int w = geo.width, h = geo.height;
   Grid2D<double> out(geo, 0.0);
@@ -62,13 +64,15 @@ Grid2D<double> euclidean_distance_transform(const Grid2D<std::uint8_t>& occupied
   std::vector<double> f(n), d(n), z(n + 1);
   std::vector<int> v(n);
   for (int x = 0; x < w; ++x) {  // columns
-    f.resize(h); d.resize(h);
+    f.resize(h);
+    d.resize(h);
     for (int y = 0; y < h; ++y) f[y] = out[Cell{x, y}];
     dt1d(f, d, v, z);
     for (int y = 0; y < h; ++y) out[Cell{x, y}] = d[y];
   }
   for (int y = 0; y < h; ++y) {  // rows
-    f.resize(w); d.resize(w);
+    f.resize(w);
+    d.resize(w);
     for (int x = 0; x < w; ++x) f[x] = out[Cell{x, y}];
     dt1d(f, d, v, z);
     for (int x = 0; x < w; ++x) out[Cell{x, y}] = std::sqrt(d[x]) * geo.resolution;
@@ -95,7 +99,8 @@ FieldSample DistanceField::sample(Point2 p) const {
   const double inv = 1.0 / geo.resolution;
   s.gradient.x = clamped_x || x1 == x0 ? 0.0 : ((1 - ty) * (v10 - v00) + ty * (v11 - v01)) * inv;
   s.gradient.y = clamped_y || y1 == y0 ? 0.0 : ((1 - tx) * (v01 - v00) + tx * (v11 - v10)) * inv;
-  s.d2_dxdy = clamped_x || clamped_y || x1 == x0 || y1 == y0 ? 0.0 : (v11 - v10 - v01 + v00) * inv * inv;
+  s.d2_dxdy =
+      clamped_x || clamped_y || x1 == x0 || y1 == y0 ? 0.0 : (v11 - v10 - v01 + v00) * inv * inv;
   return s;
 }
 

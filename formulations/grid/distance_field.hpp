@@ -17,7 +17,7 @@ Grid2D<double> euclidean_distance_transform(const Grid2D<std::uint8_t>& occupied
 
 struct FieldSample {
   double value = 0.0;
-  Point2 gradient{};   // d value / d (x, y)
+  Point2 gradient{};     // d value / d (x, y)
   double d2_dxdy = 0.0;  // the only nonzero second derivative of a bilinear patch
 };
 

@@ -1,13 +1,14 @@
 // Geodesic distances on the 2D traversability grid: 8-connected Dijkstra (edge costs 1 and sqrt 2
-// times the resolution, times the cells' cost factors), single- and multi-source, nearest-source labels, and path extraction.
-// This is the one implementation that assignment, routing, smoothing and the scanner share.
+// times the resolution, times the cells' cost factors), single- and multi-source, nearest-source
+// labels, and path extraction. This is the one implementation that assignment, routing, smoothing
+// and the scanner share.
 #pragma once
 
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -26,8 +27,8 @@ using TraversableGrid = Grid2D<std::uint8_t>;
 inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
 struct GeodesicField {
-  Grid2D<double> distance;       // metres; kUnreachable where no source reaches
-  Grid2D<std::int32_t> source;   // index into the sources list of the nearest source; -1 if none
+  Grid2D<double> distance;      // metres; kUnreachable where no source reaches
+  Grid2D<std::int32_t> source;  // index into the sources list of the nearest source; -1 if none
 };
 
 /// Multi-source 8-connected Dijkstra. Sources outside the grid or on blocked cells are ignored.
@@ -37,7 +38,8 @@ GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> 
 /// Cells from `from` down to the nearest source along the field (from first, source last),
 /// stepping to the Dijkstra predecessor each time, so its length equals distance[from].
 /// Empty when `from` is unreachable.
-std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>& distance, Cell from);
+std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>& distance,
+                               Cell from);
 
 /// The free cell nearest (Euclidean, in cells) to p within max_radius_m, if any.
 std::optional<Cell> nearest_free_cell(const TraversableGrid& free, Point2 p, double max_radius_m);

@@ -32,26 +32,30 @@ void require_non_negative(double v, const char* field) {
 }  // namespace
 
 void SmoothingProblem::validate() const {
-  if (polyline.empty()) smoothing_broken("polyline", "is empty (needs at least the robot position)");
+  if (polyline.empty())
+    smoothing_broken("polyline", "is empty (needs at least the robot position)");
   for (std::size_t i = 0; i < polyline.size(); ++i) {
     if (!finite(polyline[i])) smoothing_broken(fmt::format("polyline[{}]", i), "is not finite");
   }
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const SmoothingTask& t = tasks[k];
     if (t.sample >= polyline.size()) {
-      smoothing_broken(fmt::format("tasks[{}].sample", k),
-             fmt::format("{} is beyond the last sample {}", t.sample, polyline.size() - 1));
+      smoothing_broken(
+          fmt::format("tasks[{}].sample", k),
+          fmt::format("{} is beyond the last sample {}", t.sample, polyline.size() - 1));
     }
     if (k > 0 && t.sample < tasks[k - 1].sample) {
       smoothing_broken(fmt::format("tasks[{}].sample", k),
-             fmt::format("{} comes before the previous task's sample {}", t.sample,
-                         tasks[k - 1].sample));
+                       fmt::format("{} comes before the previous task's sample {}", t.sample,
+                                   tasks[k - 1].sample));
     }
     if (!finite(t.anchor)) smoothing_broken(fmt::format("tasks[{}].anchor", k), "is not finite");
-    if (!std::isfinite(t.theta)) smoothing_broken(fmt::format("tasks[{}].theta", k), "is not finite");
+    if (!std::isfinite(t.theta))
+      smoothing_broken(fmt::format("tasks[{}].theta", k), "is not finite");
   }
   if (!eta) smoothing_broken("eta", "is missing");
-  if (eta->grid().width() == 0 || eta->grid().height() == 0) smoothing_broken("eta", "has an empty grid");
+  if (eta->grid().width() == 0 || eta->grid().height() == 0)
+    smoothing_broken("eta", "has an empty grid");
   if (traversable && !(traversable->geometry() == eta->grid().geometry())) {
     smoothing_broken("traversable", "must have the same grid geometry as eta");
   }
@@ -95,8 +99,8 @@ namespace {
 // point moves up the eta gradient towards `want`, by at most one cell and only onto traversable
 // cells, so that the raw route (and the clearance bounds the smoothers take from it) keeps off the
 // walls wherever there is room. The two ends (the robot, a task view) stay.
-void push_off_obstacles(std::vector<Point2>& leg, const DistanceField& eta, const TraversableGrid* traversable,
-                        double want) {
+void push_off_obstacles(std::vector<Point2>& leg, const DistanceField& eta,
+                        const TraversableGrid* traversable, double want) {
   const double max_push = eta.grid().resolution();
   for (std::size_t i = 1; i + 1 < leg.size(); ++i) {
     const FieldSample s = eta.sample(leg[i]);

@@ -145,7 +145,8 @@ Point2 PathFollower::contact_direction(Point2 attempted) const {
     if (collider_->collides(pose_.position() + d * kProbe, options_.radius)) sum += d;
   }
   if (sum.norm() < 1e-9) sum = attempted - pose_.position();
-  return sum.norm() > 1e-12 ? sum / sum.norm() : Point2{std::cos(pose_.theta), std::sin(pose_.theta)};
+  return sum.norm() > 1e-12 ? sum / sum.norm()
+                            : Point2{std::cos(pose_.theta), std::sin(pose_.theta)};
 }
 
 StepResult PathFollower::step() {

@@ -30,9 +30,9 @@ struct Bounds3 {
 };
 
 struct Scene {
-  std::string name;                // "builtin:empty_square", "apartment:7:120", a file path, ...
+  std::string name;  // "builtin:empty_square", "apartment:7:120", a file path, ...
   TriangleMesh mesh;
-  double floor_z = 0.0;            // height of the walkable floor
+  double floor_z = 0.0;              // height of the walkable floor
   std::vector<Point2> start_points;  // robots start within robots.start_spread of one of these
 };
 

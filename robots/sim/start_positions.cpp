@@ -22,7 +22,8 @@ void StartPlacementOptions::validate() const {
   if (!(clearance_radius >= robot_radius) || !std::isfinite(clearance_radius)) {
     throw InvalidArgument("StartPlacementOptions.clearance_radius must be >= robot_radius");
   }
-  if (min_clearance_radius && (!(*min_clearance_radius >= robot_radius) || !std::isfinite(*min_clearance_radius))) {
+  if (min_clearance_radius &&
+      (!(*min_clearance_radius >= robot_radius) || !std::isfinite(*min_clearance_radius))) {
     throw InvalidArgument("StartPlacementOptions.min_clearance_radius must be >= robot_radius");
   }
   if (!(separation >= 0.0) || !std::isfinite(separation)) {
@@ -49,7 +50,8 @@ std::vector<Pose2> place_robots(int count, Point2 start, const GroundTruthMap& m
   const double min_gap = 2.0 * o.robot_radius + o.separation;
   std::size_t best = 0;
   // The preferred clearance first; when the robots do not fit, less, down to the minimum.
-  const double lowest = std::min(o.clearance_radius, o.min_clearance_radius.value_or(o.clearance_radius));
+  const double lowest =
+      std::min(o.clearance_radius, o.min_clearance_radius.value_or(o.clearance_radius));
   for (double clearance = o.clearance_radius;; clearance = std::max(lowest, clearance - 0.05)) {
     for (int restart = 0; restart < o.restarts; ++restart) {
       std::vector<Pose2> placed;
@@ -74,10 +76,10 @@ std::vector<Pose2> place_robots(int count, Point2 start, const GroundTruthMap& m
     }
     if (clearance <= lowest) break;
   }
-  throw Error(fmt::format(
-      "cannot place {} robots within {:.2f} m of ({:.2f}, {:.2f}) with {:.2f} m "
-      "clearance and {:.2f} m apart: at most {} fitted in {} tries",
-      count, o.spread, start.x, start.y, lowest, min_gap, best, o.restarts));
+  throw Error(
+      fmt::format("cannot place {} robots within {:.2f} m of ({:.2f}, {:.2f}) with {:.2f} m "
+                  "clearance and {:.2f} m apart: at most {} fitted in {} tries",
+                  count, o.spread, start.x, start.y, lowest, min_gap, best, o.restarts));
 }
 
 }  // namespace omtscan::sim

@@ -20,10 +20,10 @@ struct StartPlacementOptions {
   /// When the robots do not fit with clearance_radius, it shrinks in 0.05 m steps down to this
   /// (unset: no shrinking).
   std::optional<double> min_clearance_radius;
-  double separation = 0.05;        // m gap between two robots' discs
-  int attempts_per_robot = 2000;   // random candidates before a restart
-  int restarts = 20;               // full restarts before giving up
-  bool random_yaw = true;          // else every robot faces +x
+  double separation = 0.05;       // m gap between two robots' discs
+  int attempts_per_robot = 2000;  // random candidates before a restart
+  int restarts = 20;              // full restarts before giving up
+  bool random_yaw = true;         // else every robot faces +x
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
 };
@@ -31,9 +31,10 @@ struct StartPlacementOptions {
 /// Places `count` robots. A candidate is drawn uniformly (by area) in the disc of radius spread
 /// around `start`; it must be a centre the robot can reach from the start in the ground-truth
 /// map (reachable_free_area at robot_radius), have no obstacle within clearance_radius
-/// (collider; relaxed towards min_clearance_radius when they do not fit), and keep 2 robot_radius + separation from every robot placed. Throws Error,
-/// saying how many fitted, when that fails after all restarts, and when the start point has no
-/// free floor near it; InvalidArgument for count < 1 or bad options.
+/// (collider; relaxed towards min_clearance_radius when they do not fit), and keep 2 robot_radius +
+/// separation from every robot placed. Throws Error, saying how many fitted, when that fails after
+/// all restarts, and when the start point has no free floor near it; InvalidArgument for count < 1
+/// or bad options.
 std::vector<Pose2> place_robots(int count, Point2 start, const GroundTruthMap& map,
                                 const DiscCollider& collider, const StartPlacementOptions& options,
                                 Rng& rng);

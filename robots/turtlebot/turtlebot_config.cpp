@@ -36,7 +36,8 @@ ConfigSchema make_schema() {
                "std_msgs/Float64 out: pan angle relative to the base, rad (camera pan)"),
        P::text("bumper", "{ns}/bumper", {}, "std_msgs/Bool in, true while pressed (empty: none)"),
        P::text("range_cloud", "{ns}/range/points", {},
-               "sensor_msgs/PointCloud2 in: sweeps of a lidar low on the robot, any frame (empty: none)")});
+               "sensor_msgs/PointCloud2 in: sweeps of a lidar low on the robot, any frame (empty: "
+               "none)")});
   s.add_section(
       "robot", "the base and the camera mount (Turtlebot 2 defaults)",
       {P::real("speed", 0.3, 0.01, 2.0, "linear speed, m/s"),
@@ -133,8 +134,8 @@ TurtlebotConfig turtlebot_config_from(const ResolvedConfig& r, const std::string
   c.pose_source =
       team.get_string("pose_source") == "odometry" ? PoseSource::kOdometry : PoseSource::kTf;
   const ParamSet& t = r.params("topics");
-  c.topics = {t.get_string("odometry"), t.get_string("cloud"), t.get_string("cmd_vel"),
-              t.get_string("path"),     t.get_string("goal"),  t.get_string("camera_yaw"),
+  c.topics = {t.get_string("odometry"), t.get_string("cloud"),      t.get_string("cmd_vel"),
+              t.get_string("path"),     t.get_string("goal"),       t.get_string("camera_yaw"),
               t.get_string("bumper"),   t.get_string("range_cloud")};
   const ParamSet& robot = r.params("robot");
   c.speed = robot.get_double("speed");

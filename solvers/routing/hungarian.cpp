@@ -1,10 +1,10 @@
 #include "solvers/routing/hungarian.hpp"
 
-#include "solvers/assignment/hungarian.hpp"
-
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+
+#include "solvers/assignment/hungarian.hpp"
 
 namespace omtscan::routing_detail {
 

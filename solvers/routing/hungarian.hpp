@@ -1,5 +1,6 @@
 // Internal: assignment problems for the dispatchers. min_cost_assignment forwards to the shared
-// Kuhn-Munkres in solvers/assignment/hungarian.hpp; the bottleneck (min-max) variant is routing's own.
+// Kuhn-Munkres in solvers/assignment/hungarian.hpp; the bottleneck (min-max) variant is routing's
+// own.
 #pragma once
 
 #include <vector>

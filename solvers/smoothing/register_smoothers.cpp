@@ -54,7 +54,8 @@ const Registry<Smoother>& smoother_registry() {
           P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
           P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
           P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
-          P::text("mu_strategy", "adaptive", {"adaptive", "monotone"}, "Ipopt barrier parameter update"),
+          P::text("mu_strategy", "adaptive", {"adaptive", "monotone"},
+                  "Ipopt barrier parameter update"),
           P::real("mu_init", 0.1, 1e-12, 1e3, "Ipopt initial barrier parameter (monotone only)"),
           P::text("warm_start", "cholmod", {"cholmod", "route"},
                   "start from the route after cholmod_iterations Gauss-Newton steps, or from the "

@@ -16,11 +16,15 @@ namespace fs = std::filesystem;
 ConfigSchema test_schema() {
   FamilyInfo fam;
   fam.family = "assigner";
-  fam.backends.push_back({"lloyd", "", {ParamSpec::real("delta", 1.0, 0.0, 10.0, ""),
-                                         ParamSpec::boolean("refine", true, "")}});
+  fam.backends.push_back(
+      {"lloyd",
+       "",
+       {ParamSpec::real("delta", 1.0, 0.0, 10.0, ""), ParamSpec::boolean("refine", true, "")}});
   fam.backends.push_back({"greedy", "", {ParamSpec::integer("targets", 1, 1, 5, "")}});
   ConfigSchema s;
-  s.add_section("robots", "", {ParamSpec::integer("count", 3, 1, 100, ""), ParamSpec::real("speed", 0.3, 0.01, 5, "")});
+  s.add_section(
+      "robots", "",
+      {ParamSpec::integer("count", 3, 1, 100, ""), ParamSpec::real("speed", 0.3, 0.01, 5, "")});
   s.add_family("assignment", "", fam, "lloyd");
   return s;
 }
@@ -45,8 +49,9 @@ TEST(Config, DefaultsFillEverySection) {
 
 TEST(Config, ReadsTypedValues) {
   const ResolvedConfig c = load_config_text(
-      "robots:\n  count: 6\n  speed: 0.5\nassignment:\n  backend: lloyd\n  delta: 2\n  refine: false\n", "a.yaml",
-      test_schema());
+      "robots:\n  count: 6\n  speed: 0.5\nassignment:\n  backend: lloyd\n  delta: 2\n  refine: "
+      "false\n",
+      "a.yaml", test_schema());
   EXPECT_EQ(c.params("robots").get_int("count"), 6);
   EXPECT_DOUBLE_EQ(c.params("robots").get_double("speed"), 0.5);
   EXPECT_DOUBLE_EQ(c.params("assignment").get_double("delta"), 2.0);
@@ -59,7 +64,8 @@ TEST(ConfigErrors, WrongTypeNamesFileLineColumnAndKey) {
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.where().column, 10);
   EXPECT_EQ(e.key(), "robots.count");
-  EXPECT_THAT(e.what(), HasSubstr("test.yaml:2:10: 'robots.count': expected an integer, got 'many'"));
+  EXPECT_THAT(e.what(),
+              HasSubstr("test.yaml:2:10: 'robots.count': expected an integer, got 'many'"));
 }
 
 TEST(ConfigErrors, OutOfRange) {
@@ -138,7 +144,8 @@ class ConfigFiles : public ::testing::Test {
 };
 
 TEST_F(ConfigFiles, BaseIsInheritedAndOverridden) {
-  write("methods/full.yaml", "robots:\n  count: 4\n  speed: 0.4\nassignment:\n  backend: lloyd\n  delta: 2.0\n");
+  write("methods/full.yaml",
+        "robots:\n  count: 4\n  speed: 0.4\nassignment:\n  backend: lloyd\n  delta: 2.0\n");
   const fs::path child = write("child.yaml", "base: methods/full.yaml\nrobots:\n  count: 8\n");
   const ResolvedConfig c = load_config(child, test_schema());
   EXPECT_EQ(c.params("robots").get_int("count"), 8);
@@ -212,8 +219,10 @@ TEST(ConfigOverrides, CommandLineSetWins) {
 }
 
 TEST(ConfigHash, IndependentOfKeyOrder) {
-  const auto a = load_config_text("robots:\n  count: 4\n  speed: 0.5\nassignment:\n  delta: 3\n", "a", test_schema());
-  const auto b = load_config_text("assignment:\n  delta: 3.0\nrobots:\n  speed: 0.50\n  count: 4\n", "b", test_schema());
+  const auto a = load_config_text("robots:\n  count: 4\n  speed: 0.5\nassignment:\n  delta: 3\n",
+                                  "a", test_schema());
+  const auto b = load_config_text("assignment:\n  delta: 3.0\nrobots:\n  speed: 0.50\n  count: 4\n",
+                                  "b", test_schema());
   EXPECT_EQ(a.to_yaml(), b.to_yaml());
   EXPECT_EQ(a.hash(), b.hash());
   EXPECT_EQ(a.hash().size(), 16u);
@@ -222,7 +231,8 @@ TEST(ConfigHash, IndependentOfKeyOrder) {
 TEST(ConfigHash, ChangesWithAnyValue) {
   const auto a = load_config_text("robots:\n  count: 4\n", "a", test_schema());
   const auto b = load_config_text("robots:\n  count: 5\n", "b", test_schema());
-  const auto c = load_config_text("robots:\n  count: 4\nassignment:\n  refine: false\n", "c", test_schema());
+  const auto c =
+      load_config_text("robots:\n  count: 4\nassignment:\n  refine: false\n", "c", test_schema());
   EXPECT_NE(a.hash(), b.hash());
   EXPECT_NE(a.hash(), c.hash());
   // Writing a default explicitly does not change the resolved config.
@@ -231,13 +241,14 @@ TEST(ConfigHash, ChangesWithAnyValue) {
 }
 
 TEST(ConfigYaml, RoundTripsThroughText) {
-  const auto a = load_config_text("robots:\n  count: 4\n  speed: 0.1\nassignment:\n  backend: greedy\n", "a",
-                                  test_schema());
+  const auto a = load_config_text(
+      "robots:\n  count: 4\n  speed: 0.1\nassignment:\n  backend: greedy\n", "a", test_schema());
   const auto b = load_config_text(a.to_yaml(), "round", test_schema());
   EXPECT_EQ(a, b);
   EXPECT_EQ(a.hash(), b.hash());
   // Found by fuzz_config: an empty back-end (the family switched off) must survive the trip too.
-  for (const char* text : {"assignment:\n  backend: \n", "assignment:\n  backend: null\n", "assignment:\n  backend: ~\n"}) {
+  for (const char* text : {"assignment:\n  backend: \n", "assignment:\n  backend: null\n",
+                           "assignment:\n  backend: ~\n"}) {
     const auto off = load_config_text(text, "off", test_schema());
     const auto again = load_config_text(off.to_yaml(), "round", test_schema());
     EXPECT_EQ(off, again) << text << "\n---\n" << off.to_yaml() << "---\n" << again.to_yaml();
@@ -274,7 +285,9 @@ TEST(ConfigErrors, InvalidUtf8TextIsRejected) {
     EXPECT_THAT(e.what(), HasSubstr("not valid UTF-8"));
     EXPECT_EQ(e.where().line, 2);
   }
-  EXPECT_EQ(load_config_text("robots:\n  name: \"caf\xc3\xa9\"\n", "u.yaml", s).params("robots").get_string("name"),
+  EXPECT_EQ(load_config_text("robots:\n  name: \"caf\xc3\xa9\"\n", "u.yaml", s)
+                .params("robots")
+                .get_string("name"),
             "caf\xc3\xa9");
 }
 

@@ -9,8 +9,8 @@ namespace {
 
 TEST(WrapAngle, MapsIntoHalfOpenInterval) {
   EXPECT_DOUBLE_EQ(wrap_angle(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);       // pi stays pi
-  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);      // -pi maps to pi: the interval is (-pi, pi]
+  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);   // pi stays pi
+  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);  // -pi maps to pi: the interval is (-pi, pi]
   EXPECT_NEAR(wrap_angle(3 * kPi), kPi, 1e-12);
   EXPECT_NEAR(wrap_angle(kPi + 0.1), -kPi + 0.1, 1e-12);
   EXPECT_NEAR(wrap_angle(-kPi - 0.1), kPi - 0.1, 1e-12);

@@ -29,12 +29,14 @@ struct Constant : Widget {
 
 Registry<Widget> make_registry() {
   Registry<Widget> r("widget");
-  r.add({"scaled", "gain times steps",
+  r.add({"scaled",
+         "gain times steps",
          {ParamSpec::real("gain", 2.0, 0.0, 10.0, "multiplier"),
           ParamSpec::integer("steps", 3, 1, 100, "how many"),
           ParamSpec::text("mode", "fast", {"fast", "exact"}, "how")}},
         [](const ParamSet& p) { return std::make_unique<Scaled>(p); });
-  r.add({"constant", "always one", {}}, [](const ParamSet&) { return std::make_unique<Constant>(); });
+  r.add({"constant", "always one", {}},
+        [](const ParamSet&) { return std::make_unique<Constant>(); });
   return r;
 }
 
@@ -47,7 +49,8 @@ TEST(Registry, CreatesWithDefaults) {
 
 TEST(Registry, PassesParametersAndAcceptsIntForDouble) {
   const auto r = make_registry();
-  EXPECT_DOUBLE_EQ(r.create("scaled", {{"gain", std::int64_t{4}}, {"steps", std::int64_t{5}}})->value(), 20.0);
+  EXPECT_DOUBLE_EQ(
+      r.create("scaled", {{"gain", std::int64_t{4}}, {"steps", std::int64_t{5}}})->value(), 20.0);
 }
 
 TEST(Registry, UnknownNameListsValidOnes) {
@@ -63,7 +66,8 @@ TEST(Registry, UnknownNameListsValidOnes) {
 
 TEST(Registry, RejectsDuplicateNames) {
   auto r = make_registry();
-  EXPECT_THROW(r.add({"constant", "again", {}}, [](const ParamSet&) { return std::make_unique<Constant>(); }),
+  EXPECT_THROW(r.add({"constant", "again", {}},
+                     [](const ParamSet&) { return std::make_unique<Constant>(); }),
                InvalidArgument);
 }
 
@@ -72,9 +76,10 @@ TEST(Registry, RejectsDefaultsOutsideTheirRange) {
   EXPECT_THROW(r.add({"bad", "", {ParamSpec::real("gain", 20.0, 0.0, 10.0, "")}},
                      [](const ParamSet&) { return std::make_unique<Constant>(); }),
                InvalidArgument);
-  EXPECT_THROW(r.add({"dup", "", {ParamSpec::real("a", 1, {}, {}, ""), ParamSpec::real("a", 1, {}, {}, "")}},
-                     [](const ParamSet&) { return std::make_unique<Constant>(); }),
-               InvalidArgument);
+  EXPECT_THROW(
+      r.add({"dup", "", {ParamSpec::real("a", 1, {}, {}, ""), ParamSpec::real("a", 1, {}, {}, "")}},
+            [](const ParamSet&) { return std::make_unique<Constant>(); }),
+      InvalidArgument);
 }
 
 TEST(Registry, EnforcesRangesTypesAndChoices) {

@@ -14,12 +14,18 @@ int main(int argc, char** argv) {
   double sleep_s = 0.2;
   for (int i = 1; i + 1 < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out") out = argv[++i];
-    else if (a == "--seed") seed = std::atol(argv[++i]);
-    else if (a == "--robots") robots = std::atol(argv[++i]);
-    else if (a == "--scene") scene = argv[++i];
-    else if (a == "--method") method = argv[++i];
-    else if (a == "--set" && std::string(argv[i + 1]).rfind("fake.sleep=", 0) == 0) sleep_s = std::atof(argv[++i] + 11);
+    if (a == "--out")
+      out = argv[++i];
+    else if (a == "--seed")
+      seed = std::atol(argv[++i]);
+    else if (a == "--robots")
+      robots = std::atol(argv[++i]);
+    else if (a == "--scene")
+      scene = argv[++i];
+    else if (a == "--method")
+      method = argv[++i];
+    else if (a == "--set" && std::string(argv[i + 1]).rfind("fake.sleep=", 0) == 0)
+      sleep_s = std::atof(argv[++i] + 11);
   }
   if (out.empty()) return 2;
   if (seed % 10 == 7) {
@@ -35,8 +41,10 @@ int main(int argc, char** argv) {
   const std::filesystem::path tmp = std::filesystem::path(out) / ".run.json.tmp";
   {
     std::ofstream f(tmp);
-    f << "{\"metrics\": {\"completeness_pct\": " << 50.0 + seed << ", \"energy_m\": " << 10.0 * robots
-      << ", \"termination_reason\": \"fake\"}, \"scene\": {\"area_m2\": 42.5}, \"method\": \"" << method << "\"}\n";
+    f << "{\"metrics\": {\"completeness_pct\": " << 50.0 + seed
+      << ", \"energy_m\": " << 10.0 * robots
+      << ", \"termination_reason\": \"fake\"}, \"scene\": {\"area_m2\": 42.5}, \"method\": \""
+      << method << "\"}\n";
   }
   std::filesystem::rename(tmp, std::filesystem::path(out) / "run.json");
   return 0;

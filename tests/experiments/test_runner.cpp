@@ -1,18 +1,16 @@
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "experiments/runner.hpp"
@@ -28,8 +26,9 @@ using ::testing::HasSubstr;
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("omtscan_runner_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("omtscan_runner_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "methods");
     std::ofstream(dir_ / "methods" / "plain.yaml") << "robots:\n  speed: 0.3\n";
@@ -38,8 +37,11 @@ class RunnerTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   SweepConfig sweep(const std::string& seeds, const std::string& extra = "") {
-    return load_sweep_text("name: t\nprofiles:\n  quick:\n    methods: [plain, fast]\n    scenes: [builtin:a]\n"
-                           "    robots: [2]\n    seeds: " + seeds + "\n    timeout_s: 3\n" + extra, "t.yaml");
+    return load_sweep_text(
+        "name: t\nprofiles:\n  quick:\n    methods: [plain, fast]\n    scenes: [builtin:a]\n"
+        "    robots: [2]\n    seeds: " +
+            seeds + "\n    timeout_s: 3\n" + extra,
+        "t.yaml");
   }
   RunnerOptions options(int jobs = 2) {
     RunnerOptions o;
@@ -139,15 +141,25 @@ TEST_F(RunnerTest, KeysDifferInOneValueAndDuplicatesRunOnce) {
 
 TEST_F(RunnerTest, KilledMidSweepResumesWithoutRedoingFinishedRuns) {
   const fs::path out = dir_ / "out";
-  std::ofstream(dir_ / "sweep.yaml") << "name: k\nprofiles:\n  quick:\n    methods: [plain, fast]\n"
-                                        "    scenes: [builtin:a]\n    robots: [1]\n    seeds: [1, 2, 3, 4, 5]\n"
-                                        "    set:\n      loop.horizon_s: 14\n";
+  std::ofstream(dir_ / "sweep.yaml")
+      << "name: k\nprofiles:\n  quick:\n    methods: [plain, fast]\n"
+         "    scenes: [builtin:a]\n    robots: [1]\n    seeds: [1, 2, 3, 4, 5]\n"
+         "    set:\n      loop.horizon_s: 14\n";
   ::setenv("OMTSCAN_CONFIG_DIR", dir_.c_str(), 1);
   auto start = [&](bool resume) {
-    std::vector<std::string> argv{OMTSCAN_PROGRAM, "experiment", "run", (dir_ / "sweep.yaml").string(),
-                                  "--out", out.string(), "--jobs", "1", "--scan-program", OMTSCAN_FAKE_SCAN_WRAPPER};
+    std::vector<std::string> argv{OMTSCAN_PROGRAM,
+                                  "experiment",
+                                  "run",
+                                  (dir_ / "sweep.yaml").string(),
+                                  "--out",
+                                  out.string(),
+                                  "--jobs",
+                                  "1",
+                                  "--scan-program",
+                                  OMTSCAN_FAKE_SCAN_WRAPPER};
     if (resume) argv.push_back("--resume");
-    return Subprocess::spawn(argv, dir_ / (resume ? "resume.out" : "first.out"), dir_ / (resume ? "resume.err" : "first.err"));
+    return Subprocess::spawn(argv, dir_ / (resume ? "resume.out" : "first.out"),
+                             dir_ / (resume ? "resume.err" : "first.err"));
   };
   {
     Subprocess first = start(false);
@@ -157,7 +169,8 @@ TEST_F(RunnerTest, KilledMidSweepResumesWithoutRedoingFinishedRuns) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       done = 0;
       if (fs::exists(out / "runs")) {
-        for (const auto& e : fs::directory_iterator(out / "runs")) done += fs::exists(e.path() / "run.json");
+        for (const auto& e : fs::directory_iterator(out / "runs"))
+          done += fs::exists(e.path() / "run.json");
       }
     }
     ASSERT_GE(done, 3);
@@ -168,7 +181,8 @@ TEST_F(RunnerTest, KilledMidSweepResumesWithoutRedoingFinishedRuns) {
   ASSERT_EQ(m.runs.size(), 10u);
   std::map<std::string, fs::file_time_type> finished;
   for (const auto& r : m.runs) {
-    if (fs::exists(run_dir(out, r.key) / "run.json")) finished[r.key] = fs::last_write_time(run_dir(out, r.key) / "run.json");
+    if (fs::exists(run_dir(out, r.key) / "run.json"))
+      finished[r.key] = fs::last_write_time(run_dir(out, r.key) / "run.json");
   }
   ASSERT_GE(finished.size(), 3u);
   ASSERT_LT(finished.size(), 10u);
@@ -176,7 +190,8 @@ TEST_F(RunnerTest, KilledMidSweepResumesWithoutRedoingFinishedRuns) {
   const ExitStatus st = second.wait();
   EXPECT_TRUE(st.ok()) << st.describe();
   for (const auto& r : m.runs) EXPECT_EQ(read_run_state(out, r.key), RunState::kOk) << r.key;
-  for (const auto& [key, t] : finished) EXPECT_EQ(fs::last_write_time(run_dir(out, key) / "run.json"), t) << key << " was redone";
+  for (const auto& [key, t] : finished)
+    EXPECT_EQ(fs::last_write_time(run_dir(out, key) / "run.json"), t) << key << " was redone";
   std::ifstream log(dir_ / "resume.out");
   std::stringstream text;
   text << log.rdbuf();
@@ -185,7 +200,8 @@ TEST_F(RunnerTest, KilledMidSweepResumesWithoutRedoingFinishedRuns) {
 }
 
 // The ConfigError a sweep text raises: its line, key and a piece of its message.
-void ExpectSweepError(const std::string& text, int line, const std::string& key, const std::string& says) {
+void ExpectSweepError(const std::string& text, int line, const std::string& key,
+                      const std::string& says) {
   try {
     load_sweep_text(text, "s.yaml");
     ADD_FAILURE() << "no ConfigError for:\n" << text;
@@ -197,16 +213,23 @@ void ExpectSweepError(const std::string& text, int line, const std::string& key,
 }
 
 TEST(SweepFile, ErrorsNameFileLineAndKey) {
-  ExpectSweepError("name: x\nprofiles:\n  quick:\n    methods: [full]\n    scenes: [a]\n    robots: [2]\n"
-                   "    seeds: [1]\n    kappa: 3\n",
-                   8, "quick.kappa", "valid: methods, scenes");
-  EXPECT_THROW(load_sweep_text("name: x\nprofiles:\n  quick:\n    methods: [full]\n", "s.yaml"), ConfigError);
-  ExpectSweepError("name: x\nkeep_paths: sometimes\nprofiles:\n  q:\n    methods: [a]\n    scenes: [b]\n"
-                   "    robots: [1]\n    seeds: [0]\n",
-                   2, "keep_paths", "expected true or false");
-  EXPECT_THROW(expand_sweep(load_sweep_text("profiles:\n  q:\n    methods: [a]\n    scenes: [b]\n    robots: [1]\n"
-                                            "    seeds: [0]\n", "s.yaml"), "full"),
-               UnknownNameError);
+  ExpectSweepError(
+      "name: x\nprofiles:\n  quick:\n    methods: [full]\n    scenes: [a]\n    robots: [2]\n"
+      "    seeds: [1]\n    kappa: 3\n",
+      8, "quick.kappa", "valid: methods, scenes");
+  EXPECT_THROW(load_sweep_text("name: x\nprofiles:\n  quick:\n    methods: [full]\n", "s.yaml"),
+               ConfigError);
+  ExpectSweepError(
+      "name: x\nkeep_paths: sometimes\nprofiles:\n  q:\n    methods: [a]\n    scenes: [b]\n"
+      "    robots: [1]\n    seeds: [0]\n",
+      2, "keep_paths", "expected true or false");
+  EXPECT_THROW(
+      expand_sweep(
+          load_sweep_text("profiles:\n  q:\n    methods: [a]\n    scenes: [b]\n    robots: [1]\n"
+                          "    seeds: [0]\n",
+                          "s.yaml"),
+          "full"),
+      UnknownNameError);
 }
 
 }  // namespace

@@ -25,7 +25,9 @@ TEST(DistanceTransform, MatchesBruteForceOnRandomObstacles) {
   for (std::size_t i = 0; i < occ.size(); ++i) {
     double best = 1e9;
     for (std::size_t j = 0; j < occ.size(); ++j) {
-      if (occ[j]) best = std::min(best, distance(g.cell_center(g.cell_of_index(i)), g.cell_center(g.cell_of_index(j))));
+      if (occ[j])
+        best = std::min(
+            best, distance(g.cell_center(g.cell_of_index(i)), g.cell_center(g.cell_of_index(j))));
     }
     EXPECT_NEAR(d[i], best, 1e-9);
   }
@@ -44,7 +46,8 @@ TEST(DistanceField, BilinearValueAndGradientMatchFiniteDifferences) {
     const double gy = (f.value(p + Point2{0, h}) - f.value(p - Point2{0, h})) / (2 * h);
     EXPECT_NEAR(s.gradient.x, gx, 1e-5);
     EXPECT_NEAR(s.gradient.y, gy, 1e-5);
-    const double hxy = (f.sample(p + Point2{0, h}).gradient.x - f.sample(p - Point2{0, h}).gradient.x) / (2 * h);
+    const double hxy =
+        (f.sample(p + Point2{0, h}).gradient.x - f.sample(p - Point2{0, h}).gradient.x) / (2 * h);
     EXPECT_NEAR(s.d2_dxdy, hxy, 1e-3);
   }
   // At a cell centre the value is the cell's.

@@ -13,13 +13,17 @@ const omtscan::ConfigSchema& schema() {
     using omtscan::ParamSpec;
     omtscan::FamilyInfo fam;
     fam.family = "assigner";
-    fam.backends.push_back({"lloyd", "", {ParamSpec::real("delta", 1.0, 0.0, 10.0, ""),
-                                           ParamSpec::boolean("refine", true, ""),
-                                           ParamSpec::text_list("polish", {}, {"two_opt", "or_opt"}, "")}});
+    fam.backends.push_back(
+        {"lloyd",
+         "",
+         {ParamSpec::real("delta", 1.0, 0.0, 10.0, ""), ParamSpec::boolean("refine", true, ""),
+          ParamSpec::text_list("polish", {}, {"two_opt", "or_opt"}, "")}});
     fam.backends.push_back({"greedy", "", {ParamSpec::integer("targets", 1, 1, 5, "")}});
     omtscan::ConfigSchema c;
-    c.add_section("robots", "", {ParamSpec::integer("count", 3, 1, 100, ""), ParamSpec::real("speed", 0.3, 0.01, 5, ""),
-                                 ParamSpec::text("name", "a", {}, "")});
+    c.add_section(
+        "robots", "",
+        {ParamSpec::integer("count", 3, 1, 100, ""), ParamSpec::real("speed", 0.3, 0.01, 5, ""),
+         ParamSpec::text("name", "a", {}, "")});
     c.add_family("assignment", "", fam, "lloyd");
     return c;
   }();
@@ -33,7 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const omtscan::ResolvedConfig c = omtscan::load_config_text(text, "fuzz.yaml", schema());
     // A loaded config must survive its own canonical round trip.
-    const omtscan::ResolvedConfig again = omtscan::load_config_text(c.to_yaml(), "round.yaml", schema());
+    const omtscan::ResolvedConfig again =
+        omtscan::load_config_text(c.to_yaml(), "round.yaml", schema());
     if (!(again == c)) __builtin_trap();
   } catch (const omtscan::Error&) {
   }

@@ -83,7 +83,8 @@ TEST(PlyReader, HeaderErrorsNameTheLine) {
   EXPECT_NE(bad_type.find("unknown property type 'real'"), std::string::npos) << bad_type;
   EXPECT_NE(ply_error_of("ply\nformat ascii 1.0\nelement vertex 0\n").find("no end_header"),
             std::string::npos);
-  EXPECT_NE(ply_error_of("ply\nelement vertex 0\nend_header\n").find("no format"), std::string::npos);
+  EXPECT_NE(ply_error_of("ply\nelement vertex 0\nend_header\n").find("no format"),
+            std::string::npos);
   // assimp 5.2 hangs on this one (found by fuzz_mesh_loader): it must be a quick, clear error.
   const std::string hang =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
@@ -95,9 +96,11 @@ TEST(PlyReader, HeaderErrorsNameTheLine) {
 }
 
 TEST(PlyReader, DataErrors) {
-  EXPECT_NE(ply_error_of(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n3 0 1 9\n").find("uses vertex 9 of 4"),
+  EXPECT_NE(
+      ply_error_of(kHeader + "0 0 0\n2 0 0\n2 1 0\n0 1 0\n3 0 1 9\n").find("uses vertex 9 of 4"),
+      std::string::npos);
+  EXPECT_NE(ply_error_of(kHeader + "0 0 0\n2 0 0\n").find("declares 4 instances"),
             std::string::npos);
-  EXPECT_NE(ply_error_of(kHeader + "0 0 0\n2 0 0\n").find("declares 4 instances"), std::string::npos);
   std::string cut =
       "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
@@ -117,14 +120,16 @@ TEST(PlyReader, DataErrors) {
       "property float z\nelement face 1\nproperty list uchar int "
       "vertex_indices\nend_header\n\x01\x02\x03");
   EXPECT_NE(huge.find("declares 4000000000 instances"), std::string::npos) << huge;
-  EXPECT_NE(ply_error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n")
-                .find("x, y and z"),
-            std::string::npos);
-  EXPECT_NE(ply_error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
-                     "y\nproperty float z\n"
-                     "end_header\n1 2 3\n")
-                .find("no 'face' element"),
-            std::string::npos);
+  EXPECT_NE(
+      ply_error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n")
+          .find("x, y and z"),
+      std::string::npos);
+  EXPECT_NE(
+      ply_error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
+                   "y\nproperty float z\n"
+                   "end_header\n1 2 3\n")
+          .find("no 'face' element"),
+      std::string::npos);
 }
 
 }  // namespace

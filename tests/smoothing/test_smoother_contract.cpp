@@ -205,7 +205,9 @@ TEST(SmootherCrossCheck, ConstrainedBackendsHoldTheContinuousClearanceBound) {
   const std::vector<std::pair<std::string, SmoothingResult>> runs{
       {"ipopt", IpoptSmoother().smooth(p)},
       {"ipopt from the route",
-       IpoptSmoother(IpoptSmootherOptions{.stall_iterations = 30, .warm_start = IpoptWarmStart::kRoute}).smooth(p)},
+       IpoptSmoother(
+           IpoptSmootherOptions{.stall_iterations = 30, .warm_start = IpoptWarmStart::kRoute})
+           .smooth(p)},
       {"cholmod", CholmodSmoother().smooth(p)}};
   for (const auto& [name, r] : runs) {
     SCOPED_TRACE(name);

@@ -14,14 +14,16 @@ inline std::filesystem::path shared_data_dir() {
   return OMTSCAN_SHARED_DATA_DEFAULT;  // the CMake cache entry OMTSCAN_SHARED_DATA
 }
 
-inline std::filesystem::path test_data_dir() { return OMTSCAN_TEST_DATA_DIR; }
+inline std::filesystem::path test_data_dir() {
+  return OMTSCAN_TEST_DATA_DIR;
+}
 
 }  // namespace omtscan::test
 
-#define OMTSCAN_REQUIRE_SHARED_DATA(sub)                                                      \
-  do {                                                                                        \
-    if (!std::filesystem::exists(::omtscan::test::shared_data_dir() / (sub))) {               \
+#define OMTSCAN_REQUIRE_SHARED_DATA(sub)                                                        \
+  do {                                                                                          \
+    if (!std::filesystem::exists(::omtscan::test::shared_data_dir() / (sub))) {                 \
       GTEST_SKIP() << "shared data not found: " << (::omtscan::test::shared_data_dir() / (sub)) \
-                   << " (set OMTSCAN_SHARED_DATA)";                                           \
-    }                                                                                         \
+                   << " (set OMTSCAN_SHARED_DATA)";                                             \
+    }                                                                                           \
   } while (0)
