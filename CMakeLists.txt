@@ -34,12 +34,16 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(OmtscanHelpers)
 include(OmtscanDependencies)
 
-# ---- libraries (dependency order: core <- formulations <- solvers <- scanner <- experiments) -----
+# ---- libraries, in layer order (docs/architecture.md; tests/layers checks the includes) ----------
+# core <- formulations <- {solvers, io} <- scanner <- robots/sim <- run <- {robots/turtlebot,
+# experiments} <- apps
 add_subdirectory(core)
 add_subdirectory(formulations)
 add_subdirectory(solvers)
+add_subdirectory(io)
 add_subdirectory(scanner)
 add_subdirectory(robots/sim)
+add_subdirectory(run)
 if(OMTSCAN_HAVE_ROS AND EXISTS ${PROJECT_SOURCE_DIR}/robots/turtlebot/CMakeLists.txt)
   add_subdirectory(robots/turtlebot)
 endif()

@@ -14,9 +14,6 @@ omtscan_executable(omtscan
   DEPS omtscan::experiments CLI11::CLI11)
 target_include_directories(omtscan PRIVATE ${PROJECT_SOURCE_DIR})
 include(GNUInstallDirs)
-target_compile_definitions(omtscan PRIVATE
-  OMTSCAN_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
-  OMTSCAN_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/omtscan/configs")
 # omtscan figures: paper_figures/make_all.py from the source tree, or installed beside the configs.
 target_compile_definitions(omtscan PRIVATE OMTSCAN_SOURCE_FIGURES_DIR="${PROJECT_SOURCE_DIR}/paper_figures" OMTSCAN_INSTALL_FIGURES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/omtscan/paper_figures")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/paper_figures/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omtscan/paper_figures PATTERN "__pycache__" EXCLUDE)

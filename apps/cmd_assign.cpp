@@ -12,8 +12,8 @@
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
-#include "experiments/assignment_io.hpp"
-#include "experiments/topview.hpp"
+#include "io/assignment_io.hpp"
+#include "run/topview.hpp"
 #include "solvers/assignment/assigner.hpp"
 #include "solvers/registries.hpp"
 

@@ -1,29 +1,12 @@
 // `omtscan config check FILE`: validates a config and prints it fully resolved, with its hash.
 #include <fmt/format.h>
 
-#include <cstdlib>
-
 #include "apps/commands.hpp"
 #include "core/config.hpp"
-#include "scanner/run_config.hpp"
-
-#ifndef OMTSCAN_SOURCE_CONFIG_DIR
-#define OMTSCAN_SOURCE_CONFIG_DIR ""
-#endif
-#ifndef OMTSCAN_INSTALL_CONFIG_DIR
-#define OMTSCAN_INSTALL_CONFIG_DIR ""
-#endif
+#include "run/config_paths.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan::app {
-
-std::vector<std::filesystem::path> config_search_paths() {
-  std::vector<std::filesystem::path> paths;
-  if (const char* env = std::getenv("OMTSCAN_CONFIG_DIR"); env && *env) paths.emplace_back(env);
-  for (const char* p : {OMTSCAN_SOURCE_CONFIG_DIR, OMTSCAN_INSTALL_CONFIG_DIR}) {
-    if (*p && std::filesystem::is_directory(p)) paths.emplace_back(p);
-  }
-  return paths;
-}
 
 void add_config_command(CLI::App& app) {
   auto* config = app.add_subcommand("config", "work with run configurations");

@@ -10,7 +10,8 @@
 #include "core/log.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/slurm.hpp"
-#include "scanner/run_config.hpp"
+#include "run/config_paths.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan::app {
 

@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "apps/commands.hpp"
-#include "scanner/run_config.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan::app {
 

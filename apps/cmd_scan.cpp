@@ -7,9 +7,10 @@
 
 #include "apps/commands.hpp"
 #include "core/log.hpp"
-#include "experiments/episode.hpp"
-#include "experiments/run_spec.hpp"
-#include "scanner/run_config.hpp"
+#include "run/config_paths.hpp"
+#include "run/episode.hpp"
+#include "run/run_spec.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan::app {
 

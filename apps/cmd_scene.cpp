@@ -12,12 +12,12 @@
 #include "apps/commands.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
-#include "experiments/atomic_file.hpp"
-#include "experiments/topview.hpp"
+#include "io/atomic_file.hpp"
 #include "robots/sim/mesh_builder.hpp"
 #include "robots/sim/scene_mesh_loader.hpp"
 #include "robots/sim/scene_plan.hpp"
 #include "robots/sim/scene_spec.hpp"
+#include "run/topview.hpp"
 
 namespace omtscan::app {
 

@@ -12,9 +12,9 @@
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
-#include "experiments/topview.hpp"
 #include "formulations/smoothing/path_metrics.hpp"
 #include "formulations/smoothing/smoothing_scenes.hpp"
+#include "run/topview.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/smoothing/smoother.hpp"
 

@@ -13,9 +13,9 @@
 #include "apps/commands.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "experiments/atomic_file.hpp"
-#include "experiments/topview.hpp"
-#include "experiments/tsplib.hpp"
+#include "io/atomic_file.hpp"
+#include "io/tsplib.hpp"
+#include "run/topview.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/routing/sequencer.hpp"
 

@@ -2,8 +2,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <filesystem>
-#include <vector>
 
 namespace omtscan::app {
 
@@ -17,9 +15,5 @@ void add_scan_command(CLI::App& app);
 void add_figures_command(CLI::App& app);
 void add_smooth_demo_command(CLI::App& app);
 void add_plan_once_command(CLI::App& app);
-
-/// Folders searched for `base:` presets: $OMTSCAN_CONFIG_DIR, the source tree's configs/, the
-/// installed share/omtscan/configs.
-std::vector<std::filesystem::path> config_search_paths();
 
 }  // namespace omtscan::app

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "experiments/episode.hpp"
-#include "experiments/run_spec.hpp"
-#include "scanner/run_config.hpp"
+#include "run/episode.hpp"
+#include "run/run_spec.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace {
 
@@ -42,7 +42,7 @@ class ReplanObserver : public LoopObserver {
                const PlanningMaps& maps) override {
     if (rec.index != at_) return;
     (void)plan;
-    Planner planner(cfg_, 1);
+    Planner planner(PlannerOptions::from_config(cfg_), planner_backends_from_config(cfg_, 1));
     StageTimes sum;
     int tasks = 0;
     for (auto _ : state_) {

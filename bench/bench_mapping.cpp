@@ -20,10 +20,10 @@
 #include "core/rng.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/scene_builtin.hpp"
-#include "scanner/importance.hpp"
-#include "scanner/planning_maps.hpp"
-#include "scanner/registries.hpp"
-#include "scanner/task_sources.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+#include "scanner/tasks/importance.hpp"
+#include "scanner/tasks/registries.hpp"
+#include "scanner/tasks/task_sources.hpp"
 
 namespace {
 

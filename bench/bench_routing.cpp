@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "experiments/tsplib.hpp"
+#include "io/tsplib.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/routing/dispatcher.hpp"
 #include "solvers/routing/sequencer.hpp"

@@ -13,7 +13,7 @@ install(TARGETS ${_omtscan_libs} EXPORT omtscanTargets
 install(TARGETS omtscan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(omtscan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-foreach(_dir core formulations solvers scanner robots/sim experiments)
+foreach(_dir core formulations solvers io scanner robots/sim run experiments)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/omtscan/${_dir}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

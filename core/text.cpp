@@ -30,4 +30,31 @@ std::vector<std::string_view> split_blanks(std::string_view line) {
   return out;
 }
 
+std::string_view trim(std::string_view s) {
+  const auto space = [](char c) { return blank(c) || c == '\n'; };
+  while (!s.empty() && space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+bool starts_with_ci(std::string_view s, std::string_view prefix_lower) {
+  return s.size() >= prefix_lower.size() &&
+         to_lower(s.substr(0, prefix_lower.size())) == prefix_lower;
+}
+
+std::vector<std::string> split_names(std::string_view s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',' || c == ' ') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
 }  // namespace omtscan

@@ -1,4 +1,5 @@
-// Small text helpers shared by the file readers (OBJ, PLY, SDFormat) and the CLI.
+// Small text helpers shared by the file readers (OBJ, PLY, SDFormat, TSPLIB), the CLI and the ROS
+// programs. Written once here; nobody keeps a copy.
 #pragma once
 
 #include <string>
@@ -12,5 +13,14 @@ std::string to_lower(std::string_view s);
 
 /// The words of a line split at spaces, tabs, CR, VT and FF (empty words dropped).
 std::vector<std::string_view> split_blanks(std::string_view line);
+
+/// `s` without leading and trailing blanks (space, tab, LF, CR, VT, FF).
+std::string_view trim(std::string_view s);
+
+/// True when `s` starts with `prefix_lower` ignoring ASCII case (`prefix_lower` in lower case).
+bool starts_with_ci(std::string_view s, std::string_view prefix_lower);
+
+/// The names in a list separated by commas and/or spaces ("tb0,tb1 tb2"), empty ones dropped.
+std::vector<std::string> split_names(std::string_view s);
 
 }  // namespace omtscan

@@ -17,8 +17,8 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "experiments/atomic_file.hpp"
 #include "experiments/subprocess.hpp"
+#include "io/atomic_file.hpp"
 
 namespace omtscan {
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/run_spec.hpp"
+#include "run/run_spec.hpp"
 
 namespace omtscan {
 

@@ -1,24 +1,11 @@
+# The scan-and-plan loop and what it reads. Each concept lists its own sources (sorted) in its
+# sources.cmake: mapping/ (fusion and the maps derived from it), tasks/ (task sources), loop/ (the
+# planner, the loop and the run-config schema). Include order: mapping <- tasks <- loop.
+set(OMTSCAN_SCANNER_SOURCES)
+include(mapping/sources.cmake)
+include(tasks/sources.cmake)
+include(loop/sources.cmake)
 omtscan_library(scanner
-  SOURCES
-    camera_model.cpp
-    depth_edge_filter.cpp
-    frontier_task_source.cpp
-    importance.cpp
-    known_scene_task_source.cpp
-    map_options.cpp
-    occupancy_map.cpp
-    planning_maps.cpp
-    planner.cpp
-    register_task_sources.cpp
-    run_config.cpp
-    scan_loop.cpp
-    scan_state.cpp
-    termination.cpp
-    traversability.cpp
-    tsdf.cpp
-    uncertainty_map.cpp
-    validness_map.cpp
-    view_search.cpp
-    views_task_source.cpp
+  SOURCES ${OMTSCAN_SCANNER_SOURCES}
   PUBLIC_DEPS omtscan::solvers
   PRIVATE_DEPS octomap::octomap TBB::tbb)

@@ -23,6 +23,11 @@ function(omtscan_test name)
                SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
+# The tree's own rules: includes respect the layers (docs/architecture.md), code is clang-formatted.
+add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers ${PROJECT_SOURCE_DIR})
+add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers clang_format PROPERTIES LABELS unit)
+
 add_subdirectory(core)
 add_subdirectory(formulations)
 add_subdirectory(routing)

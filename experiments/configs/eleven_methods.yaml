@@ -30,6 +30,12 @@ profiles:
     robots: [6]
     seeds: [1]
     timeout_s: 600
+  one_run:  # one run of each method (a quick check that a change leaves every method's metrics)
+    methods: [full, no_tv, no_tsp, no_lloyd, no_refine, no_po, grd, seg, mtsp, amtsp, ub]
+    scenes: [builtin:suncg1_like]
+    robots: [6]
+    seeds: [1]
+    timeout_s: 600
 slurm:
   cpus_per_task: 2
   mem: 4G

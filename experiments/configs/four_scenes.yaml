@@ -20,6 +20,16 @@ profiles:
     robots: [3, 6]
     seeds: [1]
     timeout_s: 3600
+  three_seeds:  # the 24-run sweep that results and refactors are compared on
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    timeout_s: 3600
 slurm:
   cpus_per_task: 2
   mem: 4G

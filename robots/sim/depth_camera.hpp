@@ -14,8 +14,8 @@
 #include "robots/sim/depth_noise.hpp"
 #include "robots/sim/ray_caster.hpp"
 #include "robots/sim/scene.hpp"
-#include "scanner/camera_model.hpp"
-#include "scanner/depth_frame.hpp"
+#include "scanner/mapping/camera_model.hpp"
+#include "scanner/mapping/depth_frame.hpp"
 
 namespace omtscan::sim {
 

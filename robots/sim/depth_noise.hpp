@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "scanner/camera_model.hpp"
+#include "scanner/mapping/camera_model.hpp"
 
 namespace omtscan::sim {
 

@@ -44,17 +44,6 @@ namespace {
 
 constexpr int kMaxModelDepth = 64;
 
-std::string trim(std::string_view s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return std::string(s.substr(a, b - a));
-}
-
-bool starts_with_ci(std::string_view s, std::string_view prefix) {
-  return s.size() >= prefix.size() && to_lower(s.substr(0, prefix.size())) == prefix;
-}
-
 bool is_remote(std::string_view uri) {
   return starts_with_ci(uri, "http://") || starts_with_ci(uri, "https://");
 }
@@ -173,7 +162,7 @@ class WorldReader {
   Warnings& warnings() { return warn_; }
 
   std::optional<Resolved> resolve(const std::string& raw, const fs::path& referrer_dir) {
-    const std::string uri = trim(raw);
+    const std::string uri(trim(raw));
     if (uri.empty() || is_remote(uri)) return std::nullopt;
     std::optional<Resolved> r;
     if (starts_with_ci(uri, "model://")) {
@@ -337,7 +326,7 @@ class WorldReader {
 
   void emit_mesh(const sdf::Mesh& m, const Affine3& xf, const std::string& where,
                  ModelGeometry& out, bool& missing) {
-    const std::string uri = trim(m.Uri());
+    const std::string uri(trim(m.Uri()));
     if (is_remote(uri)) {
       warn_.add(fmt::format("{}: remote mesh '{}' skipped", where, uri));
       missing = true;
@@ -513,12 +502,12 @@ Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserCon
       if (errors.front().FilePath() && !errors.front().FilePath()->empty())
         where.file = *errors.front().FilePath();
       if (errors.front().LineNumber()) where.line = *errors.front().LineNumber();
-      what = "cannot read SDF: " + trim(errors.front().Message());
+      what = "cannot read SDF: " + std::string(trim(errors.front().Message()));
     }
     throw InputError(where, what);
   }
   for (const sdf::Error& e : errors) {
-    const std::string msg = trim(e.Message());
+    const std::string msg(trim(e.Message()));
     if (e.Code() == sdf::ErrorCode::URI_LOOKUP) {
       const std::string uri = uri_in_message(msg);
       if (is_remote(uri)) {

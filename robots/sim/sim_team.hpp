@@ -14,7 +14,7 @@
 #include "robots/sim/range_sensor.hpp"
 #include "robots/sim/sim_robot.hpp"
 #include "robots/sim/timed_path.hpp"
-#include "scanner/robot.hpp"
+#include "scanner/loop/robot.hpp"
 
 namespace omtscan::sim {
 

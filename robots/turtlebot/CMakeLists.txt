@@ -30,15 +30,14 @@ omtscan_executable(omtscan_ros
   SOURCES
     omtscan_ros.cpp
     ros_publishers.cpp
-  DEPS omtscan::turtlebot omtscan::experiments PkgConfig::ROS)
+  DEPS omtscan::turtlebot omtscan::run PkgConfig::ROS)
 omtscan_executable(omtscan_fake_turtlebot
   SOURCES
     fake_turtlebot.cpp
-  DEPS omtscan::turtlebot omtscan::experiments omtscan::robots_sim PkgConfig::ROS nlohmann_json::nlohmann_json)
+  DEPS omtscan::turtlebot omtscan::run omtscan::robots_sim PkgConfig::ROS nlohmann_json::nlohmann_json)
 foreach(_node omtscan_ros omtscan_fake_turtlebot)
   target_include_directories(${_node} BEFORE PRIVATE ${OMTSCAN_ROS_CXX20_INCLUDE})
   set_target_properties(${_node} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${OMTSCAN_ROS_PACKAGE_DIR}/bin)
   target_compile_definitions(${_node} PRIVATE
-    OMTSCAN_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
     OMTSCAN_TURTLEBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/turtlebot2.yaml")
 endforeach()

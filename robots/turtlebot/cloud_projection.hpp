@@ -19,8 +19,8 @@
 
 #include "core/geometry.hpp"
 #include "core/vec3.hpp"
-#include "scanner/camera_model.hpp"
-#include "scanner/depth_frame.hpp"
+#include "scanner/mapping/camera_model.hpp"
+#include "scanner/mapping/depth_frame.hpp"
 
 namespace omtscan::turtlebot {
 

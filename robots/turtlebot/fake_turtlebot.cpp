@@ -42,19 +42,18 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/rng.hpp"
-#include "experiments/atomic_file.hpp"
-#include "experiments/episode.hpp"
-#include "experiments/run_spec.hpp"
+#include "core/text.hpp"
+#include "io/atomic_file.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/range_sensor.hpp"
 #include "robots/turtlebot/cloud_projection.hpp"
 #include "robots/turtlebot/fake_base.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
-#include "scanner/run_config.hpp"
+#include "run/config_paths.hpp"
+#include "run/episode.hpp"
+#include "run/run_spec.hpp"
+#include "scanner/loop/run_config.hpp"
 
-#ifndef OMTSCAN_SOURCE_CONFIG_DIR
-#define OMTSCAN_SOURCE_CONFIG_DIR ""
-#endif
 #ifndef OMTSCAN_TURTLEBOT_CONFIG
 #define OMTSCAN_TURTLEBOT_CONFIG ""
 #endif
@@ -121,30 +120,6 @@ sensor_msgs::PointCloud2 to_cloud(const DepthFrame& f, const std::string& frame,
                   static_cast<std::uint32_t>(f.height()), frame, stamp);
 }
 
-std::vector<std::string> split_names(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s + ",") {
-    if (c == ',' || c == ' ') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return out;
-}
-
-std::vector<std::filesystem::path> search_paths(const std::string& extra) {
-  std::vector<std::filesystem::path> p;
-  if (!extra.empty()) p.emplace_back(extra);
-  if (const char* env = std::getenv("OMTSCAN_CONFIG_DIR"); env && *env) p.emplace_back(env);
-  if (*OMTSCAN_SOURCE_CONFIG_DIR && std::filesystem::is_directory(OMTSCAN_SOURCE_CONFIG_DIR)) {
-    p.emplace_back(OMTSCAN_SOURCE_CONFIG_DIR);
-  }
-  return p;
-}
-
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const std::string robot = pnh.param<std::string>("robot", "tb0");
   const int index = pnh.param("index", 0);
@@ -178,7 +153,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   spec.overrides.erase(
       spec.overrides.begin());  // robots.count is the team's, not this namespace list's
   const ResolvedConfig cfg = resolve_run_config(
-      spec, run_config_schema(), search_paths(pnh.param<std::string>("config_dir", "")));
+      spec, run_config_schema(), config_search_paths(pnh.param<std::string>("config_dir", "")));
   EpisodeWorld world = load_episode_world(cfg, scene_spec, false);
   Pose2 start = world.starts.at(static_cast<std::size_t>(std::clamp(index, 0, robots - 1)));
   start.x = pnh.param("start_x", start.x);

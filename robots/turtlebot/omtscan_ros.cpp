@@ -22,16 +22,15 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "experiments/episode.hpp"
-#include "experiments/run_spec.hpp"
+#include "core/text.hpp"
 #include "robots/turtlebot/ros_publishers.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
 #include "robots/turtlebot/turtlebot_team.hpp"
-#include "scanner/run_config.hpp"
+#include "run/config_paths.hpp"
+#include "run/episode.hpp"
+#include "run/run_spec.hpp"
+#include "scanner/loop/run_config.hpp"
 
-#ifndef OMTSCAN_SOURCE_CONFIG_DIR
-#define OMTSCAN_SOURCE_CONFIG_DIR ""
-#endif
 #ifndef OMTSCAN_TURTLEBOT_CONFIG
 #define OMTSCAN_TURTLEBOT_CONFIG ""
 #endif
@@ -71,31 +70,6 @@ std::vector<std::string> list_param(ros::NodeHandle& pnh, const std::string& nam
   return v;
 }
 
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',' || c == ' ') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
-std::vector<std::filesystem::path> search_paths(const std::string& extra) {
-  std::vector<std::filesystem::path> p;
-  if (!extra.empty()) p.emplace_back(extra);
-  if (const char* env = std::getenv("OMTSCAN_CONFIG_DIR"); env && *env) p.emplace_back(env);
-  if (*OMTSCAN_SOURCE_CONFIG_DIR && std::filesystem::is_directory(OMTSCAN_SOURCE_CONFIG_DIR)) {
-    p.emplace_back(OMTSCAN_SOURCE_CONFIG_DIR);
-  }
-  return p;
-}
-
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   using namespace omtscan;
   using namespace omtscan::turtlebot;
@@ -109,7 +83,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   std::vector<std::string> tb_overrides = list_param(pnh, "config_overrides");
   if (const std::string ns = pnh.param<std::string>("namespaces", ""); !ns.empty()) {
-    const std::vector<std::string> names = split_commas(ns);
+    const std::vector<std::string> names = split_names(ns);
     tb_overrides.push_back(fmt::format("team.namespaces=[{}]", fmt::join(names, ", ")));
   }
   const TurtlebotConfig tc = load_turtlebot_config(config_file, tb_overrides);
@@ -121,7 +95,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   spec.overrides = tc.run_config_overrides();
   for (const std::string& o : list_param(pnh, "overrides")) spec.overrides.push_back(o);
   const ResolvedConfig cfg =
-      resolve_run_config(spec, run_config_schema(), search_paths(config_dir));
+      resolve_run_config(spec, run_config_schema(), config_search_paths(config_dir));
   ROS_INFO("omtscan_ros: method %s, seed %d, robots %s, config %s (run config %s)", method.c_str(),
            seed, fmt::format("{}", fmt::join(tc.namespaces, ",")).c_str(), config_file.c_str(),
            cfg.hash().c_str());

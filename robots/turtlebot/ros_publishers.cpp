@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "experiments/topview.hpp"
-#include "scanner/planning_maps.hpp"
+#include "run/topview.hpp"
+#include "scanner/mapping/planning_maps.hpp"
 
 namespace omtscan::turtlebot {
 
@@ -83,16 +83,7 @@ void RosPublishers::publish_map(const PlanningMaps& maps) {
 }
 
 void RosPublishers::publish_markers(const IntervalPlan& plan) {
-  // The plan numbers the robots that took part; they are the responsive ones in team order.
-  std::vector<int> team_index;
-  for (int i = 0; i < team_.size(); ++i) {
-    if (team_.state(i).responsive) team_index.push_back(i);
-  }
-  auto robot_of = [&](int planner_robot) {
-    return planner_robot >= 0 && planner_robot < static_cast<int>(team_index.size())
-               ? team_index[static_cast<std::size_t>(planner_robot)]
-               : -1;
-  };
+  // The plan names robots by their team ids, as the loop does.
   visualization_msgs::MarkerArray a;
   visualization_msgs::Marker clear;
   clear.header.frame_id = frame_;
@@ -113,7 +104,7 @@ void RosPublishers::publish_markers(const IntervalPlan& plan) {
   };
   for (std::size_t k = 0; k < plan.tasks.tasks.size(); ++k) {
     const TaskView& t = plan.tasks.tasks[k];
-    const int r = k < plan.robot_of_task.size() ? robot_of(plan.robot_of_task[k]) : -1;
+    const int r = k < plan.robot_of_task.size() ? plan.robot_of_task[k] : -1;
     visualization_msgs::Marker m = marker("task_views", visualization_msgs::Marker::ARROW);
     m.pose.position.x = t.view.x;
     m.pose.position.y = t.view.y;
@@ -126,7 +117,7 @@ void RosPublishers::publish_markers(const IntervalPlan& plan) {
     a.markers.push_back(m);
   }
   for (const RobotPlan& p : plan.plans) {
-    const int r = robot_of(p.robot);
+    const int r = p.robot;
     visualization_msgs::Marker m = marker("paths", visualization_msgs::Marker::LINE_STRIP);
     m.scale.x = 0.04;
     m.color = color(palette_color(std::max(r, 0)));

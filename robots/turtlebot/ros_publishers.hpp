@@ -10,7 +10,7 @@
 #include <string>
 
 #include "robots/turtlebot/turtlebot_team.hpp"
-#include "scanner/scan_loop.hpp"
+#include "scanner/loop/scan_loop.hpp"
 
 namespace omtscan::turtlebot {
 

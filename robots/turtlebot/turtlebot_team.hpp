@@ -12,8 +12,8 @@
 
 #include "core/config.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
-#include "scanner/camera_model.hpp"
-#include "scanner/robot.hpp"
+#include "scanner/loop/robot.hpp"
+#include "scanner/mapping/camera_model.hpp"
 
 namespace omtscan::turtlebot {
 

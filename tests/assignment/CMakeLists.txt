@@ -7,4 +7,4 @@ omtscan_test(test_assignment
   DEPS omtscan::solvers)
 omtscan_test(test_assignment_io
   SOURCES test_assignment_io.cpp
-  DEPS omtscan::experiments)
+  DEPS omtscan::io omtscan::solvers)

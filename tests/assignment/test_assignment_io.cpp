@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "experiments/assignment_io.hpp"
+#include "io/assignment_io.hpp"
 #include "solvers/registries.hpp"
 #include "tests/support/assignment_checks.hpp"
 #include "tests/support/shared_data.hpp"

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "scanner/run_config.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan {
 namespace {

@@ -15,7 +15,7 @@
 #include "core/error.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/subprocess.hpp"
-#include "scanner/run_config.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan {
 namespace {

@@ -13,9 +13,9 @@
 #include <tuple>
 
 #include "core/error.hpp"
-#include "experiments/run_spec.hpp"
 #include "experiments/sweep.hpp"
-#include "scanner/run_config.hpp"
+#include "run/run_spec.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan {
 namespace {

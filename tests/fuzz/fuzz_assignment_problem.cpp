@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "experiments/assignment_io.hpp"
+#include "io/assignment_io.hpp"
 #include "solvers/assignment/assigner.hpp"
 #include "solvers/registries.hpp"
 

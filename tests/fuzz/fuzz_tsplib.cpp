@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "experiments/tsplib.hpp"
+#include "io/tsplib.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/routing/sequencer.hpp"
 

@@ -1,6 +1,6 @@
 omtscan_test(test_scan_methods
   SOURCES
     test_scan_methods.cpp
-  DEPS omtscan::experiments
+  DEPS omtscan::run
   LABELS integration)
 target_compile_definitions(test_scan_methods PRIVATE OMTSCAN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "experiments/episode.hpp"
-#include "experiments/run_spec.hpp"
-#include "scanner/run_config.hpp"
+#include "run/episode.hpp"
+#include "run/run_spec.hpp"
+#include "scanner/loop/run_config.hpp"
 
 namespace omtscan {
 namespace {

@@ -18,7 +18,7 @@
 #include "robots/turtlebot/pose_filter.hpp"
 #include "robots/turtlebot/trajectory_tracker.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
-#include "scanner/scan_loop.hpp"
+#include "scanner/loop/scan_loop.hpp"
 
 namespace omtscan::turtlebot {
 namespace {

@@ -8,7 +8,7 @@ omtscan_test(test_routing
 omtscan_test(test_tsplib
   SOURCES
     test_tsplib.cpp
-  DEPS omtscan::experiments)
+  DEPS omtscan::io omtscan::solvers)
 
 # The `omtscan tsp` command end to end on one TSPLIB instance: prints n, length, time and the gap.
 if(EXISTS "${OMTSCAN_SHARED_DATA}/tsplib/berlin52.tsp")
@@ -23,5 +23,5 @@ endif()
 omtscan_test(test_preset_routing
   SOURCES
     test_preset_routing.cpp
-  DEPS omtscan::experiments)
+  DEPS omtscan::run)
 target_compile_definitions(test_preset_routing PRIVATE OMTSCAN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -12,8 +12,8 @@
 
 #include "core/geometry.hpp"
 #include "core/rng.hpp"
-#include "experiments/run_spec.hpp"
-#include "scanner/run_config.hpp"
+#include "run/run_spec.hpp"
+#include "scanner/loop/run_config.hpp"
 #include "solvers/registries.hpp"
 #include "tests/support/routing_checks.hpp"
 

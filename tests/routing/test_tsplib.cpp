@@ -9,7 +9,7 @@
 #include <map>
 
 #include "core/error.hpp"
-#include "experiments/tsplib.hpp"
+#include "io/tsplib.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/routing/sequencer.hpp"
 #include "tests/support/shared_data.hpp"

@@ -6,3 +6,9 @@ omtscan_test(test_scanner
     test_task_sources.cpp
     test_validness.cpp
   DEPS omtscan::scanner omtscan::robots_sim octomap::octomap)
+# The loop and the planner on their own: a scripted team, stub planners and stub back-ends.
+omtscan_test(test_loop
+  SOURCES
+    test_planner.cpp
+    test_scan_loop.cpp
+  DEPS omtscan::scanner)

@@ -9,7 +9,7 @@
 
 #include "core/geometry.hpp"
 #include "core/vec3.hpp"
-#include "scanner/depth_frame.hpp"
+#include "scanner/mapping/depth_frame.hpp"
 
 namespace omtscan::test {
 

@@ -10,8 +10,8 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "robots/sim/depth_noise.hpp"
-#include "scanner/depth_edge_filter.hpp"
-#include "scanner/traversability.hpp"
+#include "scanner/mapping/depth_edge_filter.hpp"
+#include "scanner/mapping/traversability.hpp"
 #include "tests/scanner/synthetic_scene.hpp"
 
 namespace omtscan {

@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "formulations/grid/geodesic.hpp"
-#include "scanner/traversability.hpp"
+#include "scanner/mapping/traversability.hpp"
 #include "tests/scanner/synthetic_scene.hpp"
 
 namespace omtscan {

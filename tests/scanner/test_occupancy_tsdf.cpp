@@ -5,9 +5,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "scanner/scan_state.hpp"
-#include "scanner/uncertainty_map.hpp"
-#include "scanner/voxel_raycast.hpp"
+#include "scanner/mapping/scan_state.hpp"
+#include "scanner/mapping/uncertainty_map.hpp"
+#include "scanner/mapping/voxel_raycast.hpp"
 #include "tests/scanner/synthetic_scene.hpp"
 
 namespace omtscan {

@@ -10,12 +10,13 @@
 
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/scene_builtin.hpp"
-#include "scanner/importance.hpp"
-#include "scanner/planning_maps.hpp"
-#include "scanner/registries.hpp"
-#include "scanner/termination.hpp"
-#include "scanner/view_search.hpp"
-#include "scanner/voxel_raycast.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+#include "scanner/mapping/voxel_raycast.hpp"
+#include "scanner/tasks/importance.hpp"
+#include "scanner/tasks/registries.hpp"
+#include "scanner/tasks/task_sources.hpp"
+#include "scanner/tasks/termination.hpp"
+#include "scanner/tasks/view_search.hpp"
 #include "tests/scanner/synthetic_scene.hpp"
 
 namespace omtscan {
@@ -113,12 +114,21 @@ TEST_F(TwoRooms, FrontierPointsFaceTheUnseenRoom) {
                 0.25);
 }
 
+// A task source by name; known_scene is given the complete scene's maps when it is created.
+std::unique_ptr<TaskSource> make_source(const std::string& name,
+                                        std::shared_ptr<const PlanningMaps> reference) {
+  if (name == "known_scene")
+    return make_known_scene_task_source(resolve_params(known_scene_task_source_info(), {}),
+                                        std::move(reference));
+  return task_source_registry().create(name);
+}
+
 TEST_F(TwoRooms, KnownSceneViewsCoverTheReferenceSurfaces) {
-  const PlanningMaps ref = both->planning_maps();
+  const auto reference = std::make_shared<const PlanningMaps>(both->planning_maps());
+  const PlanningMaps& ref = *reference;
   const PlanningMaps now = room_a->planning_maps();
   TaskContext c = context();
-  c.reference = &ref;
-  auto source = task_source_registry().create("known_scene");
+  auto source = make_source("known_scene", reference);
   const TaskSet first = source->extract(now, c);
   ASSERT_FALSE(first.tasks.empty());
   // All surfaces of the reference band are seen, unoccluded, by some cached view (the task list
@@ -144,20 +154,20 @@ TEST_F(TwoRooms, KnownSceneViewsCoverTheReferenceSurfaces) {
   // Against the complete scan itself, little is left to gain.
   const TaskSet done = source->extract(ref, c);
   EXPECT_LT(done.tasks.size(), first.tasks.size());
-  TaskContext none = context();
-  EXPECT_THROW(source->extract(now, none), InvalidArgument);
+  // As the registry makes it, without the complete scene, it refuses to guess.
+  EXPECT_THROW(task_source_registry().create("known_scene")->extract(now, c), InvalidArgument);
 }
 
 // The contract every registered task source keeps.
 class TaskSourceContract : public TwoRooms, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(TaskSourceContract, TasksAreReachableWorthItAndDeterministic) {
-  const PlanningMaps ref = both->planning_maps();
+  const auto reference = std::make_shared<const PlanningMaps>(both->planning_maps());
+  const PlanningMaps& ref = *reference;
   const PlanningMaps maps = room_a->planning_maps();
   TaskContext c = context();
-  c.reference = &ref;
-  const TaskSet a = task_source_registry().create(GetParam())->extract(maps, c);
-  const TaskSet b = task_source_registry().create(GetParam())->extract(maps, c);
+  const TaskSet a = make_source(GetParam(), reference)->extract(maps, c);
+  const TaskSet b = make_source(GetParam(), reference)->extract(maps, c);
   EXPECT_EQ(a.summary.usable(), !a.tasks.empty()) << a.summary.brief();
   EXPECT_EQ(a.summary.backend, GetParam());
   ASSERT_FALSE(a.tasks.empty()) << a.summary.brief();

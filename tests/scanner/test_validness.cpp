@@ -7,8 +7,8 @@
 #include "core/rng.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/scene_builtin.hpp"
-#include "scanner/planning_maps.hpp"
-#include "scanner/validness_map.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+#include "scanner/mapping/validness_map.hpp"
 #include "tests/scanner/synthetic_scene.hpp"
 
 namespace omtscan {

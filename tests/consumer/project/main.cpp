@@ -3,7 +3,7 @@
 
 #include "core/geometry.hpp"
 #include "core/version.hpp"
-#include "scanner/run_config.hpp"
+#include "scanner/loop/run_config.hpp"
 
 int main() {
   const omtscan::ResolvedConfig cfg = omtscan::default_config(omtscan::run_config_schema());

@@ -1,0 +1,414 @@
+#include "run/episode.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/rng.hpp"
+#include "core/version.hpp"
+#include "io/atomic_file.hpp"
+#include "robots/sim/ground_truth.hpp"
+#include "robots/sim/scene_spec.hpp"
+#include "robots/sim/sim_team.hpp"
+#include "robots/sim/start_positions.hpp"
+#include "run/episode_outputs.hpp"
+#include "run/metrics.hpp"
+#include "scanner/mapping/map_options.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+
+namespace omtscan {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<Vec3> surface_positions(const ScanMaps& maps) {
+  std::vector<Vec3> pts;
+  for (const SurfacePoint& p : maps.state().tsdf().surface_points()) pts.push_back(p.position);
+  return pts;
+}
+
+// The scan region of a simulated scene: the xy bounds of everything that rises above the band's
+// floor (walls, furniture) plus a margin, so that a ground plane reaching past an open door is not
+// explored.
+std::array<double, 4> scene_region(const Scene& scene, double band_min) {
+  std::array<double, 4> r{1e300, 1e300, -1e300, -1e300};
+  for (const auto& t : scene.mesh.triangles) {
+    double top = -1e300;
+    for (std::uint32_t v : t) top = std::max(top, scene.mesh.vertices[v].z);
+    if (top < scene.floor_z + band_min) continue;
+    for (std::uint32_t v : t) {
+      const Vec3& p = scene.mesh.vertices[v];
+      r = {std::min(r[0], p.x), std::min(r[1], p.y), std::max(r[2], p.x), std::max(r[3], p.y)};
+    }
+  }
+  constexpr double kMargin = 0.3;
+  return {r[0] - kMargin, r[1] - kMargin, r[2] + kMargin, r[3] + kMargin};
+}
+
+MapOptions episode_map_options(const ResolvedConfig& cfg, const Scene* scene) {
+  MapOptions mo = map_options_from_config(cfg);
+  if (scene) {
+    const std::array<double, 4> r = scene_region(*scene, mo.band_min);
+    if (r[0] < r[2] && r[1] < r[3]) mo.region = r;
+  }
+  return mo;
+}
+
+// Reference maps of the whole scene for the known_scene task source (UB): noise-free frames from a
+// lattice of reachable poses, 12 yaws each, fused like any other frames.
+std::unique_ptr<ScanMaps> build_reference(const ResolvedConfig& cfg,
+                                          const sim::DepthCamera& clean_camera,
+                                          const sim::ReachableArea& reach,
+                                          const MapOptions& map_options) {
+  auto ref = std::make_unique<ScanMaps>(scan_state_options_from_config(cfg), map_options);
+  const GridGeometry& g = reach.centres.geometry();
+  const int step = std::max(1, static_cast<int>(std::lround(1.5 / g.resolution)));
+  int frames = 0;
+  for (int y = step / 2; y < g.height; y += step) {
+    for (int x = step / 2; x < g.width; x += step) {
+      if (!reach.centres[Cell{x, y}]) continue;
+      const Point2 p = g.cell_center({x, y});
+      ref->mark_footprint(p, 0.18);
+      for (int k = 0; k < 12; ++k) {
+        sim::CaptureRequest req;
+        req.pose = {p.x, p.y, kTwoPi * k / 12};
+        ref->integrate(clean_camera.capture(req).frame);
+        ++frames;
+      }
+    }
+  }
+  log::info("known scene: reference maps from {} noise-free frames", frames);
+  return ref;
+}
+
+// The planning maps of a complete scene, owning the ScanMaps they point into.
+std::shared_ptr<const PlanningMaps> known_scene_maps(std::unique_ptr<ScanMaps> scan) {
+  struct Owner {
+    std::unique_ptr<ScanMaps> scan;
+    PlanningMaps maps;
+  };
+  auto owner = std::make_shared<Owner>();
+  owner->maps = scan->planning_maps();
+  owner->scan = std::move(scan);
+  return std::shared_ptr<const PlanningMaps>(owner, &owner->maps);
+}
+
+class EpisodeObserver : public LoopObserver {
+ public:
+  EpisodeObserver(const EpisodeOptions& opt, const ScanMaps& maps,
+                  const sim::SurfaceSamples& scannable, const sim::SurfaceSamples& all,
+                  const sim::RayCaster& caster, std::vector<TimelinePoint>& timeline,
+                  IntervalDumper* dumper)
+      : opt_(opt),
+        maps_(maps),
+        scannable_(scannable),
+        all_(all),
+        caster_(caster),
+        timeline_(timeline),
+        dumper_(dumper) {}
+
+  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
+               const PlanningMaps& maps) override {
+    if (dumper_) dumper_->dump(rec, plan, maps);
+  }
+
+  void on_interval(const IntervalRecord& rec) override {
+    const std::vector<Vec3> pts = surface_positions(maps_);
+    const ReconstructionQuality q = reconstruction_quality(scannable_, all_, pts, caster_);
+    timeline_.push_back({rec.index, rec.t_end, rec.frames_total, q.completeness_pct, q.accuracy_m});
+    if (opt_.progress) {
+      log::info(
+          "interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | completeness "
+          "{:5.1f}% | PT {:.0f} ms",
+          rec.index, rec.t_end, rec.frames_total, rec.tasks, rec.assigned, q.completeness_pct,
+          rec.times.total_ms());
+    }
+  }
+
+  bool should_stop() override { return opt_.should_stop && opt_.should_stop(); }
+
+ private:
+  const EpisodeOptions& opt_;
+  const ScanMaps& maps_;
+  const sim::SurfaceSamples& scannable_;
+  const sim::SurfaceSamples& all_;
+  const sim::RayCaster& caster_;
+  std::vector<TimelinePoint>& timeline_;
+  IntervalDumper* dumper_;
+};
+
+}  // namespace
+
+json metrics_json(const EpisodeMetrics& m) {
+  return {{"completeness_pct", m.completeness_pct},
+          {"completeness_all_pct", m.completeness_all_pct},
+          {"accuracy_m", m.accuracy_m},
+          {"energy_m", m.energy_m},
+          {"energy_per_m2", m.energy_per_m2},
+          {"load_balance_cov", m.load_balance_cov},
+          {"frames", m.frames},
+          {"sim_time_s", m.sim_time_s},
+          {"wall_time_s", m.wall_time_s},
+          {"intervals", m.intervals},
+          {"collisions", m.collisions},
+          {"robot_contacts", m.robot_contacts},
+          {"blocked_replans", m.blocked_replans},
+          {"fallbacks", m.fallbacks},
+          {"stale_events", m.stale_events},
+          {"planning_time_ms_mean", m.planning_ms_mean},
+          {"planning_time_ms_max", m.planning_ms_max},
+          {"interval_duration_s_mean", m.interval_s_mean},
+          {"omt_objective_mean",
+           std::isfinite(m.omt_objective_mean) ? json(m.omt_objective_mean) : json(nullptr)},
+          {"omt_objective_intervals", m.omt_objective_intervals},
+          {"termination_reason", m.termination_reason}};
+}
+
+sim::RangeSensorOptions range_sensor_options(const ResolvedConfig& cfg) {
+  const ParamSet& range = cfg.params("range_sensor");
+  sim::RangeSensorOptions o;
+  o.enabled = range.get_bool("enabled");
+  o.height = range.get_double("height");
+  o.rings = static_cast<int>(range.get_int("rings"));
+  o.vertical_fov_deg = range.get_double("vertical_fov_deg");
+  o.beams = static_cast<int>(range.get_int("beams"));
+  o.max_range = range.get_double("max_range");
+  o.trigger_distance = range.get_double("trigger_distance");
+  return o;
+}
+
+EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& scene_spec,
+                                bool with_samples) {
+  const ParamSet& robots = cfg.params("robots");
+  const ParamSet& sensor = cfg.params("sensor");
+  const ParamSet& maps_p = cfg.params("maps");
+  const auto seed = static_cast<std::uint64_t>(cfg.params("run").get_int("seed"));
+  const Rng rng(seed);
+  const int count = static_cast<int>(robots.get_int("count"));
+  const double radius = robots.get_double("radius");
+  EpisodeWorld w;
+
+  // Scene, with the floor moved to z = 0 (the maps measure heights from there).
+  SceneSpecOptions so;
+  so.plan.robot_radius = radius;
+  w.scene = load_scene(scene_spec, so);
+  if (w.scene.floor_z != 0.0) {
+    for (Vec3& v : w.scene.mesh.vertices) v.z -= w.scene.floor_z;
+    w.scene.floor_z = 0.0;
+  }
+  w.caster = std::make_shared<const sim::RayCaster>(w.scene.mesh);
+  sim::DepthCameraOptions& co = w.camera;
+  co.camera = camera_model_from_config(cfg);
+  co.mount_height = sensor.get_double("mount_height");
+  co.min_range = sensor.get_double("min_range");
+  co.max_range = sensor.get_double("max_range");
+  co.noise.enabled = sensor.get_bool("noise");
+
+  sim::GroundTruthMapOptions mo;
+  mo.band_lo = maps_p.get_double("band_min");
+  mo.band_hi = maps_p.get_double("band_max");
+  w.gt_map = sim::ground_truth_map(w.scene, *w.caster, mo);
+  const Point2 start = w.scene.start_points.at(0);
+  w.reach = sim::reachable_free_area(w.gt_map, start, radius);
+  w.collider = std::make_shared<const sim::MeshDiscCollider>(w.caster, w.scene.floor_z, mo.band_lo,
+                                                             mo.band_hi);
+  sim::StartPlacementOptions po;
+  po.spread = robots.get_double("start_spread");
+  po.robot_radius = radius;
+  po.clearance_radius = std::max(radius, robots.get_double("start_clearance"));
+  po.min_clearance_radius = std::min(po.clearance_radius, 1.5 * radius);  // crowded starts
+  Rng start_rng = rng.split("starts");
+  w.starts = sim::place_robots(count, start, w.gt_map, *w.collider, po, start_rng);
+
+  if (with_samples) {
+    Rng sample_rng = rng.split("gt_samples");
+    sim::SurfaceSampleOptions scannable_opt;
+    w.scannable = sim::sample_surface(w.scene, scannable_opt, sample_rng);
+    sim::SurfaceSampleOptions all_opt;
+    all_opt.floor_ceiling = sim::FloorCeilingRule::kKeep;
+    w.all = sim::sample_surface(w.scene, all_opt, sample_rng);
+  }
+  return w;
+}
+
+EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) {
+  const ParamSet& robots = cfg.params("robots");
+  const ParamSet& loop = cfg.params("loop");
+  check_dispatch_combination(cfg);
+  const int count = static_cast<int>(robots.get_int("count"));
+  if (!opt.speeds.empty() && static_cast<int>(opt.speeds.size()) != count) {
+    throw InvalidArgument(fmt::format("{} speeds given for {} robots", opt.speeds.size(), count));
+  }
+  const EpisodeWorld world = load_episode_world(cfg, opt.scene);
+  const sim::DepthCamera camera(world.caster, world.scene.floor_z, world.camera);
+  sim::SimTeamOptions to;
+  to.motion.speed = robots.get_double("speed");
+  to.motion.max_yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
+  to.motion.dt = loop.get_double("dt");
+  to.motion.radius = robots.get_double("radius");
+  to.motion.trigger_distance = loop.get_double("trigger_distance");
+  to.motion.trigger_angle = loop.get_double("trigger_angle_deg") * kPi / 180.0;
+  to.range_sensor = range_sensor_options(cfg);
+  to.speeds = opt.speeds;
+  to.stale_robot = opt.stale_robot;
+  to.stale_after_s = opt.stale_after_s;
+  const Rng rng(static_cast<std::uint64_t>(cfg.params("run").get_int("seed")));
+  sim::SimTeam team(world.starts, camera, *world.collider, to, rng.split("team"));
+  return run_episode_with_team(cfg, opt, team, &world);
+}
+
+namespace {
+
+// Forwards the loop's hooks to the episode's own observer and the caller's (if any).
+class ObserverPair : public LoopObserver {
+ public:
+  ObserverPair(LoopObserver* a, LoopObserver* b) : a_(a), b_(b) {}
+  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
+               const PlanningMaps& maps) override {
+    for (LoopObserver* o : {a_, b_})
+      if (o) o->on_plan(rec, plan, maps);
+  }
+  void on_interval(const IntervalRecord& rec) override {
+    for (LoopObserver* o : {a_, b_})
+      if (o) o->on_interval(rec);
+  }
+  bool should_stop() override { return (a_ && a_->should_stop()) || (b_ && b_->should_stop()); }
+
+ private:
+  LoopObserver* a_;
+  LoopObserver* b_;
+};
+
+// Progress lines and stopping for a team without ground truth.
+class ProgressObserver : public LoopObserver {
+ public:
+  explicit ProgressObserver(const EpisodeOptions& opt) : opt_(opt) {}
+  void on_interval(const IntervalRecord& rec) override {
+    if (opt_.progress) {
+      log::info(
+          "interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | PT {:.0f} ms",
+          rec.index, rec.t_end, rec.frames_total, rec.tasks, rec.assigned, rec.times.total_ms());
+    }
+  }
+  bool should_stop() override { return opt_.should_stop && opt_.should_stop(); }
+
+ private:
+  const EpisodeOptions& opt_;
+};
+
+// The scanned floor in the ground-truth map's encoding (unknown = outside), for paths.png.
+sim::GroundTruthMap scanned_floor_map(ScanMaps& maps) {
+  const PlanningMaps pm = maps.planning_maps();
+  return pm.floor
+      .floor;  // FloorState {unknown, free, occupied} = MapCell {outside, free, occupied}
+}
+
+}  // namespace
+
+EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOptions& opt,
+                                    RobotTeam& team, const EpisodeWorld* world) {
+  const auto wall0 = Clock::now();
+  check_dispatch_combination(cfg);
+  EpisodeReport report;
+  for (int i = 0; i < team.size(); ++i) report.starts.push_back(team.state(i).pose);
+  report.config_hash = cfg.hash();
+
+  const MapOptions map_options = episode_map_options(cfg, world ? &world->scene : nullptr);
+  ScanMaps maps(scan_state_options_from_config(cfg), map_options);
+  std::shared_ptr<const PlanningMaps> reference;
+  if (cfg.section("tasks").backend == "known_scene") {
+    if (!world)
+      throw InvalidArgument(
+          "the known_scene task source (method ub) needs the scene's ground truth");
+    sim::DepthCameraOptions clean = world->camera;
+    clean.noise.enabled = false;
+    const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
+    reference = known_scene_maps(build_reference(cfg, clean_camera, world->reach, map_options));
+  }
+  const auto seed = static_cast<std::uint64_t>(cfg.params("run").get_int("seed"));
+  Planner planner(PlannerOptions::from_config(cfg),
+                  planner_backends_from_config(cfg, seed, reference));
+
+  std::unique_ptr<IntervalDumper> dumper;
+  if (opt.dump_intervals && !opt.out_dir.empty())
+    dumper = std::make_unique<IntervalDumper>(opt.out_dir / "intervals");
+  std::unique_ptr<LoopObserver> own;
+  if (world) {
+    own = std::make_unique<EpisodeObserver>(opt, maps, world->scannable, world->all, *world->caster,
+                                            report.timeline, dumper.get());
+  } else {
+    own = std::make_unique<ProgressObserver>(opt);
+  }
+  ObserverPair observer(own.get(), opt.observer);
+  ScanLoop scan_loop(ScanLoopOptions::from_config(cfg), planner, team, maps, &observer);
+  report.result = scan_loop.run();
+  const EpisodeResult& r = report.result;
+
+  // Metrics.
+  EpisodeMetrics& m = report.metrics;
+  if (world) {
+    const std::vector<Vec3> pts = surface_positions(maps);
+    const ReconstructionQuality q =
+        reconstruction_quality(world->scannable, world->all, pts, *world->caster);
+    m.completeness_pct = q.completeness_pct;
+    m.completeness_all_pct = q.completeness_all_pct;
+    m.accuracy_m = q.accuracy_m;
+    m.area_m2 = world->reach.area_m2;
+  }
+  const sim::GroundTruthMap floor = world ? sim::GroundTruthMap{} : scanned_floor_map(maps);
+  if (!world) {
+    const double cell = floor.geometry().resolution * floor.geometry().resolution;
+    for (int y = 0; y < floor.height(); ++y)
+      for (int x = 0; x < floor.width(); ++x)
+        if (floor[Cell{x, y}] == static_cast<std::uint8_t>(sim::MapCell::kFree)) m.area_m2 += cell;
+  }
+  for (int i = 0; i < team.size(); ++i) report.path_lengths.push_back(team.state(i).odometer_m);
+  const EnergyMetrics e = energy_metrics(report.path_lengths, m.area_m2);
+  m.energy_m = e.energy_m;
+  m.energy_per_m2 = e.energy_per_m2;
+  m.load_balance_cov = e.load_balance_cov;
+  m.frames = r.frames;
+  m.intervals = static_cast<int>(r.intervals.size());
+  m.collisions = r.collisions();
+  m.robot_contacts = r.robot_contacts();
+  m.blocked_replans = r.blocked_replans();
+  m.stale_events = r.count(RobotEvent::Kind::kStale);
+  double objective_sum = 0.0;
+  for (const auto& rec : r.intervals) {
+    m.fallbacks += static_cast<int>(rec.fallbacks.size());
+    m.planning_ms_max = std::max(m.planning_ms_max, rec.times.total_ms());
+    m.interval_s_mean += rec.t_end - rec.t_start;
+    if (rec.objective && std::isfinite(rec.objective->total())) {
+      objective_sum += rec.objective->total();
+      ++m.omt_objective_intervals;
+    }
+  }
+  if (m.omt_objective_intervals > 0)
+    m.omt_objective_mean = objective_sum / m.omt_objective_intervals;
+  if (!r.intervals.empty()) {
+    m.planning_ms_mean = r.planning_time_ms / static_cast<double>(r.intervals.size());
+    m.interval_s_mean /= static_cast<double>(r.intervals.size());
+  }
+  m.sim_time_s = r.sim_time_s;
+  m.termination_reason = to_string(r.termination);
+  m.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  if (!opt.out_dir.empty()) {
+    Scene no_scene;
+    no_scene.name = "scanned (no ground truth)";
+    EpisodeFiles files{cfg,    opt, world ? world->scene : no_scene, world ? world->gt_map : floor,
+                       report, maps};
+    write_episode_files(files);
+  }
+  return report;
+}
+
+}  // namespace omtscan

@@ -1,0 +1,374 @@
+#include "scanner/loop/planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/rng.hpp"
+#include "formulations/assignment/assignment_problem.hpp"
+#include "formulations/routing/multi_routing_problem.hpp"
+#include "formulations/routing/routing_problem.hpp"
+#include "formulations/smoothing/smoothing_problem.hpp"
+#include "scanner/tasks/registries.hpp"
+#include "scanner/tasks/task_sources.hpp"
+#include "solvers/assignment/assigner.hpp"
+#include "solvers/registries.hpp"
+#include "solvers/routing/dispatcher.hpp"
+#include "solvers/routing/sequencer.hpp"
+
+namespace omtscan {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Unreachable pairs get a large finite cost: routing problems need finite distances, and the
+// solvers then never choose such an edge when another exists.
+constexpr double kBlocked = 1e6;
+
+DistanceMatrix finite_matrix(const GeodesicOracle& oracle, const std::vector<Point2>& points) {
+  const DistanceMatrix d = DistanceMatrix::geodesic(oracle, points);
+  return DistanceMatrix::from_function(points.size(), [&](std::size_t i, std::size_t j) {
+    const double v = d(i, j);
+    return std::isfinite(v) ? v : kBlocked;
+  });
+}
+
+// The section's parameters, with `seed` set from the run seed when the back-end declares one.
+ParamSet seeded(const ResolvedSection& section, std::uint64_t seed) {
+  ParamSet params = section.params;
+  if (params.has("seed"))
+    params.set("seed", static_cast<std::int64_t>(seed & 0x7fffffffffffffffULL));
+  return params;
+}
+
+template <class Interface>
+std::unique_ptr<Interface> create_seeded(const Registry<Interface>& registry,
+                                         const ResolvedSection& section, std::uint64_t seed) {
+  return registry.create(section.backend, seeded(section, seed));
+}
+
+std::string config_file(const ResolvedConfig& config) {
+  return config.sources.empty() ? std::string() : config.sources.back();
+}
+
+}  // namespace
+
+PlannerOptions PlannerOptions::from_config(const ResolvedConfig& config) {
+  const ParamSet& robots = config.params("robots");
+  const ParamSet& loop = config.params("loop");
+  const ParamSet& path = config.params("path");
+  PlannerOptions o;
+  o.radius = robots.get_double("radius");
+  o.max_yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
+  o.threshold = loop.get_double("termination_threshold");
+  o.path_spacing = path.get_double("spacing");
+  o.lambda = path.get_double("lambda");
+  if (config.has("dispatch")) {
+    const ParamSet& dp = config.params("dispatch");
+    if (dp.has("objective"))
+      o.dispatch_objective = multi_objective_names().parse(dp.get_string("objective"));
+  }
+  if (const std::string why = o.validate(); !why.empty())
+    throw ConfigError({config_file(config)}, "planner", why);
+  return o;
+}
+
+std::string PlannerOptions::validate() const {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(path_spacing)) return fmt::format("path_spacing must be > 0 (is {})", path_spacing);
+  if (!(std::isfinite(lambda) && lambda >= 0.0))
+    return fmt::format("lambda must be >= 0 (is {})", lambda);
+  if (!positive(radius)) return fmt::format("radius must be > 0 (is {})", radius);
+  if (!positive(max_yaw_rate)) return fmt::format("max_yaw_rate must be > 0 (is {})", max_yaw_rate);
+  if (!(std::isfinite(threshold) && threshold >= 0.0))
+    return fmt::format("threshold must be >= 0 (is {})", threshold);
+  if (!(std::isfinite(snap_radius) && snap_radius >= 0.0))
+    return fmt::format("snap_radius must be >= 0 (is {})", snap_radius);
+  return {};
+}
+
+std::string PlannerBackends::validate() const {
+  if (!tasks) return "no task source";
+  if (!smoother) return "no smoother";
+  const bool two_stage = assigner || sequencer;
+  if (joint() && two_stage)
+    return "a joint dispatcher cannot be combined with an assigner or a sequencer";
+  if (!joint() && !(assigner && sequencer))
+    return "either an assigner and a sequencer, or a joint dispatcher, is needed";
+  if (joint() && (assigner_fallback || sequencer_fallback))
+    return "fallbacks of an assigner or a sequencer with a joint dispatcher";
+  return {};
+}
+
+void check_dispatch_combination(const ResolvedConfig& config) {
+  const bool joint = config.has("dispatch");
+  if (joint && (config.has("assignment") || config.has("routing"))) {
+    throw ConfigError(
+        {config_file(config)}, "dispatch",
+        fmt::format("dispatch '{}' assigns and routes jointly: it cannot be combined with an "
+                    "assignment or routing back-end (set their backend: null)",
+                    config.section("dispatch").backend));
+  }
+  if (!joint && (!config.has("assignment") || !config.has("routing"))) {
+    throw ConfigError({config_file(config)}, "assignment",
+                      "choose assignment and routing back-ends, or one dispatch back-end");
+  }
+}
+
+PlannerBackends planner_backends_from_config(const ResolvedConfig& config, std::uint64_t seed,
+                                             std::shared_ptr<const PlanningMaps> known_scene) {
+  PlannerBackends b;
+  if (!config.has("tasks")) throw ConfigError({}, "tasks.backend", "no task source chosen");
+  const ResolvedSection& tasks = config.section("tasks");
+  const std::uint64_t task_seed = Rng(seed).split("tasks").seed();
+  if (tasks.backend == "known_scene") {
+    if (!known_scene)
+      throw InvalidArgument(
+          "the known_scene task source (method ub) needs the maps of the complete scene");
+    b.tasks = make_known_scene_task_source(seeded(tasks, task_seed), known_scene);
+    b.navigation = std::make_unique<KnownSceneNavigation>(known_scene);
+  } else {
+    b.tasks = create_seeded(task_source_registry(), tasks, task_seed);
+  }
+  check_dispatch_combination(config);
+  if (config.has("dispatch")) {
+    const ResolvedSection section = config.section("dispatch");
+    b.dispatcher_name = section.backend;
+    // Fails now, not at the first interval, for a bad parameter.
+    (void)create_seeded(dispatcher_registry(), section, seed);
+    b.dispatcher = [section, seed](int interval) {
+      // A fresh stream per interval keeps the genetic search reproducible and independent of
+      // history.
+      const std::uint64_t s = Rng(seed).split(fmt::format("dispatch/{}", interval)).seed();
+      return create_seeded(dispatcher_registry(), section, s);
+    };
+  } else {
+    b.assigner_name = config.section("assignment").backend;
+    b.sequencer_name = config.section("routing").backend;
+    b.assigner = create_seeded(assigner_registry(), config.section("assignment"), seed);
+    b.sequencer = create_seeded(sequencer_registry(), config.section("routing"), seed);
+    if (b.assigner_name != "greedy") b.assigner_fallback = assigner_registry().create("greedy");
+    if (b.sequencer_name != "nearest")
+      b.sequencer_fallback = sequencer_registry().create("nearest");
+  }
+  if (!config.has("smoothing")) throw ConfigError({}, "smoothing.backend", "no smoother chosen");
+  b.smoother =
+      smoother_registry().create(config.section("smoothing").backend, config.params("smoothing"));
+  return b;
+}
+
+Planner::Planner(PlannerOptions options, PlannerBackends backends)
+    : options_(options), backends_(std::move(backends)) {
+  if (const std::string why = options_.validate(); !why.empty())
+    throw InvalidArgument("planner options: " + why);
+  if (const std::string why = backends_.validate(); !why.empty())
+    throw InvalidArgument("planner back-ends: " + why);
+  if (!backends_.navigation) backends_.navigation = std::make_unique<ScannedFloorNavigation>();
+}
+
+Planner::~Planner() = default;
+
+IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
+                           int interval) {
+  IntervalPlan out;
+  if (robots.empty()) return out;
+  auto t0 = Clock::now();
+  TaskContext ctx;
+  for (const auto& r : robots) ctx.robots.push_back(r.pose);
+  ctx.threshold = options_.threshold;
+  out.tasks = backends_.tasks->extract(maps, ctx);
+  out.times.tasks_ms = ms_since(t0);
+  const std::size_t n = out.tasks.tasks.size();
+  out.robot_of_task.assign(n, -1);
+  if (n == 0) return out;
+
+  t0 = Clock::now();
+  const Traversability2D& nav = backends_.navigation->floor(maps);
+  GeodesicOracle oracle(backends_.navigation->free_cells(maps, options_.radius),
+                        options_.snap_radius);
+  {
+    // Every stage below reads fields from the robots and the tasks: compute them all at once.
+    std::vector<Point2> sites;
+    for (const auto& r : robots) sites.push_back(r.pose.position());
+    for (const auto& t : out.tasks.tasks) sites.push_back(t.view.position());
+    oracle.prefetch(sites);
+  }
+  std::vector<int> task_ids;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point2 p = out.tasks.tasks[k].view.position();
+    // A view must stand on a traversable cell itself: the oracle snaps points up to snap_radius
+    // onto free space, but the path ends at the view, so a view inside space blocked since it was
+    // chosen (UB's reference views next to furniture the robots' sensors found) would lead the
+    // robot into it every interval.
+    const bool reachable = oracle.grid().value_at(p, 0) != 0 &&
+                           std::any_of(robots.begin(), robots.end(), [&](const PlannerRobot& r) {
+                             return std::isfinite(oracle.distance(r.pose.position(), p));
+                           });
+    if (reachable) task_ids.push_back(static_cast<int>(k));
+  }
+  out.unreachable_tasks = static_cast<int>(n - task_ids.size());
+  out.times.maps_ms = ms_since(t0);
+  if (task_ids.empty()) return out;
+
+  if (backends_.joint()) {
+    dispatch_joint(out, robots, oracle, task_ids, interval);
+  } else {
+    dispatch_two_stage(out, robots, oracle, task_ids);
+  }
+
+  // Smoothing and the camera trajectory, robot by robot.
+  t0 = Clock::now();
+  std::unordered_map<int, const PlannerRobot*> by_id;
+  for (const PlannerRobot& r : robots) by_id[r.id] = &r;
+  const auto eta = std::make_shared<const DistanceField>(nav.eta);
+  SmoothingSettings ss;
+  ss.spacing = options_.path_spacing;
+  ss.lambda = options_.lambda;
+  ss.clearance = nav_clearance(options_.radius, nav.eta.grid().resolution());
+  ss.max_yaw_rate = options_.max_yaw_rate;
+  for (RobotPlan& plan : out.plans) {
+    const PlannerRobot& robot = *by_id.at(plan.robot);
+    ss.speed = robot.speed;
+    std::vector<Pose2> views;
+    std::vector<int> kept;
+    for (int t : plan.tasks) {
+      const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
+      if (std::isfinite(oracle.distance(robot.pose.position(), v.position()))) {
+        views.push_back(v);
+        kept.push_back(t);
+      } else {
+        out.robot_of_task[static_cast<std::size_t>(t)] = -1;
+        out.notes.push_back(
+            fmt::format("robot {}: task {} unreachable from it, dropped", robot.id, t));
+      }
+    }
+    plan.tasks = kept;
+    if (views.empty()) continue;
+    try {
+      SmoothingProblem problem = build_smoothing_problem(robot.pose, views, oracle, eta, ss);
+      plan.raw_route = problem.polyline;
+      plan.smoothing = backends_.smoother->smooth(problem);
+      if (!plan.smoothing.summary.fallback_from.empty()) {
+        out.fallbacks.push_back(fmt::format(
+            "smoothing robot {}: {} -> {} ({})", robot.id, plan.smoothing.summary.fallback_from,
+            plan.smoothing.summary.backend, plan.smoothing.summary.message));
+      }
+    } catch (const InvalidArgument& e) {
+      out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", robot.id, e.what()));
+      plan.tasks.clear();
+    }
+  }
+  std::erase_if(out.plans, [](const RobotPlan& p) {
+    return p.tasks.empty() || p.smoothing.trajectory.points.empty();
+  });
+  out.times.smooth_ms = ms_since(t0);
+  return out;
+}
+
+void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                                 const GeodesicOracle& oracle, const std::vector<int>& task_ids) {
+  auto t0 = Clock::now();
+  // The assignment problem numbers robots 0..R-1 in `robots` order and tasks 0..|task_ids|-1.
+  AssignmentProblem problem;
+  for (const auto& r : robots) problem.robots.push_back({r.pose, r.speed});
+  for (int k : task_ids) {
+    const TaskView& t = out.tasks.tasks[static_cast<std::size_t>(k)];
+    problem.tasks.push_back({t.view, t.importance});
+  }
+  problem.geodesic = &oracle;
+  AssignmentResult a = backends_.assigner->assign(problem);
+  // Reachable tasks but nobody got one (e.g. refinement left every scattered task out): that would
+  // end the scan with work left, so the simpler back-end takes over for this interval.
+  const bool nothing_assigned = a.summary.usable() && a.assignment.assigned_count() == 0;
+  if ((!a.summary.usable() || nothing_assigned) && backends_.assigner_fallback) {
+    out.fallbacks.push_back(
+        fmt::format("assignment: {} -> greedy ({})", backends_.assigner_name,
+                    nothing_assigned ? std::string("assigned no task") : a.summary.brief()));
+    a = backends_.assigner_fallback->assign(problem);
+  }
+  out.times.assign_ms = ms_since(t0);
+  if (a.summary.usable()) out.objective = a.objective;
+  t0 = Clock::now();
+  for (std::size_t r = 0; r < robots.size() && r < a.assignment.tasks_of_robot.size(); ++r) {
+    const std::vector<int>& mine = a.assignment.tasks_of_robot[r];
+    if (mine.empty()) continue;
+    // The routing problem's node 0 is the robot, node i its i-th task.
+    std::vector<Point2> points{robots[r].pose.position()};
+    for (int local : mine)
+      points.push_back(problem.tasks[static_cast<std::size_t>(local)].view.position());
+    RoutingProblem rp;
+    rp.start = 0;
+    for (std::size_t i = 1; i < points.size(); ++i) rp.tasks.push_back(static_cast<int>(i));
+    rp.end_rule = EndRule::kFree;
+    rp.distances = finite_matrix(oracle, points);
+    RoutingResult route = backends_.sequencer->sequence(rp);
+    if (!route.summary.usable() && backends_.sequencer_fallback) {
+      out.fallbacks.push_back(fmt::format("routing robot {}: {} -> nearest ({})", robots[r].id,
+                                          backends_.sequencer_name, route.summary.brief()));
+      route = backends_.sequencer_fallback->sequence(rp);
+    }
+    if (!route.summary.usable()) continue;
+    RobotPlan plan;
+    plan.robot = robots[r].id;
+    for (std::size_t j = 1; j < route.order.size(); ++j) {
+      const int local = mine[static_cast<std::size_t>(route.order[j] - 1)];
+      const int task = task_ids[static_cast<std::size_t>(local)];
+      plan.tasks.push_back(task);
+      out.robot_of_task[static_cast<std::size_t>(task)] = plan.robot;
+    }
+    out.plans.push_back(std::move(plan));
+  }
+  out.times.route_ms = ms_since(t0);
+}
+
+void Planner::dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                             const GeodesicOracle& oracle, const std::vector<int>& task_ids,
+                             int interval) {
+  auto t0 = Clock::now();
+  // Nodes 0..R-1 are the robots in `robots` order, then the tasks of task_ids.
+  MultiRoutingProblem mp;
+  std::vector<Point2> points;
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    mp.robot_starts.push_back(static_cast<int>(r));
+    points.push_back(robots[r].pose.position());
+  }
+  for (int k : task_ids) {
+    mp.tasks.push_back(static_cast<int>(points.size()));
+    const Point2 p = out.tasks.tasks[static_cast<std::size_t>(k)].view.position();
+    points.push_back(p);
+    mp.task_positions.push_back(p);
+  }
+  mp.distances = finite_matrix(oracle, points);
+  // The objective is the problem's, not the solver's: the planner poses it.
+  mp.objective = options_.dispatch_objective;
+  const std::unique_ptr<Dispatcher> dispatcher = backends_.dispatcher(interval);
+  const DispatchResult d = dispatcher->dispatch(mp);
+  out.times.assign_ms = ms_since(t0);
+  if (!d.summary.usable()) {
+    out.fallbacks.push_back(fmt::format("dispatch: {} failed ({}); no plan this interval",
+                                        backends_.dispatcher_name, d.summary.brief()));
+    return;
+  }
+  for (std::size_t r = 0; r < d.routes.size() && r < robots.size(); ++r) {
+    RobotPlan plan;
+    plan.robot = robots[r].id;
+    for (std::size_t j = 1; j < d.routes[r].size(); ++j) {
+      const int task =
+          task_ids[static_cast<std::size_t>(d.routes[r][j] - static_cast<int>(robots.size()))];
+      plan.tasks.push_back(task);
+      out.robot_of_task[static_cast<std::size_t>(task)] = plan.robot;
+    }
+    if (!plan.tasks.empty()) out.plans.push_back(std::move(plan));
+  }
+}
+
+}  // namespace omtscan

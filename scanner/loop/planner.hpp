@@ -1,0 +1,147 @@
+// One planning interval, stage by stage (DESIGN section 2): task extraction, dispatch (assigner +
+// sequencer, or a joint dispatcher), path smoothing and the camera trajectory of every robot.
+// The planner is given its back-ends and typed options (planner_backends_from_config() and
+// PlannerOptions::from_config() make them from a run config); it never reads the config itself.
+// Stage times are measured here, around the solver calls.
+//
+// One index space at its boundary: robots are named by their team ids (PlannerRobot::id) and
+// tasks by their index in IntervalPlan::tasks, in and out; the solvers' local numbering is
+// translated here, once.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "formulations/assignment/objective.hpp"
+#include "formulations/grid/geodesic.hpp"
+#include "formulations/routing/multi_routing_problem.hpp"
+#include "scanner/mapping/navigation.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+#include "scanner/tasks/task_source.hpp"
+#include "solvers/assignment/assigner.hpp"
+#include "solvers/routing/dispatcher.hpp"
+#include "solvers/routing/sequencer.hpp"
+#include "solvers/smoothing/smoother.hpp"
+
+namespace omtscan {
+
+struct PlannerRobot {
+  int id = 0;  // team id (RobotTeam index)
+  Pose2 pose{};
+  double speed = 0.3;
+};
+
+struct RobotPlan {
+  int robot = 0;                  // team id
+  std::vector<int> tasks;         // indices into IntervalPlan::tasks.tasks, in visiting order
+  std::vector<Point2> raw_route;  // the sampled grid route before smoothing
+  SmoothingResult smoothing;      // smoothed path and camera trajectory
+};
+
+struct StageTimes {
+  double maps_ms = 0.0, tasks_ms = 0.0, assign_ms = 0.0, route_ms = 0.0, smooth_ms = 0.0;
+  double total_ms() const { return maps_ms + tasks_ms + assign_ms + route_ms + smooth_ms; }
+};
+
+struct IntervalPlan {
+  TaskSet tasks;                   // what the task source returned
+  std::vector<int> robot_of_task;  // per task: team id of its robot, -1 unassigned this interval
+  std::vector<RobotPlan> plans;    // robots with work
+  int unreachable_tasks = 0;       // tasks no active robot can reach (not dispatched)
+  // The OMT objective of the interval's assignment (two-stage dispatch only; a joint dispatcher
+  // has no assignment objective). Non-finite when a task went to a robot that cannot reach it.
+  std::optional<ObjectiveTerms> objective;
+  std::vector<std::string> fallbacks;  // "assignment: lloyd_capacity -> greedy (reason)", ...
+  std::vector<std::string> notes;      // other things worth recording
+  StageTimes times;
+  bool no_tasks() const { return tasks.tasks.empty(); }
+};
+
+/// The planner's own settings (the solvers' parameters belong to their back-ends).
+struct PlannerOptions {
+  double path_spacing = 0.1;      // path.spacing: smoothing sample spacing, m
+  double lambda = 10.0;           // path.lambda: task anchor weight
+  double radius = 0.18;           // robots.radius: required clearance, m
+  double max_yaw_rate = kPi / 2;  // robots.max_yaw_rate_deg, in rad/s
+  double threshold = 1.5;         // loop.termination_threshold, m^2
+  double snap_radius = 0.5;       // points this close to free space are snapped onto it, m
+  /// The joint dispatchers' objective (dispatch.objective), posed into their problem.
+  MultiObjective dispatch_objective = MultiObjective::kMinSum;
+
+  static PlannerOptions from_config(const ResolvedConfig& config);
+  /// "" when valid, else the first violated constraint, naming the field.
+  std::string validate() const;
+};
+
+/// Makes a fresh dispatcher for an interval (the genetic searches are seeded per interval).
+using DispatcherFactory = std::function<std::unique_ptr<Dispatcher>(int interval)>;
+
+/// The back-ends of one planner: a task source, either an assigner and a sequencer or a joint
+/// dispatcher, a smoother, and what the robots navigate on.
+struct PlannerBackends {
+  std::unique_ptr<TaskSource> tasks;
+  std::unique_ptr<Assigner> assigner;             // two-stage dispatch ...
+  std::unique_ptr<Sequencer> sequencer;           // ...
+  std::unique_ptr<Assigner> assigner_fallback;    // taken when the assigner fails (optional)
+  std::unique_ptr<Sequencer> sequencer_fallback;  // taken when the sequencer fails (optional)
+  DispatcherFactory dispatcher;                   // ... or joint dispatch
+  std::unique_ptr<Smoother> smoother;
+  std::unique_ptr<NavigationSource> navigation;  // null: the scanned floor
+  // Names for the records (fallback messages).
+  std::string assigner_name, sequencer_name, dispatcher_name;
+
+  bool joint() const { return static_cast<bool>(dispatcher); }
+  /// "" when complete and consistent, else what is missing or combined wrongly.
+  std::string validate() const;
+};
+
+/// Throws ConfigError unless the config has either a dispatch back-end, or assignment and routing
+/// back-ends, but not both.
+void check_dispatch_combination(const ResolvedConfig& config);
+
+/// The back-ends named in the config, created from the registries. `seed` feeds every back-end
+/// that declares a `seed` parameter (the dispatcher's a stream per interval, so runs with the
+/// same seed repeat exactly). `known_scene`: the complete scene's maps, required by (and only
+/// used for) the known_scene task source, which then also navigates on them. Throws ConfigError
+/// for a bad combination, InvalidArgument for known_scene without its maps.
+PlannerBackends planner_backends_from_config(
+    const ResolvedConfig& config, std::uint64_t seed,
+    std::shared_ptr<const PlanningMaps> known_scene = nullptr);
+
+/// What the scan loop asks for each interval (the Planner; stubs in tests).
+class IntervalPlanner {
+ public:
+  virtual ~IntervalPlanner() = default;
+  /// Plans one interval for the active robots (team ids in PlannerRobot::id) on the given maps.
+  virtual IntervalPlan plan(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
+                            int interval) = 0;
+};
+
+class Planner final : public IntervalPlanner {
+ public:
+  /// Throws InvalidArgument naming the violated constraint for bad options or back-ends.
+  Planner(PlannerOptions options, PlannerBackends backends);
+  ~Planner() override;
+
+  const PlannerOptions& options() const { return options_; }
+  bool joint() const { return backends_.joint(); }
+
+  IntervalPlan plan(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
+                    int interval) override;
+
+ private:
+  void dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                      const GeodesicOracle& oracle, const std::vector<int>& task_ids, int interval);
+  void dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                          const GeodesicOracle& oracle, const std::vector<int>& task_ids);
+
+  PlannerOptions options_;
+  PlannerBackends backends_;
+};
+
+}  // namespace omtscan

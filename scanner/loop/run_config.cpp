@@ -1,0 +1,109 @@
+#include "scanner/loop/run_config.hpp"
+
+#include "scanner/tasks/registries.hpp"
+#include "solvers/registries.hpp"
+
+namespace omtscan {
+
+namespace {
+
+std::string default_if_registered(const FamilyInfo& f, const std::string& name) {
+  return f.find(name) ? name : std::string();
+}
+
+}  // namespace
+
+std::vector<FamilyInfo> all_families() {
+  return {task_source_registry().info(), assigner_registry().info(), sequencer_registry().info(),
+          dispatcher_registry().info(), smoother_registry().info()};
+}
+
+ConfigSchema run_config_schema() {
+  using P = ParamSpec;
+  ConfigSchema s;
+  s.add_section("run", "bookkeeping of one run",
+                {P::integer("seed", 0, 0, std::nullopt, "seed of every random stream of the run")});
+  s.add_section(
+      "robots", "the team",
+      {P::integer("count", 3, 1, 1000, "number of robots R"),
+       P::real("speed", 0.3, 1e-3, 10.0, "linear speed in m/s (all robots)"),
+       P::real("radius", 0.18, 0.01, 2.0, "footprint radius in m (Turtlebot 2)"),
+       P::real("start_spread", 1.0, 0.0, 100.0,
+               "robots start within this distance of the start point, m"),
+       P::real("start_clearance", 0.6, 0.0, 10.0,
+               "no obstacle this near a start (the camera cannot see low furniture beside it), m"),
+       P::real("max_yaw_rate_deg", 90.0, 1.0, 3600.0, "camera yaw rate limit, deg/s")});
+  s.add_section(
+      "sensor", "depth camera (Xtion / Kinect v1)",
+      {P::integer("width", 640, 8, 4096, "native image width, px"),
+       P::integer("height", 480, 8, 4096, "native image height, px"),
+       P::real("fx", 570.3, 1.0, 1e5, "focal length x at native size, px"),
+       P::real("fy", 570.3, 1.0, 1e5, "focal length y at native size, px"),
+       P::integer("downsample", 4, 1, 64, "simulate at width/downsample x height/downsample"),
+       P::real("mount_height", 1.1, 0.05, 5.0, "scanner height h_s above the floor, m"),
+       P::real("min_range", 0.2, 0.0, 100.0, "depth kept for fusion from, m"),
+       P::real("max_range", 3.0, 0.01, 100.0, "depth kept for fusion up to, m"),
+       P::boolean("noise", true, "ICL-NUIM depth noise (Handa et al. 2014)"),
+       P::real("edge_filter", 0.1, 0.0, 10.0,
+               "drop pixels between a nearer and a farther neighbour, both off by more than this "
+               "fraction (mixed pixels at edges; 0: off)")});
+  s.add_section(
+      "range_sensor",
+      "lidar low on each simulated robot (VLP-16 style); hits in the obstacle band are occupied "
+      "floor",
+      {P::boolean("enabled", true,
+                  "sweep it (the camera at h_s misses low furniture and table tops close by)"),
+       P::real("height", 0.35, 0.0, 5.0, "sensor centre above the floor, m"),
+       P::integer("rings", 16, 1, 1024, "beam elevations, evenly over the vertical field of view"),
+       P::real("vertical_fov_deg", 30.0, 0.0, 179.0, "vertical field of view, deg"),
+       P::integer("beams", 360, 1, 100000, "azimuths per ring, evenly over 360 deg"),
+       P::real("max_range", 5.0, 0.01, 100.0, "beams without a return this near report nothing, m"),
+       P::real("trigger_distance", 0.2, 0.0, 100.0, "sweep after moving this far, m")});
+  s.add_section(
+      "maps", "occupancy, TSDF, 2D projection, validness",
+      {P::real("occupancy_resolution", 0.1, 0.01, 1.0, "OctoMap voxel size, m"),
+       P::real("tsdf_voxel", 0.05, 0.005, 1.0, "TSDF voxel size, m"),
+       P::real("tsdf_truncation", 0.15, 0.01, 5.0, "TSDF truncation distance, m"),
+       P::real("band_min", 0.1, 0.0, 5.0, "lower edge of the obstacle height band, m"),
+       P::real("band_max", 1.5, 0.0, 10.0, "upper edge of the obstacle height band, m"),
+       P::integer(
+           "near_obstacle_cost", 3, 1, 255,
+           "route cost factor of cells within robot radius + one cell of an obstacle (1: off)"),
+       P::integer("yaw_bins", 72, 4, 720, "view-angle discretisation of the validness map"),
+       P::real("validness_sigma", 0.6, 0.01, 10.0, "angle falloff sigma of validness, rad"),
+       P::real("d_min", 0.5, 0.0, 100.0, "valid scanning range from, m"),
+       P::real("d_max", 3.0, 0.0, 100.0, "valid scanning range up to, m"),
+       P::real("d_inf", 6.0, 0.0, 100.0, "validness falls to 0 at this distance, m")});
+  s.add_section(
+      "loop", "the scan-and-plan loop",
+      {P::real("horizon_s", 15.0, 0.1, 3600.0, "planning horizon: execute at most this long, s"),
+       P::real("termination_threshold", 1.5, 0.0, 1e6,
+               "stop when no reachable task has more importance, m^2"),
+       P::integer("max_intervals", 200, 1, 100000, "safety cap on planning intervals"),
+       P::real("max_sim_time_s", 3600.0, 1.0, 1e7, "safety cap on simulated time, s"),
+       P::real("trigger_distance", 0.2, 0.0, 100.0, "capture a frame after moving this far, m"),
+       P::real("trigger_angle_deg", 60.0, 0.0, 360.0,
+               "capture a frame after turning this far, deg"),
+       P::real("dt", 0.05, 1e-3, 1.0, "simulation step, s"),
+       P::boolean("initial_scan", true,
+                  "every robot turns 360 deg at its start before the first plan")});
+  s.add_section(
+      "path", "route sampling and smoothing energy",
+      {P::real("spacing", 0.1, 0.01, 2.0, "distance between route samples, m"),
+       P::real("lambda", 10.0, 0.0, 1e6, "weight of the task anchors in the smoothing energy")});
+  const FamilyInfo tasks = task_source_registry().info();
+  const FamilyInfo assign = assigner_registry().info();
+  const FamilyInfo route = sequencer_registry().info();
+  const FamilyInfo dispatch = dispatcher_registry().info();
+  const FamilyInfo smooth = smoother_registry().info();
+  s.add_family("tasks", "task extraction", tasks, default_if_registered(tasks, "views"));
+  // No defaults here: a method names either assignment + routing or one joint dispatcher.
+  s.add_family("assignment", "assignment of tasks to robots", assign, "");
+  s.add_family("routing", "order of each robot's tasks", route, "");
+  s.add_family("dispatch", "joint assignment and routing (replaces assignment + routing)", dispatch,
+               "");
+  s.add_family("smoothing", "path optimisation", smooth, default_if_registered(smooth, "ipopt"));
+  return s;
+}
+
+}  // namespace omtscan

@@ -1,0 +1,394 @@
+#include "scanner/loop/scan_loop.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+
+namespace omtscan {
+
+std::string to_string(Termination t) {
+  switch (t) {
+    case Termination::kNoTaskAboveThreshold:
+      return "no task above threshold";
+    case Termination::kIntervalCap:
+      return "interval cap";
+    case Termination::kTimeCap:
+      return "simulated time cap";
+    case Termination::kNoActiveRobot:
+      return "no active robot";
+    case Termination::kStopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+std::string to_string(RobotEvent::Kind k) {
+  switch (k) {
+    case RobotEvent::Kind::kCollision:
+      return "collision";
+    case RobotEvent::Kind::kStale:
+      return "stale";
+    case RobotEvent::Kind::kRecovered:
+      return "recovered";
+    case RobotEvent::Kind::kWarning:
+      return "warning";
+    case RobotEvent::Kind::kBlocked:
+      return "blocked";
+    case RobotEvent::Kind::kRobotContact:
+      return "robot contact";
+  }
+  return "?";
+}
+
+int EpisodeResult::count(RobotEvent::Kind kind) const {
+  return static_cast<int>(std::count_if(events.begin(), events.end(),
+                                        [kind](const RobotEvent& e) { return e.kind == kind; }));
+}
+
+TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
+  TimedTrajectory t;
+  const int steps = 12;  // 30 degrees per point: each turn between points is the short way
+  for (int k = 0; k <= steps; ++k) {
+    const double yaw = at.theta + kTwoPi * k / steps;
+    t.points.push_back({kTwoPi * k / steps / yaw_rate, at.x, at.y, yaw, -1});
+  }
+  return t;
+}
+
+ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
+  const ParamSet& loop = config.params("loop");
+  const ParamSet& robots = config.params("robots");
+  ScanLoopOptions o;
+  o.horizon_s = loop.get_double("horizon_s");
+  o.max_sim_time_s = loop.get_double("max_sim_time_s");
+  o.max_intervals = static_cast<int>(loop.get_int("max_intervals"));
+  o.dt = loop.get_double("dt");
+  o.initial_scan = loop.get_bool("initial_scan");
+  o.radius = robots.get_double("radius");
+  o.yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
+  if (const std::string why = o.validate(); !why.empty())
+    throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()}, "loop",
+                      why);
+  return o;
+}
+
+std::string ScanLoopOptions::validate() const {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(horizon_s)) return fmt::format("horizon_s must be > 0 (is {})", horizon_s);
+  if (!positive(max_sim_time_s))
+    return fmt::format("max_sim_time_s must be > 0 (is {})", max_sim_time_s);
+  if (max_intervals < 1) return fmt::format("max_intervals must be >= 1 (is {})", max_intervals);
+  if (!positive(dt)) return fmt::format("dt must be > 0 (is {})", dt);
+  if (dt > horizon_s) return fmt::format("dt ({}) must not exceed horizon_s ({})", dt, horizon_s);
+  if (!positive(radius)) return fmt::format("radius must be > 0 (is {})", radius);
+  if (!positive(yaw_rate)) return fmt::format("yaw_rate must be > 0 (is {})", yaw_rate);
+  return {};
+}
+
+ScanLoop::ScanLoop(ScanLoopOptions options, IntervalPlanner& planner, RobotTeam& team,
+                   ScanMaps& maps, LoopObserver* observer)
+    : options_(options), planner_(planner), team_(team), maps_(maps), observer_(observer) {
+  if (const std::string why = options_.validate(); !why.empty())
+    throw InvalidArgument("scan loop options: " + why);
+}
+
+ScanLoop::~ScanLoop() = default;
+
+void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
+  for (DepthFrame& f : step.frames) {
+    maps_.integrate(f);
+    ++result.frames;
+    if (f.robot >= 0 && static_cast<std::size_t>(f.robot) < result.frames_per_robot.size()) {
+      ++result.frames_per_robot[static_cast<std::size_t>(f.robot)];
+    }
+  }
+  // Range hits inside the obstacle band: occupied floor cells (what the camera at h_s misses
+  // close by). Hits below it are the floor, above it nothing a robot can touch.
+  const MapOptions& mo = maps_.options();
+  for (const RangeScan& scan : step.scans) {
+    for (const Vec3& h : scan.hits) {
+      if (h.z < mo.band_min || h.z > mo.band_max) continue;
+      if (maps_.mark_obstacle({h.x, h.y})) fresh_hits_.push_back({h.x, h.y});
+      if (scan.robot >= 0 && scan.robot < team_.size() &&
+          distance(Point2{h.x, h.y}, Point2{scan.origin.x, scan.origin.y}) <
+              kOwnSweepLookahead + options_.radius) {
+        sweep_hits_[static_cast<std::size_t>(scan.robot)].push_back({h.x, h.y});
+      }
+    }
+  }
+  for (RobotEvent& e : step.events) {
+    if (e.kind == RobotEvent::Kind::kCollision) {
+      log::warn("robot {} collided at ({:.2f}, {:.2f}), t = {:.1f} s: {}", e.robot, e.where.x,
+                e.where.y, e.t, e.what);
+      if (e.robot >= 0 && e.robot < team_.size()) mark_bumper(team_.state(e.robot), e);
+    }
+    result.events.push_back(std::move(e));
+  }
+  // Known free: where the robots stand and drive (the camera cannot see the floor beside them).
+  const double now = team_.now();
+  for (int i = 0; i < team_.size(); ++i) {
+    const RobotState s = team_.state(i);
+    if (!s.responsive) continue;
+    const Point2 p = s.pose.position();
+    PathSample sample{now, i, s.pose.x, s.pose.y, s.pose.theta};
+    if (result.driven.empty() || distance(last_footprint_[static_cast<std::size_t>(i)], p) > 0.05) {
+      maps_.mark_footprint(p, s.radius);
+      last_footprint_[static_cast<std::size_t>(i)] = p;
+    }
+    result.driven.push_back(sample);
+  }
+}
+
+// The obstacle a robot ran into is on its disc's edge towards the bumper side that touched (or,
+// when the team cannot tell, towards the attempted position): an arc of bumper points there
+// becomes occupied floor, so the next plan goes around it instead of into it.
+void ScanLoop::mark_bumper(const RobotState& robot, const RobotEvent& collision) {
+  Point2 dir = collision.contact_direction.value_or(collision.where - robot.pose.position());
+  const double len = dir.norm();
+  dir = len > 1e-6 ? dir / len : Point2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)};
+  const double heading = std::atan2(dir.y, dir.x);
+  const Point2 centre = robot.pose.position();
+  for (double off : {-0.7, -0.35, 0.0, 0.35, 0.7}) {
+    const double a = heading + off;
+    maps_.mark_contact(centre + Point2{std::cos(a), std::sin(a)} * (robot.radius + 0.02));
+  }
+}
+
+std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
+  const auto k = static_cast<std::size_t>(i);
+  const TimedTrajectory& plan = plans_[k];
+  const double t = team_.now() - plan_t0_[k];
+  const std::vector<Point2>& own = sweep_hits_[k];
+  Point2 from = team_.state(i).pose.position();
+  double ahead = 0.0;
+  // Newly marked cells anywhere along the rest of the path; the robot's own latest sweep (exact
+  // surface points, finer than the cells the route keeps its clearance from) over the next metre.
+  const auto conflict = [&](const std::vector<Point2>& hits, Point2 a,
+                            Point2 b) -> std::optional<PathConflict> {
+    for (Point2 h : hits) {
+      if (distance_to_segment(h, a, b) < options_.radius) return PathConflict{h, a, b};
+    }
+    return std::nullopt;
+  };
+  for (const TrajectoryPoint& q : plan.points) {
+    if (q.t <= t) continue;
+    const Point2 to{q.x, q.y};
+    if (auto c = conflict(fresh_hits_, from, to)) return c;
+    if (ahead < kOwnSweepLookahead) {
+      if (auto c = conflict(own, from, to)) return c;
+    }
+    ahead += distance(from, to);
+    from = to;
+  }
+  return std::nullopt;
+}
+
+void ScanLoop::execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result) {
+  const double t0 = team_.now();
+  fresh_hits_.clear();  // the plan knew those
+  for (auto& hits : sweep_hits_) hits.clear();
+  while (team_.now() - t0 < horizon - 1e-9) {
+    TeamStep step = team_.advance(options_.dt);
+    fuse(step, result);
+    // An obstacle the plan did not know on a robot's way: stop it there and replan for everyone.
+    bool blocked = false;
+    bool any_hits = !fresh_hits_.empty();
+    for (const auto& hits : sweep_hits_) any_hits = any_hits || !hits.empty();
+    if (any_hits) {
+      for (int i = 0; i < team_.size(); ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (!planned[k] || stale_[k] || team_.state(i).idle) continue;
+        if (const std::optional<PathConflict> c = blocking_hit(i)) {
+          team_.stop(i);
+          blocked = true;
+          // The route's clearance is kept from cell centres; the surface it would touch may lie in
+          // a cell already occupied. Occupy the floor just off that surface towards the path, so
+          // that the next route keeps off it (a gap too narrow for the disc closes, rightly).
+          const Point2 h = c->hit;
+          const Point2 q = closest_point_on_segment(h, c->from, c->to);
+          const double d = distance(h, q);
+          if (d > 1e-9) maps_.mark_contact(h + (q - h) * (std::min(kContactInset, 0.5 * d) / d));
+          result.events.push_back(
+              {RobotEvent::Kind::kBlocked, i, team_.now(), h,
+               "range sensor: an obstacle on the planned path; stopped, replanning", std::nullopt});
+          log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning",
+                    i, h.x, h.y, team_.now());
+        }
+      }
+    }
+    fresh_hits_.clear();
+    for (auto& hits : sweep_hits_) hits.clear();
+    if (blocked) break;
+    bool any_finished = false, any_busy = false;
+    for (int i = 0; i < team_.size(); ++i) {
+      const RobotState s = team_.state(i);
+      if (!s.responsive && !stale_[static_cast<std::size_t>(i)]) {
+        stale_[static_cast<std::size_t>(i)] = true;
+        team_.stop(i);
+        result.events.push_back({RobotEvent::Kind::kStale, i, team_.now(), s.pose.position(),
+                                 "pose stopped updating; stopped and dropped from planning",
+                                 std::nullopt});
+        log::warn("robot {} stopped reporting its pose; replanning without it", i);
+      } else if (s.responsive && stale_[static_cast<std::size_t>(i)]) {
+        stale_[static_cast<std::size_t>(i)] = false;
+        result.events.push_back({RobotEvent::Kind::kRecovered, i, team_.now(), s.pose.position(),
+                                 "pose is back", std::nullopt});
+      }
+      if (!planned[static_cast<std::size_t>(i)] || stale_[static_cast<std::size_t>(i)]) continue;
+      if (s.idle)
+        any_finished = true;
+      else
+        any_busy = true;
+    }
+    if (any_finished || !any_busy) break;  // replan as soon as any robot has done its tasks
+    if (observer_ && observer_->should_stop()) break;
+  }
+}
+
+void ScanLoop::initial_scan(EpisodeResult& result) {
+  std::vector<bool> planned(static_cast<std::size_t>(team_.size()), false);
+  double longest = 0.0;
+  for (int i = 0; i < team_.size(); ++i) {
+    const RobotState s = team_.state(i);
+    if (!s.responsive) continue;
+    const TimedTrajectory t = turn_in_place(s.pose, options_.yaw_rate);
+    team_.follow(i, t);
+    planned[static_cast<std::size_t>(i)] = true;
+    longest = std::max(longest, t.duration());
+  }
+  // Everyone turns fully: run until all are idle (bounded by the turn time plus slack).
+  const double t0 = team_.now();
+  while (team_.now() - t0 < longest + 5.0) {
+    TeamStep step = team_.advance(options_.dt);
+    fuse(step, result);
+    bool busy = false;
+    for (int i = 0; i < team_.size(); ++i)
+      busy = busy || (planned[static_cast<std::size_t>(i)] && !team_.state(i).idle);
+    if (!busy) break;
+  }
+}
+
+EpisodeResult ScanLoop::run() {
+  EpisodeResult result;
+  const std::size_t n = static_cast<std::size_t>(team_.size());
+  result.frames_per_robot.assign(n, 0);
+  last_footprint_.assign(n, Point2{1e18, 1e18});
+  stale_.assign(n, false);
+  plans_.assign(n, TimedTrajectory{});
+  plan_t0_.assign(n, 0.0);
+  fresh_hits_.clear();
+  sweep_hits_.assign(n, {});
+  // Every robot's start is known free, whatever the camera saw.
+  {
+    TeamStep none;
+    fuse(none, result);
+  }
+  if (options_.initial_scan) initial_scan(result);
+
+  for (int interval = 0;; ++interval) {
+    if (observer_ && observer_->should_stop()) {
+      result.termination = Termination::kStopped;
+      break;
+    }
+    if (interval >= options_.max_intervals) {
+      result.termination = Termination::kIntervalCap;
+      result.termination_detail = fmt::format("{} intervals", options_.max_intervals);
+      break;
+    }
+    if (team_.now() >= options_.max_sim_time_s) {
+      result.termination = Termination::kTimeCap;
+      result.termination_detail = fmt::format("{:.0f} s simulated", team_.now());
+      break;
+    }
+    std::vector<PlannerRobot> robots;  // the active robots, by team id
+    for (int i = 0; i < team_.size(); ++i) {
+      const RobotState s = team_.state(i);
+      if (!s.responsive || stale_[static_cast<std::size_t>(i)]) continue;
+      robots.push_back({i, s.pose, s.speed});
+    }
+    if (robots.empty()) {
+      result.termination = Termination::kNoActiveRobot;
+      break;
+    }
+    IntervalRecord rec;
+    rec.index = interval;
+    rec.t_start = team_.now();
+    rec.frames_total = result.frames;  // so far; updated once the interval has been executed
+    rec.active_robots = static_cast<int>(robots.size());
+    rec.robots = robots;
+    const auto t_maps = std::chrono::steady_clock::now();
+    const PlanningMaps maps = maps_.planning_maps();
+    const double maps_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_maps)
+            .count();
+    IntervalPlan plan = planner_.plan(maps, robots, interval);
+    plan.times.maps_ms += maps_ms;
+    // Plans are by team id; one for a robot that was not asked for is dropped (a planner bug).
+    std::erase_if(plan.plans, [&](const RobotPlan& p) {
+      const bool active = std::any_of(robots.begin(), robots.end(),
+                                      [&](const PlannerRobot& r) { return r.id == p.robot; });
+      if (!active)
+        plan.notes.push_back(
+            fmt::format("plan for robot {}, not an active robot: dropped", p.robot));
+      return !active;
+    });
+    rec.tasks = static_cast<int>(plan.tasks.tasks.size());
+    rec.unreachable = plan.unreachable_tasks;
+    for (const auto& t : plan.tasks.tasks) rec.importance_sum += t.importance;
+    rec.tasks_per_robot.assign(n, 0);
+    std::vector<bool> planned(n, false);
+    for (const RobotPlan& p : plan.plans) {
+      const int i = p.robot;
+      rec.tasks_per_robot[static_cast<std::size_t>(i)] = static_cast<int>(p.tasks.size());
+      rec.assigned += static_cast<int>(p.tasks.size());
+      planned[static_cast<std::size_t>(i)] = true;
+    }
+    rec.times = plan.times;
+    rec.objective = plan.objective;
+    rec.fallbacks = plan.fallbacks;
+    rec.notes = plan.notes;
+    result.planning_time_ms += plan.times.total_ms();
+    if (observer_) observer_->on_plan(rec, plan, maps);
+    if (plan.plans.empty()) {
+      result.termination = Termination::kNoTaskAboveThreshold;
+      result.termination_detail =
+          plan.no_tasks()
+              ? "no task view above the importance threshold"
+              : fmt::format("{} task views above the threshold, none reachable by a robot",
+                            plan.tasks.tasks.size());
+      rec.t_end = team_.now();
+      rec.frames_total = result.frames;
+      result.intervals.push_back(rec);
+      if (observer_) observer_->on_interval(rec);
+      break;
+    }
+    for (const RobotPlan& p : plan.plans) {
+      const int i = p.robot;
+      team_.follow(i, p.smoothing.trajectory);
+      plans_[static_cast<std::size_t>(i)] = p.smoothing.trajectory;
+      plan_t0_[static_cast<std::size_t>(i)] = team_.now();
+      for (int t : p.tasks)
+        result.dispatched.push_back({interval, i, plan.tasks.tasks[static_cast<std::size_t>(t)]});
+    }
+    for (int i = 0; i < team_.size(); ++i) {
+      if (!planned[static_cast<std::size_t>(i)]) team_.stop(i);  // robots without tasks wait
+    }
+    execute(options_.horizon_s, planned, result);
+    rec.t_end = team_.now();
+    rec.frames_total = result.frames;
+    result.intervals.push_back(rec);
+    result.last_plan = std::move(plan);
+    if (observer_) observer_->on_interval(result.intervals.back());
+  }
+  for (int i = 0; i < team_.size(); ++i) team_.stop(i);
+  result.sim_time_s = team_.now();
+  return result;
+}
+
+}  // namespace omtscan

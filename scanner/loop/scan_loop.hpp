@@ -1,0 +1,152 @@
+// The scan-and-plan loop (DESIGN section 2): an initial 360-degree turn of every robot, then
+// planning intervals — maps, tasks, dispatch, smoothing — each executed for at most the horizon or
+// until a robot finishes its tasks, frames fused as they arrive, until no reachable task is above
+// the threshold (or a safety cap ends the run with its reason). Works through RobotTeam only.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/geometry.hpp"
+#include "scanner/loop/planner.hpp"
+#include "scanner/loop/robot.hpp"
+
+namespace omtscan {
+
+enum class Termination {
+  kNoTaskAboveThreshold,  // the normal end: nothing worth scanning that a robot can reach
+  kIntervalCap,
+  kTimeCap,
+  kNoActiveRobot,
+  kStopped,  // the observer asked to stop (SIGINT, ROS shutdown)
+};
+std::string to_string(Termination t);
+
+struct IntervalRecord {
+  int index = 0;
+  double t_start = 0.0;
+  double t_end = 0.0;
+  int active_robots = 0;
+  std::vector<PlannerRobot> robots;  // the active robots as planned for (poses at t_start)
+  int tasks = 0;                     // extracted
+  int assigned = 0;                  // dispatched to a robot this interval
+  int unreachable = 0;
+  double importance_sum = 0.0;  // of the extracted tasks, m^2
+  std::vector<int> tasks_per_robot;
+  StageTimes times;                         // planning time by stage (PT = times.total_ms())
+  std::optional<ObjectiveTerms> objective;  // OMT objective of the assignment (two-stage only)
+  int frames_total = 0;  // frames fused before planning; after execution, up to its end
+  std::vector<std::string> fallbacks;
+  std::vector<std::string> notes;
+};
+
+struct PathSample {
+  double t = 0.0;
+  int robot = 0;
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+struct DispatchedView {
+  int interval = 0;
+  int robot = 0;
+  TaskView view;
+};
+
+struct EpisodeResult {
+  Termination termination = Termination::kNoTaskAboveThreshold;
+  std::string termination_detail;
+  std::vector<IntervalRecord> intervals;
+  std::vector<RobotEvent> events;
+  std::vector<PathSample> driven;  // every robot's pose at every step it moved or turned
+  std::vector<int> frames_per_robot;
+  int frames = 0;
+  double sim_time_s = 0.0;
+  double planning_time_ms = 0.0;           // summed over intervals
+  IntervalPlan last_plan;                  // the last non-empty plan (for pictures)
+  std::vector<DispatchedView> dispatched;  // every task view handed to a robot, by interval
+  int count(RobotEvent::Kind kind) const;
+  int collisions() const { return count(RobotEvent::Kind::kCollision); }
+  /// Intervals cut short by an obstacle seen on a planned path.
+  int blocked_replans() const { return count(RobotEvent::Kind::kBlocked); }
+  /// Times two robots' discs began to overlap (the simulator lets them pass).
+  int robot_contacts() const { return count(RobotEvent::Kind::kRobotContact); }
+};
+
+/// Hooks for progress display, per-interval metrics, interval dumps and stopping.
+class LoopObserver {
+ public:
+  virtual ~LoopObserver() = default;
+  /// After planning interval `record.index` (before it is executed).
+  virtual void on_plan(const IntervalRecord& record, const IntervalPlan& plan,
+                       const PlanningMaps& maps) {
+    (void)record;
+    (void)plan;
+    (void)maps;
+  }
+  /// After the interval was executed (frames fused).
+  virtual void on_interval(const IntervalRecord& record) { (void)record; }
+  virtual bool should_stop() { return false; }
+};
+
+class ScanMaps;
+
+/// The loop's own settings (DESIGN defaults; the `loop` and `robots` sections of a run config).
+struct ScanLoopOptions {
+  double horizon_s = 15.0;         // loop.horizon_s: execute each plan at most this long, s
+  double max_sim_time_s = 3600.0;  // loop.max_sim_time_s: safety cap, s
+  int max_intervals = 200;         // loop.max_intervals: safety cap
+  double dt = 0.05;                // loop.dt: team step, s
+  bool initial_scan = true;        // loop.initial_scan: every robot turns 360 degrees first
+  double radius = 0.18;            // robots.radius, m
+  double yaw_rate = kPi / 2;       // robots.max_yaw_rate_deg, in rad/s
+
+  static ScanLoopOptions from_config(const ResolvedConfig& config);
+  /// "" when valid, else the first violated constraint, naming the field.
+  std::string validate() const;
+};
+
+class ScanLoop {
+ public:
+  /// Runs `planner`'s plans on `team`, fusing into `maps`. Throws InvalidArgument naming the
+  /// violated constraint for bad options.
+  ScanLoop(ScanLoopOptions options, IntervalPlanner& planner, RobotTeam& team, ScanMaps& maps,
+           LoopObserver* observer = nullptr);
+  ~ScanLoop();
+  EpisodeResult run();
+
+ private:
+  void execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result);
+  void fuse(TeamStep& step, EpisodeResult& result);
+  void initial_scan(EpisodeResult& result);
+  void mark_bumper(const RobotState& robot, const RobotEvent& collision);
+  /// A range hit that robot i's remaining planned path would touch (within its radius of a path
+  /// segment): one in a cell first marked during execution, or one of its own latest sweep.
+  struct PathConflict {
+    Point2 hit, from, to;  // the hit and the path segment
+  };
+  static constexpr double kOwnSweepLookahead =
+      1.0;                                       // m of path checked against the robot's own sweep
+  static constexpr double kContactInset = 0.05;  // m from the hit towards the path, marked occupied
+  std::optional<PathConflict> blocking_hit(int i) const;
+
+  ScanLoopOptions options_;
+  IntervalPlanner& planner_;
+  RobotTeam& team_;
+  ScanMaps& maps_;
+  LoopObserver* observer_;
+  std::vector<Point2> last_footprint_;
+  std::vector<bool> stale_;
+  std::vector<TimedTrajectory> plans_;           // per robot: what it follows now ...
+  std::vector<double> plan_t0_;                  // ... since this time
+  std::vector<Point2> fresh_hits_;               // range hits in newly marked cells since the plan
+  std::vector<std::vector<Point2>> sweep_hits_;  // per robot: its sweep's in-band hits this step
+};
+
+/// A turn in place through 2 pi at the yaw-rate limit (the initial scan).
+TimedTrajectory turn_in_place(Pose2 at, double yaw_rate);
+
+}  // namespace omtscan

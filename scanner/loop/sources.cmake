@@ -1,0 +1,4 @@
+list(APPEND OMTSCAN_SCANNER_SOURCES
+  loop/planner.cpp
+  loop/run_config.cpp
+  loop/scan_loop.cpp)

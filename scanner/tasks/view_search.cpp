@@ -1,0 +1,327 @@
+#include "scanner/tasks/view_search.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <unordered_set>
+
+#include "formulations/grid/geodesic.hpp"
+#include "scanner/mapping/voxel_raycast.hpp"
+
+namespace omtscan {
+
+namespace {
+
+constexpr auto kFree = static_cast<std::uint8_t>(VoxelState::kFree);
+constexpr auto kUnknown = static_cast<std::uint8_t>(VoxelState::kUnknown);
+constexpr auto kOcc = static_cast<std::uint8_t>(VoxelState::kOccupied);
+
+struct Candidate {
+  float validness;
+  double penalty;  // |distance - preferred|
+  std::size_t cell;
+  int bin;
+};
+
+// Heap order: highest validness, then closest to the preferred distance, then lowest cell index.
+bool worse(const Candidate& a, const Candidate& b) {
+  return std::tie(a.validness, b.penalty, b.cell) < std::tie(b.validness, a.penalty, a.cell);
+}
+
+}  // namespace
+
+std::vector<SeedVoxel> uncertain_seeds(const ScanState& state, double z_min, double z_max,
+                                       double poor_weight) {
+  std::vector<SeedVoxel> out;
+  const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
+  const VoxelBox& box = s.box();
+  if (box.empty()) return out;
+  const double inv = state.occupancy().inv_resolution(), res = state.resolution();
+  // Voxels whose centre lies in [z_min, z_max].
+  const int z0 = std::max(box.lo.z, voxel_coord(z_min - 0.5 * res + 1e-9, inv));
+  const int z1 = std::min(box.hi.z - 1, voxel_coord(z_max - 0.5 * res + 1e-9, inv));
+  const std::ptrdiff_t sy = s.stride_y(), sz = s.stride_z();
+  for (int z = z0; z <= z1; ++z) {
+    for (int y = box.lo.y; y < box.hi.y; ++y) {
+      for (int x = box.lo.x; x < box.hi.x; ++x) {
+        const std::size_t i = s.index({x, y, z});
+        const std::uint8_t v = s[i];
+        if (v == kFree) {
+          const bool interior = x > box.lo.x && y > box.lo.y && z > box.lo.z && x + 1 < box.hi.x &&
+                                y + 1 < box.hi.y && z + 1 < box.hi.z;
+          bool frontier;
+          if (interior) {
+            frontier = s[i - 1] == kUnknown || s[i + 1] == kUnknown || s[i - sy] == kUnknown ||
+                       s[i + sy] == kUnknown || s[i - sz] == kUnknown || s[i + sz] == kUnknown;
+          } else {
+            frontier = true;  // the box edge borders the unobserved outside
+          }
+          if (frontier) out.push_back({{x, y, z}, 1.0f});
+        } else if (v == kOcc && poor_weight > 0.0) {
+          const float W = state.surface_weight({x, y, z});
+          if (W < poor_weight) out.push_back({{x, y, z}, 1.0f / (1.0f + W)});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<SeedVoxel> surface_seeds(const ScanState& state, double z_min, double z_max) {
+  std::vector<SeedVoxel> out;
+  const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
+  const VoxelBox& box = s.box();
+  if (box.empty()) return out;
+  const double inv = state.occupancy().inv_resolution(), res = state.resolution();
+  const int z0 = std::max(box.lo.z, voxel_coord(z_min - 0.5 * res + 1e-9, inv));
+  const int z1 = std::min(box.hi.z - 1, voxel_coord(z_max - 0.5 * res + 1e-9, inv));
+  for (int z = z0; z <= z1; ++z)
+    for (int y = box.lo.y; y < box.hi.y; ++y)
+      for (int x = box.lo.x; x < box.hi.x; ++x)
+        if (s.get({x, y, z}) == kOcc) out.push_back({{x, y, z}, 1.0f});
+  return out;
+}
+
+Grid2D<std::uint8_t> reachable_cells(const Traversability2D& floor, std::span<const Pose2> robots,
+                                     double snap_radius) {
+  Grid2D<std::uint8_t> out(floor.geometry(), 0);
+  std::vector<Cell> sources;
+  for (const Pose2& r : robots) {
+    if (auto c = nearest_free_cell(floor.traversable, r.position(), snap_radius))
+      sources.push_back(*c);
+  }
+  if (sources.empty()) return out;
+  const GeodesicField field = geodesic_field(floor.traversable, sources);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::isfinite(field.distance[i]) ? 1 : 0;
+  return out;
+}
+
+bool in_frustum(const Pose2& view, const MapOptions& maps, const Vec3& p, double max_range) {
+  const Vec3 q = p - Vec3{view.x, view.y, maps.scanner_height};
+  if (q.squared_norm() > max_range * max_range) return false;
+  const double c = std::cos(view.theta), s = std::sin(view.theta);
+  const double fwd = q.x * c + q.y * s;
+  if (fwd <= 1e-9) return false;
+  const double lateral = q.x * s - q.y * c;  // to the right
+  const double tan_h = 0.5 * maps.camera.width / maps.camera.fx,
+               tan_v = 0.5 * maps.camera.height / maps.camera.fy;
+  return std::fabs(lateral) <= tan_h * fwd && std::fabs(q.z) <= tan_v * fwd;
+}
+
+ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> seeds,
+                              const ScanState& importance_state,
+                              const Grid2D<std::uint8_t>* reachable,
+                              const ViewSearchOptions& options) {
+  ViewSearchResult out;
+  const ScanState& state = *maps.state;
+  const ValidnessMap& val = *maps.validness;
+  const MapOptions& mo = maps.options;
+  const OccupancyMap& occ = state.occupancy();
+  const Traversability2D& floor = maps.floor;
+  const GridGeometry& geo = floor.geometry();
+  const double res = state.resolution();
+  const double hs = mo.scanner_height;
+  const int scanner_layer = voxel_coord(hs, occ.inv_resolution());
+
+  std::stable_sort(seeds.begin(), seeds.end(), [&](const SeedVoxel& a, const SeedVoxel& b) {
+    const int da = std::abs(a.voxel.z - scanner_layer), db = std::abs(b.voxel.z - scanner_layer);
+    return std::tie(b.priority, da) < std::tie(a.priority, db);
+  });
+
+  const double min_clear = options.clearance_factor * mo.robot_radius;
+  const double half_h = options.fov_margin * 0.5 * mo.camera.hfov();
+  const double half_v = options.fov_margin * 0.5 * mo.camera.vfov();
+  const double bin_width = kTwoPi / val.bins();
+  const int bin_reach = static_cast<int>(std::floor(half_h / bin_width)) + 1;
+  const int nbins = val.bins();
+  // Offsets from a head's column to a view cell, within d_max: squared distance (m^2), the
+  // nearest bin of the bearing from the cell to the head, and that bin's offset from it.
+  struct Offset {
+    double dh2;
+    int bin;
+    double off0;
+  };
+  const int reach = static_cast<int>(std::ceil(mo.d_max / geo.resolution));
+  std::vector<Offset> offsets(static_cast<std::size_t>((2 * reach + 1) * (2 * reach + 1)));
+  for (int dj = -reach; dj <= reach; ++dj)
+    for (int di = -reach; di <= reach; ++di) {
+      const double ddx = -di * geo.resolution, ddy = -dj * geo.resolution;  // cell -> head
+      const double bearing = std::atan2(ddy, ddx);
+      const int b = val.bin_of(bearing);
+      offsets[static_cast<std::size_t>((dj + reach) * (2 * reach + 1) + (di + reach))] = {
+          ddx * ddx + ddy * ddy, b, angle_diff(b * bin_width, bearing)};
+    }
+  const VoxelBox& vbox = occ.states().box();
+  const int x0 = vbox.lo.x, y0 = vbox.lo.y;  // voxel column of floor cell (0, 0)
+  // Admissible view cells, once.
+  std::vector<std::uint8_t> admissible(geo.size(), 0);
+  for (std::size_t i = 0; i < geo.size(); ++i) {
+    const Cell c = geo.cell_of_index(i);
+    admissible[i] = floor.clear(c, min_clear) && val.free(c) && (!reachable || (*reachable)[i]);
+  }
+
+  std::vector<Pose2> tried;  // every view chosen so far, kept or dropped: its frustum removes seeds
+  // The search never depends on importance, so views are scored in batches, in parallel: a batch
+  // closes when it could fill max_views; views at or below the threshold are dropped after.
+  std::vector<TaskView> pending;
+  auto score_pending = [&] {
+    if (pending.empty()) return;
+    if (options.score) {
+      tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t k) {
+        pending[k].importance =
+            view_importance(importance_state, mo, pending[k].view, options.importance).importance;
+      });
+    }
+    for (const TaskView& tv : pending) {
+      if (options.score && !(tv.importance > options.threshold)) {
+        ++out.dropped;
+      } else {
+        out.views.push_back(tv);
+      }
+    }
+    pending.clear();
+  };
+  // Heads without a view suppress the seeds next to them (their neighbours almost always fail
+  // the same way, and each failure costs a full candidate search).
+  std::unordered_set<std::uint64_t> failed;
+  auto key = [](const VoxelIndex& v) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.x) & 0x1fffff) << 42) |
+           (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.y) & 0x1fffff) << 21) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.z) & 0x1fffff);
+  };
+  auto fail = [&](const VoxelIndex& v) {
+    ++out.no_view;
+    for (int dz = -options.failure_radius; dz <= options.failure_radius; ++dz)
+      for (int dy = -options.failure_radius; dy <= options.failure_radius; ++dy)
+        for (int dx = -options.failure_radius; dx <= options.failure_radius; ++dx)
+          failed.insert(key(v + VoxelIndex{dx, dy, dz}));
+  };
+  std::vector<Candidate> cands;
+  for (const SeedVoxel& seed : seeds) {
+    if (options.max_views && out.views.size() >= options.max_views) break;
+    if (options.max_heads && static_cast<std::size_t>(out.heads) >= options.max_heads) break;
+    if (failed.count(key(seed.voxel))) {
+      ++out.suppressed;
+      continue;
+    }
+    const Vec3 hc = occ.center_of(seed.voxel);
+    bool covered = false;
+    for (const Pose2& t : tried) {
+      if (in_frustum(t, mo, hc, mo.d_max) &&
+          (!options.occlusion_aware || voxel_visible(occ, {t.x, t.y, hs}, seed.voxel))) {
+        covered = true;
+        break;
+      }
+    }
+    if (covered) {
+      ++out.covered;
+      continue;
+    }
+    ++out.heads;
+    // Ring of horizontal distances from which the head is in range and inside the vertical FOV.
+    const double dz = hc.z - hs;
+    if (std::fabs(dz) >= mo.d_max) {
+      fail(seed.voxel);
+      continue;
+    }
+    const double dh_max = std::sqrt(mo.d_max * mo.d_max - dz * dz);
+    const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)),
+                                   std::fabs(dz) / std::tan(half_v));
+    if (dh_min > dh_max) {
+      fail(seed.voxel);
+      continue;
+    }
+    cands.clear();
+    // Head and view cells share the grid, so bearings depend on the integer offset only.
+    const Cell hcell{seed.voxel.x - x0, seed.voxel.y - y0};
+    const int r = std::min(reach, static_cast<int>(std::ceil(dh_max / geo.resolution)));
+    const Cell lo{hcell.ix - r, hcell.iy - r}, hi{hcell.ix + r, hcell.iy + r};
+    for (int j = std::max(lo.iy, 0); j <= std::min(hi.iy, geo.height - 1); ++j) {
+      for (int i = std::max(lo.ix, 0); i <= std::min(hi.ix, geo.width - 1); ++i) {
+        const std::size_t ci = static_cast<std::size_t>(j) * geo.width + i;
+        if (!admissible[ci]) continue;
+        const Offset& of = offsets[static_cast<std::size_t>(
+            (j - hcell.iy + reach) * (2 * reach + 1) + (i - hcell.ix + reach))];
+        const double dh2 = of.dh2;
+        if (dh2 < dh_min * dh_min || dh2 > dh_max * dh_max) continue;
+        const int b0 = of.bin;
+        const double off0 = of.off0;  // |off0| <= half a bin
+        float best = -1.0f;
+        int best_bin = b0;
+        double best_off = 0.0;
+        for (int k = -bin_reach; k <= bin_reach; ++k) {
+          const double off = std::fabs(off0 + k * bin_width);
+          if (off > half_h) continue;
+          const int b = b0 + k < 0 ? b0 + k + nbins : (b0 + k >= nbins ? b0 + k - nbins : b0 + k);
+          const float v = val.value_unchecked(ci, b);
+          if (v > best || (v == best && off < best_off)) {
+            best = v;
+            best_bin = b;
+            best_off = off;
+          }
+        }
+        if (best < 0.0f) continue;
+        cands.push_back(
+            {best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, best_bin});
+      }
+    }
+    std::make_heap(cands.begin(), cands.end(), worse);
+    bool found = false;
+    Candidate pick{};
+    for (int n = 0; n < options.max_candidates && !cands.empty(); ++n) {
+      std::pop_heap(cands.begin(), cands.end(), worse);
+      const Candidate c = cands.back();
+      cands.pop_back();
+      const Point2 p = geo.cell_center(geo.cell_of_index(c.cell));
+      if (voxel_visible(occ, {p.x, p.y, hs}, seed.voxel)) {
+        pick = c;
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      fail(seed.voxel);
+      continue;
+    }
+    const Point2 p = geo.cell_center(geo.cell_of_index(pick.cell));
+    TaskView tv;
+    tv.view = Pose2{p.x, p.y, val.bin_yaw(pick.bin)};
+    tv.validness = pick.validness;
+    tv.target = hc;
+    tried.push_back(tv.view);
+    pending.push_back(tv);
+    if (!options.max_views || out.views.size() + pending.size() >= options.max_views)
+      score_pending();
+  }
+  score_pending();
+  (void)res;
+  return out;
+}
+
+std::vector<ParamSpec> view_search_params() {
+  using P = ParamSpec;
+  return {P::real("clearance_factor", 1.5, 1.0, 10.0,
+                  "view positions need clearance > factor * robot radius"),
+          P::real("preferred_distance", 1.5, 0.0, 10.0,
+                  "tie-break among equally valid views: distance to the target, m"),
+          P::real("fov_margin", 0.8, 0.1, 1.0,
+                  "targets must lie within this share of the half fields of view"),
+          P::integer("max_candidates", 64, 1, 1000000,
+                     "visibility checks per target before giving it up")};
+}
+
+void read_view_search_params(const ParamSet& p, ViewSearchOptions& o) {
+  o.clearance_factor = p.get_double("clearance_factor");
+  o.preferred_distance = p.get_double("preferred_distance");
+  o.fov_margin = p.get_double("fov_margin");
+  o.max_candidates = static_cast<int>(p.get_int("max_candidates"));
+}
+
+ParamSpec importance_stride_param() {
+  return ParamSpec::integer("importance_stride", 5, 1, 64,
+                            "pixel stride of the importance rays at the simulated resolution");
+}
+
+}  // namespace omtscan

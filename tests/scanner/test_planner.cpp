@@ -1,0 +1,182 @@
+// The planner on its own: stub task sources and real or stub back-ends on a small free floor, so
+// that the index space at its boundary, its fallbacks and its checks are tested directly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/error.hpp"
+#include "scanner/loop/planner.hpp"
+#include "scanner/loop/run_config.hpp"
+#include "solvers/assignment/assigner.hpp"
+#include "solvers/registries.hpp"
+#include "solvers/routing/dispatcher.hpp"
+#include "solvers/routing/sequencer.hpp"
+
+namespace omtscan {
+namespace {
+
+// Returns the same task views every interval.
+class FixedTasks final : public TaskSource {
+ public:
+  explicit FixedTasks(std::vector<Pose2> views) : views_(std::move(views)) {}
+  std::string name() const override { return "fixed"; }
+  TaskSet extract(const PlanningMaps&, const TaskContext&) override {
+    TaskSet s;
+    for (const Pose2& v : views_) s.tasks.push_back({v, 2.0, 1.0, {v.x, v.y, 1.0}});
+    s.summary = SolveSummary::success("fixed", 1, "");
+    return s;
+  }
+
+ private:
+  std::vector<Pose2> views_;
+};
+
+// A 4 m x 3 m floor known free (robot footprints everywhere), unknown around it.
+class FreeFloor : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (double x = 0.0; x <= 4.0 + 1e-9; x += 0.1)
+      for (double y = 0.0; y <= 3.0 + 1e-9; y += 0.1) maps_.mark_footprint({x, y}, 0.2);
+    floor_ = maps_.planning_maps();
+  }
+
+  static std::vector<Pose2> views() {
+    return {{1.0, 1.0, 0.0}, {3.0, 1.0, 0.0}, {1.0, 2.0, kPi}, {3.0, 2.0, kPi}, {2.0, 1.5, 0.5}};
+  }
+  static std::vector<PlannerRobot> robots() {  // team ids 0, 2, 5 (1, 3, 4 stale or absent)
+    return {{0, {0.5, 0.5, 0.0}, 0.3}, {2, {3.5, 2.5, 0.0}, 0.3}, {5, {2.0, 0.5, 0.0}, 0.3}};
+  }
+  PlannerBackends two_stage() const {
+    PlannerBackends b;
+    b.tasks = std::make_unique<FixedTasks>(views());
+    b.assigner = assigner_registry().create("greedy");
+    b.sequencer = sequencer_registry().create("nearest");
+    b.smoother = smoother_registry().create("none");
+    b.assigner_name = "greedy";
+    b.sequencer_name = "nearest";
+    return b;
+  }
+  PlannerBackends joint() const {
+    PlannerBackends b;
+    b.tasks = std::make_unique<FixedTasks>(views());
+    b.dispatcher = [](int) { return dispatcher_registry().create("genetic_mtsp"); };
+    b.dispatcher_name = "genetic_mtsp";
+    b.smoother = smoother_registry().create("none");
+    return b;
+  }
+
+  ScanMaps maps_;
+  PlanningMaps floor_;
+};
+
+// Plans and robot_of_task name the team ids they were given, every task at most once, and the
+// two agree.
+void expect_team_ids(const IntervalPlan& p, const std::vector<PlannerRobot>& robots) {
+  std::set<int> ids;
+  for (const PlannerRobot& r : robots) ids.insert(r.id);
+  ASSERT_EQ(p.robot_of_task.size(), p.tasks.tasks.size());
+  for (int r : p.robot_of_task) EXPECT_TRUE(r == -1 || ids.count(r)) << r;
+  std::set<int> seen_tasks, seen_robots;
+  for (const RobotPlan& plan : p.plans) {
+    EXPECT_TRUE(ids.count(plan.robot)) << plan.robot;
+    EXPECT_TRUE(seen_robots.insert(plan.robot).second) << "two plans for robot " << plan.robot;
+    for (int t : plan.tasks) {
+      EXPECT_TRUE(seen_tasks.insert(t).second) << "task " << t << " twice";
+      EXPECT_EQ(p.robot_of_task[static_cast<std::size_t>(t)], plan.robot);
+    }
+    // The path starts where that robot stands.
+    const auto it = std::find_if(robots.begin(), robots.end(),
+                                 [&](const PlannerRobot& r) { return r.id == plan.robot; });
+    ASSERT_FALSE(plan.smoothing.path.empty());
+    EXPECT_LT(distance(plan.smoothing.path.front(), it->pose.position()), 1e-6);
+  }
+  for (std::size_t k = 0; k < p.robot_of_task.size(); ++k) {
+    if (p.robot_of_task[k] >= 0) {
+      EXPECT_TRUE(seen_tasks.count(static_cast<int>(k))) << k;
+    }
+  }
+}
+
+TEST_F(FreeFloor, TwoStagePlansCarryTeamIds) {
+  Planner planner(PlannerOptions{}, two_stage());
+  const IntervalPlan p = planner.plan(floor_, robots(), 0);
+  ASSERT_EQ(p.tasks.tasks.size(), 5u);
+  EXPECT_EQ(p.unreachable_tasks, 0);
+  ASSERT_FALSE(p.plans.empty());
+  expect_team_ids(p, robots());
+  EXPECT_TRUE(p.fallbacks.empty());
+  EXPECT_TRUE(p.objective.has_value());
+}
+
+TEST_F(FreeFloor, JointPlansCarryTeamIds) {
+  Planner planner(PlannerOptions{}, joint());
+  const IntervalPlan p = planner.plan(floor_, robots(), 3);
+  ASSERT_FALSE(p.plans.empty());
+  expect_team_ids(p, robots());
+  EXPECT_FALSE(p.objective.has_value());
+  int assigned = 0;
+  for (int r : p.robot_of_task) assigned += r >= 0;
+  EXPECT_EQ(assigned, 5);
+}
+
+TEST_F(FreeFloor, NoRobotsOrNoTasksGiveAnEmptyPlan) {
+  Planner planner(PlannerOptions{}, two_stage());
+  EXPECT_TRUE(planner.plan(floor_, {}, 0).plans.empty());
+  PlannerBackends b = two_stage();
+  b.tasks = std::make_unique<FixedTasks>(std::vector<Pose2>{});
+  Planner none(PlannerOptions{}, std::move(b));
+  const IntervalPlan p = none.plan(floor_, robots(), 0);
+  EXPECT_TRUE(p.no_tasks());
+  EXPECT_TRUE(p.plans.empty());
+}
+
+TEST_F(FreeFloor, ViewsOffTheFreeFloorAreUnreachable) {
+  PlannerBackends b = two_stage();
+  b.tasks = std::make_unique<FixedTasks>(std::vector<Pose2>{{1.0, 1.0, 0.0}, {9.0, 9.0, 0.0}});
+  Planner planner(PlannerOptions{}, std::move(b));
+  const IntervalPlan p = planner.plan(floor_, robots(), 0);
+  EXPECT_EQ(p.unreachable_tasks, 1);
+  EXPECT_EQ(p.robot_of_task[1], -1);
+  EXPECT_GE(p.robot_of_task[0], 0);
+}
+
+TEST_F(FreeFloor, IncompleteOrMixedBackEndsAreRejected) {
+  {
+    PlannerBackends b = two_stage();
+    b.dispatcher = [](int) { return dispatcher_registry().create("genetic_mtsp"); };
+    EXPECT_NE(b.validate().find("joint dispatcher"), std::string::npos);
+    EXPECT_THROW(Planner(PlannerOptions{}, std::move(b)), InvalidArgument);
+  }
+  {
+    PlannerBackends b = two_stage();
+    b.sequencer.reset();
+    EXPECT_NE(b.validate().find("sequencer"), std::string::npos);
+  }
+  {
+    PlannerBackends b = two_stage();
+    b.smoother.reset();
+    EXPECT_EQ(b.validate(), "no smoother");
+  }
+  PlannerOptions bad;
+  bad.radius = 0.0;
+  EXPECT_NE(bad.validate().find("radius"), std::string::npos);
+  EXPECT_THROW(Planner(bad, two_stage()), InvalidArgument);
+}
+
+TEST(PlannerOptions, FromConfigGivesTheDefaults) {
+  const PlannerOptions a = PlannerOptions::from_config(default_config(run_config_schema()));
+  const PlannerOptions b;
+  EXPECT_EQ(a.path_spacing, b.path_spacing);
+  EXPECT_EQ(a.lambda, b.lambda);
+  EXPECT_EQ(a.radius, b.radius);
+  EXPECT_DOUBLE_EQ(a.max_yaw_rate, b.max_yaw_rate);
+  EXPECT_EQ(a.threshold, b.threshold);
+  EXPECT_EQ(a.snap_radius, b.snap_radius);
+  EXPECT_EQ(a.dispatch_objective, b.dispatch_objective);
+  EXPECT_EQ(b.validate(), "");
+}
+
+}  // namespace
+}  // namespace omtscan

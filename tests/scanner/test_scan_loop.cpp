@@ -1,0 +1,312 @@
+// The scan loop on its own: a scripted team (tests/scanner/fake_team.hpp) and a stub planner, so
+// that staleness, blocking, caps, termination and the ids observers see are checked directly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include "core/error.hpp"
+#include "scanner/loop/run_config.hpp"
+#include "scanner/loop/scan_loop.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+#include "tests/scanner/fake_team.hpp"
+
+namespace omtscan {
+namespace {
+
+using test::FakeTeam;
+using test::straight;
+
+// Every robot drives `metres` along +x to one task view (team ids throughout).
+IntervalPlan drive_each(const std::vector<PlannerRobot>& robots, double metres) {
+  IntervalPlan p;
+  for (const PlannerRobot& r : robots) {
+    TaskView t;
+    t.view = {r.pose.x + metres, r.pose.y, 0.0};
+    t.importance = 2.0;
+    p.tasks.tasks.push_back(t);
+    p.robot_of_task.push_back(r.id);
+    RobotPlan rp;
+    rp.robot = r.id;
+    rp.tasks = {static_cast<int>(p.tasks.tasks.size()) - 1};
+    rp.smoothing.trajectory = straight(r.pose.position(), t.view.position(), r.speed);
+    p.plans.push_back(rp);
+  }
+  return p;
+}
+
+class StubPlanner final : public IntervalPlanner {
+ public:
+  std::function<IntervalPlan(const std::vector<PlannerRobot>&, int)> script;
+  std::vector<std::vector<int>> seen;  // the robot ids asked for, per interval
+  std::vector<double> at;              // the team time of each call
+  const RobotTeam* team = nullptr;
+
+  IntervalPlan plan(const PlanningMaps&, const std::vector<PlannerRobot>& robots,
+                    int interval) override {
+    std::vector<int> ids;
+    for (const PlannerRobot& r : robots) ids.push_back(r.id);
+    seen.push_back(ids);
+    if (team) at.push_back(team->now());
+    return script ? script(robots, interval) : drive_each(robots, 1.0);
+  }
+};
+
+class Recorder final : public LoopObserver {
+ public:
+  std::vector<std::set<int>> plan_robots;  // RobotPlan::robot per interval
+  std::vector<std::set<int>> task_robots;  // robot_of_task values per interval
+  std::vector<int> intervals;
+  std::function<bool()> stop;
+  void on_plan(const IntervalRecord&, const IntervalPlan& plan, const PlanningMaps&) override {
+    std::set<int> a, b;
+    for (const RobotPlan& p : plan.plans) a.insert(p.robot);
+    for (int r : plan.robot_of_task) b.insert(r);
+    plan_robots.push_back(a);
+    task_robots.push_back(b);
+  }
+  void on_interval(const IntervalRecord& rec) override { intervals.push_back(rec.index); }
+  bool should_stop() override { return stop && stop(); }
+};
+
+ScanLoopOptions quick_options() {
+  ScanLoopOptions o;
+  o.initial_scan = false;
+  o.horizon_s = 5.0;
+  o.max_intervals = 20;
+  return o;
+}
+
+std::vector<Pose2> row(int n) {
+  std::vector<Pose2> p;
+  for (int i = 0; i < n; ++i) p.push_back({0.0, 1.0 * i, 0.0});
+  return p;
+}
+
+int count_events(const EpisodeResult& r, RobotEvent::Kind kind, int robot) {
+  return static_cast<int>(std::count_if(r.events.begin(), r.events.end(), [&](const RobotEvent& e) {
+    return e.kind == kind && e.robot == robot;
+  }));
+}
+
+TEST(ScanLoop, EndsWhenThePlannerHasNoTaskLeft) {
+  FakeTeam team(row(2));
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+    return interval < 2 ? drive_each(robots, 1.0) : IntervalPlan{};
+  };
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(quick_options(), planner, team, maps).run();
+  EXPECT_EQ(r.termination, Termination::kNoTaskAboveThreshold);
+  ASSERT_EQ(r.intervals.size(), 3u);
+  EXPECT_EQ(r.intervals.back().t_end, r.intervals.back().t_start);  // nothing executed
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(team.state(i).odometer_m, 2.0, 1e-9);
+  EXPECT_EQ(r.dispatched.size(), 4u);
+}
+
+TEST(ScanLoop, TheIntervalCapEndsARunThatNeverFinishes) {
+  FakeTeam team(row(1));
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int) {
+    return drive_each(robots, 0.3);
+  };
+  ScanLoopOptions o = quick_options();
+  o.max_intervals = 4;
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+  EXPECT_EQ(r.termination, Termination::kIntervalCap);
+  EXPECT_EQ(r.intervals.size(), 4u);
+  EXPECT_EQ(planner.seen.size(), 4u);
+}
+
+TEST(ScanLoop, TheTimeCapEndsARunThatNeverFinishes) {
+  FakeTeam team(row(1));
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int) {
+    return drive_each(robots, 100.0);  // never done within a horizon
+  };
+  ScanLoopOptions o = quick_options();
+  o.horizon_s = 2.0;
+  o.max_sim_time_s = 5.0;
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+  EXPECT_EQ(r.termination, Termination::kTimeCap);
+  EXPECT_EQ(r.intervals.size(), 3u);  // planned at t = 0, 2, 4
+  EXPECT_GE(r.sim_time_s, 5.0);
+}
+
+TEST(ScanLoop, ARobotWhosePoseStopsIsLeftOutUntilItReturns) {
+  FakeTeam team(row(3));
+  team.unresponsive = [](int i, double t) { return i == 1 && t >= 1.0 && t < 4.0; };
+  StubPlanner planner;
+  planner.team = &team;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int) {
+    return drive_each(robots, 100.0);
+  };
+  ScanLoopOptions o = quick_options();
+  o.horizon_s = 2.0;
+  o.max_intervals = 5;
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+  ASSERT_EQ(planner.seen.size(), 5u);
+  EXPECT_EQ(planner.seen[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(planner.seen[1], (std::vector<int>{0, 2}));  // t = 2: stale
+  EXPECT_EQ(planner.seen[2], (std::vector<int>{0, 2}));  // t = 4: back, noticed while executing
+  EXPECT_EQ(planner.seen[3], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(count_events(r, RobotEvent::Kind::kStale, 1), 1);
+  EXPECT_EQ(count_events(r, RobotEvent::Kind::kRecovered, 1), 1);
+  EXPECT_EQ(count_events(r, RobotEvent::Kind::kStale, 0), 0);
+  // It was stopped when it went stale, and robots 0 and 2 were never stopped mid-plan by it.
+  EXPECT_NE(std::find(team.stopped.begin(), team.stopped.end(), 1), team.stopped.end());
+}
+
+TEST(ScanLoop, NoRespondingRobotEndsTheScan) {
+  FakeTeam team(row(2));
+  team.unresponsive = [](int, double) { return true; };
+  StubPlanner planner;
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(quick_options(), planner, team, maps).run();
+  EXPECT_EQ(r.termination, Termination::kNoActiveRobot);
+  EXPECT_TRUE(planner.seen.empty());
+}
+
+TEST(ScanLoop, ObserversAndTheTeamSeeTeamIds) {
+  // Robot 0 never responds: the planner is asked for robots 1 and 2 and answers with those ids.
+  FakeTeam team(row(3));
+  team.unresponsive = [](int i, double) { return i == 0; };
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+    return interval < 1 ? drive_each(robots, 1.0) : IntervalPlan{};
+  };
+  Recorder rec;
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(quick_options(), planner, team, maps, &rec).run();
+  ASSERT_EQ(planner.seen.size(), 2u);
+  EXPECT_EQ(planner.seen[0], (std::vector<int>{1, 2}));
+  ASSERT_FALSE(rec.plan_robots.empty());
+  EXPECT_EQ(rec.plan_robots[0], (std::set<int>{1, 2}));
+  EXPECT_EQ(rec.task_robots[0], (std::set<int>{1, 2}));
+  EXPECT_EQ(team.followed, (std::vector<int>{1, 2}));
+  for (const DispatchedView& d : r.dispatched) EXPECT_TRUE(d.robot == 1 || d.robot == 2);
+  EXPECT_NEAR(team.state(1).odometer_m, 1.0, 1e-9);
+  EXPECT_NEAR(team.state(0).odometer_m, 0.0, 1e-12);
+  EXPECT_EQ(r.intervals[0].tasks_per_robot, (std::vector<int>{0, 1, 1}));
+  EXPECT_EQ(rec.intervals, (std::vector<int>{0, 1}));
+}
+
+TEST(ScanLoop, APlanForARobotNotAskedForIsDropped) {
+  FakeTeam team(row(2));
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int) {
+    IntervalPlan p = drive_each(robots, 1.0);
+    for (RobotPlan& rp : p.plans) rp.robot += 7;  // ids that are not in the team
+    return p;
+  };
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(quick_options(), planner, team, maps).run();
+  EXPECT_TRUE(team.followed.empty());
+  ASSERT_EQ(r.intervals.size(), 1u);
+  EXPECT_EQ(r.termination, Termination::kNoTaskAboveThreshold);
+  EXPECT_EQ(r.intervals[0].notes.size(), 2u);
+}
+
+TEST(ScanLoop, AnObstacleOnTheRouteStopsTheRobotAndReplans) {
+  FakeTeam team(row(1));
+  bool sent = false;
+  team.on_step = [&](FakeTeam& t, TeamStep& step) {
+    if (sent || t.now() < 1.0) return;
+    sent = true;  // a lidar return 5 cm beside the route, 1.4 m ahead, in the obstacle band
+    const Pose2 p = t.state(0).pose;
+    step.scans.push_back({0, t.now(), {p.x, p.y, 0.35}, {{p.x + 1.4, p.y + 0.05, 0.5}}});
+  };
+  StubPlanner planner;
+  planner.team = &team;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+    return interval < 2 ? drive_each(robots, 3.0) : IntervalPlan{};
+  };
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(quick_options(), planner, team, maps).run();
+  EXPECT_EQ(r.blocked_replans(), 1);
+  EXPECT_EQ(count_events(r, RobotEvent::Kind::kBlocked, 0), 1);
+  ASSERT_GE(planner.at.size(), 2u);
+  EXPECT_NEAR(planner.at[1], 1.0, 0.06);  // replanned at once, not at the horizon or the goal
+  EXPECT_NE(std::find(team.stopped.begin(), team.stopped.end(), 0), team.stopped.end());
+  EXPECT_FALSE(maps.state().contact_cells().empty());  // the floor just off the hit is occupied
+}
+
+TEST(ScanLoop, AReturnAboveTheBandDoesNotBlock) {
+  FakeTeam team(row(1));
+  team.on_step = [&](FakeTeam& t, TeamStep& step) {
+    const Pose2 p = t.state(0).pose;  // a table top 2 m up, straight over the route
+    step.scans.push_back({0, t.now(), {p.x, p.y, 0.35}, {{p.x + 1.0, p.y, 2.0}}});
+  };
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+    return interval < 1 ? drive_each(robots, 1.2) : IntervalPlan{};  // 4 s, within the horizon
+  };
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(quick_options(), planner, team, maps).run();
+  EXPECT_EQ(r.blocked_replans(), 0);
+  EXPECT_NEAR(team.state(0).odometer_m, 1.2, 1e-9);
+}
+
+TEST(ScanLoop, AStopRequestEndsTheScan) {
+  FakeTeam team(row(1));
+  StubPlanner planner;
+  Recorder rec;
+  rec.stop = [&] { return rec.intervals.size() >= 2; };
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(quick_options(), planner, team, maps, &rec).run();
+  EXPECT_EQ(r.termination, Termination::kStopped);
+  EXPECT_EQ(r.intervals.size(), 2u);
+}
+
+TEST(ScanLoop, TheInitialScanTurnsEveryRobotOnce) {
+  FakeTeam team(row(2));
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>&, int) { return IntervalPlan{}; };
+  ScanLoopOptions o = quick_options();
+  o.initial_scan = true;
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+  EXPECT_EQ(team.followed, (std::vector<int>{0, 1}));
+  EXPECT_NEAR(r.sim_time_s, kTwoPi / o.yaw_rate, 0.06);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(team.state(i).odometer_m, 0.0, 1e-12);
+}
+
+TEST(ScanLoopOptions, FromConfigGivesTheDefaults) {
+  const ScanLoopOptions a = ScanLoopOptions::from_config(default_config(run_config_schema()));
+  const ScanLoopOptions b;
+  EXPECT_EQ(a.horizon_s, b.horizon_s);
+  EXPECT_EQ(a.max_sim_time_s, b.max_sim_time_s);
+  EXPECT_EQ(a.max_intervals, b.max_intervals);
+  EXPECT_EQ(a.dt, b.dt);
+  EXPECT_EQ(a.initial_scan, b.initial_scan);
+  EXPECT_EQ(a.radius, b.radius);
+  EXPECT_DOUBLE_EQ(a.yaw_rate, b.yaw_rate);
+  EXPECT_EQ(b.validate(), "");
+}
+
+TEST(ScanLoopOptions, ValidateNamesTheViolatedConstraint) {
+  const auto why = [](std::function<void(ScanLoopOptions&)> f) {
+    ScanLoopOptions o;
+    f(o);
+    return o.validate();
+  };
+  EXPECT_NE(why([](auto& o) { o.horizon_s = 0; }).find("horizon_s"), std::string::npos);
+  EXPECT_NE(why([](auto& o) { o.dt = NAN; }).find("dt"), std::string::npos);
+  EXPECT_NE(why([](auto& o) { o.dt = 20; }).find("horizon_s"), std::string::npos);
+  EXPECT_NE(why([](auto& o) { o.max_intervals = 0; }).find("max_intervals"), std::string::npos);
+  EXPECT_NE(why([](auto& o) { o.radius = -1; }).find("radius"), std::string::npos);
+  FakeTeam team(row(1));
+  StubPlanner planner;
+  ScanMaps maps;
+  ScanLoopOptions bad;
+  bad.dt = -1;
+  EXPECT_THROW(ScanLoop(bad, planner, team, maps), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace omtscan
