@@ -4,7 +4,8 @@
 
 namespace omtscan::detail {
 
-void check_backend_declaration(const FamilyInfo& family, const BackendInfo& info) {
+void check_backend_declaration(const FamilyInfo& family, const BackendInfo& info,
+                               const FallbackChain& fallbacks) {
   if (info.name.empty()) throw InvalidArgument(family.family + " registry: empty back-end name");
   if (family.find(info.name)) {
     throw InvalidArgument(
@@ -25,6 +26,19 @@ void check_backend_declaration(const FamilyInfo& family, const BackendInfo& info
     if (auto e = p.check(p.default_value); !e.empty()) {
       throw InvalidArgument(
           fmt::format("{} '{}': default of '{}' {}", family.family, info.name, p.name, e));
+    }
+  }
+  for (const std::string& f : fallbacks.backends) {
+    if (f == info.name) {
+      throw InvalidArgument(
+          fmt::format("{} '{}': a back-end cannot fall back to itself", family.family, info.name));
+    }
+  }
+  if (!fallbacks.switch_param.empty()) {
+    const ParamSpec* s = info.find(fallbacks.switch_param);
+    if (s == nullptr || s->type != ParamType::kBool) {
+      throw InvalidArgument(fmt::format("{} '{}': fallback switch '{}' is not a bool parameter",
+                                        family.family, info.name, fallbacks.switch_param));
     }
   }
 }

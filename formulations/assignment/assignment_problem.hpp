@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -30,8 +31,11 @@ struct AssignmentProblem {
   /// C_r = (K / R) * (v_r / v_max) with K = number of tasks.
   std::vector<double> capacities;
 
-  /// Throws InvalidArgument naming the first broken field (e.g. "robots[2].speed must be > 0").
-  void validate() const;
+  /// Empty when the problem is well formed, else the first broken field and why
+  /// ("AssignmentProblem: robots[2].speed must be finite and > 0").
+  std::string validate() const;
+  /// Throws InvalidArgument with validate()'s message when the problem is not well formed.
+  void require_valid() const;
   /// The capacity of every robot: the explicit ones, or the paper's formula.
   std::vector<double> resolved_capacities() const;
 };

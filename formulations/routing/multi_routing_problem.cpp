@@ -63,6 +63,10 @@ std::string MultiRoutingProblem::validate() const {
   return {};
 }
 
+void MultiRoutingProblem::require_valid() const {
+  if (std::string e = validate(); !e.empty()) throw InvalidArgument(e);
+}
+
 double MultiRoutingProblem::route_length(std::span<const int> route) const {
   double len = 0.0;
   for (std::size_t k = 1; k < route.size(); ++k) {
@@ -82,6 +86,19 @@ double MultiRoutingProblem::cost(const std::vector<std::vector<int>>& routes) co
 }
 
 std::string MultiRoutingProblem::check_routes(const std::vector<std::vector<int>>& routes) const {
+  if (std::string e = check_partial_routes(routes); !e.empty()) return e;
+  std::unordered_map<int, int> visited;
+  for (const auto& route : routes) {
+    for (std::size_t k = 1; k < route.size(); ++k) visited[route[k]] = 1;
+  }
+  for (int t : tasks) {
+    if (!visited.count(t)) return fmt::format("task node {} is in no route", t);
+  }
+  return {};
+}
+
+std::string MultiRoutingProblem::check_partial_routes(
+    const std::vector<std::vector<int>>& routes) const {
   if (routes.size() != robot_starts.size()) {
     return fmt::format("{} routes for {} robots", routes.size(), robot_starts.size());
   }
@@ -99,9 +116,6 @@ std::string MultiRoutingProblem::check_routes(const std::vector<std::vector<int>
       }
       it->second = 0;
     }
-  }
-  for (int t : tasks) {
-    if (pending[t] != 0) return fmt::format("task node {} is in no route", t);
   }
   return {};
 }

@@ -27,6 +27,8 @@ struct MultiRoutingProblem {
 
   /// Empty when well formed, else the broken field and why.
   std::string validate() const;
+  /// Throws InvalidArgument with validate()'s message when the problem is not well formed.
+  void require_valid() const;
 
   std::size_t robot_count() const { return robot_starts.size(); }
   /// Length of one open route given as node indices (robot start first).
@@ -36,6 +38,9 @@ struct MultiRoutingProblem {
   /// Empty when `routes` has one route per robot, each starting at its robot, and every task
   /// appears in exactly one route exactly once (and nothing else appears). Else what is wrong.
   std::string check_routes(const std::vector<std::vector<int>>& routes) const;
+  /// Like check_routes, but a task may be in no route (the dispatcher contract): one route per
+  /// robot, each starting at its robot, after it only task nodes, each task at most once.
+  std::string check_partial_routes(const std::vector<std::vector<int>>& routes) const;
 };
 
 }  // namespace omtscan

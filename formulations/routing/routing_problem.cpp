@@ -61,6 +61,10 @@ std::string RoutingProblem::validate() const {
   return check_distances(distances, nodes);
 }
 
+void RoutingProblem::require_valid() const {
+  if (std::string e = validate(); !e.empty()) throw InvalidArgument(e);
+}
+
 double RoutingProblem::route_length(std::span<const int> order) const {
   double len = 0.0;
   for (std::size_t k = 1; k < order.size(); ++k) {

@@ -29,6 +29,8 @@ struct RoutingProblem {
   /// Empty when the problem is well formed, else which field is broken and why
   /// (e.g. "tasks[3]: node 7 appears twice").
   std::string validate() const;
+  /// Throws InvalidArgument with validate()'s message when the problem is not well formed.
+  void require_valid() const;
 
   /// Number of nodes on a route: the start plus the tasks.
   std::size_t route_size() const { return tasks.size() + 1; }

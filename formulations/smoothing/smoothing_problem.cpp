@@ -15,57 +15,67 @@ bool finite(Point2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
-[[noreturn]] void smoothing_broken(const std::string& field, const std::string& why) {
-  throw InvalidArgument("SmoothingProblem." + field + ": " + why);
+std::string smoothing_broken(const std::string& field, const std::string& why) {
+  return "SmoothingProblem." + field + ": " + why;
 }
 
-void require_positive(double v, const char* field) {
+std::string require_positive(double v, const char* field) {
   if (!(std::isfinite(v) && v > 0.0))
-    smoothing_broken(field, fmt::format("must be finite and > 0, got {}", v));
+    return smoothing_broken(field, fmt::format("must be finite and > 0, got {}", v));
+  return {};
 }
 
-void require_non_negative(double v, const char* field) {
+std::string require_non_negative(double v, const char* field) {
   if (!(std::isfinite(v) && v >= 0.0))
-    smoothing_broken(field, fmt::format("must be finite and >= 0, got {}", v));
+    return smoothing_broken(field, fmt::format("must be finite and >= 0, got {}", v));
+  return {};
 }
 
 }  // namespace
 
-void SmoothingProblem::validate() const {
+std::string SmoothingProblem::validate() const {
   if (polyline.empty())
-    smoothing_broken("polyline", "is empty (needs at least the robot position)");
+    return smoothing_broken("polyline", "is empty (needs at least the robot position)");
   for (std::size_t i = 0; i < polyline.size(); ++i) {
-    if (!finite(polyline[i])) smoothing_broken(fmt::format("polyline[{}]", i), "is not finite");
+    if (!finite(polyline[i]))
+      return smoothing_broken(fmt::format("polyline[{}]", i), "is not finite");
   }
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const SmoothingTask& t = tasks[k];
     if (t.sample >= polyline.size()) {
-      smoothing_broken(
+      return smoothing_broken(
           fmt::format("tasks[{}].sample", k),
           fmt::format("{} is beyond the last sample {}", t.sample, polyline.size() - 1));
     }
     if (k > 0 && t.sample < tasks[k - 1].sample) {
-      smoothing_broken(fmt::format("tasks[{}].sample", k),
-                       fmt::format("{} comes before the previous task's sample {}", t.sample,
-                                   tasks[k - 1].sample));
+      return smoothing_broken(fmt::format("tasks[{}].sample", k),
+                              fmt::format("{} comes before the previous task's sample {}", t.sample,
+                                          tasks[k - 1].sample));
     }
-    if (!finite(t.anchor)) smoothing_broken(fmt::format("tasks[{}].anchor", k), "is not finite");
+    if (!finite(t.anchor))
+      return smoothing_broken(fmt::format("tasks[{}].anchor", k), "is not finite");
     if (!std::isfinite(t.theta))
-      smoothing_broken(fmt::format("tasks[{}].theta", k), "is not finite");
+      return smoothing_broken(fmt::format("tasks[{}].theta", k), "is not finite");
   }
-  if (!eta) smoothing_broken("eta", "is missing");
+  if (!eta) return smoothing_broken("eta", "is missing");
   if (eta->grid().width() == 0 || eta->grid().height() == 0)
-    smoothing_broken("eta", "has an empty grid");
+    return smoothing_broken("eta", "has an empty grid");
   if (traversable && !(traversable->geometry() == eta->grid().geometry())) {
-    smoothing_broken("traversable", "must have the same grid geometry as eta");
+    return smoothing_broken("traversable", "must have the same grid geometry as eta");
   }
-  require_non_negative(lambda, "lambda");
-  require_positive(eta_floor, "eta_floor");
-  require_non_negative(clearance, "clearance");
-  require_non_negative(clearance_margin, "clearance_margin");
-  require_positive(speed, "speed");
-  require_positive(max_yaw_rate, "max_yaw_rate");
-  if (!std::isfinite(start_yaw)) smoothing_broken("start_yaw", "is not finite");
+  for (const std::string& e :
+       {require_non_negative(lambda, "lambda"), require_positive(eta_floor, "eta_floor"),
+        require_non_negative(clearance, "clearance"),
+        require_non_negative(clearance_margin, "clearance_margin"),
+        require_positive(speed, "speed"), require_positive(max_yaw_rate, "max_yaw_rate")}) {
+    if (!e.empty()) return e;
+  }
+  if (!std::isfinite(start_yaw)) return smoothing_broken("start_yaw", "is not finite");
+  return {};
+}
+
+void SmoothingProblem::require_valid() const {
+  if (std::string e = validate(); !e.empty()) throw InvalidArgument(e);
 }
 
 std::vector<Point2> resample_polyline(std::span<const Point2> line, double spacing) {
@@ -157,7 +167,7 @@ SmoothingProblem build_smoothing_problem(const Pose2& robot, std::span<const Pos
     p.tasks.push_back({p.polyline.size() - 1, to, views[k].theta});
     from = to;
   }
-  p.validate();
+  p.require_valid();
   return p;
 }
 

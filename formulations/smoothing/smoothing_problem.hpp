@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -45,9 +46,11 @@ struct SmoothingProblem {
   double start_yaw = 0.0;         // camera yaw at p_0, rad
 
   std::size_t size() const { return polyline.size(); }
-  /// Throws InvalidArgument naming the first broken field ("SmoothingProblem.tasks[2].sample:
-  /// ...").
-  void validate() const;
+  /// Empty when the problem is well formed, else the first broken field and why
+  /// ("SmoothingProblem.tasks[2].sample: ...").
+  std::string validate() const;
+  /// Throws InvalidArgument with validate()'s message when the problem is not well formed.
+  void require_valid() const;
 };
 
 /// How build_smoothing_problem samples the route and fills the problem's scalars.

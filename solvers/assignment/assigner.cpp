@@ -1,19 +1,37 @@
 #include "solvers/assignment/assigner.hpp"
 
+#include <fmt/format.h>
+
 #include <string>
 
-#include "core/error.hpp"
+#include "solvers/fallback.hpp"
 
 namespace omtscan {
 
 AssignmentResult Assigner::assign(const AssignmentProblem& problem) const {
+  if (fallbacks_.empty()) return assign_alone(problem);
+  return solver_detail::solve_with_fallbacks<AssignmentResult>(
+      fallbacks_.size() + 1, name(),
+      [&](std::size_t k) {
+        return k == 0 ? assign_alone(problem) : fallbacks_[k - 1]->assign(problem);
+      },
+      [&](const AssignmentResult& r) { return why_not_acceptable(problem, r); });
+}
+
+std::string Assigner::why_not_acceptable(const AssignmentProblem& problem,
+                                         const AssignmentResult& result) {
+  if (!result.summary.usable()) return result.summary.brief();
+  if (!problem.tasks.empty() && result.assignment.assigned_count() == 0)
+    return fmt::format("{}: assigned no task", result.summary.backend);
+  return {};
+}
+
+AssignmentResult Assigner::assign_alone(const AssignmentProblem& problem) const {
   const std::string backend(name());
-  try {
-    problem.validate();
-  } catch (const InvalidArgument& e) {
+  if (const std::string e = problem.validate(); !e.empty()) {
     AssignmentResult bad;
     bad.assignment = Assignment::empty(problem.robots.size(), problem.tasks.size());
-    bad.summary = SolveSummary::failure(backend, SolveStatus::kInvalidInput, e.what());
+    bad.summary = SolveSummary::failure(backend, SolveStatus::kInvalidInput, e);
     return bad;
   }
   const AssignmentGeodesics geo(problem);

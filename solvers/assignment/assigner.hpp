@@ -2,7 +2,9 @@
 // assignment"). Back-ends are created by name from assigner_registry() (solvers/registries.hpp).
 #pragma once
 
+#include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -36,14 +38,33 @@ class Assigner {
   virtual ~Assigner() = default;
   virtual std::string_view name() const = 0;
 
-  /// Validates the problem, solves, and evaluates the objective of the result. Never throws for a
-  /// bad problem: returns status kInvalidInput with validate()'s message.
+  /// Validates the problem, solves, checks that the result is a partition (else kFailed, "not a
+  /// partition: ...") and evaluates its objective. Never throws for a bad problem: returns status
+  /// kInvalidInput with validate()'s message. With fallbacks attached, a result that is not usable,
+  /// or that assigns no task of a problem with tasks, passes to the next fallback (each run the
+  /// same way); the result taken records it (summary.fallback_from, summary.message).
   AssignmentResult assign(const AssignmentProblem& problem) const;
+
+  /// The fallbacks assign() tries, in order (Registry::create_with_fallbacks attaches the declared
+  /// ones); none by default.
+  void set_fallbacks(std::vector<std::unique_ptr<Assigner>> chain) {
+    fallbacks_ = std::move(chain);
+  }
+
+  /// Why a result of `problem` is not acceptable ("" when it is): not usable, or no task assigned
+  /// although the problem has tasks.
+  static std::string why_not_acceptable(const AssignmentProblem& problem,
+                                        const AssignmentResult& result);
 
  protected:
   /// The back-end proper: fills assignment, history, flags and the status / message /
   /// iterations of the summary. The problem is valid here.
   virtual AssignmentResult solve(const AssignmentGeodesics& geo) const = 0;
+
+ private:
+  AssignmentResult assign_alone(const AssignmentProblem& problem) const;
+
+  std::vector<std::unique_ptr<Assigner>> fallbacks_;
 };
 
 }  // namespace omtscan

@@ -132,12 +132,11 @@ class Amtsp final : public Dispatcher {
   explicit Amtsp(AmtspOptions o)
       : o_(std::move(o)), sequencer_(sequencer_registry().create(o_.sequencer)) {}
 
-  DispatchResult dispatch(const MultiRoutingProblem& p) const override {
+  std::string_view name() const override { return "amtsp"; }
+
+ protected:
+  DispatchResult solve(const MultiRoutingProblem& p) const override {
     DispatchResult result;
-    if (const std::string err = p.validate(); !err.empty()) {
-      result.summary = SolveSummary::failure("amtsp", SolveStatus::kInvalidInput, err);
-      return result;
-    }
     const int robots = static_cast<int>(p.robot_count());
     const int n = static_cast<int>(p.tasks.size());
     result.routes.resize(static_cast<std::size_t>(robots));

@@ -30,12 +30,11 @@ class GeneticMtsp final : public Dispatcher {
     o_.population = std::max(8, (o_.population + 7) / 8 * 8);
   }
 
-  DispatchResult dispatch(const MultiRoutingProblem& p) const override {
+  std::string_view name() const override { return "genetic_mtsp"; }
+
+ protected:
+  DispatchResult solve(const MultiRoutingProblem& p) const override {
     DispatchResult result;
-    if (const std::string err = p.validate(); !err.empty()) {
-      result.summary = SolveSummary::failure("genetic_mtsp", SolveStatus::kInvalidInput, err);
-      return result;
-    }
     const int robots = static_cast<int>(p.robot_count());
     const int n = static_cast<int>(p.tasks.size());
     // Local matrix: robots 0..R-1, then tasks R..R+n-1.

@@ -4,12 +4,8 @@
 
 namespace omtscan::routing_detail {
 
-RoutingResult SequencerBase::sequence(const RoutingProblem& problem) const {
+RoutingResult SequencerBase::solve(const RoutingProblem& problem) const {
   RoutingResult result;
-  if (const std::string err = problem.validate(); !err.empty()) {
-    result.summary = SolveSummary::failure(name_, SolveStatus::kInvalidInput, err);
-    return result;
-  }
   const LocalRoute local(problem);
   std::vector<int> order;
   std::string note;
@@ -25,14 +21,6 @@ RoutingResult SequencerBase::sequence(const RoutingProblem& problem) const {
                         stats.after);
   }
   result.order = local.to_nodes(order);
-  result.length = problem.route_length(result.order);
-  if (const std::string err = problem.check_route(result.order); !err.empty()) {
-    // A construction bug, never a property of the input: report it rather than hand out a bad
-    // route.
-    result.summary = SolveSummary::failure(name_, SolveStatus::kFailed, "internal error: " + err);
-    result.order.clear();
-    return result;
-  }
   result.summary = SolveSummary::success(name_, stats.improvements, note);
   return result;
 }

@@ -1,5 +1,6 @@
-// Internal: what every sequencer shares. Validates the problem, handles routes of one or two nodes,
-// renumbers to local ids, runs the back-end's construction, applies the declared polish, measures.
+// Internal: what every sequencer back-end shares (Sequencer::sequence validates, checks and falls
+// back). Handles routes of one or two nodes, renumbers to local ids, runs the back-end's
+// construction and applies the declared polish.
 #pragma once
 
 #include <string>
@@ -15,9 +16,11 @@ class SequencerBase : public Sequencer {
  public:
   SequencerBase(std::string name, PolishOptions polish)
       : name_(std::move(name)), polish_(std::move(polish)) {}
-  RoutingResult sequence(const RoutingProblem& problem) const final;
+  std::string_view name() const final { return name_; }
 
  protected:
+  RoutingResult solve(const RoutingProblem& problem) const final;
+
   /// A valid route in local ids (0 first; fixed end last) for a route of at least 3 nodes, and a
   /// note on how it was found for the summary message.
   virtual std::vector<int> construct(const LocalRoute& route, std::string& note) const = 0;

@@ -10,6 +10,7 @@ list(APPEND OMTSCAN_SOLVERS_SOURCES
   routing/register_dispatchers.cpp
   routing/register_sequencers.cpp
   routing/route_polish.cpp
+  routing/sequencer.cpp
   routing/sequencer_base.cpp)
 # LEMON 1.3's graph maps call std::allocator::construct/destroy, which C++20 removed; this one
 # translation unit (it includes nothing else from the project) is therefore compiled as C++17.

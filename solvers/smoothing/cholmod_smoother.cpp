@@ -116,7 +116,7 @@ void kink_curvature(const SmoothingProblem& problem, const std::vector<Point2>& 
 
 }  // namespace
 
-SmoothingResult CholmodSmoother::smooth(const SmoothingProblem& problem) const {
+SmoothingResult CholmodSmoother::solve(const SmoothingProblem& problem) const {
   if (auto bad = smoothing_detail::invalid_input(problem, "cholmod")) return std::move(*bad);
   SmoothingResult r;
   r.path = problem.polyline;

@@ -21,7 +21,10 @@ struct CholmodSmootherOptions {
 class CholmodSmoother final : public Smoother {
  public:
   explicit CholmodSmoother(CholmodSmootherOptions options = {}) : options_(options) {}
-  SmoothingResult smooth(const SmoothingProblem& problem) const override;
+  std::string_view name() const override { return "cholmod"; }
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem& problem) const override;
 
  private:
   CholmodSmootherOptions options_;

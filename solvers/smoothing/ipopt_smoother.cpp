@@ -282,7 +282,7 @@ std::mutex& ipopt_mutex() {
 
 }  // namespace
 
-SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
+SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
   if (auto bad = smoothing_detail::invalid_input(problem, "ipopt")) return std::move(*bad);
   SmoothingResult r;
   r.path = problem.polyline;
@@ -299,7 +299,7 @@ SmoothingResult IpoptSmoother::smooth(const SmoothingProblem& problem) const {
     // polishes it under the clearance constraints.
     CholmodSmootherOptions pre;
     pre.max_iterations = options_.cholmod_iterations;
-    const SmoothingResult gn = CholmodSmoother(pre).smooth(problem);
+    const SmoothingResult gn = CholmodSmoother(pre).smooth_unchecked(problem);
     if (gn.summary.usable() && gn.path.size() == start.size()) {
       start = gn.path;
       start_note = fmt::format("from {} cholmod iterations", gn.summary.iterations);

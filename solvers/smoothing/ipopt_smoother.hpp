@@ -36,7 +36,10 @@ struct IpoptSmootherOptions {
 class IpoptSmoother final : public Smoother {
  public:
   explicit IpoptSmoother(IpoptSmootherOptions options = {}) : options_(options) {}
-  SmoothingResult smooth(const SmoothingProblem& problem) const override;
+  std::string_view name() const override { return "ipopt"; }
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem& problem) const override;
 
  private:
   IpoptSmootherOptions options_;

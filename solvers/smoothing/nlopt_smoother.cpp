@@ -53,7 +53,7 @@ void clearance(unsigned m, double* result, unsigned n, const double* x, double* 
 
 }  // namespace
 
-SmoothingResult NloptSmoother::smooth(const SmoothingProblem& problem) const {
+SmoothingResult NloptSmoother::solve(const SmoothingProblem& problem) const {
   if (auto bad = smoothing_detail::invalid_input(problem, "nlopt")) return std::move(*bad);
   SmoothingResult r;
   r.path = problem.polyline;

@@ -18,7 +18,10 @@ struct NloptSmootherOptions {
 class NloptSmoother final : public Smoother {
  public:
   explicit NloptSmoother(NloptSmootherOptions options = {}) : options_(options) {}
-  SmoothingResult smooth(const SmoothingProblem& problem) const override;
+  std::string_view name() const override { return "nlopt"; }
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem& problem) const override;
 
  private:
   NloptSmootherOptions options_;

@@ -5,7 +5,7 @@
 
 namespace omtscan {
 
-SmoothingResult NoneSmoother::smooth(const SmoothingProblem& problem) const {
+SmoothingResult NoneSmoother::solve(const SmoothingProblem& problem) const {
   if (auto bad = smoothing_detail::invalid_input(problem, "none")) return std::move(*bad);
   SmoothingResult r;
   r.path = problem.polyline;

@@ -8,7 +8,10 @@ namespace omtscan {
 
 class NoneSmoother final : public Smoother {
  public:
-  SmoothingResult smooth(const SmoothingProblem& problem) const override;
+  std::string_view name() const override { return "none"; }
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem& problem) const override;
 };
 
 }  // namespace omtscan

@@ -1,16 +1,18 @@
-// Every smoother back-end is registered here, explicitly, in one place. Each registered back-end
-// is wrapped by SafeSmoother: the returned path never enters cells closer than the clearance to an
-// obstacle, and with `fallback: true` a failed solve falls back ipopt -> cholmod -> none (nlopt ->
-// cholmod -> none), recorded in the summary.
+// Every smoother back-end is registered here, explicitly, in one place, with its fallback chain:
+// with `fallback: true` (the default) a failed solve falls back ipopt -> cholmod -> none (nlopt ->
+// cholmod -> none, cholmod -> none), the fallbacks with their default parameters, recorded in the
+// summary. Whatever the back-end, Smoother::smooth() returns a path that never enters cells closer
+// than the clearance to an obstacle.
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "solvers/registries.hpp"
 #include "solvers/smoothing/cholmod_smoother.hpp"
 #include "solvers/smoothing/ipopt_smoother.hpp"
 #include "solvers/smoothing/nlopt_smoother.hpp"
 #include "solvers/smoothing/none_smoother.hpp"
-#include "solvers/smoothing/safe_smoother.hpp"
 #include "solvers/smoothing/smoother.hpp"
 
 namespace omtscan {
@@ -29,16 +31,15 @@ P yaw_param() {
                  "camera yaw between task samples: Hermite (Catmull-Rom) or linear in time");
 }
 
-std::unique_ptr<Smoother> wrap(const std::string& name, std::unique_ptr<Smoother> primary,
-                               const ParamSet& p) {
-  std::vector<NamedSmoother> chain;
-  chain.push_back({name, std::move(primary)});
-  if (p.get_bool("fallback")) {
-    if (name != "cholmod") chain.push_back({"cholmod", std::make_unique<CholmodSmoother>()});
-    chain.push_back({"none", std::make_unique<NoneSmoother>()});
-  }
-  return std::make_unique<SafeSmoother>(
-      std::move(chain), yaw_interpolation_names().parse(p.get_string("yaw_interpolation")));
+/// The back-end with the yaw interpolation its parameters ask for.
+std::unique_ptr<Smoother> with_yaw(std::unique_ptr<Smoother> smoother, const ParamSet& p) {
+  smoother->set_yaw_interpolation(
+      yaw_interpolation_names().parse(p.get_string("yaw_interpolation")));
+  return smoother;
+}
+
+FallbackChain fallback_chain(std::vector<std::string> backends) {
+  return {std::move(backends), "fallback"};
 }
 
 }  // namespace
@@ -79,27 +80,30 @@ const Registry<Smoother>& smoother_registry() {
           o.cholmod_iterations = static_cast<int>(p.get_int("cholmod_iterations"));
           o.stall_iterations = static_cast<int>(p.get_int("stall_iterations"));
           o.stall_tolerance = p.get_double("stall_tolerance");
-          return wrap("ipopt", std::make_unique<IpoptSmoother>(o), p);
-        });
-    r.add({"nlopt",
-           "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
-           {fallback_param("cholmod, then none"), yaw_param(),
-            P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
-                    "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
-            P::integer("max_evaluations", 3000, 1, 10000000, "cap on energy evaluations"),
-            P::real("tolerance", 1e-8, 0.0, 1.0, "relative energy change to stop at (ftol_rel)"),
-            P::integer("memory", 10, 1, 1000, "L-BFGS / MMA / SLSQP vector storage")}},
-          [](const ParamSet& p) {
-            NloptSmootherOptions o;
-            const std::string& a = p.get_string("algorithm");
-            o.algorithm = a == "mma"     ? NloptAlgorithm::kMma
-                          : a == "slsqp" ? NloptAlgorithm::kSlsqp
-                                         : NloptAlgorithm::kLbfgs;
-            o.max_evaluations = static_cast<int>(p.get_int("max_evaluations"));
-            o.tolerance = p.get_double("tolerance");
-            o.memory = static_cast<int>(p.get_int("memory"));
-            return wrap("nlopt", std::make_unique<NloptSmoother>(o), p);
-          });
+          return with_yaw(std::make_unique<IpoptSmoother>(o), p);
+        },
+        fallback_chain({"cholmod", "none"}));
+    r.add(
+        {"nlopt",
+         "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
+         {fallback_param("cholmod, then none"), yaw_param(),
+          P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
+                  "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
+          P::integer("max_evaluations", 3000, 1, 10000000, "cap on energy evaluations"),
+          P::real("tolerance", 1e-8, 0.0, 1.0, "relative energy change to stop at (ftol_rel)"),
+          P::integer("memory", 10, 1, 1000, "L-BFGS / MMA / SLSQP vector storage")}},
+        [](const ParamSet& p) {
+          NloptSmootherOptions o;
+          const std::string& a = p.get_string("algorithm");
+          o.algorithm = a == "mma"     ? NloptAlgorithm::kMma
+                        : a == "slsqp" ? NloptAlgorithm::kSlsqp
+                                       : NloptAlgorithm::kLbfgs;
+          o.max_evaluations = static_cast<int>(p.get_int("max_evaluations"));
+          o.tolerance = p.get_double("tolerance");
+          o.memory = static_cast<int>(p.get_int("memory"));
+          return with_yaw(std::make_unique<NloptSmoother>(o), p);
+        },
+        fallback_chain({"cholmod", "none"}));
     r.add(
         {"cholmod",
          "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by "
@@ -117,13 +121,14 @@ const Registry<Smoother>& smoother_registry() {
           o.tolerance = p.get_double("tolerance");
           o.project = p.get_bool("project");
           o.kink_curvature = p.get_bool("kink_curvature");
-          return wrap("cholmod", std::make_unique<CholmodSmoother>(o), p);
-        });
+          return with_yaw(std::make_unique<CholmodSmoother>(o), p);
+        },
+        fallback_chain({"none"}));
     r.add({"none", "NoPO ablation: the raw route; the camera turns in place at each task", {}},
           [](const ParamSet&) {
-            std::vector<NamedSmoother> chain;
-            chain.push_back({"none", std::make_unique<NoneSmoother>()});
-            return std::make_unique<SafeSmoother>(std::move(chain), YawInterpolation::kTurnInPlace);
+            auto none = std::make_unique<NoneSmoother>();
+            none->set_yaw_interpolation(YawInterpolation::kTurnInPlace);
+            return none;
           });
     return r;
   }();

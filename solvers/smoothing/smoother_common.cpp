@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
-
 namespace omtscan::smoothing_detail {
 
 std::vector<double> to_variables(std::span<const Point2> path) {
@@ -23,11 +21,9 @@ void from_variables(std::span<const double> x, std::vector<Point2>& path) {
 
 std::optional<SmoothingResult> invalid_input(const SmoothingProblem& problem,
                                              const std::string& backend) {
-  try {
-    problem.validate();
-  } catch (const InvalidArgument& e) {
+  if (const std::string e = problem.validate(); !e.empty()) {
     SmoothingResult r;
-    r.summary = SolveSummary::failure(backend, SolveStatus::kInvalidInput, e.what());
+    r.summary = SolveSummary::failure(backend, SolveStatus::kInvalidInput, e);
     return r;
   }
   return std::nullopt;

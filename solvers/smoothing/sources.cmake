@@ -4,5 +4,5 @@ list(APPEND OMTSCAN_SOLVERS_SOURCES
   smoothing/nlopt_smoother.cpp
   smoothing/none_smoother.cpp
   smoothing/register_smoothers.cpp
-  smoothing/safe_smoother.cpp
+  smoothing/smoother.cpp
   smoothing/smoother_common.cpp)
