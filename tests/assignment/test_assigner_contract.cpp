@@ -1,11 +1,15 @@
 // One contract suite over every registered assigner (plus the non-default modes of the iterative
-// ones): partitions, reachability, capacities where claimed, degenerate inputs.
+// ones): partitions, reachability, capacities where claimed, degenerate inputs; then the checks
+// and the declared fallbacks of Assigner::assign().
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solvers/assignment/assigner.hpp"
+#include "solvers/assignment/greedy.hpp"
 #include "solvers/registries.hpp"
 #include "tests/assignment/scenes.hpp"
 #include "tests/support/assignment_checks.hpp"
@@ -186,6 +190,142 @@ TEST(AssignerContractClaims, ExactAndEnergyModesClaimCapacities) {
       const AssignmentResult r = assigner_registry().create(name)->assign(s.problem);
       EXPECT_TRUE(r.respects_capacities) << r.summary.brief();
       test::ExpectWithinCapacities(s.problem, r);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace omtscan
+
+// ---- the checks and fallbacks of assign() ---------------------------------------------------
+
+namespace omtscan {
+namespace {
+
+// A back-end that hands back a fixed kind of result whatever the problem.
+enum class StubKind { kBrokenPartition, kFailure, kNothingAssigned };
+
+class StubAssigner final : public Assigner {
+ public:
+  StubAssigner(std::string name, StubKind kind) : name_(std::move(name)), kind_(kind) {}
+  std::string_view name() const override { return name_; }
+
+ protected:
+  AssignmentResult solve(const AssignmentGeodesics& geo) const override {
+    AssignmentResult r;
+    r.assignment = Assignment::empty(geo.robots(), geo.tasks());
+    r.summary = SolveSummary::success(name_);
+    if (kind_ == StubKind::kBrokenPartition && geo.tasks() > 0) {
+      r.assignment.tasks_of_robot[0].push_back(0);  // task 0 assigned and unassigned
+    } else if (kind_ == StubKind::kFailure) {
+      r.summary = SolveSummary::failure(name_, SolveStatus::kFailed, "stub breakdown");
+    }
+    return r;
+  }
+
+ private:
+  std::string name_;
+  StubKind kind_;
+};
+
+// A local registry: three stubs declared to fall back to greedy, and greedy itself.
+Registry<Assigner> stub_registry() {
+  Registry<Assigner> r("assigner", "test");
+  for (auto [name, kind] :
+       {std::pair{"broken", StubKind::kBrokenPartition}, std::pair{"failing", StubKind::kFailure},
+        std::pair{"lazy", StubKind::kNothingAssigned}}) {
+    r.add(
+        {name, "stub", {}},
+        [name = std::string(name), kind = kind](const ParamSet&) {
+          return std::make_unique<StubAssigner>(name, kind);
+        },
+        FallbackChain{{"greedy"}, {}});
+  }
+  r.add({"greedy", "the real one", {ParamSpec::integer("targets", 1, 1, 1000, "")}},
+        [](const ParamSet& p) {
+          GreedyOptions o;
+          o.targets = static_cast<int>(p.get_int("targets"));
+          return std::make_unique<GreedyAssigner>(o);
+        });
+  return r;
+}
+
+TEST(AssignerChecks, AResultThatIsNotAPartitionIsNotUsable) {
+  Scene s = test::random_room(1, 2, 6);
+  const AssignmentResult r = StubAssigner("broken", StubKind::kBrokenPartition).assign(s.problem);
+  EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
+  EXPECT_EQ(r.summary.backend, "broken");
+  EXPECT_NE(r.summary.message.find("not a partition"), std::string::npos) << r.summary.message;
+  EXPECT_EQ(check_partition(r.assignment, 2, 6), "");  // what is handed out is still a partition
+}
+
+TEST(AssignerRegistry, EveryAssignerButGreedyDeclaresGreedyAsItsFallback) {
+  for (const std::string& name : assigner_registry().names()) {
+    const FallbackChain& chain = assigner_registry().fallbacks(name);
+    EXPECT_TRUE(chain.switch_param.empty()) << name;
+    if (name == "greedy") {
+      EXPECT_TRUE(chain.backends.empty());
+    } else {
+      EXPECT_EQ(chain.backends, std::vector<std::string>{"greedy"}) << name;
+    }
+  }
+}
+
+TEST(AssignerFallbacks, ANotUsableResultFallsBackToGreedyAndRecordsWhy) {
+  const Registry<Assigner> reg = stub_registry();
+  Scene s = test::random_room(2, 2, 8);
+  for (const char* name : {"broken", "failing"}) {
+    SCOPED_TRACE(name);
+    const AssignmentResult alone = reg.create(name)->assign(s.problem);
+    EXPECT_FALSE(alone.summary.usable()) << "create() attaches no fallback";
+    EXPECT_TRUE(alone.summary.fallback_from.empty());
+    const AssignmentResult r = reg.create_with_fallbacks(name)->assign(s.problem);
+    test::ExpectValidAssignment(s.problem, r);
+    EXPECT_EQ(r.summary.backend, "greedy");
+    EXPECT_EQ(r.summary.fallback_from, name);
+    EXPECT_EQ(r.summary.message.rfind(std::string("fallback after ") + name + ": failed", 0), 0u)
+        << r.summary.message;
+    // Exactly what greedy with its default parameters gives on its own.
+    EXPECT_EQ(r.assignment, reg.create("greedy")->assign(s.problem).assignment);
+  }
+}
+
+TEST(AssignerFallbacks, AssigningNoTaskOfAProblemWithTasksFallsBack) {
+  const Registry<Assigner> reg = stub_registry();
+  Scene s = test::random_room(3, 2, 8);
+  const AssignmentResult r = reg.create_with_fallbacks("lazy")->assign(s.problem);
+  test::ExpectValidAssignment(s.problem, r);
+  EXPECT_EQ(r.summary.backend, "greedy");
+  EXPECT_EQ(r.summary.fallback_from, "lazy");
+  EXPECT_NE(r.summary.message.find("lazy: assigned no task"), std::string::npos)
+      << r.summary.message;
+  EXPECT_GT(r.assignment.assigned_count(), 0u);
+  // Without tasks, assigning none is the answer: no fallback.
+  s.problem.tasks.clear();
+  const AssignmentResult none = reg.create_with_fallbacks("lazy")->assign(s.problem);
+  EXPECT_TRUE(none.summary.usable()) << none.summary.brief();
+  EXPECT_EQ(none.summary.backend, "lazy");
+  EXPECT_TRUE(none.summary.fallback_from.empty());
+}
+
+// The declared chain does what the planner does by hand today (scanner/planner.cpp): the same
+// result for every registered assigner, with the fallback recorded when the planner would take it.
+TEST(AssignerFallbacks, RegisteredChainsMatchThePlannersFallback) {
+  const auto greedy = assigner_registry().create("greedy");
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    Scene s = test::random_room(seed, 3, 12);
+    for (const std::string& name : assigner_registry().names()) {
+      SCOPED_TRACE(name + " seed " + std::to_string(seed));
+      AssignmentResult by_hand = assigner_registry().create(name)->assign(s.problem);
+      const bool nothing = by_hand.summary.usable() && by_hand.assignment.assigned_count() == 0;
+      const bool fell_back = name != "greedy" && (!by_hand.summary.usable() || nothing);
+      if (fell_back) by_hand = greedy->assign(s.problem);
+      const AssignmentResult chained =
+          assigner_registry().create_with_fallbacks(name)->assign(s.problem);
+      EXPECT_EQ(chained.assignment, by_hand.assignment);
+      EXPECT_EQ(chained.objective.total(), by_hand.objective.total());
+      EXPECT_EQ(chained.summary.status, by_hand.summary.status);
+      EXPECT_EQ(chained.summary.fallback_from, fell_back ? name : std::string());
     }
   }
 }

@@ -37,13 +37,16 @@ TEST(AssignmentProblem, ExplicitCapacitiesWin) {
 }
 
 TEST(AssignmentProblem, ValidateNamesTheBrokenField) {
+  // validate() returns the message; require_valid() throws InvalidArgument with the same one.
   auto message = [](const AssignmentProblem& p) {
+    const std::string e = p.validate();
     try {
-      p.validate();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
+      p.require_valid();
+      EXPECT_EQ(e, "") << "require_valid() did not throw";
+    } catch (const InvalidArgument& thrown) {
+      EXPECT_EQ(std::string(thrown.what()), e);
     }
-    return std::string();
+    return e;
   };
   Scene s = test::random_room(1, 2, 3);
   EXPECT_EQ(message(s.problem), "");

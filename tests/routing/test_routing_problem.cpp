@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 
+#include "core/error.hpp"
 #include "formulations/routing/multi_routing_problem.hpp"
 #include "formulations/routing/routing_problem.hpp"
 #include "tests/support/routing_checks.hpp"
@@ -146,6 +148,36 @@ TEST(MultiRoutingProblem, CostAndCheck) {
   EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{0, 3, 2}, {1, 2}}), "");  // task 2 twice
   EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{1, 3, 2}, {0}}), "");     // wrong starts
   EXPECT_NE(p.check_routes(std::vector<std::vector<int>>{{0, 3, 2}}), "");  // one route short
+  // The dispatcher contract: a task may be left out, but nothing else is allowed.
+  EXPECT_EQ(p.check_partial_routes(std::vector<std::vector<int>>{{0, 3}, {1}}), "");
+  EXPECT_NE(p.check_partial_routes(std::vector<std::vector<int>>{{0, 3, 2}, {1, 2}}), "");
+  EXPECT_NE(p.check_partial_routes(std::vector<std::vector<int>>{{1, 3, 2}, {0}}), "");
+  EXPECT_NE(p.check_partial_routes(std::vector<std::vector<int>>{{0, 3, 2}}), "");
+  EXPECT_NE(p.check_partial_routes(std::vector<std::vector<int>>{{0, 1}, {1}}), "");  // a start
+}
+
+TEST(RoutingProblems, RequireValidThrowsValidatesMessage) {
+  RoutingProblem q = test::make_problem(square(), EndRule::kFree);
+  EXPECT_NO_THROW(q.require_valid());
+  q.start = 4;
+  try {
+    q.require_valid();
+    ADD_FAILURE() << "require_valid() did not throw";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(std::string(e.what()), q.validate());
+  }
+  MultiRoutingProblem m;
+  m.robot_starts = {0, 1};
+  m.tasks = {2, 3};
+  m.distances = square();
+  EXPECT_NO_THROW(m.require_valid());
+  m.robot_starts.clear();
+  try {
+    m.require_valid();
+    ADD_FAILURE() << "require_valid() did not throw";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(std::string(e.what()), m.validate());
+  }
 }
 
 }  // namespace

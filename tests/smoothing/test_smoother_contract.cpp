@@ -1,11 +1,16 @@
 // One contract suite over every registered smoother, the cross-check between the optimising
-// back-ends, the corridor / two-box shape checks, and the safety and fallback decorator.
+// back-ends, the corridor / two-box shape checks, and the checks and fallbacks of smooth().
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "formulations/smoothing/path_clearance.hpp"
 #include "formulations/smoothing/path_metrics.hpp"
@@ -16,7 +21,6 @@
 #include "solvers/smoothing/ipopt_smoother.hpp"
 #include "solvers/smoothing/nlopt_smoother.hpp"
 #include "solvers/smoothing/none_smoother.hpp"
-#include "solvers/smoothing/safe_smoother.hpp"
 #include "solvers/smoothing/smoother.hpp"
 #include "tests/smoothing/smoothing_checks.hpp"
 
@@ -190,7 +194,7 @@ TEST(SmootherCrossCheck, ConstrainedBackendsHoldTheContinuousClearanceBound) {
   p.tasks = {{p.size() - 1, p.polyline.back(), 0.0}};
   p.clearance = 0.36;
   p.clearance_margin = 0.09;
-  p.validate();
+  p.require_valid();
   const std::vector<double> bound = clearance_bounds(p);
   auto violation = [&](const std::vector<Point2>& path) {
     double worst = 0.0;
@@ -198,17 +202,17 @@ TEST(SmootherCrossCheck, ConstrainedBackendsHoldTheContinuousClearanceBound) {
       worst = std::max(worst, bound[i] - p.eta->value(path[i]));
     return worst;
   };
-  const SmoothingResult free = NloptSmoother().smooth(p);  // bare L-BFGS: no constraints
+  const SmoothingResult free = NloptSmoother().smooth_unchecked(p);  // bare L-BFGS, unconstrained
   ASSERT_TRUE(free.summary.usable()) << free.summary.brief();
   ASSERT_GT(violation(free.path), 0.003) << "the bound must bind for this test";
   // (NLopt's MMA / SLSQP hold it too but take seconds on 96 samples: covered on a smaller scene.)
   const std::vector<std::pair<std::string, SmoothingResult>> runs{
-      {"ipopt", IpoptSmoother().smooth(p)},
+      {"ipopt", IpoptSmoother().smooth_unchecked(p)},
       {"ipopt from the route",
        IpoptSmoother(
            IpoptSmootherOptions{.stall_iterations = 30, .warm_start = IpoptWarmStart::kRoute})
-           .smooth(p)},
-      {"cholmod", CholmodSmoother().smooth(p)}};
+           .smooth_unchecked(p)},
+      {"cholmod", CholmodSmoother().smooth_unchecked(p)}};
   for (const auto& [name, r] : runs) {
     SCOPED_TRACE(name);
     ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
@@ -221,28 +225,60 @@ TEST(SmootherCrossCheck, ConstrainedBackendsHoldTheContinuousClearanceBound) {
 
 // ---- safety and fallback --------------------------------------------------------------------
 
-// Test doubles for the decorator.
-class FailingSmoother final : public Smoother {
+// Test doubles: back-ends whose proper part misbehaves in one way each, under a chosen name.
+class StubSmoother : public Smoother {
  public:
-  SmoothingResult smooth(const SmoothingProblem&) const override {
+  explicit StubSmoother(std::string name) : name_(std::move(name)) {}
+  std::string_view name() const override { return name_; }
+
+ private:
+  std::string name_;
+};
+
+class FailingSmoother final : public StubSmoother {
+ public:
+  using StubSmoother::StubSmoother;
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem&) const override {
     SmoothingResult r;
     r.summary = SolveSummary::failure("failing", SolveStatus::kFailed, "numerical breakdown");
     return r;
   }
 };
 
-class ThrowingSmoother final : public Smoother {
+class ThrowingSmoother final : public StubSmoother {
  public:
-  SmoothingResult smooth(const SmoothingProblem&) const override {
+  using StubSmoother::StubSmoother;
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem&) const override {
     throw std::runtime_error("boom");
+  }
+};
+
+// Claims success but returns one sample too few.
+class ShortSmoother final : public StubSmoother {
+ public:
+  using StubSmoother::StubSmoother;
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem& p) const override {
+    SmoothingResult r;
+    r.path.assign(p.polyline.begin(), p.polyline.end() - 1);
+    r.summary = SolveSummary::success("short");
+    return r;
   }
 };
 
 // The raw route with its samples slid alternately 3 cm forwards and backwards along it: about as
 // safe as the route (it stays on or next to it) but with a clearly higher energy (uneven spacing).
-class WorseSmoother final : public Smoother {
+class WorseSmoother final : public StubSmoother {
  public:
-  SmoothingResult smooth(const SmoothingProblem& p) const override {
+  using StubSmoother::StubSmoother;
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem& p) const override {
     SmoothingResult r;
     r.path = p.polyline;
     for (std::size_t i = 1; i + 1 < p.size(); ++i) {
@@ -254,52 +290,126 @@ class WorseSmoother final : public Smoother {
   }
 };
 
-TEST(SafeSmoother, FallsBackAndRecordsIt) {
+// A back-end that always works: the raw route (like `none`), under a chosen name.
+class RawSmoother final : public StubSmoother {
+ public:
+  using StubSmoother::StubSmoother;
+
+ protected:
+  SmoothingResult solve(const SmoothingProblem& p) const override {
+    SmoothingResult r;
+    r.path = p.polyline;
+    r.summary = SolveSummary::success("raw");
+    return r;
+  }
+};
+
+TEST(SmootherChecks, FallsBackAndRecordsIt) {
   const SmoothingProblem p = corridor_turn_scene().problem();
-  std::vector<NamedSmoother> chain;
-  chain.push_back({"ipopt", std::make_unique<FailingSmoother>()});
-  chain.push_back({"thrower", std::make_unique<ThrowingSmoother>()});
-  chain.push_back(
-      {"cholmod", smoother_registry().create("cholmod", ParamSet{{"fallback", false}})});
-  chain.push_back({"none", std::make_unique<NoneSmoother>()});
-  const SafeSmoother safe(std::move(chain), YawInterpolation::kHermite);
-  const SmoothingResult r = safe.smooth(p);
+  FailingSmoother chosen("ipopt");
+  std::vector<std::unique_ptr<Smoother>> chain;
+  chain.push_back(std::make_unique<ThrowingSmoother>("thrower"));
+  chain.push_back(smoother_registry().create("cholmod", ParamSet{{"fallback", false}}));
+  chain.push_back(std::make_unique<NoneSmoother>());
+  chosen.set_fallbacks(std::move(chain));
+  const SmoothingResult r = chosen.smooth(p);
   ExpectValidSmoothing(p, r, true);
   EXPECT_EQ(r.summary.backend, "cholmod");
   EXPECT_EQ(r.summary.fallback_from, "ipopt");
   EXPECT_NE(r.summary.message.find("numerical breakdown"), std::string::npos) << r.summary.message;
-  EXPECT_NE(r.summary.message.find("boom"), std::string::npos) << r.summary.message;
+  EXPECT_NE(r.summary.message.find("thrower: threw: boom"), std::string::npos) << r.summary.message;
 }
 
-TEST(SafeSmoother, WithoutFallbackAFailureReturnsTheSafeRawRoute) {
+TEST(SmootherChecks, WithoutFallbackAFailureReturnsTheSafeRawRoute) {
   const SmoothingProblem p = corridor_turn_scene().problem();
-  std::vector<NamedSmoother> chain;
-  chain.push_back({"ipopt", std::make_unique<FailingSmoother>()});
-  const SmoothingResult r = SafeSmoother(std::move(chain), YawInterpolation::kHermite).smooth(p);
+  const SmoothingResult r = FailingSmoother("ipopt").smooth(p);
   EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
+  EXPECT_EQ(r.summary.backend, "ipopt");
+  EXPECT_TRUE(r.summary.fallback_from.empty());
   EXPECT_EQ(r.path, p.polyline);
   EXPECT_TRUE(test::StrictlyClear(p, r.path));
 }
 
-TEST(SafeSmoother, RepairsAPathThatEntersTooCloseCells) {
+TEST(SmootherChecks, AWrongSampleCountIsNotUsable) {
+  const SmoothingProblem p = corridor_turn_scene().problem();
+  const SmoothingResult r = ShortSmoother("short").smooth(p);
+  EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
+  EXPECT_NE(r.summary.message.find("short: returned"), std::string::npos) << r.summary.message;
+  EXPECT_EQ(r.path, p.polyline);
+}
+
+TEST(SmootherChecks, RepairsAPathThatEntersTooCloseCells) {
   // With a clearance larger than any eta only the raw route's own cells are allowed: whatever the
   // smoothed path does beyond them must be pulled back.
   SmoothingProblem p = two_boxes_scene().problem();
   p.clearance = 10.0;
   p.clearance_margin = 0.0;
-  std::vector<NamedSmoother> chain;
   CholmodSmootherOptions unprojected;
   unprojected.project = false;
-  chain.push_back({"cholmod", std::make_unique<CholmodSmoother>(unprojected)});  // bare, unwrapped
-  const SmoothingResult unrepaired = chain.front().smoother->smooth(p);
+  CholmodSmoother cholmod(unprojected);
+  cholmod.set_yaw_interpolation(YawInterpolation::kLinear);
+  const SmoothingResult unrepaired = cholmod.smooth_unchecked(p);  // the back-end alone
   const ClearanceChecker checker(*p.eta, p.clearance, p.polyline);
   ASSERT_FALSE(checker.path_allowed(unrepaired.path)) << "the scene must make the smoother cut in";
-  const SmoothingResult r = SafeSmoother(std::move(chain), YawInterpolation::kLinear).smooth(p);
+  const SmoothingResult r = cholmod.smooth(p);
   ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
   EXPECT_EQ(r.summary.backend, "cholmod");
   EXPECT_GT(r.repaired_samples, 0u);
   EXPECT_TRUE(checker.path_allowed(r.path));
   EXPECT_LT(r.energy_after, r.energy_before);
+}
+
+TEST(SmootherChecks, AnInvalidProblemStopsTheChain) {
+  SmoothingProblem p = corridor_turn_scene().problem();
+  p.speed = -1.0;
+  RawSmoother chosen("first");
+  std::vector<std::unique_ptr<Smoother>> chain;
+  chain.push_back(std::make_unique<RawSmoother>("second"));
+  chosen.set_fallbacks(std::move(chain));
+  const SmoothingResult r = chosen.smooth(p);
+  EXPECT_EQ(r.summary.status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(r.summary.backend, "first");
+  EXPECT_NE(r.summary.message.find("speed"), std::string::npos) << r.summary.message;
+}
+
+// The chains declared in register_smoothers.cpp, switched by each back-end's `fallback` parameter:
+// a registered smoother is created with them, and they are the ones the smoother falls back to.
+TEST(SmootherRegistry, DeclaresTodaysFallbackChains) {
+  const auto& reg = smoother_registry();
+  EXPECT_EQ(reg.fallbacks("ipopt").backends, (std::vector<std::string>{"cholmod", "none"}));
+  EXPECT_EQ(reg.fallbacks("nlopt").backends, (std::vector<std::string>{"cholmod", "none"}));
+  EXPECT_EQ(reg.fallbacks("cholmod").backends, (std::vector<std::string>{"none"}));
+  EXPECT_TRUE(reg.fallbacks("none").backends.empty());
+  for (const char* name : {"ipopt", "nlopt", "cholmod"})
+    EXPECT_EQ(reg.fallbacks(name).switch_param, "fallback") << name;
+}
+
+TEST(SmootherRegistry, AFailingRegisteredBackendFallsBackAlongItsDeclaredChain) {
+  // A local registry with the real chain shape: a chosen back-end that fails, declared to fall
+  // back to cholmod, then none. With `fallback: false` the chain is off.
+  Registry<Smoother> reg("smoother", "test");
+  const BackendInfo failing{
+      "failing", "fails", {ParamSpec::boolean("fallback", true, "fall back on failure")}};
+  reg.add(
+      failing, [](const ParamSet&) { return std::make_unique<FailingSmoother>("failing"); },
+      FallbackChain{{"cholmod", "none"}, "fallback"});
+  reg.add({"cholmod", "", {}}, [](const ParamSet&) { return std::make_unique<CholmodSmoother>(); });
+  reg.add({"none", "", {}}, [](const ParamSet&) { return std::make_unique<NoneSmoother>(); });
+  const SmoothingProblem p = corridor_turn_scene().problem();
+  for (bool with_create_with_fallbacks : {false, true}) {
+    const auto s =
+        with_create_with_fallbacks ? reg.create_with_fallbacks("failing") : reg.create("failing");
+    const SmoothingResult r = s->smooth(p);
+    ExpectValidSmoothing(p, r, true);
+    EXPECT_EQ(r.summary.backend, "cholmod");
+    EXPECT_EQ(r.summary.fallback_from, "failing");
+    EXPECT_EQ(r.summary.message.rfind("fallback after failing: failed", 0), 0u)
+        << r.summary.message;
+  }
+  const SmoothingResult off = reg.create("failing", ParamSet{{"fallback", false}})->smooth(p);
+  EXPECT_EQ(off.summary.status, SolveStatus::kFailed);
+  EXPECT_TRUE(off.summary.fallback_from.empty());
+  EXPECT_EQ(off.path, p.polyline);
 }
 
 TEST_P(SmootherContract, StaysOutOfUntraversableCellsEvenFarFromObstacles) {
@@ -328,19 +438,20 @@ TEST_P(SmootherContract, StaysOutOfUntraversableCellsEvenFarFromObstacles) {
   EXPECT_LE(r.energy_after, r.energy_before);
 }
 
-TEST(SafeSmoother, AResultWorseThanTheRouteFallsBack) {
+TEST(SmootherChecks, AResultWorseThanTheRouteFallsBack) {
   const SmoothingProblem p = corridor_turn_scene().problem();
-  std::vector<NamedSmoother> chain;
-  chain.push_back({"worse", std::make_unique<WorseSmoother>()});
-  chain.push_back({"none", std::make_unique<NoneSmoother>()});
-  const SmoothingResult r = SafeSmoother(std::move(chain), YawInterpolation::kHermite).smooth(p);
+  WorseSmoother worse("worse");
+  std::vector<std::unique_ptr<Smoother>> chain;
+  chain.push_back(std::make_unique<NoneSmoother>());
+  worse.set_fallbacks(std::move(chain));
+  const SmoothingResult r = worse.smooth(p);
   ExpectValidSmoothing(p, r, false);
   EXPECT_EQ(r.summary.backend, "none");
   EXPECT_EQ(r.summary.fallback_from, "worse");
   EXPECT_NE(r.summary.message.find("raised the energy"), std::string::npos) << r.summary.message;
 }
 
-TEST(SafeSmoother, IpoptWithACapOfOneIterationStillReturnsASafePath) {
+TEST(SmootherChecks, IpoptWithACapOfOneIterationStillReturnsASafePath) {
   const SmoothingProblem p = two_boxes_scene().problem();
   const SmoothingResult r =
       smoother_registry().create("ipopt", ParamSet{{"max_iterations", std::int64_t{1}}})->smooth(p);

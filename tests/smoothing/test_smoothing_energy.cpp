@@ -32,7 +32,7 @@ SmoothingProblem random_problem(std::uint64_t seed, std::size_t n) {
                        rng.uniform(-kPi, kPi)});
   }
   p.lambda = 10.0;
-  p.validate();
+  p.require_valid();
   return p;
 }
 

@@ -63,13 +63,16 @@ TEST(BuildSmoothingProblem, UnreachableViewIsAnError) {
 
 TEST(SmoothingProblem, ValidateNamesTheBrokenField) {
   const SmoothingProblem good = corridor_turn_scene().problem();
+  // validate() returns the message; require_valid() throws InvalidArgument with the same one.
   auto message = [](const SmoothingProblem& p) {
+    const std::string e = p.validate();
     try {
-      p.validate();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
+      p.require_valid();
+      EXPECT_EQ(e, "") << "require_valid() did not throw";
+    } catch (const InvalidArgument& thrown) {
+      EXPECT_EQ(std::string(thrown.what()), e);
     }
-    return std::string();
+    return e;
   };
   EXPECT_EQ(message(good), "");
   SmoothingProblem p = good;
