@@ -1,11 +1,13 @@
 // Contract of every registered dispatcher: one route per robot from its own start, the tasks
 // partitioned among them, on random Euclidean (with and without positions) and grid-geodesic
 // instances, degenerate inputs (no tasks, one task, more robots than tasks, coincident points),
-// both objectives; deterministic for a fixed seed; invalid problems reported, never thrown.
+// both objectives; deterministic for a fixed seed; invalid problems reported, never thrown. Then
+// the route check and the (empty) declared fallbacks of Dispatcher::dispatch().
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solvers/registries.hpp"
@@ -144,6 +146,87 @@ TEST_P(DispatcherContract, InvalidProblemsAreReportedNotThrown) {
 INSTANTIATE_TEST_SUITE_P(AllDispatchers, DispatcherContract,
                          ::testing::ValuesIn(dispatcher_registry().names()),
                          [](const auto& info) { return info.param; });
+
+// ---- the checks and fallbacks of dispatch() -------------------------------------------------
+
+// A back-end that returns fixed routes whatever the problem (or a failure when there are none).
+class StubDispatcher final : public Dispatcher {
+ public:
+  StubDispatcher(std::string name, std::vector<std::vector<int>> routes)
+      : name_(std::move(name)), routes_(std::move(routes)) {}
+  std::string_view name() const override { return name_; }
+
+ protected:
+  DispatchResult solve(const MultiRoutingProblem& p) const override {
+    DispatchResult r;
+    if (routes_.empty()) {
+      r.summary = SolveSummary::failure(name_, SolveStatus::kFailed, "stub breakdown");
+      return r;
+    }
+    r.routes = routes_;
+    measure_routes(p, r);
+    r.summary = SolveSummary::success(name_);
+    return r;
+  }
+
+ private:
+  std::string name_;
+  std::vector<std::vector<int>> routes_;
+};
+
+// Robots at nodes 0 and 1, tasks at nodes 2 and 3.
+MultiRoutingProblem two_and_two() {
+  return make_multi(std::vector<Point2>{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 2, false);
+}
+
+TEST(DispatcherChecks, InvalidRoutesAreNotUsableAndSayWhy) {
+  const MultiRoutingProblem p = two_and_two();
+  const std::vector<std::pair<std::vector<std::vector<int>>, std::string>> bad{
+      {{{0, 2, 3}}, "1 routes for 2 robots"},
+      {{{1, 2}, {0, 3}}, "does not start at its robot"},
+      {{{0, 2}, {1, 2, 3}}, "not an unvisited task"},  // task 2 twice
+      {{{0, 1}, {1, 3}}, "not an unvisited task"},     // a start node after a start
+  };
+  for (const auto& [routes, what] : bad) {
+    SCOPED_TRACE(what);
+    const DispatchResult r = StubDispatcher("bad", routes).dispatch(p);
+    EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
+    EXPECT_EQ(r.summary.backend, "bad");
+    EXPECT_NE(r.summary.message.find("not valid routes"), std::string::npos) << r.summary.message;
+    EXPECT_NE(r.summary.message.find(what), std::string::npos) << r.summary.message;
+    EXPECT_TRUE(r.routes.empty());
+  }
+  // A task may be left out: the contract is "at most once".
+  const DispatchResult partial = StubDispatcher("partial", {{0, 3}, {1}}).dispatch(p);
+  EXPECT_TRUE(partial.summary.usable()) << partial.summary.brief();
+}
+
+TEST(DispatcherRegistry, NoDispatcherDeclaresAFallback) {
+  for (const std::string& name : dispatcher_registry().names()) {
+    EXPECT_TRUE(dispatcher_registry().fallbacks(name).backends.empty()) << name;
+  }
+}
+
+TEST(DispatcherFallbacks, ADeclaredChainIsTakenAndRecorded) {
+  // No registered dispatcher declares one; the mechanism is the same as for the other families.
+  Registry<Dispatcher> reg("dispatcher", "test");
+  reg.add(
+      {"failing", "stub", {}},
+      [](const ParamSet&) {
+        return std::make_unique<StubDispatcher>("failing", std::vector<std::vector<int>>{});
+      },
+      FallbackChain{{"fixed"}, {}});
+  reg.add({"fixed", "stub", {}}, [](const ParamSet&) {
+    return std::make_unique<StubDispatcher>("fixed", std::vector<std::vector<int>>{{0, 2}, {1, 3}});
+  });
+  const MultiRoutingProblem p = two_and_two();
+  EXPECT_FALSE(reg.create("failing")->dispatch(p).summary.usable());
+  const DispatchResult r = reg.create_with_fallbacks("failing")->dispatch(p);
+  test::ExpectValidDispatch(p, r);
+  EXPECT_EQ(r.summary.backend, "fixed");
+  EXPECT_EQ(r.summary.fallback_from, "failing");
+  EXPECT_EQ(r.summary.message.rfind("fallback after failing: failed", 0), 0u) << r.summary.message;
+}
 
 }  // namespace
 }  // namespace omtscan

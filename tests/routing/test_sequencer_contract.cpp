@@ -1,13 +1,16 @@
 // Contract of every registered sequencer, with each declared choice parameter and with polish:
 // valid permutations from the start (fixed end last) on random Euclidean and grid-geodesic
-// instances and on degenerate inputs; invalid problems are reported, never thrown.
+// instances and on degenerate inputs; invalid problems are reported, never thrown. Then the route
+// check and the declared fallbacks of Sequencer::sequence().
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solvers/registries.hpp"
+#include "solvers/routing/nearest.hpp"
 #include "solvers/routing/sequencer.hpp"
 #include "tests/support/routing_checks.hpp"
 
@@ -190,6 +193,113 @@ TEST_P(SequencerContract, Deterministic) {
 
 INSTANTIATE_TEST_SUITE_P(AllSequencers, SequencerContract, ::testing::ValuesIn(all_configs()),
                          [](const auto& info) { return info.param.label; });
+
+// ---- the checks and fallbacks of sequence() -------------------------------------------------
+
+// A back-end that returns a fixed kind of bad result whatever the problem.
+enum class BadRoute { kTaskTwice, kMissingStart, kFailure };
+
+class StubSequencer final : public Sequencer {
+ public:
+  StubSequencer(std::string name, BadRoute kind) : name_(std::move(name)), kind_(kind) {}
+  std::string_view name() const override { return name_; }
+
+ protected:
+  RoutingResult solve(const RoutingProblem& p) const override {
+    RoutingResult r;
+    r.summary = SolveSummary::success(name_);
+    if (kind_ == BadRoute::kTaskTwice) {
+      r.order = {p.start, p.tasks[0], p.tasks[0], p.tasks[1]};
+    } else if (kind_ == BadRoute::kMissingStart) {
+      r.order = p.tasks;
+      r.order.push_back(p.start);
+    } else {
+      r.summary = SolveSummary::failure(name_, SolveStatus::kFailed, "stub breakdown");
+    }
+    return r;
+  }
+
+ private:
+  std::string name_;
+  BadRoute kind_;
+};
+
+RoutingProblem four_corners() {
+  return test::make_problem(
+      DistanceMatrix::euclidean(std::vector<Point2>{{0, 0}, {1, 0}, {1, 1}, {0, 1}}),
+      EndRule::kFree);
+}
+
+TEST(SequencerChecks, AnInvalidRouteIsNotUsableAndSaysWhy) {
+  const RoutingProblem p = four_corners();
+  for (auto [kind, what] : {std::pair{BadRoute::kTaskTwice, "is not an unvisited task"},
+                            std::pair{BadRoute::kMissingStart, "not at the start"}}) {
+    const RoutingResult r = StubSequencer("bad", kind).sequence(p);
+    EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
+    EXPECT_EQ(r.summary.backend, "bad");
+    EXPECT_NE(r.summary.message.find("not a valid route"), std::string::npos) << r.summary.message;
+    EXPECT_NE(r.summary.message.find(what), std::string::npos) << r.summary.message;
+    EXPECT_TRUE(r.order.empty());
+  }
+}
+
+TEST(SequencerRegistry, EverySequencerButNearestDeclaresNearestAsItsFallback) {
+  for (const std::string& name : sequencer_registry().names()) {
+    const FallbackChain& chain = sequencer_registry().fallbacks(name);
+    EXPECT_TRUE(chain.switch_param.empty()) << name;
+    if (name == "nearest") {
+      EXPECT_TRUE(chain.backends.empty());
+    } else {
+      EXPECT_EQ(chain.backends, std::vector<std::string>{"nearest"}) << name;
+    }
+  }
+}
+
+TEST(SequencerFallbacks, ANotUsableResultFallsBackToNearestAndRecordsWhy) {
+  Registry<Sequencer> reg("sequencer", "test");
+  reg.add(
+      {"bad", "stub", {}},
+      [](const ParamSet&) { return std::make_unique<StubSequencer>("bad", BadRoute::kTaskTwice); },
+      FallbackChain{{"nearest"}, {}});
+  reg.add(
+      {"failing", "stub", {}},
+      [](const ParamSet&) {
+        return std::make_unique<StubSequencer>("failing", BadRoute::kFailure);
+      },
+      FallbackChain{{"nearest"}, {}});
+  reg.add(nearest_backend_info(), [](const ParamSet& p) { return make_nearest_sequencer(p); });
+  const RoutingProblem p = four_corners();
+  const RoutingResult nearest = reg.create("nearest")->sequence(p);
+  for (const char* name : {"bad", "failing"}) {
+    SCOPED_TRACE(name);
+    EXPECT_FALSE(reg.create(name)->sequence(p).summary.usable()) << "create() attaches no fallback";
+    const RoutingResult r = reg.create_with_fallbacks(name)->sequence(p);
+    test::ExpectValidRoute(p, r);
+    EXPECT_EQ(r.summary.backend, "nearest");
+    EXPECT_EQ(r.summary.fallback_from, name);
+    EXPECT_EQ(r.summary.message.rfind(std::string("fallback after ") + name + ": failed", 0), 0u)
+        << r.summary.message;
+    EXPECT_EQ(r.order, nearest.order);
+    EXPECT_EQ(r.length, nearest.length);
+  }
+}
+
+TEST(SequencerFallbacks, RegisteredChainsLeaveAUsableResultAlone) {
+  Rng rng(7);
+  for (int trial = 0; trial < 5; ++trial) {
+    const RoutingProblem p =
+        test::make_problem(DistanceMatrix::euclidean(test::random_points(rng, 9)), EndRule::kFree);
+    for (const std::string& name : sequencer_registry().names()) {
+      SCOPED_TRACE(name);
+      const RoutingResult alone = sequencer_registry().create(name)->sequence(p);
+      const RoutingResult chained = sequencer_registry().create_with_fallbacks(name)->sequence(p);
+      ASSERT_TRUE(alone.summary.usable()) << alone.summary.brief();
+      EXPECT_EQ(chained.order, alone.order);
+      EXPECT_EQ(chained.length, alone.length);
+      EXPECT_TRUE(chained.summary.fallback_from.empty());
+    }
+  }
+}
 
 }  // namespace
 }  // namespace omtscan
