@@ -19,17 +19,24 @@ const FallbackChain kToGreedy{{"greedy"}, {}};
 const Registry<Assigner>& assigner_registry() {
   static const Registry<Assigner> registry = [] {
     Registry<Assigner> r("assigner", "how tasks are split among robots");
+    // Every default is the one of the back-end's options struct (tests/assignment check it).
+    const LloydCapacityOptions lloyd;
+    const PowerDiagramOptions power;
+    const GreedyOptions greedy;
+    const MinCostFlowOptions flow;
     r.add(
         {"lloyd_capacity",
          "OMT: capacity-constrained geodesic Lloyd with Balzer swaps and clustering refinement",
-         {ParamSpec::real("delta", 1.0, 0.0, 100.0,
+         {ParamSpec::real("delta", lloyd.delta, 0.0, 100.0,
                           "refinement distance (m): a task farther from its cluster centre seeds "
                           "a new cluster"),
-          ParamSpec::boolean("refine", true, "clustering refinement (false = NoRefine ablation)"),
+          ParamSpec::boolean("refine", lloyd.refine,
+                             "clustering refinement (false = NoRefine ablation)"),
           ParamSpec::text(
-              "strategy", "energy", lloyd_strategy_names().names(),
+              "strategy", lloyd_strategy_names().name(lloyd.strategy),
+              lloyd_strategy_names().names(),
               "energy: leftover clusters stay unassigned; time: K = R, every robot gets work"),
-          ParamSpec::integer("max_iterations", 100, 1, 100000,
+          ParamSpec::integer("max_iterations", lloyd.max_iterations, 1, 100000,
                              "cap on Lloyd iterations over all refinement rounds")}},
         [](const ParamSet& p) {
           LloydCapacityOptions o;
@@ -43,8 +50,9 @@ const Registry<Assigner>& assigner_registry() {
     r.add(
         {"power_diagram",
          "NoLloyd baseline: capacity-constrained centroidal power diagram (CGAL), Euclidean",
-         {ParamSpec::integer("max_iterations", 50, 1, 10000, "cap on centroid iterations"),
-          ParamSpec::integer("max_weight_steps", 20000, 1, 10000000,
+         {ParamSpec::integer("max_iterations", power.max_iterations, 1, 10000,
+                             "cap on centroid iterations"),
+          ParamSpec::integer("max_weight_steps", power.max_weight_steps, 1, 10000000,
                              "cap on auction steps when the exact weights need polishing")}},
         [](const ParamSet& p) {
           PowerDiagramOptions o;
@@ -56,7 +64,8 @@ const Registry<Assigner>& assigner_registry() {
     r.add(
         {"greedy",
          "GRD baseline: best importance per geodesic distance, one target per robot per step",
-         {ParamSpec::integer("targets", 1, 1, 1000, "targets per robot (greedy steps)")}},
+         {ParamSpec::integer("targets", greedy.targets, 1, 1000,
+                             "targets per robot (greedy steps)")}},
         [](const ParamSet& p) {
           GreedyOptions o;
           o.targets = static_cast<int>(p.get_int("targets"));
@@ -73,9 +82,10 @@ const Registry<Assigner>& assigner_registry() {
          "exact capacitated transportation optimum (LEMON network simplex); reference for "
          "optimality gaps",
          {ParamSpec::text(
-              "cost", "centroid", flow_cost_names().names(),
+              "cost", flow_cost_names().name(flow.cost), flow_cost_names().names(),
               "robot: gamma(robot, task) once; centroid: gamma(task, centroid), iterated"),
-          ParamSpec::integer("max_iterations", 20, 1, 10000, "cap on centroid iterations")}},
+          ParamSpec::integer("max_iterations", flow.max_iterations, 1, 10000,
+                             "cap on centroid iterations")}},
         [](const ParamSet& p) {
           MinCostFlowOptions o;
           o.cost = flow_cost_names().parse(p.get_string("cost"));

@@ -231,12 +231,16 @@ class ChristofidesSequencer final : public routing_detail::SequencerBase {
 
 }  // namespace
 
+// The variant when none is given (the declared default too).
+constexpr ChristofidesVariant kDefaultVariant = ChristofidesVariant::kPaper;
+
 BackendInfo christofides_backend_info() {
   BackendInfo info{"christofides",
                    "MST + blossom matching + Euler walk + shortcut (paper rule or Hoogeveen path)",
                    {}};
   info.params.push_back(
-      ParamSpec::text("variant", "paper", christofides_variant_names().names(),
+      ParamSpec::text("variant", christofides_variant_names().name(kDefaultVariant),
+                      christofides_variant_names().names(),
                       "open paths: paper = farthest task as end, tour, drop end-start; "
                       "hoogeveen = match odd(T) xor {s, t}, Euler path s -> t"));
   for (auto& p : polish_param_specs()) info.params.push_back(std::move(p));
@@ -246,7 +250,7 @@ BackendInfo christofides_backend_info() {
 std::unique_ptr<Sequencer> make_christofides_sequencer(const ParamSet& params) {
   const auto variant = params.has("variant")
                            ? christofides_variant_names().parse(params.get_string("variant"))
-                           : ChristofidesVariant::kPaper;
+                           : kDefaultVariant;
   return std::make_unique<ChristofidesSequencer>(variant, polish_options_from(params));
 }
 

@@ -18,7 +18,7 @@ std::vector<ParamSpec> polish_param_specs() {
   return {ParamSpec::text_list(
               "polish", {}, polish_move_names().names(),
               "local search after construction, in this order, repeated until no gain"),
-          ParamSpec::integer("polish_neighbors", 10, 1, 1000,
+          ParamSpec::integer("polish_neighbors", PolishOptions{}.neighbors, 1, 1000,
                              "candidate neighbours per node for the polish moves")};
 }
 

@@ -38,6 +38,10 @@ std::unique_ptr<Smoother> with_yaw(std::unique_ptr<Smoother> smoother, const Par
   return smoother;
 }
 
+const char* nlopt_algorithm_name(NloptAlgorithm a) {
+  return a == NloptAlgorithm::kMma ? "mma" : a == NloptAlgorithm::kSlsqp ? "slsqp" : "lbfgs";
+}
+
 FallbackChain fallback_chain(std::vector<std::string> backends) {
   return {std::move(backends), "fallback"};
 }
@@ -47,26 +51,34 @@ FallbackChain fallback_chain(std::vector<std::string> backends) {
 const Registry<Smoother>& smoother_registry() {
   static const Registry<Smoother> registry = [] {
     Registry<Smoother> r("smoother", "path optimisation of a route");
+    // Every default is the one of the back-end's options struct (tests/smoothing check it).
+    const IpoptSmootherOptions ipopt;
+    const NloptSmootherOptions nlopt;
+    const CholmodSmootherOptions cholmod;
     r.add(
         {"ipopt",
          "Ipopt interior point on the smoothing energy, exact sparse Hessian, clearance "
          "constraints",
          {fallback_param("cholmod, then none"), yaw_param(),
-          P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
-          P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
-          P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
-          P::text("mu_strategy", "adaptive", {"adaptive", "monotone"},
-                  "Ipopt barrier parameter update"),
-          P::real("mu_init", 0.1, 1e-12, 1e3, "Ipopt initial barrier parameter (monotone only)"),
-          P::text("warm_start", "cholmod", {"cholmod", "route"},
+          P::integer("max_iterations", ipopt.max_iterations, 1, 100000,
+                     "Ipopt iteration cap (no wall-clock limit)"),
+          P::real("tolerance", ipopt.tolerance, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
+          P::boolean("clearance_constraints", ipopt.clearance_constraints,
+                     "constrain eta(p_i) >= robot radius + margin"),
+          P::text("mu_strategy", ipopt.adaptive_mu ? "adaptive" : "monotone",
+                  {"adaptive", "monotone"}, "Ipopt barrier parameter update"),
+          P::real("mu_init", ipopt.mu_init, 1e-12, 1e3,
+                  "Ipopt initial barrier parameter (monotone only)"),
+          P::text("warm_start", ipopt.warm_start == IpoptWarmStart::kRoute ? "route" : "cholmod",
+                  {"cholmod", "route"},
                   "start from the route after cholmod_iterations Gauss-Newton steps, or from the "
                   "raw route"),
-          P::integer("cholmod_iterations", 50, 1, 100000,
+          P::integer("cholmod_iterations", ipopt.cholmod_iterations, 1, 100000,
                      "at most this many Gauss-Newton steps of the cholmod warm start"),
-          P::integer("stall_iterations", 1, 0, 100000,
+          P::integer("stall_iterations", ipopt.stall_iterations, 0, 100000,
                      "stop when the best energy improved by less than stall_tolerance over this "
                      "many iterations (0: never)"),
-          P::real("stall_tolerance", 1e-5, 0.0, 1.0,
+          P::real("stall_tolerance", ipopt.stall_tolerance, 0.0, 1.0,
                   "relative energy improvement that counts as progress")}},
         [](const ParamSet& p) {
           IpoptSmootherOptions o;
@@ -87,11 +99,13 @@ const Registry<Smoother>& smoother_registry() {
         {"nlopt",
          "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
          {fallback_param("cholmod, then none"), yaw_param(),
-          P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
+          P::text("algorithm", nlopt_algorithm_name(nlopt.algorithm), {"lbfgs", "mma", "slsqp"},
                   "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
-          P::integer("max_evaluations", 3000, 1, 10000000, "cap on energy evaluations"),
-          P::real("tolerance", 1e-8, 0.0, 1.0, "relative energy change to stop at (ftol_rel)"),
-          P::integer("memory", 10, 1, 1000, "L-BFGS / MMA / SLSQP vector storage")}},
+          P::integer("max_evaluations", nlopt.max_evaluations, 1, 10000000,
+                     "cap on energy evaluations"),
+          P::real("tolerance", nlopt.tolerance, 0.0, 1.0,
+                  "relative energy change to stop at (ftol_rel)"),
+          P::integer("memory", nlopt.memory, 1, 1000, "L-BFGS / MMA / SLSQP vector storage")}},
         [](const ParamSet& p) {
           NloptSmootherOptions o;
           const std::string& a = p.get_string("algorithm");
@@ -109,11 +123,13 @@ const Registry<Smoother>& smoother_registry() {
          "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by "
          "projection",
          {fallback_param("none"), yaw_param(),
-          P::integer("max_iterations", 100, 1, 100000, "Gauss-Newton iteration cap"),
-          P::real("tolerance", 1e-5, 0.0, 1.0,
+          P::integer("max_iterations", cholmod.max_iterations, 1, 100000,
+                     "Gauss-Newton iteration cap"),
+          P::real("tolerance", cholmod.tolerance, 0.0, 1.0,
                   "stop when an iteration lowers the energy by less than this (relative)"),
-          P::boolean("project", true, "project samples to eta(p_i) >= robot radius + margin"),
-          P::boolean("kink_curvature", true,
+          P::boolean("project", cholmod.project,
+                     "project samples to eta(p_i) >= robot radius + margin"),
+          P::boolean("kink_curvature", cholmod.kink_curvature,
                      "add eta's concavity across the bilinear kinks to the Gauss-Newton metric")}},
         [](const ParamSet& p) {
           CholmodSmootherOptions o;

@@ -1,6 +1,7 @@
 omtscan_test(test_assignment
   SOURCES
     test_assigner_contract.cpp
+    test_backend_defaults.cpp
     test_behaviour.cpp
     test_exactness.cpp
     test_objective.cpp

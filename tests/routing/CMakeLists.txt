@@ -1,5 +1,6 @@
 omtscan_test(test_routing
   SOURCES
+    test_backend_defaults.cpp
     test_dispatcher_contract.cpp
     test_routing_ground_truth.cpp
     test_routing_problem.cpp

@@ -1,5 +1,6 @@
 omtscan_test(test_smoothing
   SOURCES
+    test_backend_defaults.cpp
     test_camera_trajectory.cpp
     test_path_clearance.cpp
     test_smoother_contract.cpp
