@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/enum_names.hpp"
+#include "core/error.hpp"
 #include "core/registry.hpp"
 
 namespace omtscan {
@@ -124,6 +128,76 @@ TEST(EnumNames, ParsesAndRejectsWithValidList) {
   } catch (const UnknownNameError& e) {
     EXPECT_STREQ(e.what(), "unknown color 'blue'; valid: red, green");
   }
+}
+
+// A family that takes fallback chains: each gadget remembers which fallbacks were attached.
+struct Gadget {
+  explicit Gadget(std::string n) : name(std::move(n)) {}
+  void set_fallbacks(std::vector<std::unique_ptr<Gadget>> chain) { fallbacks = std::move(chain); }
+  std::string name;
+  double gain = 0.0;
+  std::vector<std::unique_ptr<Gadget>> fallbacks;
+};
+
+Registry<Gadget> make_gadgets() {
+  Registry<Gadget> r("gadget");
+  auto factory = [](std::string name) {
+    return [name](const ParamSet& p) {
+      auto g = std::make_unique<Gadget>(name);
+      if (p.has("gain")) g->gain = p.get_double("gain");
+      return g;
+    };
+  };
+  r.add({"always", "chain always on request", {ParamSpec::real("gain", 1.0, 0.0, 10.0, "")}},
+        factory("always"), FallbackChain{{"simple", "last"}, {}});
+  r.add({"switched",
+         "chain switched by a parameter",
+         {ParamSpec::boolean("fallback", true, "fall back"),
+          ParamSpec::real("gain", 1.0, 0.0, 10.0, "")}},
+        factory("switched"), FallbackChain{{"simple"}, "fallback"});
+  r.add({"simple", "", {ParamSpec::real("gain", 5.0, 0.0, 10.0, "")}}, factory("simple"));
+  r.add({"last", "", {}}, factory("last"));
+  r.add({"dangling", "", {}}, factory("dangling"), FallbackChain{{"nowhere"}, {}});
+  return r;
+}
+
+TEST(RegistryFallbacks, CreateAttachesOnlySwitchedChainsCreateWithFallbacksAll) {
+  const auto r = make_gadgets();
+  EXPECT_TRUE(r.create("always")->fallbacks.empty());
+  const auto always = r.create_with_fallbacks("always", ParamSet{{"gain", 9.0}});
+  ASSERT_EQ(always->fallbacks.size(), 2u);
+  EXPECT_EQ(always->gain, 9.0);
+  EXPECT_EQ(always->fallbacks[0]->name, "simple");
+  EXPECT_EQ(always->fallbacks[0]->gain, 5.0) << "fallbacks take their default parameters";
+  EXPECT_TRUE(always->fallbacks[0]->fallbacks.empty());
+  EXPECT_EQ(always->fallbacks[1]->name, "last");
+  for (bool request : {false, true}) {
+    auto make = [&](const ParamSet& p) {
+      return request ? r.create_with_fallbacks("switched", p) : r.create("switched", p);
+    };
+    EXPECT_EQ(make({})->fallbacks.size(), 1u);
+    EXPECT_TRUE(make(ParamSet{{"fallback", false}})->fallbacks.empty());
+  }
+  EXPECT_EQ(r.fallbacks("always").backends, (std::vector<std::string>{"simple", "last"}));
+  EXPECT_EQ(r.fallbacks("switched").switch_param, "fallback");
+  EXPECT_THROW((void)r.create_with_fallbacks("dangling"), UnknownNameError);
+}
+
+TEST(RegistryFallbacks, RejectsInconsistentDeclarations) {
+  Registry<Gadget> r("gadget");
+  auto make = [](const ParamSet&) { return std::make_unique<Gadget>("x"); };
+  EXPECT_THROW(r.add({"self", "", {}}, make, FallbackChain{{"self"}, {}}), InvalidArgument);
+  EXPECT_THROW(r.add({"noswitch", "", {}}, make, FallbackChain{{"x"}, "fallback"}),
+               InvalidArgument);
+  EXPECT_THROW(r.add({"textswitch", "", {ParamSpec::text("fallback", "yes", {}, "")}}, make,
+                     FallbackChain{{"x"}, "fallback"}),
+               InvalidArgument);
+  // A family without set_fallbacks cannot declare a chain.
+  Registry<Widget> w("widget");
+  EXPECT_THROW(w.add(
+                   {"c", "", {}}, [](const ParamSet&) { return std::make_unique<Constant>(); },
+                   FallbackChain{{"d"}, {}}),
+               InvalidArgument);
 }
 
 }  // namespace
