@@ -1,16 +1,18 @@
-// Every smoother back-end is registered here, explicitly, in one place. Each registered back-end
-// is wrapped by SafeSmoother: the returned path never enters cells closer than the clearance to an
-// obstacle, and with `fallback: true` a failed solve falls back ipopt -> cholmod -> none (nlopt ->
-// cholmod -> none), recorded in the summary.
+// Every smoother back-end is registered here, explicitly, in one place, with its fallback chain:
+// with `fallback: true` (the default) a failed solve falls back ipopt -> cholmod -> none (nlopt ->
+// cholmod -> none, cholmod -> none), the fallbacks with their default parameters, recorded in the
+// summary. Whatever the back-end, Smoother::smooth() returns a path that never enters cells closer
+// than the clearance to an obstacle.
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "solvers/registries.hpp"
 #include "solvers/smoothing/cholmod_smoother.hpp"
 #include "solvers/smoothing/ipopt_smoother.hpp"
 #include "solvers/smoothing/nlopt_smoother.hpp"
 #include "solvers/smoothing/none_smoother.hpp"
-#include "solvers/smoothing/safe_smoother.hpp"
 #include "solvers/smoothing/smoother.hpp"
 
 namespace omtscan {
@@ -29,16 +31,19 @@ P yaw_param() {
                  "camera yaw between task samples: Hermite (Catmull-Rom) or linear in time");
 }
 
-std::unique_ptr<Smoother> wrap(const std::string& name, std::unique_ptr<Smoother> primary,
-                               const ParamSet& p) {
-  std::vector<NamedSmoother> chain;
-  chain.push_back({name, std::move(primary)});
-  if (p.get_bool("fallback")) {
-    if (name != "cholmod") chain.push_back({"cholmod", std::make_unique<CholmodSmoother>()});
-    chain.push_back({"none", std::make_unique<NoneSmoother>()});
-  }
-  return std::make_unique<SafeSmoother>(
-      std::move(chain), yaw_interpolation_names().parse(p.get_string("yaw_interpolation")));
+/// The back-end with the yaw interpolation its parameters ask for.
+std::unique_ptr<Smoother> with_yaw(std::unique_ptr<Smoother> smoother, const ParamSet& p) {
+  smoother->set_yaw_interpolation(
+      yaw_interpolation_names().parse(p.get_string("yaw_interpolation")));
+  return smoother;
+}
+
+const char* nlopt_algorithm_name(NloptAlgorithm a) {
+  return a == NloptAlgorithm::kMma ? "mma" : a == NloptAlgorithm::kSlsqp ? "slsqp" : "lbfgs";
+}
+
+FallbackChain fallback_chain(std::vector<std::string> backends) {
+  return {std::move(backends), "fallback"};
 }
 
 }  // namespace
@@ -46,26 +51,34 @@ std::unique_ptr<Smoother> wrap(const std::string& name, std::unique_ptr<Smoother
 const Registry<Smoother>& smoother_registry() {
   static const Registry<Smoother> registry = [] {
     Registry<Smoother> r("smoother", "path optimisation of a route");
+    // Every default is the one of the back-end's options struct (tests/smoothing check it).
+    const IpoptSmootherOptions ipopt;
+    const NloptSmootherOptions nlopt;
+    const CholmodSmootherOptions cholmod;
     r.add(
         {"ipopt",
          "Ipopt interior point on the smoothing energy, exact sparse Hessian, clearance "
          "constraints",
          {fallback_param("cholmod, then none"), yaw_param(),
-          P::integer("max_iterations", 200, 1, 100000, "Ipopt iteration cap (no wall-clock limit)"),
-          P::real("tolerance", 1e-7, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
-          P::boolean("clearance_constraints", true, "constrain eta(p_i) >= robot radius + margin"),
-          P::text("mu_strategy", "adaptive", {"adaptive", "monotone"},
-                  "Ipopt barrier parameter update"),
-          P::real("mu_init", 0.1, 1e-12, 1e3, "Ipopt initial barrier parameter (monotone only)"),
-          P::text("warm_start", "cholmod", {"cholmod", "route"},
+          P::integer("max_iterations", ipopt.max_iterations, 1, 100000,
+                     "Ipopt iteration cap (no wall-clock limit)"),
+          P::real("tolerance", ipopt.tolerance, 1e-14, 1.0, "Ipopt convergence tolerance (tol)"),
+          P::boolean("clearance_constraints", ipopt.clearance_constraints,
+                     "constrain eta(p_i) >= robot radius + margin"),
+          P::text("mu_strategy", ipopt.adaptive_mu ? "adaptive" : "monotone",
+                  {"adaptive", "monotone"}, "Ipopt barrier parameter update"),
+          P::real("mu_init", ipopt.mu_init, 1e-12, 1e3,
+                  "Ipopt initial barrier parameter (monotone only)"),
+          P::text("warm_start", ipopt.warm_start == IpoptWarmStart::kRoute ? "route" : "cholmod",
+                  {"cholmod", "route"},
                   "start from the route after cholmod_iterations Gauss-Newton steps, or from the "
                   "raw route"),
-          P::integer("cholmod_iterations", 50, 1, 100000,
+          P::integer("cholmod_iterations", ipopt.cholmod_iterations, 1, 100000,
                      "at most this many Gauss-Newton steps of the cholmod warm start"),
-          P::integer("stall_iterations", 1, 0, 100000,
+          P::integer("stall_iterations", ipopt.stall_iterations, 0, 100000,
                      "stop when the best energy improved by less than stall_tolerance over this "
                      "many iterations (0: never)"),
-          P::real("stall_tolerance", 1e-5, 0.0, 1.0,
+          P::real("stall_tolerance", ipopt.stall_tolerance, 0.0, 1.0,
                   "relative energy improvement that counts as progress")}},
         [](const ParamSet& p) {
           IpoptSmootherOptions o;
@@ -79,37 +92,44 @@ const Registry<Smoother>& smoother_registry() {
           o.cholmod_iterations = static_cast<int>(p.get_int("cholmod_iterations"));
           o.stall_iterations = static_cast<int>(p.get_int("stall_iterations"));
           o.stall_tolerance = p.get_double("stall_tolerance");
-          return wrap("ipopt", std::make_unique<IpoptSmoother>(o), p);
-        });
-    r.add({"nlopt",
-           "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
-           {fallback_param("cholmod, then none"), yaw_param(),
-            P::text("algorithm", "lbfgs", {"lbfgs", "mma", "slsqp"},
-                    "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
-            P::integer("max_evaluations", 3000, 1, 10000000, "cap on energy evaluations"),
-            P::real("tolerance", 1e-8, 0.0, 1.0, "relative energy change to stop at (ftol_rel)"),
-            P::integer("memory", 10, 1, 1000, "L-BFGS / MMA / SLSQP vector storage")}},
-          [](const ParamSet& p) {
-            NloptSmootherOptions o;
-            const std::string& a = p.get_string("algorithm");
-            o.algorithm = a == "mma"     ? NloptAlgorithm::kMma
-                          : a == "slsqp" ? NloptAlgorithm::kSlsqp
-                                         : NloptAlgorithm::kLbfgs;
-            o.max_evaluations = static_cast<int>(p.get_int("max_evaluations"));
-            o.tolerance = p.get_double("tolerance");
-            o.memory = static_cast<int>(p.get_int("memory"));
-            return wrap("nlopt", std::make_unique<NloptSmoother>(o), p);
-          });
+          return with_yaw(std::make_unique<IpoptSmoother>(o), p);
+        },
+        fallback_chain({"cholmod", "none"}));
+    r.add(
+        {"nlopt",
+         "NLopt: L-BFGS on the energy, or MMA / SLSQP with clearance constraints",
+         {fallback_param("cholmod, then none"), yaw_param(),
+          P::text("algorithm", nlopt_algorithm_name(nlopt.algorithm), {"lbfgs", "mma", "slsqp"},
+                  "lbfgs: unconstrained; mma, slsqp: with the clearance constraints"),
+          P::integer("max_evaluations", nlopt.max_evaluations, 1, 10000000,
+                     "cap on energy evaluations"),
+          P::real("tolerance", nlopt.tolerance, 0.0, 1.0,
+                  "relative energy change to stop at (ftol_rel)"),
+          P::integer("memory", nlopt.memory, 1, 1000, "L-BFGS / MMA / SLSQP vector storage")}},
+        [](const ParamSet& p) {
+          NloptSmootherOptions o;
+          const std::string& a = p.get_string("algorithm");
+          o.algorithm = a == "mma"     ? NloptAlgorithm::kMma
+                        : a == "slsqp" ? NloptAlgorithm::kSlsqp
+                                       : NloptAlgorithm::kLbfgs;
+          o.max_evaluations = static_cast<int>(p.get_int("max_evaluations"));
+          o.tolerance = p.get_double("tolerance");
+          o.memory = static_cast<int>(p.get_int("memory"));
+          return with_yaw(std::make_unique<NloptSmoother>(o), p);
+        },
+        fallback_chain({"cholmod", "none"}));
     r.add(
         {"cholmod",
          "Gauss-Newton with frozen 1/(eta+eta) weights, CHOLMOD sparse Cholesky, clearance by "
          "projection",
          {fallback_param("none"), yaw_param(),
-          P::integer("max_iterations", 100, 1, 100000, "Gauss-Newton iteration cap"),
-          P::real("tolerance", 1e-5, 0.0, 1.0,
+          P::integer("max_iterations", cholmod.max_iterations, 1, 100000,
+                     "Gauss-Newton iteration cap"),
+          P::real("tolerance", cholmod.tolerance, 0.0, 1.0,
                   "stop when an iteration lowers the energy by less than this (relative)"),
-          P::boolean("project", true, "project samples to eta(p_i) >= robot radius + margin"),
-          P::boolean("kink_curvature", true,
+          P::boolean("project", cholmod.project,
+                     "project samples to eta(p_i) >= robot radius + margin"),
+          P::boolean("kink_curvature", cholmod.kink_curvature,
                      "add eta's concavity across the bilinear kinks to the Gauss-Newton metric")}},
         [](const ParamSet& p) {
           CholmodSmootherOptions o;
@@ -117,13 +137,14 @@ const Registry<Smoother>& smoother_registry() {
           o.tolerance = p.get_double("tolerance");
           o.project = p.get_bool("project");
           o.kink_curvature = p.get_bool("kink_curvature");
-          return wrap("cholmod", std::make_unique<CholmodSmoother>(o), p);
-        });
+          return with_yaw(std::make_unique<CholmodSmoother>(o), p);
+        },
+        fallback_chain({"none"}));
     r.add({"none", "NoPO ablation: the raw route; the camera turns in place at each task", {}},
           [](const ParamSet&) {
-            std::vector<NamedSmoother> chain;
-            chain.push_back({"none", std::make_unique<NoneSmoother>()});
-            return std::make_unique<SafeSmoother>(std::move(chain), YawInterpolation::kTurnInPlace);
+            auto none = std::make_unique<NoneSmoother>();
+            none->set_yaw_interpolation(YawInterpolation::kTurnInPlace);
+            return none;
           });
     return r;
   }();
