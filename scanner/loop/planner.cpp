@@ -50,10 +50,17 @@ ParamSet seeded(const ResolvedSection& section, std::uint64_t seed) {
   return params;
 }
 
+// The back-end with the fallback chain declared with it (register_*.cpp).
 template <class Interface>
 std::unique_ptr<Interface> create_seeded(const Registry<Interface>& registry,
                                          const ResolvedSection& section, std::uint64_t seed) {
-  return registry.create(section.backend, seeded(section, seed));
+  return registry.create_with_fallbacks(section.backend, seeded(section, seed));
+}
+
+// "<stage>: <chosen> -> <taken> (<why>)" when the result came from a fallback.
+std::optional<std::string> fallback_record(const std::string& stage, const SolveSummary& s) {
+  if (s.fallback_from.empty()) return std::nullopt;
+  return fmt::format("{}: {} -> {} ({})", stage, s.fallback_from, s.backend, s.message);
 }
 
 std::string config_file(const ResolvedConfig& config) {
@@ -104,8 +111,6 @@ std::string PlannerBackends::validate() const {
     return "a joint dispatcher cannot be combined with an assigner or a sequencer";
   if (!joint() && !(assigner && sequencer))
     return "either an assigner and a sequencer, or a joint dispatcher, is needed";
-  if (joint() && (assigner_fallback || sequencer_fallback))
-    return "fallbacks of an assigner or a sequencer with a joint dispatcher";
   return {};
 }
 
@@ -152,17 +157,12 @@ PlannerBackends planner_backends_from_config(const ResolvedConfig& config, std::
       return create_seeded(dispatcher_registry(), section, s);
     };
   } else {
-    b.assigner_name = config.section("assignment").backend;
-    b.sequencer_name = config.section("routing").backend;
     b.assigner = create_seeded(assigner_registry(), config.section("assignment"), seed);
     b.sequencer = create_seeded(sequencer_registry(), config.section("routing"), seed);
-    if (b.assigner_name != "greedy") b.assigner_fallback = assigner_registry().create("greedy");
-    if (b.sequencer_name != "nearest")
-      b.sequencer_fallback = sequencer_registry().create("nearest");
   }
   if (!config.has("smoothing")) throw ConfigError({}, "smoothing.backend", "no smoother chosen");
-  b.smoother =
-      smoother_registry().create(config.section("smoothing").backend, config.params("smoothing"));
+  b.smoother = smoother_registry().create_with_fallbacks(config.section("smoothing").backend,
+                                                         config.params("smoothing"));
   return b;
 }
 
@@ -257,11 +257,9 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
       SmoothingProblem problem = build_smoothing_problem(robot.pose, views, oracle, eta, ss);
       plan.raw_route = problem.polyline;
       plan.smoothing = backends_.smoother->smooth(problem);
-      if (!plan.smoothing.summary.fallback_from.empty()) {
-        out.fallbacks.push_back(fmt::format(
-            "smoothing robot {}: {} -> {} ({})", robot.id, plan.smoothing.summary.fallback_from,
-            plan.smoothing.summary.backend, plan.smoothing.summary.message));
-      }
+      if (auto f =
+              fallback_record(fmt::format("smoothing robot {}", robot.id), plan.smoothing.summary))
+        out.fallbacks.push_back(*f);
     } catch (const InvalidArgument& e) {
       out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", robot.id, e.what()));
       plan.tasks.clear();
@@ -285,16 +283,10 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
     problem.tasks.push_back({t.view, t.importance});
   }
   problem.geodesic = &oracle;
-  AssignmentResult a = backends_.assigner->assign(problem);
-  // Reachable tasks but nobody got one (e.g. refinement left every scattered task out): that would
-  // end the scan with work left, so the simpler back-end takes over for this interval.
-  const bool nothing_assigned = a.summary.usable() && a.assignment.assigned_count() == 0;
-  if ((!a.summary.usable() || nothing_assigned) && backends_.assigner_fallback) {
-    out.fallbacks.push_back(
-        fmt::format("assignment: {} -> greedy ({})", backends_.assigner_name,
-                    nothing_assigned ? std::string("assigned no task") : a.summary.brief()));
-    a = backends_.assigner_fallback->assign(problem);
-  }
+  // A result that is not usable, or that assigns nothing of a problem with tasks, passes to the
+  // assigner's declared fallback (greedy): the scan must not end with work left.
+  const AssignmentResult a = backends_.assigner->assign(problem);
+  if (auto f = fallback_record("assignment", a.summary)) out.fallbacks.push_back(*f);
   out.times.assign_ms = ms_since(t0);
   if (a.summary.usable()) out.objective = a.objective;
   t0 = Clock::now();
@@ -310,12 +302,9 @@ void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRob
     for (std::size_t i = 1; i < points.size(); ++i) rp.tasks.push_back(static_cast<int>(i));
     rp.end_rule = EndRule::kFree;
     rp.distances = finite_matrix(oracle, points);
-    RoutingResult route = backends_.sequencer->sequence(rp);
-    if (!route.summary.usable() && backends_.sequencer_fallback) {
-      out.fallbacks.push_back(fmt::format("routing robot {}: {} -> nearest ({})", robots[r].id,
-                                          backends_.sequencer_name, route.summary.brief()));
-      route = backends_.sequencer_fallback->sequence(rp);
-    }
+    const RoutingResult route = backends_.sequencer->sequence(rp);
+    if (auto f = fallback_record(fmt::format("routing robot {}", robots[r].id), route.summary))
+      out.fallbacks.push_back(*f);
     if (!route.summary.usable()) continue;
     RobotPlan plan;
     plan.robot = robots[r].id;

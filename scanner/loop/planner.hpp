@@ -82,18 +82,17 @@ struct PlannerOptions {
 using DispatcherFactory = std::function<std::unique_ptr<Dispatcher>(int interval)>;
 
 /// The back-ends of one planner: a task source, either an assigner and a sequencer or a joint
-/// dispatcher, a smoother, and what the robots navigate on.
+/// dispatcher, a smoother, and what the robots navigate on. Fallbacks are the back-ends' own
+/// (the chains declared in register_*.cpp, attached by Registry::create_with_fallbacks); the
+/// planner records each one taken from SolveSummary::fallback_from.
 struct PlannerBackends {
   std::unique_ptr<TaskSource> tasks;
-  std::unique_ptr<Assigner> assigner;             // two-stage dispatch ...
-  std::unique_ptr<Sequencer> sequencer;           // ...
-  std::unique_ptr<Assigner> assigner_fallback;    // taken when the assigner fails (optional)
-  std::unique_ptr<Sequencer> sequencer_fallback;  // taken when the sequencer fails (optional)
-  DispatcherFactory dispatcher;                   // ... or joint dispatch
+  std::unique_ptr<Assigner> assigner;    // two-stage dispatch ...
+  std::unique_ptr<Sequencer> sequencer;  // ...
+  DispatcherFactory dispatcher;          // ... or joint dispatch
   std::unique_ptr<Smoother> smoother;
   std::unique_ptr<NavigationSource> navigation;  // null: the scanned floor
-  // Names for the records (fallback messages).
-  std::string assigner_name, sequencer_name, dispatcher_name;
+  std::string dispatcher_name;                   // for the record of a failed dispatch
 
   bool joint() const { return static_cast<bool>(dispatcher); }
   /// "" when complete and consistent, else what is missing or combined wrongly.

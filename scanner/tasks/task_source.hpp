@@ -1,5 +1,5 @@
 // Task sources: what to scan next. One abstract interface; back-ends (views, frontier_points,
-// known_scene) are created by name from task_source_registry() (scanner/registries.hpp).
+// known_scene) are created by name from task_source_registry() (scanner/tasks/registries.hpp).
 #pragma once
 
 #include <string>

@@ -33,6 +33,57 @@ class FixedTasks final : public TaskSource {
   std::vector<Pose2> views_;
 };
 
+// Back-ends that always fail, to see the planner take (and record) their fallbacks.
+SolveSummary refusal() {
+  return SolveSummary::failure("stub", SolveStatus::kFailed, "stub says no");
+}
+
+class FailingAssigner final : public Assigner {
+ public:
+  std::string_view name() const override { return "stub"; }
+
+ protected:
+  AssignmentResult solve(const AssignmentGeodesics& geo) const override {
+    AssignmentResult r;  // a partition, as every result must be: everything unassigned
+    r.assignment = Assignment::empty(geo.problem().robots.size(), geo.problem().tasks.size());
+    r.summary = refusal();
+    return r;
+  }
+};
+
+class FailingSequencer final : public Sequencer {
+ public:
+  std::string_view name() const override { return "stub"; }
+
+ protected:
+  RoutingResult solve(const RoutingProblem&) const override {
+    RoutingResult r;
+    r.summary = refusal();
+    return r;
+  }
+};
+
+class FailingDispatcher final : public Dispatcher {
+ public:
+  std::string_view name() const override { return "stub"; }
+
+ protected:
+  DispatchResult solve(const MultiRoutingProblem&) const override {
+    DispatchResult r;
+    r.summary = refusal();
+    return r;
+  }
+};
+
+template <class Interface, class Stub>
+std::unique_ptr<Interface> failing_then(const Registry<Interface>& registry, const char* fallback) {
+  auto stub = std::make_unique<Stub>();
+  std::vector<std::unique_ptr<Interface>> chain;
+  if (fallback) chain.push_back(registry.create(fallback));
+  stub->set_fallbacks(std::move(chain));
+  return stub;
+}
+
 // A 4 m x 3 m floor known free (robot footprints everywhere), unknown around it.
 class FreeFloor : public ::testing::Test {
  protected:
@@ -54,8 +105,6 @@ class FreeFloor : public ::testing::Test {
     b.assigner = assigner_registry().create("greedy");
     b.sequencer = sequencer_registry().create("nearest");
     b.smoother = smoother_registry().create("none");
-    b.assigner_name = "greedy";
-    b.sequencer_name = "nearest";
     return b;
   }
   PlannerBackends joint() const {
@@ -163,6 +212,66 @@ TEST_F(FreeFloor, IncompleteOrMixedBackEndsAreRejected) {
   bad.radius = 0.0;
   EXPECT_NE(bad.validate().find("radius"), std::string::npos);
   EXPECT_THROW(Planner(bad, two_stage()), InvalidArgument);
+}
+
+TEST_F(FreeFloor, AFailingAssignerFallsBackAndItIsRecorded) {
+  PlannerBackends b = two_stage();
+  b.assigner = failing_then<Assigner, FailingAssigner>(assigner_registry(), "greedy");
+  Planner planner(PlannerOptions{}, std::move(b));
+  const IntervalPlan p = planner.plan(floor_, robots(), 0);
+  ASSERT_EQ(p.fallbacks.size(), 1u);
+  EXPECT_EQ(p.fallbacks[0].rfind("assignment: stub -> greedy (", 0), 0u) << p.fallbacks[0];
+  EXPECT_NE(p.fallbacks[0].find("stub says no"), std::string::npos) << p.fallbacks[0];
+  ASSERT_FALSE(p.plans.empty());  // greedy's plan is executed
+  expect_team_ids(p, robots());
+}
+
+TEST_F(FreeFloor, AFailingAssignerWithoutFallbackGivesNoPlan) {
+  PlannerBackends b = two_stage();
+  b.assigner = failing_then<Assigner, FailingAssigner>(assigner_registry(), nullptr);
+  Planner planner(PlannerOptions{}, std::move(b));
+  const IntervalPlan p = planner.plan(floor_, robots(), 0);
+  EXPECT_TRUE(p.fallbacks.empty());
+  EXPECT_TRUE(p.plans.empty());
+  EXPECT_FALSE(p.objective.has_value());
+  for (int r : p.robot_of_task) EXPECT_EQ(r, -1);
+}
+
+TEST_F(FreeFloor, AFailingSequencerFallsBackPerRobotAndItIsRecorded) {
+  PlannerBackends b = two_stage();
+  b.sequencer = failing_then<Sequencer, FailingSequencer>(sequencer_registry(), "nearest");
+  Planner planner(PlannerOptions{}, std::move(b));
+  const IntervalPlan p = planner.plan(floor_, robots(), 0);
+  ASSERT_FALSE(p.plans.empty());
+  EXPECT_EQ(p.fallbacks.size(), p.plans.size());  // one record per robot with tasks
+  for (const std::string& f : p.fallbacks) {
+    EXPECT_EQ(f.rfind("routing robot ", 0), 0u) << f;
+    EXPECT_NE(f.find(": stub -> nearest ("), std::string::npos) << f;
+  }
+  expect_team_ids(p, robots());
+}
+
+TEST_F(FreeFloor, AFailingDispatcherLeavesTheIntervalWithoutAPlan) {
+  PlannerBackends b = joint();
+  b.dispatcher = [](int) { return std::make_unique<FailingDispatcher>(); };
+  b.dispatcher_name = "stub";
+  Planner planner(PlannerOptions{}, std::move(b));
+  const IntervalPlan p = planner.plan(floor_, robots(), 0);
+  EXPECT_TRUE(p.plans.empty());
+  ASSERT_EQ(p.fallbacks.size(), 1u);
+  EXPECT_EQ(p.fallbacks[0].rfind("dispatch: stub failed (", 0), 0u) << p.fallbacks[0];
+}
+
+TEST_F(FreeFloor, EachIntervalGetsItsOwnDispatcher) {
+  PlannerBackends b = joint();
+  std::vector<int> asked;
+  b.dispatcher = [&asked](int interval) {
+    asked.push_back(interval);
+    return dispatcher_registry().create("genetic_mtsp");
+  };
+  Planner planner(PlannerOptions{}, std::move(b));
+  for (int k : {0, 1, 4}) planner.plan(floor_, robots(), k);
+  EXPECT_EQ(asked, (std::vector<int>{0, 1, 4}));
 }
 
 TEST(PlannerOptions, FromConfigGivesTheDefaults) {
