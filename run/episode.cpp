@@ -257,6 +257,8 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   to.motion.trigger_distance = loop.get_double("trigger_distance");
   to.motion.trigger_angle = loop.get_double("trigger_angle_deg") * kPi / 180.0;
   to.range_sensor = range_sensor_options(cfg);
+  to.physical = robots.get_bool("physical");
+  to.body_height = robots.get_double("height");
   to.speeds = opt.speeds;
   to.stale_robot = opt.stale_robot;
   to.stale_after_s = opt.stale_after_s;

@@ -212,12 +212,14 @@ void write_episode_files(const EpisodeFiles& f) {
   run["intervals"] = intervals;
   json events = json::array();
   for (const RobotEvent& e : r.events) {
-    events.push_back({{"kind", to_string(e.kind)},
-                      {"robot", e.robot},
-                      {"t", e.t},
-                      {"x", e.where.x},
-                      {"y", e.where.y},
-                      {"what", e.what}});
+    json ev = {{"kind", to_string(e.kind)},
+               {"robot", e.robot},
+               {"t", e.t},
+               {"x", e.where.x},
+               {"y", e.where.y},
+               {"what", e.what}};
+    if (e.other >= 0) ev["other"] = e.other;
+    events.push_back(std::move(ev));
   }
   run["events"] = events;
   run["termination"] = {{"reason", to_string(r.termination)}, {"detail", r.termination_detail}};

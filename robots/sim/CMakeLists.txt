@@ -1,5 +1,6 @@
 omtscan_library(robots_sim
   SOURCES
+    bodies.cpp
     depth_camera.cpp
     depth_noise.cpp
     ground_truth.cpp

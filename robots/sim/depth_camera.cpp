@@ -79,6 +79,28 @@ std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double f
   return depth;
 }
 
+// Teammates in view: a pixel's depth becomes the nearest body's where that is nearer than the
+// mesh (the ray directions have unit z_cam, so the distance along them is the depth).
+void add_bodies(std::vector<float>& depth, const DepthFrame& f, std::span<const OwnedBody> bodies,
+                int self, double far) {
+  bool any = false;
+  for (const OwnedBody& b : bodies) any = any || b.owner != self;
+  if (!any) return;
+  const int w = f.width(), h = f.height();
+  const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
+  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy();
+  const double cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
+  for (int v = 0; v < h; ++v) {
+    const double yc = (v + 0.5 - cy) / fy;
+    for (int u = 0; u < w; ++u) {
+      const double xc = (u + 0.5 - cx) / fx;
+      const double t = ray_bodies_distance(f.origin, {c + xc * sn, sn - xc * c, -yc}, bodies, self);
+      float& z = depth[static_cast<std::size_t>(v) * w + u];
+      if (t <= far && t < z) z = static_cast<float>(t);
+    }
+  }
+}
+
 }  // namespace
 
 void DepthCameraOptions::validate() const {
@@ -120,6 +142,7 @@ DepthCapture DepthCamera::capture(const CaptureRequest& req) const {
   f.stamp_s = req.stamp_s;
   f.at_task_view = req.at_task_view;
   f.depth = render(*caster_, f, cast_range(options_), options_.query);
+  add_bodies(f.depth, f, req.bodies, req.robot, cast_range(options_));
   if (options_.noise.enabled) {
     f.depth = add_depth_noise(f.depth, options_.camera, options_.noise, *req.rng);
   }

@@ -11,6 +11,7 @@
 #include "core/geometry.hpp"
 #include "core/rng.hpp"
 #include "core/vec3.hpp"
+#include "robots/sim/bodies.hpp"
 #include "robots/sim/depth_noise.hpp"
 #include "robots/sim/ray_caster.hpp"
 #include "robots/sim/scene.hpp"
@@ -36,6 +37,8 @@ struct CaptureRequest {
   double stamp_s = 0.0;
   bool at_task_view = false;
   Rng* rng = nullptr;  // noise stream; required when noise is enabled
+  /// Moving bodies in view besides the mesh (teammates); one whose owner is `robot` is skipped.
+  std::vector<OwnedBody> bodies{};
 };
 
 struct DepthCapture {

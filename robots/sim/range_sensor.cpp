@@ -1,6 +1,7 @@
 #include "robots/sim/range_sensor.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -22,7 +23,8 @@ void RangeSensorOptions::validate() const {
 }
 
 std::vector<Vec3> range_sweep(const RayCaster& caster, double floor_z, const Pose2& at,
-                              const RangeSensorOptions& options) {
+                              const RangeSensorOptions& options, std::span<const OwnedBody> bodies,
+                              int self) {
   options.validate();
   const auto rings = static_cast<std::size_t>(options.rings),
              beams = static_cast<std::size_t>(options.beams);
@@ -45,7 +47,12 @@ std::vector<Vec3> range_sweep(const RayCaster& caster, double floor_z, const Pos
   caster.cast(rays, hits, RayQueryMode::kPacket16);  // a ring's neighbouring beams are coherent
   std::vector<Vec3> out;
   for (std::size_t k = 0; k < rays.size(); ++k) {
-    if (hits[k].hit()) out.push_back(origin + rays[k].direction * hits[k].distance);
+    double t = hits[k].hit() ? hits[k].distance : std::numeric_limits<double>::infinity();
+    if (!bodies.empty()) {
+      const double tb = ray_bodies_distance(origin, rays[k].direction, bodies, self);
+      if (tb <= options.max_range && tb < t) t = tb;
+    }
+    if (std::isfinite(t)) out.push_back(origin + rays[k].direction * t);
   }
   return out;
 }

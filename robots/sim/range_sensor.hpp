@@ -4,10 +4,12 @@
 // floor cells in the loop's maps.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "core/geometry.hpp"
 #include "core/vec3.hpp"
+#include "robots/sim/bodies.hpp"
 #include "robots/sim/ray_caster.hpp"
 
 namespace omtscan::sim {
@@ -24,8 +26,10 @@ struct RangeSensorOptions {
   void validate() const;
 };
 
-/// Where the beams of one sweep from `at` (on a floor at floor_z) hit the mesh, in the world frame.
+/// Where the beams of one sweep from `at` (on a floor at floor_z) hit the mesh, or one of `bodies`
+/// not owned by `self` where that is nearer (teammates), in the world frame.
 std::vector<Vec3> range_sweep(const RayCaster& caster, double floor_z, const Pose2& at,
-                              const RangeSensorOptions& options);
+                              const RangeSensorOptions& options,
+                              std::span<const OwnedBody> bodies = {}, int self = -1);
 
 }  // namespace omtscan::sim

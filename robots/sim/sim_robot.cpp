@@ -23,8 +23,10 @@ CaptureRequest SimRobot::request(const FrameTrigger& trigger) {
   return CaptureRequest{trigger.pose, id_, trigger.t, trigger.at_task_view(), &noise_};
 }
 
-DepthCapture SimRobot::capture(const FrameTrigger& trigger) {
-  DepthCapture c = camera_->capture(request(trigger));
+DepthCapture SimRobot::capture(const FrameTrigger& trigger, std::vector<OwnedBody> bodies) {
+  CaptureRequest req = request(trigger);
+  req.bodies = std::move(bodies);
+  DepthCapture c = camera_->capture(req);
   ++frames_captured_;
   return c;
 }
@@ -35,7 +37,8 @@ std::optional<DepthCapture> SimRobot::advance() {
   return capture(*r.frame);
 }
 
-StepAllResult step_all(std::span<SimRobot* const> robots) {
+StepAllResult step_all(std::span<SimRobot* const> robots,
+                       const std::function<std::vector<OwnedBody>()>& bodies) {
   StepAllResult out;
   std::vector<std::pair<SimRobot*, FrameTrigger>> triggered;
   for (SimRobot* robot : robots) {
@@ -45,8 +48,10 @@ StepAllResult step_all(std::span<SimRobot* const> robots) {
     if (r.frame) triggered.emplace_back(robot, *r.frame);
   }
   out.frames.resize(triggered.size());
+  const std::vector<OwnedBody> seen =
+      bodies && !triggered.empty() ? bodies() : std::vector<OwnedBody>{};
   tbb::parallel_for(std::size_t{0}, triggered.size(), [&](std::size_t i) {
-    out.frames[i] = triggered[i].first->capture(triggered[i].second);
+    out.frames[i] = triggered[i].first->capture(triggered[i].second, seen);
   });
   return out;
 }

@@ -3,6 +3,7 @@
 // collider stands for and recorded with the robot's id; they are never dropped.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -41,7 +42,7 @@ class SimRobot {
   StepResult step();
   /// What the camera needs to render a triggered frame (uses this robot's noise stream).
   CaptureRequest request(const FrameTrigger& trigger);
-  DepthCapture capture(const FrameTrigger& trigger);
+  DepthCapture capture(const FrameTrigger& trigger, std::vector<OwnedBody> bodies = {});
   /// step() and, when a frame is triggered, capture().
   std::optional<DepthCapture> advance();
 
@@ -59,8 +60,11 @@ struct StepAllResult {
   std::vector<CollisionEvent> collisions;  // with robot ids
 };
 
-/// Advances every robot by one step and ray-casts the frames they trigger in parallel (one image
-/// per TBB task; each robot's noise stream is used by its own task only).
-StepAllResult step_all(std::span<SimRobot* const> robots);
+/// Advances every robot by one step (in order) and ray-casts the frames they trigger in parallel
+/// (one image per TBB task; each robot's noise stream is used by its own task only). `bodies`, if
+/// given, is asked once after the motion for the moving bodies every camera sees (its own left
+/// out).
+StepAllResult step_all(std::span<SimRobot* const> robots,
+                       const std::function<std::vector<OwnedBody>()>& bodies = {});
 
 }  // namespace omtscan::sim

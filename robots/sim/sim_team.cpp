@@ -22,6 +22,36 @@ TimedPath to_timed_path(const TimedTrajectory& trajectory) {
   return path;
 }
 
+// What one robot's moves are checked against: the scene, and (physical teams) every teammate's
+// disc where it stands now. Remembers which teammate a refused move would have touched.
+class SimTeam::TeamCollider final : public DiscCollider {
+ public:
+  TeamCollider(const DiscCollider& scene, const SimTeam& team, int self)
+      : scene_(&scene), team_(&team), self_(self) {}
+  bool collides(Point2 centre, double radius) const override {
+    return scene_->collides(centre, radius) || teammate_at(centre, radius) >= 0;
+  }
+  /// The teammate a disc at `centre` would overlap (physical teams), else -1.
+  int teammate_at(Point2 centre, double radius) const {
+    if (!team_->options_.physical) return -1;
+    const double reach = radius + team_->options_.motion.radius;
+    for (std::size_t j = 0; j < team_->robots_.size(); ++j) {
+      if (static_cast<int>(j) == self_) continue;
+      if (distance(centre, team_->robots_[j]->pose().position()) < reach)
+        return static_cast<int>(j);
+    }
+    return -1;
+  }
+  bool scene_collides(Point2 centre, double radius) const {
+    return scene_->collides(centre, radius);
+  }
+
+ private:
+  const DiscCollider* scene_;
+  const SimTeam* team_;
+  int self_;
+};
+
 SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
                  const DiscCollider& collider, const SimTeamOptions& options, const Rng& rng)
     : options_(options),
@@ -32,14 +62,31 @@ SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
     throw InvalidArgument("SimTeam: speeds must be empty or one per robot");
   }
   if (options.range_sensor.enabled) options.range_sensor.validate();
+  if (options.physical && !(options.body_height > 0.0 && std::isfinite(options.body_height)))
+    throw InvalidArgument("SimTeam: body_height must be > 0");
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    colliders_.push_back(std::make_unique<TeamCollider>(collider, *this, static_cast<int>(i)));
   for (std::size_t i = 0; i < starts.size(); ++i) {
     MotionOptions m = options.motion;
     if (!options.speeds.empty()) m.speed = options.speeds[i];
     speeds_.push_back(m.speed);
-    robots_.push_back(std::make_unique<SimRobot>(static_cast<int>(i), starts[i], camera, collider,
-                                                 rng.split("robot/" + std::to_string(i) + "/noise"),
-                                                 m));
+    robots_.push_back(
+        std::make_unique<SimRobot>(static_cast<int>(i), starts[i], camera, *colliders_[i],
+                                   rng.split("robot/" + std::to_string(i) + "/noise"), m));
   }
+}
+
+SimTeam::~SimTeam() = default;
+
+std::vector<OwnedBody> SimTeam::bodies() const {
+  std::vector<OwnedBody> out;
+  if (!options_.physical) return out;
+  const double z0 = camera_->floor_z();
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    out.push_back({static_cast<int>(i), Body{robots_[i]->pose().position(), options_.motion.radius,
+                                             z0, z0 + options_.body_height}});
+  }
+  return out;
 }
 
 RobotState SimTeam::state(int i) const {
@@ -69,17 +116,20 @@ void SimTeam::stop(int i) {
 
 void SimTeam::sweep(TeamStep& out) {
   const RangeSensorOptions& o = options_.range_sensor;
+  const std::vector<OwnedBody> seen = bodies();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     if (stale(static_cast<int>(i))) continue;
     const Pose2 at = robots_[i]->pose();
     if (last_sweep_[i] && distance(*last_sweep_[i], at.position()) < o.trigger_distance) continue;
     last_sweep_[i] = at.position();
-    out.scans.push_back({static_cast<int>(i), now_, Vec3{at.x, at.y, camera_->floor_z() + o.height},
-                         range_sweep(camera_->caster(), camera_->floor_z(), at, o)});
+    out.scans.push_back(
+        {static_cast<int>(i), now_, Vec3{at.x, at.y, camera_->floor_z() + o.height},
+         range_sweep(camera_->caster(), camera_->floor_z(), at, o, seen, static_cast<int>(i))});
   }
 }
 
 void SimTeam::robot_contacts(TeamStep& out) {
+  if (options_.physical) return;  // they cannot overlap; a refused move is the contact
   const std::size_t n = robots_.size();
   const double reach = 2.0 * options_.motion.radius;
   for (std::size_t i = 0; i < n; ++i) {
@@ -95,7 +145,7 @@ void SimTeam::robot_contacts(TeamStep& out) {
              fmt::format("robots {} and {} overlap ({:.2f} m apart, discs need {:.2f} m); "
                          "the simulator lets them pass",
                          i, j, d, reach),
-             d > 0.0 ? std::optional<Point2>((b - a) / d) : std::nullopt});
+             d > 0.0 ? std::optional<Point2>((b - a) / d) : std::nullopt, static_cast<int>(j)});
       }
       was = now ? 1 : 0;
     }
@@ -110,10 +160,27 @@ TeamStep SimTeam::advance(double dt) {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       if (!stale(static_cast<int>(i))) moving.push_back(robots_[i].get());
     }
-    StepAllResult r = step_all(moving);
+    StepAllResult r = step_all(moving, [this] { return bodies(); });
     now_ += options_.motion.dt;
     for (DepthCapture& c : r.frames) out.frames.push_back(std::move(c.frame));
     for (const CollisionEvent& c : r.collisions) {
+      // The scene or a teammate: whichever the refused move would have entered (the scene wins).
+      const TeamCollider& tc = *colliders_[static_cast<std::size_t>(c.robot)];
+      const int other = tc.scene_collides(c.attempted, options_.motion.radius)
+                            ? -1
+                            : tc.teammate_at(c.attempted, options_.motion.radius);
+      if (other >= 0) {
+        // A teammate in the way: a contact between robots, not an obstacle of the scene.
+        const Point2 a = robots_[static_cast<std::size_t>(c.robot)]->pose().position();
+        const Point2 b = robots_[static_cast<std::size_t>(other)]->pose().position();
+        const double d = distance(a, b);
+        out.events.push_back(
+            {RobotEvent::Kind::kRobotContact, c.robot, c.t, (a + b) * 0.5,
+             fmt::format("robots {} and {} touch ({:.2f} m apart); robot {} stopped", c.robot,
+                         other, d, c.robot),
+             d > 0.0 ? std::optional<Point2>((b - a) / d) : std::nullopt, other});
+        continue;
+      }
       out.events.push_back({RobotEvent::Kind::kCollision, c.robot, c.t, c.attempted,
                             "disc would overlap the ground truth; robot stopped",
                             c.contact_direction});

@@ -24,6 +24,12 @@ struct SimTeamOptions {
   std::vector<double> speeds;         // optional per-robot speeds (heterogeneous teams)
   int stale_robot = -1;               // fault injection: this robot's pose stops updating ...
   double stale_after_s = 0.0;         // ... from this time on (it also stops moving)
+  /// Physical robots: every robot's body (its disc up to body_height) is seen by the others'
+  /// cameras and lidars, and a robot cannot move into another (it stops; a kRobotContact event
+  /// with both ids). Off: robots are invisible to each other and pass through each other (the
+  /// event then records where discs begin to overlap).
+  bool physical = false;
+  double body_height = 0.5;  // m above the floor
 };
 
 /// The loop's trajectory as the simulator's timed path (task points become task-view samples).
@@ -34,6 +40,7 @@ class SimTeam : public RobotTeam {
   /// `camera` and `collider` must outlive the team. `rng` seeds one noise stream per robot.
   SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera, const DiscCollider& collider,
           const SimTeamOptions& options, const Rng& rng);
+  ~SimTeam() override;
 
   int size() const override { return static_cast<int>(robots_.size()); }
   RobotState state(int i) const override;
@@ -45,14 +52,18 @@ class SimTeam : public RobotTeam {
   const SimRobot& robot(int i) const { return *robots_[static_cast<std::size_t>(i)]; }
 
  private:
+  class TeamCollider;
   void sweep(TeamStep& out);  // range sweeps of the robots whose sensor is due
-  // Robots do not block each other here (they pass through); where two discs begin to overlap a
-  // kRobotContact event records what a real team would have bumped into.
+  // Not physical: robots do not block each other (they pass through); where two discs begin to
+  // overlap a kRobotContact event records what a real team would have bumped into.
   void robot_contacts(TeamStep& out);
+  /// Every robot's body where it stands now (physical teams; empty otherwise).
+  std::vector<OwnedBody> bodies() const;
   bool stale(int i) const { return i == options_.stale_robot && now_ >= options_.stale_after_s; }
   SimTeamOptions options_;
   const DepthCamera* camera_;
-  std::vector<std::optional<Point2>> last_sweep_;  // per robot: where it last swept
+  std::vector<std::unique_ptr<TeamCollider>> colliders_;  // per robot: the scene, and teammates
+  std::vector<std::optional<Point2>> last_sweep_;         // per robot: where it last swept
   std::vector<std::unique_ptr<SimRobot>> robots_;
   std::vector<double> speeds_;
   std::vector<char> touching_;  // R x R, pair (i, j) with i < j overlapping at the last step

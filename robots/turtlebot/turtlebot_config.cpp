@@ -107,7 +107,9 @@ std::vector<std::string> TurtlebotConfig::run_config_overrides() const {
                              fmt::format("robots.speed={}", speed),
                              fmt::format("robots.radius={}", radius),
                              fmt::format("robots.max_yaw_rate_deg={}", max_yaw_rate_deg),
-                             fmt::format("sensor.mount_height={}", mount_height)};
+                             fmt::format("sensor.mount_height={}", mount_height),
+                             // Real robots see each other: teammates are filtered out of the maps.
+                             std::string("robots.physical=true")};
   o.insert(o.end(), run_overrides.begin(), run_overrides.end());
   return o;
 }

@@ -26,9 +26,9 @@ struct RobotState {
 
 struct RobotEvent {
   // kBlocked: a range sensor saw an obstacle on the robot's planned path; it stopped, the loop
-  // replans. kRobotContact: this robot's disc began to overlap another's (`where` is the midpoint);
-  // nothing stops, it is recorded because the simulated team does not model robots blocking each
-  // other.
+  // replans. kRobotContact: this robot touched another (`other`; `where` is the midpoint): a
+  // physical team stops the robot there; a team that lets robots pass records where their discs
+  // began to overlap.
   enum class Kind { kCollision, kStale, kRecovered, kWarning, kBlocked, kRobotContact };
   Kind kind = Kind::kWarning;
   int robot = -1;
@@ -37,6 +37,8 @@ struct RobotEvent {
   std::string what;
   /// Collisions: unit vector from the robot towards what it touched (its bumper side), if known.
   std::optional<Point2> contact_direction;
+  /// kRobotContact: the other robot.
+  int other = -1;
 };
 std::string to_string(RobotEvent::Kind k);
 

@@ -28,6 +28,11 @@ ConfigSchema run_config_schema() {
       {P::integer("count", 3, 1, 1000, "number of robots R"),
        P::real("speed", 0.3, 1e-3, 10.0, "linear speed in m/s (all robots)"),
        P::real("radius", 0.18, 0.01, 2.0, "footprint radius in m (Turtlebot 2)"),
+       P::real("height", 0.5, 0.01, 5.0,
+               "body height in m: what other robots' sensors see of this one (physical teams)"),
+       P::boolean("physical", false,
+                  "robots see each other (bodies in every camera and lidar, filtered out of "
+                  "the maps) and cannot drive through each other"),
        P::real("start_spread", 1.0, 0.0, 100.0,
                "robots start within this distance of the start point, m"),
        P::real("start_clearance", 0.6, 0.0, 10.0,

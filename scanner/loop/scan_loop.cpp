@@ -72,6 +72,8 @@ ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
   o.initial_scan = loop.get_bool("initial_scan");
   o.radius = robots.get_double("radius");
   o.yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
+  o.teammate_filter = robots.get_bool("physical");
+  o.body_height = robots.get_double("height");
   if (const std::string why = o.validate(); !why.empty())
     throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()}, "loop",
                       why);
@@ -88,6 +90,9 @@ std::string ScanLoopOptions::validate() const {
   if (dt > horizon_s) return fmt::format("dt ({}) must not exceed horizon_s ({})", dt, horizon_s);
   if (!positive(radius)) return fmt::format("radius must be > 0 (is {})", radius);
   if (!positive(yaw_rate)) return fmt::format("yaw_rate must be > 0 (is {})", yaw_rate);
+  if (!positive(body_height)) return fmt::format("body_height must be > 0 (is {})", body_height);
+  if (!(std::isfinite(teammate_margin) && teammate_margin >= 0.0))
+    return fmt::format("teammate_margin must be >= 0 (is {})", teammate_margin);
   return {};
 }
 
@@ -100,7 +105,54 @@ ScanLoop::ScanLoop(ScanLoopOptions options, IntervalPlanner& planner, RobotTeam&
 
 ScanLoop::~ScanLoop() = default;
 
+void ScanLoop::record_poses() {
+  const double now = team_.now();
+  for (int i = 0; i < team_.size(); ++i) {
+    const RobotState s = team_.state(i);
+    auto& h = pose_history_[static_cast<std::size_t>(i)];
+    if (s.responsive) h.emplace_back(now, s.pose.position());
+    // A few seconds are enough: frames and sweeps arrive within a step or two of their stamp.
+    constexpr double kKeep = 5.0;
+    while (h.size() > 2 && h.front().first < now - kKeep) h.erase(h.begin());
+  }
+}
+
+// Every robot's body at time t: its position interpolated between the recorded poses around t
+// (the nearest one outside them; a robot without any is left out).
+std::vector<TeammateBody> ScanLoop::bodies_at(double t) const {
+  std::vector<TeammateBody> out;
+  for (int i = 0; i < team_.size(); ++i) {
+    const auto& h = pose_history_[static_cast<std::size_t>(i)];
+    if (h.empty()) continue;
+    Point2 p = h.back().second;
+    if (t <= h.front().first) {
+      p = h.front().second;
+    } else {
+      for (std::size_t k = 1; k < h.size(); ++k) {
+        if (h[k].first < t) continue;
+        const double span = h[k].first - h[k - 1].first;
+        const double a = span > 0.0 ? (t - h[k - 1].first) / span : 1.0;
+        p = h[k - 1].second + (h[k].second - h[k - 1].second) * a;
+        break;
+      }
+    }
+    out.push_back({i, p, team_.state(i).radius, 0.0, options_.body_height});
+  }
+  return out;
+}
+
 void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
+  if (options_.teammate_filter) {
+    record_poses();
+    for (DepthFrame& f : step.frames) {
+      result.teammate_pixels_dropped +=
+          drop_teammate_pixels(f, bodies_at(f.stamp_s), options_.teammate_margin);
+    }
+    for (RangeScan& scan : step.scans) {
+      result.teammate_hits_dropped +=
+          drop_teammate_hits(scan.hits, scan.robot, bodies_at(scan.t), options_.teammate_margin);
+    }
+  }
   for (DepthFrame& f : step.frames) {
     maps_.integrate(f);
     ++result.frames;
@@ -284,6 +336,7 @@ EpisodeResult ScanLoop::run() {
   plan_t0_.assign(n, 0.0);
   fresh_hits_.clear();
   sweep_hits_.assign(n, {});
+  pose_history_.assign(n, {});
   // Every robot's start is known free, whatever the camera saw.
   {
     TeamStep none;

@@ -14,6 +14,7 @@
 #include "core/geometry.hpp"
 #include "scanner/loop/planner.hpp"
 #include "scanner/loop/robot.hpp"
+#include "scanner/mapping/teammate_filter.hpp"
 
 namespace omtscan {
 
@@ -64,6 +65,8 @@ struct EpisodeResult {
   std::vector<PathSample> driven;  // every robot's pose at every step it moved or turned
   std::vector<int> frames_per_robot;
   int frames = 0;
+  int teammate_pixels_dropped = 0;  // depth pixels on a teammate's body, not fused
+  int teammate_hits_dropped = 0;    // range hits on a teammate's body, not used
   double sim_time_s = 0.0;
   double planning_time_ms = 0.0;           // summed over intervals
   IntervalPlan last_plan;                  // the last non-empty plan (for pictures)
@@ -103,6 +106,12 @@ struct ScanLoopOptions {
   bool initial_scan = true;        // loop.initial_scan: every robot turns 360 degrees first
   double radius = 0.18;            // robots.radius, m
   double yaw_rate = kPi / 2;       // robots.max_yaw_rate_deg, in rad/s
+  /// Depth pixels and range hits on a teammate's body (its disc up to body_height, grown by
+  /// teammate_margin, at its pose at the frame's stamp) are dropped before fusion. On for
+  /// physical robots (robots.physical; always on real robots).
+  bool teammate_filter = false;
+  double body_height = 0.5;      // robots.height, m
+  double teammate_margin = 0.1;  // m
 
   static ScanLoopOptions from_config(const ResolvedConfig& config);
   /// "" when valid, else the first violated constraint, naming the field.
@@ -144,6 +153,10 @@ class ScanLoop {
   std::vector<double> plan_t0_;                  // ... since this time
   std::vector<Point2> fresh_hits_;               // range hits in newly marked cells since the plan
   std::vector<std::vector<Point2>> sweep_hits_;  // per robot: its sweep's in-band hits this step
+  /// Every robot's recent poses (time, position), for the teammate filter at a frame's stamp.
+  std::vector<std::vector<std::pair<double, Point2>>> pose_history_;
+  void record_poses();
+  std::vector<TeammateBody> bodies_at(double t) const;
 };
 
 /// A turn in place through 2 pi at the yaw-rate limit (the initial scan).

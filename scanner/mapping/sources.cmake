@@ -6,6 +6,7 @@ list(APPEND OMTSCAN_SCANNER_SOURCES
   mapping/occupancy_map.cpp
   mapping/planning_maps.cpp
   mapping/scan_state.cpp
+  mapping/teammate_filter.cpp
   mapping/traversability.cpp
   mapping/tsdf.cpp
   mapping/uncertainty_map.cpp

@@ -302,13 +302,14 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
 
 std::vector<ParamSpec> view_search_params() {
   using P = ParamSpec;
-  return {P::real("clearance_factor", 1.5, 1.0, 10.0,
+  const ViewSearchOptions d;  // the one source of these defaults
+  return {P::real("clearance_factor", d.clearance_factor, 1.0, 10.0,
                   "view positions need clearance > factor * robot radius"),
-          P::real("preferred_distance", 1.5, 0.0, 10.0,
+          P::real("preferred_distance", d.preferred_distance, 0.0, 10.0,
                   "tie-break among equally valid views: distance to the target, m"),
-          P::real("fov_margin", 0.8, 0.1, 1.0,
+          P::real("fov_margin", d.fov_margin, 0.1, 1.0,
                   "targets must lie within this share of the half fields of view"),
-          P::integer("max_candidates", 64, 1, 1000000,
+          P::integer("max_candidates", d.max_candidates, 1, 1000000,
                      "visibility checks per target before giving it up")};
 }
 
@@ -320,7 +321,7 @@ void read_view_search_params(const ParamSet& p, ViewSearchOptions& o) {
 }
 
 ParamSpec importance_stride_param() {
-  return ParamSpec::integer("importance_stride", 5, 1, 64,
+  return ParamSpec::integer("importance_stride", ImportanceOptions{}.stride_px, 1, 64,
                             "pixel stride of the importance rays at the simulated resolution");
 }
 

@@ -49,6 +49,8 @@ TEST(TurtlebotConfig, ShippedFileLoadsWithTurtlebot2Values) {
   const std::vector<std::string> o = c.run_config_overrides();
   EXPECT_NE(std::find(o.begin(), o.end(), "robots.count=3"), o.end());
   EXPECT_NE(std::find(o.begin(), o.end(), "sensor.mount_height=1.1"), o.end());
+  // Real robots see each other: the loop filters teammates out of the maps.
+  EXPECT_NE(std::find(o.begin(), o.end(), "robots.physical=true"), o.end());
 }
 
 TEST(TurtlebotConfig, OverridesAndLeadingSlashes) {

@@ -274,6 +274,26 @@ TEST_F(FreeFloor, EachIntervalGetsItsOwnDispatcher) {
   EXPECT_EQ(asked, (std::vector<int>{0, 1, 4}));
 }
 
+TEST_F(FreeFloor, KnownSceneNavigationBlocksWhatTheRobotsFound) {
+  const auto reference = std::make_shared<const PlanningMaps>(floor_);
+  ScanMaps now;  // what the robots found so far: one bumper contact and one range hit
+  now.mark_contact({2.0, 1.5});
+  now.mark_obstacle({1.0, 2.2});
+  const PlanningMaps pm = now.planning_maps();
+  const KnownSceneNavigation nav(reference);
+  EXPECT_EQ(&nav.floor(pm), &reference->floor);
+  const TraversableGrid g = nav.free_cells(pm, 0.18);
+  for (const Point2 p : {Point2{2.0, 1.5}, Point2{1.0, 2.2}}) {
+    EXPECT_NE(reference->floor.traversable.value_at(p, 0), 0) << p.x << " " << p.y;
+    EXPECT_EQ(g.value_at(p, 1), 0) << p.x << " " << p.y;
+  }
+  EXPECT_EQ(g.value_at({2.0 + 0.25, 1.5}, 1), 0);  // within radius + a cell of the contact
+  EXPECT_NE(g.value_at({3.0, 1.0}, 0), 0);         // far from both: as in the reference
+  const ScannedFloorNavigation scanned;
+  EXPECT_EQ(&scanned.floor(pm), &pm.floor);
+  EXPECT_THROW(KnownSceneNavigation(nullptr), InvalidArgument);
+}
+
 TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   const PlannerOptions a = PlannerOptions::from_config(default_config(run_config_schema()));
   const PlannerOptions b;

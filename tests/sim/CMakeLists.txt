@@ -4,6 +4,7 @@ omtscan_test(test_sensing
     test_depth_noise.cpp
     test_ground_truth.cpp
     test_path_follower.cpp
+    test_physical_team.cpp
     test_range_sensor.cpp
     test_sim_robot.cpp
     test_sim_team.cpp

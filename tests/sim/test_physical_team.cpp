@@ -1,0 +1,189 @@
+// Physical robots (robots.physical): every robot's body is seen by the others' cameras and
+// lidars, a robot cannot drive into another, and the loop's teammate filter keeps teammates out
+// of the map.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "robots/sim/bodies.hpp"
+#include "robots/sim/range_sensor.hpp"
+#include "robots/sim/sim_team.hpp"
+#include "scanner/loop/scan_loop.hpp"
+#include "scanner/mapping/planning_maps.hpp"
+#include "tests/sim/sensing_fixtures.hpp"
+
+namespace omtscan::sim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(Bodies, RaysMeetTheSideAndTheTopOfACylinder) {
+  const Body b{{2.0, 0.0}, 0.2, 0.0, 0.5};
+  EXPECT_NEAR(ray_body_distance({0, 0, 0.3}, {1, 0, 0}, b), 1.8, 1e-12);   // side
+  EXPECT_NEAR(ray_body_distance({0, 0, 0.3}, {2, 0, 0}, b), 0.9, 1e-12);   // non-unit
+  EXPECT_NEAR(ray_body_distance({2, 0, 1.0}, {0, 0, -1}, b), 0.5, 1e-12);  // top cap
+  EXPECT_EQ(ray_body_distance({0, 0, 0.6}, {1, 0, 0}, b), kInf);           // above it
+  EXPECT_EQ(ray_body_distance({0, 0, 0.3}, {-1, 0, 0}, b), kInf);          // behind
+  EXPECT_EQ(ray_body_distance({0, 0.3, 0.3}, {1, 0, 0}, b), kInf);         // beside
+  EXPECT_EQ(ray_body_distance({2.0, 0.0, 0.3}, {1, 0, 0}, b), kInf);       // from inside
+  // Grazing down onto the top edge from far away hits the cap, not the side below it.
+  const double t = ray_body_distance({0, 0, 1.0}, {1, 0, -0.25}, b);
+  EXPECT_NEAR(1.0 - 0.25 * t, 0.5, 1e-12);
+  const std::vector<OwnedBody> two{{0, b}, {1, Body{{1.0, 0.0}, 0.2, 0.0, 0.5}}};
+  EXPECT_NEAR(ray_bodies_distance({0, 0, 0.3}, {1, 0, 0}, two, -1), 0.8, 1e-12);
+  EXPECT_NEAR(ray_bodies_distance({0, 0, 0.3}, {1, 0, 0}, two, 1), 1.8, 1e-12);  // own skipped
+}
+
+struct PhysicalRoom {
+  Scene scene = test::box_room(0, 0, 6, 4);
+  std::shared_ptr<const RayCaster> caster = std::make_shared<const RayCaster>(scene.mesh);
+};
+
+TEST(Bodies, TheDepthCameraSeesATeammateButNotItself) {
+  const PhysicalRoom w;
+  DepthCameraOptions o;
+  o.noise.enabled = false;
+  const DepthCamera camera(w.caster, 0.0, o);
+  CaptureRequest req;
+  req.pose = {1.0, 2.0, 0.0};
+  req.robot = 0;
+  const DepthCapture empty = camera.capture(req);
+  // A teammate 1.5 m ahead, 1.2 m tall (the camera at 1.1 m looks over a 0.5 m one up close).
+  req.bodies = {{0, Body{{1.0, 2.0}, 0.18, 0.0, 1.2}}, {1, Body{{2.5, 2.0}, 0.18, 0.0, 1.2}}};
+  const DepthCapture seen = camera.capture(req);
+  const DepthFrame& f = seen.frame;
+  const int u = f.width() / 2, v = f.height() / 2;
+  const float z = f.depth[static_cast<std::size_t>(v) * f.width() + u];
+  EXPECT_NEAR(z, 1.5 - 0.18, 0.02);  // its front, not the wall 5 m away (out of range: 0)
+  EXPECT_EQ(empty.frame.depth[static_cast<std::size_t>(v) * f.width() + u], 0.0f);
+}
+
+TEST(Bodies, TheLidarSeesATeammate) {
+  const PhysicalRoom w;
+  RangeSensorOptions o;
+  o.rings = 1;
+  o.vertical_fov_deg = 0.0;
+  o.beams = 360;
+  const std::vector<OwnedBody> bodies{{1, Body{{2.5, 2.0}, 0.18, 0.0, 0.5}}};
+  const std::vector<Vec3> hits = range_sweep(*w.caster, 0.0, {1.0, 2.0, 0.0}, o, bodies, 0);
+  bool on_body = false;
+  for (const Vec3& h : hits) on_body = on_body || std::abs(h.x - (2.5 - 0.18)) < 1e-6;
+  EXPECT_TRUE(on_body);
+  // Its own robot's sensor does not see the body it sits on.
+  const std::vector<OwnedBody> own{{0, Body{{1.0, 2.0}, 0.18, 0.0, 0.5}}};
+  EXPECT_EQ(range_sweep(*w.caster, 0.0, {1.0, 2.0, 0.0}, o, own, 0).size(),
+            range_sweep(*w.caster, 0.0, {1.0, 2.0, 0.0}, o).size());
+}
+
+TimedTrajectory drive_straight(Pose2 from, Point2 to, double speed) {
+  TimedTrajectory t;
+  const double d = distance(from.position(), to);
+  t.points = {{0.0, from.x, from.y, from.theta, -1}, {d / speed, to.x, to.y, from.theta, -1}};
+  return t;
+}
+
+TEST(PhysicalTeam, RobotsDrivingHeadOnStopAtContactAndNeverOverlap) {
+  const PhysicalRoom w;
+  const DepthCamera camera(w.caster, 0.0);
+  const MeshDiscCollider collider(w.caster, 0.0);
+  SimTeamOptions o;
+  o.range_sensor.enabled = false;
+  o.physical = true;
+  const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
+  SimTeam team(starts, camera, collider, o, Rng(4));
+  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, drive_straight(starts[1], {1.0, 2.0}, o.motion.speed));
+  std::vector<RobotEvent> contacts;
+  int collisions = 0;
+  double closest = 1e9;
+  for (int k = 0; k < 400; ++k) {
+    for (const RobotEvent& e : team.advance(0.05).events) {
+      if (e.kind == RobotEvent::Kind::kRobotContact) contacts.push_back(e);
+      if (e.kind == RobotEvent::Kind::kCollision) ++collisions;
+    }
+    closest =
+        std::min(closest, distance(team.state(0).pose.position(), team.state(1).pose.position()));
+  }
+  EXPECT_EQ(collisions, 0);  // a teammate is not an obstacle of the scene
+  EXPECT_GE(closest, 2 * o.motion.radius - 1e-9);
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_LE(contacts.size(), 2u);  // each stops once
+  EXPECT_NE(contacts[0].other, contacts[0].robot);
+  EXPECT_NEAR(contacts[0].where.x, 3.0, 0.1);
+  // Both stopped short of each other, nowhere near the other's start.
+  EXPECT_LT(team.state(0).pose.x, 3.0);
+  EXPECT_GT(team.state(1).pose.x, 3.0);
+  EXPECT_TRUE(team.state(0).idle && team.state(1).idle);
+}
+
+TEST(PhysicalTeam, NotPhysicalTheyStillPassThrough) {
+  const PhysicalRoom w;
+  const DepthCamera camera(w.caster, 0.0);
+  const MeshDiscCollider collider(w.caster, 0.0);
+  SimTeamOptions o;
+  o.range_sensor.enabled = false;
+  const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
+  SimTeam team(starts, camera, collider, o, Rng(4));
+  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, drive_straight(starts[1], {1.0, 2.0}, o.motion.speed));
+  for (int k = 0; k < 400; ++k) team.advance(0.05);
+  EXPECT_NEAR(team.state(0).pose.x, 5.0, 0.05);
+}
+
+// Asks for nothing: the loop's initial 360-degree turn is the whole scan.
+class Idle final : public IntervalPlanner {
+ public:
+  IntervalPlan plan(const PlanningMaps&, const std::vector<PlannerRobot>&, int) override {
+    return {};
+  }
+};
+
+// Occupied voxels inside a robot's body (its disc up to 0.5 m) at `at`.
+int occupied_inside(const ScanMaps& maps, Point2 at) {
+  int n = 0;
+  for (double x = -0.16; x <= 0.16; x += 0.04)
+    for (double y = -0.16; y <= 0.16; y += 0.04)
+      for (double z = 0.05; z <= 0.5; z += 0.05)
+        if (x * x + y * y <= 0.16 * 0.16 &&
+            maps.state().occupancy().state_at({at.x + x, at.y + y, z}) == VoxelState::kOccupied)
+          ++n;
+  return n;
+}
+
+// Two robots 1.6 m apart turn in place, each seeing the other for a good part of the turn.
+int scan_facing_each_other(bool filter) {
+  const PhysicalRoom w;
+  DepthCameraOptions co;
+  co.noise.enabled = false;
+  const DepthCamera camera(w.caster, 0.0, co);
+  const MeshDiscCollider collider(w.caster, 0.0);
+  SimTeamOptions o;
+  o.physical = true;
+  o.body_height = 1.2;  // tall enough for the camera at 1.1 m to see it all round
+  const std::vector<Pose2> starts{{2.2, 2.0, 0.0}, {3.8, 2.0, std::numbers::pi}};
+  SimTeam team(starts, camera, collider, o, Rng(7));
+  ScanLoopOptions lo;
+  lo.teammate_filter = filter;
+  lo.body_height = o.body_height;
+  Idle planner;
+  ScanMaps maps;
+  const EpisodeResult r = ScanLoop(lo, planner, team, maps).run();
+  EXPECT_GT(r.frames, 0);
+  if (filter) {
+    EXPECT_GT(r.teammate_pixels_dropped, 0);
+  }
+  return occupied_inside(maps, starts[0].position()) + occupied_inside(maps, starts[1].position());
+}
+
+TEST(TeammateFilter, RobotsFacingEachOtherLeaveNoObstacleWhereTheOtherStood) {
+  EXPECT_EQ(scan_facing_each_other(true), 0);
+  // Without the filter each robot maps the other as an obstacle (the test can fail).
+  EXPECT_GT(scan_facing_each_other(false), 0);
+}
+
+}  // namespace
+}  // namespace omtscan::sim
