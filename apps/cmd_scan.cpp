@@ -35,7 +35,7 @@ struct ScanArgs {
   std::vector<double> speeds;
 };
 
-void print_metrics(const EpisodeReport& r, const std::string& out) {
+void print_metrics(const EpisodeReport& r, const std::string& out, bool physical) {
   const EpisodeMetrics& m = r.metrics;
   fmt::print("\n{:<28} {}\n", "termination", m.termination_reason);
   fmt::print("{:<28} {:.1f} %  (with floor/ceiling {:.1f} %)\n", "completeness", m.completeness_pct,
@@ -51,8 +51,19 @@ void print_metrics(const EpisodeReport& r, const std::string& out) {
   fmt::print("{:<28} {:.1f} s simulated, {:.1f} s wall\n", "time", m.sim_time_s, m.wall_time_s);
   fmt::print("{:<28} {} collisions, {} blocked-path replans, {} fallbacks, {} stale robots\n",
              "faults", m.collisions, m.blocked_replans, m.fallbacks, m.stale_events);
-  fmt::print("{:<28} {} (discs overlapping; robots do not block each other in simulation)\n",
-             "robot-robot contacts", m.robot_contacts);
+  if (physical) {
+    fmt::print("{:<28} {} (a robot stopped by another)\n", "robot-robot contacts",
+               m.robot_contacts);
+    fmt::print("{:<28} {:.1f} robot-s waiting, {} deadlocks stopped to replan\n", "coordination",
+               m.coordination_wait_s, m.deadlocks_resolved);
+    fmt::print("{:<28} {} depth pixels, {} lidar hits on teammates not fused\n", "teammate filter",
+               m.teammate_pixels_dropped, m.teammate_hits_dropped);
+  } else {
+    fmt::print(
+        "{:<28} {} (discs overlapping; robots pass through each other: robots.physical "
+        "is off)\n",
+        "robot-robot contacts", m.robot_contacts);
+  }
   if (!out.empty())
     fmt::print(
         "\nresults in {}/ (run.json, paths.csv, map.bt, reconstruction.ply)\npaths picture: "
@@ -108,7 +119,7 @@ void add_scan_command(CLI::App& app) {
     log::info("scan: {} on {} with {} robots, seed {} (config {})", opt.method, a->scene,
               cfg.params("robots").get_int("count"), a->seed, cfg.hash());
     const EpisodeReport r = run_episode(cfg, opt);
-    print_metrics(r, a->out);
+    print_metrics(r, a->out, cfg.params("robots").get_bool("physical"));
     if (g_interrupted) throw CLI::RuntimeError(130);
   });
 }

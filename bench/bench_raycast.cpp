@@ -4,6 +4,8 @@
 //   bench_raycast [--benchmark_filter=...]   (OMTSCAN_SHARED_DATA overrides the data folder)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -148,6 +150,35 @@ void frame(benchmark::State& state, const std::string& which, int downsample, bo
   state.counters["triangles"] = static_cast<double>(w->caster->triangle_count());
 }
 
+// One 160x120 capture with `range(0)` teammates in the scene (robots.physical): their bodies,
+// 0.5 m tall discs on a ring 1.5 m around the camera, are intersected after the mesh is cast.
+// Against /0 this is the dynamic geometry's cost per frame.
+void frame_with_teammates(benchmark::State& state, const std::string& which) {
+  World* w = require(state, which);
+  if (!w) return;
+  DepthCameraOptions o;
+  o.noise.enabled = false;
+  const DepthCamera cam(w->caster, w->scene.floor_z, o);
+  const int n = static_cast<int>(state.range(0));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    CaptureRequest req;
+    req.pose = w->poses[i++ % w->poses.size()];
+    req.robot = 0;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * kPi * k / std::max(1, n);
+      req.bodies.push_back(
+          {k + 1, Body{{req.pose.x + 1.5 * std::cos(a), req.pose.y + 1.5 * std::sin(a)},
+                       0.18,
+                       w->scene.floor_z,
+                       w->scene.floor_z + 0.5}});
+    }
+    const DepthCapture c = cam.capture(req);
+    benchmark::DoNotOptimize(c.points.data());
+  }
+  state.counters["bodies"] = n;
+}
+
 // Ray casting alone for one 160x120 frame's rays (tile order), by query mode.
 void rays_by_mode(benchmark::State& state, const std::string& which) {
   World* w = require(state, which);
@@ -229,6 +260,13 @@ void register_all() {
     benchmark::RegisterBenchmark(("frame_640x480/" + which).c_str(), frame, which, 1, false)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("frame_160x120_noisy/" + which).c_str(), frame, which, 4, true)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("frame_160x120_teammates/" + which).c_str(), frame_with_teammates,
+                                 which)
+        ->ArgName("bodies")
+        ->Arg(0)
+        ->Arg(9)
+        ->Arg(49)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("rays_160x120/" + which).c_str(), rays_by_mode, which)
         ->ArgName("mode")  // 0 single, 1 packet4, 2 packet8, 3 packet16, 4 stream

@@ -160,6 +160,10 @@ json metrics_json(const EpisodeMetrics& m) {
           {"intervals", m.intervals},
           {"collisions", m.collisions},
           {"robot_contacts", m.robot_contacts},
+          {"coordination_wait_s", m.coordination_wait_s},
+          {"deadlocks_resolved", m.deadlocks_resolved},
+          {"teammate_pixels_dropped", m.teammate_pixels_dropped},
+          {"teammate_hits_dropped", m.teammate_hits_dropped},
           {"blocked_replans", m.blocked_replans},
           {"fallbacks", m.fallbacks},
           {"stale_events", m.stale_events},
@@ -381,6 +385,10 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.intervals = static_cast<int>(r.intervals.size());
   m.collisions = r.collisions();
   m.robot_contacts = r.robot_contacts();
+  m.deadlocks_resolved = r.count(RobotEvent::Kind::kDeadlock);
+  m.teammate_pixels_dropped = r.teammate_pixels_dropped;
+  m.teammate_hits_dropped = r.teammate_hits_dropped;
+  for (int i = 0; i < team.size(); ++i) m.coordination_wait_s += team.state(i).wait_s;
   m.blocked_replans = r.blocked_replans();
   m.stale_events = r.count(RobotEvent::Kind::kStale);
   double objective_sum = 0.0;

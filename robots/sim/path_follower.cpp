@@ -65,6 +65,16 @@ void PathFollower::stop() {
   has_path_ = false;
 }
 
+std::optional<Point2> PathFollower::motion_direction(double ahead) const {
+  if (!has_path_ || blocked_) return std::nullopt;
+  const double s = length_at(tau_);
+  const Point2 p = position_at(tau_at_length(std::min(s + ahead, lengths_.back())));
+  const Point2 d = p - pose_.position();
+  const double n = d.norm();
+  if (n < 1e-9) return std::nullopt;
+  return d / n;
+}
+
 int PathFollower::next_task_view(int from) const {
   for (int i = std::max(from, 0); i < static_cast<int>(path_.samples.size()); ++i) {
     if (path_.samples[i].task_view) return i;
@@ -155,7 +165,9 @@ StepResult PathFollower::step() {
   time_ += dt;
   bool at_task_view = false;
   int task_sample = -1;
-  if (has_path_ && !blocked_) {
+  if (has_path_ && held_) {
+    // Waiting: the path's clock waits too (elapsed_ does not advance).
+  } else if (has_path_ && !blocked_) {
     elapsed_ += dt;
     const double end = times_.back();
     double tau_cap = std::min(elapsed_, end);

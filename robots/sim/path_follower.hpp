@@ -76,6 +76,14 @@ class PathFollower {
   void follow(TimedPath path);
   /// Drops the current path; the robot stands still.
   void stop();
+  /// Held (the reactive safety layer: a teammate close ahead), the robot stands still and its
+  /// path waits for it: the clock runs, the path does not advance, and once released it goes on
+  /// from where it stopped at no more than its speed.
+  void hold(bool on) { held_ = on; }
+  bool held() const { return held_; }
+  /// The unit direction the robot is about to move in (along its path, `ahead` metres on), or
+  /// none when it is not moving along a path.
+  std::optional<Point2> motion_direction(double ahead = 0.1) const;
 
   /// Advances the clock by dt and moves.
   StepResult step();
@@ -109,6 +117,7 @@ class PathFollower {
   double time_;
   double odometer_ = 0.0;
   bool blocked_ = false;
+  bool held_ = false;
 
   bool has_path_ = false;
   TimedPath path_;  // as followed, with a lead-in sample first when lead_ == 1

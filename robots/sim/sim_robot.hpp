@@ -36,6 +36,7 @@ class SimRobot {
 
   void follow(TimedPath path) { follower_.follow(std::move(path)); }
   void stop() { follower_.stop(); }
+  void hold(bool on) { follower_.hold(on); }
 
   /// One time step of motion; the frame (if triggered) is not captured yet. A collision carries
   /// this robot's id.

@@ -57,13 +57,18 @@ SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
     : options_(options),
       camera_(&camera),
       last_sweep_(starts.size()),
-      touching_(starts.size() * starts.size(), 0) {
+      touching_(starts.size() * starts.size(), 0),
+      held_s_(starts.size(), 0.0),
+      wait_s_(starts.size(), 0.0) {
   if (!options.speeds.empty() && options.speeds.size() != starts.size()) {
     throw InvalidArgument("SimTeam: speeds must be empty or one per robot");
   }
   if (options.range_sensor.enabled) options.range_sensor.validate();
   if (options.physical && !(options.body_height > 0.0 && std::isfinite(options.body_height)))
     throw InvalidArgument("SimTeam: body_height must be > 0");
+  if (!(options.stop_gap >= 0.0 && std::isfinite(options.stop_gap)))
+    throw InvalidArgument("SimTeam: stop_gap must be >= 0");
+  if (!(options.deadlock_s > 0.0)) throw InvalidArgument("SimTeam: deadlock_s must be > 0");
   for (std::size_t i = 0; i < starts.size(); ++i)
     colliders_.push_back(std::make_unique<TeamCollider>(collider, *this, static_cast<int>(i)));
   for (std::size_t i = 0; i < starts.size(); ++i) {
@@ -98,6 +103,7 @@ RobotState SimTeam::state(int i) const {
   s.idle = r.idle() || r.blocked();
   s.responsive = !stale(i);
   s.speed = speeds_[static_cast<std::size_t>(i)];
+  s.wait_s = wait_s_[static_cast<std::size_t>(i)];
   s.radius = options_.motion.radius;
   return s;
 }
@@ -125,6 +131,58 @@ void SimTeam::sweep(TeamStep& out) {
     out.scans.push_back(
         {static_cast<int>(i), now_, Vec3{at.x, at.y, camera_->floor_z() + o.height},
          range_sweep(camera_->caster(), camera_->floor_z(), at, o, seen, static_cast<int>(i))});
+  }
+}
+
+void SimTeam::hold_for_teammates(TeamStep& out) {
+  const std::size_t n = robots_.size();
+  const double reach = 2.0 * options_.motion.radius + options_.stop_gap;
+  std::vector<std::optional<Point2>> dir(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!stale(static_cast<int>(i))) dir[i] = robots_[i]->motion().motion_direction();
+  }
+  // j is in i's way: within reach, and within 60 degrees of where i is about to move.
+  const auto in_way = [&](std::size_t i, std::size_t j) {
+    if (!dir[i]) return false;
+    const Point2 v = robots_[j]->pose().position() - robots_[i]->pose().position();
+    const double d = v.norm();
+    return d < reach && dir[i]->dot(v) > 0.5 * d;
+  };
+  std::vector<int> blocker(n, -1);  // whom each robot holds for this step, -1: it goes
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n && blocker[i] < 0; ++j) {
+      if (j == i || !in_way(i, j)) continue;
+      // Crossing, each in the other's way: the lower id goes first. Head-on both hold.
+      const bool crossing = in_way(j, i) && dir[j] && dir[i]->dot(*dir[j]) > -0.5;
+      if (crossing && i < j) continue;
+      blocker[i] = static_cast<int>(j);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const int b = blocker[i];
+    robots_[i]->hold(b >= 0);
+    if (b < 0) {
+      held_s_[i] = 0.0;
+      continue;
+    }
+    wait_s_[i] += options_.motion.dt;
+    // Waiting for a teammate that is on its way clears by itself; waiting for one that stands
+    // still (parked, or holding itself: head-on) does not.
+    const auto bj = static_cast<std::size_t>(b);
+    const bool stuck = !dir[bj] || blocker[bj] >= 0;
+    held_s_[i] = stuck ? held_s_[i] + options_.motion.dt : 0.0;
+    if (held_s_[i] > options_.deadlock_s) {
+      // Stop and let the loop replan.
+      robots_[i]->hold(false);
+      robots_[i]->stop();
+      held_s_[i] = 0.0;
+      const Point2 p = robots_[i]->pose().position();
+      out.events.push_back({RobotEvent::Kind::kDeadlock, static_cast<int>(i), now_, p,
+                            fmt::format("robot {} waited {:.1f} s for robot {}, which stands "
+                                        "still; stopped to replan",
+                                        i, options_.deadlock_s, b),
+                            std::nullopt, b});
+    }
   }
 }
 
@@ -160,6 +218,7 @@ TeamStep SimTeam::advance(double dt) {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       if (!stale(static_cast<int>(i))) moving.push_back(robots_[i].get());
     }
+    if (options_.physical) hold_for_teammates(out);
     StepAllResult r = step_all(moving, [this] { return bodies(); });
     now_ += options_.motion.dt;
     for (DepthCapture& c : r.frames) out.frames.push_back(std::move(c.frame));

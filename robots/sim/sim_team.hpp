@@ -30,6 +30,13 @@ struct SimTeamOptions {
   /// event then records where discs begin to overlap).
   bool physical = false;
   double body_height = 0.5;  // m above the floor
+  /// The reactive safety layer (physical teams): a robot holds while a teammate is within
+  /// 2 radii + stop_gap ahead of it (60 degrees either side of where it is about to move) and
+  /// goes on when the way is clear. Of two robots crossing, each in the other's way, the lower id
+  /// goes first; head-on both hold. A robot held for deadlock_s by a teammate that stands still
+  /// (parked, or holding itself) is stopped (a kDeadlock event) so that the loop replans.
+  double stop_gap = 0.3;    // m
+  double deadlock_s = 3.0;  // s
 };
 
 /// The loop's trajectory as the simulator's timed path (task points become task-view samples).
@@ -59,6 +66,8 @@ class SimTeam : public RobotTeam {
   void robot_contacts(TeamStep& out);
   /// Every robot's body where it stands now (physical teams; empty otherwise).
   std::vector<OwnedBody> bodies() const;
+  /// The reactive safety layer, before each motion step (physical teams).
+  void hold_for_teammates(TeamStep& out);
   bool stale(int i) const { return i == options_.stale_robot && now_ >= options_.stale_after_s; }
   SimTeamOptions options_;
   const DepthCamera* camera_;
@@ -67,6 +76,8 @@ class SimTeam : public RobotTeam {
   std::vector<std::unique_ptr<SimRobot>> robots_;
   std::vector<double> speeds_;
   std::vector<char> touching_;  // R x R, pair (i, j) with i < j overlapping at the last step
+  std::vector<double> held_s_;  // per robot: how long it has been held without a break
+  std::vector<double> wait_s_;  // per robot: time held in all
   double now_ = 0.0;
 };
 

@@ -22,6 +22,7 @@ struct RobotState {
   bool responsive = true;   // pose updates arrive (false: stale, the loop stops and drops it)
   double speed = 0.3;       // m/s
   double radius = 0.18;     // m
+  double wait_s = 0.0;      // time held by the reactive safety layer so far, s
 };
 
 struct RobotEvent {
@@ -29,7 +30,9 @@ struct RobotEvent {
   // replans. kRobotContact: this robot touched another (`other`; `where` is the midpoint): a
   // physical team stops the robot there; a team that lets robots pass records where their discs
   // began to overlap.
-  enum class Kind { kCollision, kStale, kRecovered, kWarning, kBlocked, kRobotContact };
+  // kDeadlock: held by the safety layer for too long (head-on, a teammate parked in the way);
+  // stopped so that the loop replans (`other`: the teammate it waited for).
+  enum class Kind { kCollision, kStale, kRecovered, kWarning, kBlocked, kRobotContact, kDeadlock };
   Kind kind = Kind::kWarning;
   int robot = -1;
   double t = 0.0;

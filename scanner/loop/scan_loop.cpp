@@ -42,6 +42,8 @@ std::string to_string(RobotEvent::Kind k) {
       return "blocked";
     case RobotEvent::Kind::kRobotContact:
       return "robot contact";
+    case RobotEvent::Kind::kDeadlock:
+      return "deadlock";
   }
   return "?";
 }

@@ -93,6 +93,7 @@ TEST(PhysicalTeam, RobotsDrivingHeadOnStopAtContactAndNeverOverlap) {
   SimTeamOptions o;
   o.range_sensor.enabled = false;
   o.physical = true;
+  o.stop_gap = 0.0;  // the safety layer holds only at contact: the bodies stop them
   const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
   SimTeam team(starts, camera, collider, o, Rng(4));
   team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
@@ -118,6 +119,90 @@ TEST(PhysicalTeam, RobotsDrivingHeadOnStopAtContactAndNeverOverlap) {
   EXPECT_LT(team.state(0).pose.x, 3.0);
   EXPECT_GT(team.state(1).pose.x, 3.0);
   EXPECT_TRUE(team.state(0).idle && team.state(1).idle);
+}
+
+struct Drive {
+  std::vector<RobotEvent> contacts, deadlocks;
+  int collisions = 0;
+  double closest = 1e9;
+};
+
+Drive drive(SimTeam& team, int steps) {
+  Drive d;
+  for (int k = 0; k < steps; ++k) {
+    for (const RobotEvent& e : team.advance(0.05).events) {
+      if (e.kind == RobotEvent::Kind::kRobotContact) d.contacts.push_back(e);
+      if (e.kind == RobotEvent::Kind::kDeadlock) d.deadlocks.push_back(e);
+      if (e.kind == RobotEvent::Kind::kCollision) ++d.collisions;
+    }
+    for (int i = 0; i < team.size(); ++i)
+      for (int j = i + 1; j < team.size(); ++j)
+        d.closest = std::min(
+            d.closest, distance(team.state(i).pose.position(), team.state(j).pose.position()));
+  }
+  return d;
+}
+
+TEST(PhysicalTeam, HeadOnRobotsHoldApartAndTheDeadlockIsReported) {
+  const PhysicalRoom w;
+  const DepthCamera camera(w.caster, 0.0);
+  const MeshDiscCollider collider(w.caster, 0.0);
+  SimTeamOptions o;
+  o.range_sensor.enabled = false;
+  o.physical = true;
+  const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
+  SimTeam team(starts, camera, collider, o, Rng(4));
+  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, drive_straight(starts[1], {1.0, 2.0}, o.motion.speed));
+  const Drive d = drive(team, 400);
+  EXPECT_TRUE(d.contacts.empty());
+  EXPECT_EQ(d.collisions, 0);
+  // Both close in during the last step before they hold.
+  EXPECT_GE(d.closest, 2 * o.motion.radius + o.stop_gap - 2 * o.motion.speed * 0.05 - 1e-9);
+  ASSERT_EQ(d.deadlocks.size(), 2u);  // each waited deadlock_s for the other, then stopped
+  EXPECT_EQ(d.deadlocks[0].other, 1 - d.deadlocks[0].robot);
+  EXPECT_TRUE(team.state(0).idle && team.state(1).idle);
+  EXPECT_NEAR(team.state(0).wait_s, o.deadlock_s, 0.1);
+}
+
+TEST(PhysicalTeam, ARobotWaitsForATeammateParkedInItsWay) {
+  const PhysicalRoom w;
+  const DepthCamera camera(w.caster, 0.0);
+  const MeshDiscCollider collider(w.caster, 0.0);
+  SimTeamOptions o;
+  o.range_sensor.enabled = false;
+  o.physical = true;
+  const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {3.0, 2.0, 0.0}};  // robot 1 stays put
+  SimTeam team(starts, camera, collider, o, Rng(4));
+  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
+  const Drive d = drive(team, 200);
+  EXPECT_TRUE(d.contacts.empty());
+  ASSERT_EQ(d.deadlocks.size(), 1u);
+  EXPECT_EQ(d.deadlocks[0].robot, 0);
+  EXPECT_EQ(d.deadlocks[0].other, 1);
+  EXPECT_LT(team.state(0).pose.x, 3.0 - 2 * o.motion.radius);
+}
+
+TEST(PhysicalTeam, OfTwoRobotsCrossingTheLowerIdGoesFirstAndBothArrive) {
+  const PhysicalRoom w;
+  const DepthCamera camera(w.caster, 0.0);
+  const MeshDiscCollider collider(w.caster, 0.0);
+  SimTeamOptions o;
+  o.range_sensor.enabled = false;
+  o.physical = true;
+  // They reach the crossing point (3, 2) at about the same time.
+  const std::vector<Pose2> starts{{1.5, 2.0, 0.0}, {3.0, 0.5, std::numbers::pi / 2}};
+  SimTeam team(starts, camera, collider, o, Rng(4));
+  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, drive_straight(starts[1], {3.0, 3.5}, o.motion.speed));
+  const Drive d = drive(team, 600);
+  EXPECT_TRUE(d.contacts.empty());
+  EXPECT_TRUE(d.deadlocks.empty());
+  EXPECT_GE(d.closest, 2 * o.motion.radius);
+  EXPECT_NEAR(team.state(0).pose.x, 5.0, 0.05);  // both arrive
+  EXPECT_NEAR(team.state(1).pose.y, 3.5, 0.05);
+  EXPECT_EQ(team.state(0).wait_s, 0.0);  // the lower id never waited ...
+  EXPECT_GT(team.state(1).wait_s, 0.5);  // ... the other let it pass
 }
 
 TEST(PhysicalTeam, NotPhysicalTheyStillPassThrough) {
