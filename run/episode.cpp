@@ -263,6 +263,7 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   to.range_sensor = range_sensor_options(cfg);
   to.physical = robots.get_bool("physical");
   to.body_height = robots.get_double("height");
+  to.stop_gap = robots.get_double("stop_gap");
   to.speeds = opt.speeds;
   to.stale_robot = opt.stale_robot;
   to.stale_after_s = opt.stale_after_s;

@@ -136,17 +136,20 @@ void SimTeam::sweep(TeamStep& out) {
 
 void SimTeam::hold_for_teammates(TeamStep& out) {
   const std::size_t n = robots_.size();
-  const double reach = 2.0 * options_.motion.radius + options_.stop_gap;
+  // A teammate on the move is given a second of its travel more: a robot that yields at a crossing
+  // then stops clear of the other's way, not in it.
+  const double reach_still = 2.0 * options_.motion.radius + options_.stop_gap;
+  const double reach_moving = reach_still + options_.motion.speed * 1.0;
   std::vector<std::optional<Point2>> dir(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!stale(static_cast<int>(i))) dir[i] = robots_[i]->motion().motion_direction();
   }
-  // j is in i's way: within reach, and within 60 degrees of where i is about to move.
+  // j is in i's way: within reach, and i is about to move closer to it (at close range a move
+  // well to the side still brings the discs together).
   const auto in_way = [&](std::size_t i, std::size_t j) {
     if (!dir[i]) return false;
     const Point2 v = robots_[j]->pose().position() - robots_[i]->pose().position();
-    const double d = v.norm();
-    return d < reach && dir[i]->dot(v) > 0.5 * d;
+    return v.norm() < (dir[j] ? reach_moving : reach_still) && dir[i]->dot(v) > 0.0;
   };
   std::vector<int> blocker(n, -1);  // whom each robot holds for this step, -1: it goes
   for (std::size_t i = 0; i < n; ++i) {
@@ -218,7 +221,7 @@ TeamStep SimTeam::advance(double dt) {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       if (!stale(static_cast<int>(i))) moving.push_back(robots_[i].get());
     }
-    if (options_.physical) hold_for_teammates(out);
+    if (options_.physical && options_.safety_layer) hold_for_teammates(out);
     StepAllResult r = step_all(moving, [this] { return bodies(); });
     now_ += options_.motion.dt;
     for (DepthCapture& c : r.frames) out.frames.push_back(std::move(c.frame));

@@ -31,12 +31,14 @@ struct SimTeamOptions {
   bool physical = false;
   double body_height = 0.5;  // m above the floor
   /// The reactive safety layer (physical teams): a robot holds while a teammate is within
-  /// 2 radii + stop_gap ahead of it (60 degrees either side of where it is about to move) and
-  /// goes on when the way is clear. Of two robots crossing, each in the other's way, the lower id
-  /// goes first; head-on both hold. A robot held for deadlock_s by a teammate that stands still
-  /// (parked, or holding itself) is stopped (a kDeadlock event) so that the loop replans.
-  double stop_gap = 0.3;    // m
-  double deadlock_s = 3.0;  // s
+  /// 2 radii + stop_gap (plus a second of travel when the teammate is moving) and its next move
+  /// would bring it closer, and goes on when the way is clear. Of two robots crossing, each in the
+  /// other's way, the lower id goes first; head-on both hold. A robot held for deadlock_s by a
+  /// teammate that stands still (parked, or holding itself) is stopped (a kDeadlock event) so that
+  /// the loop replans.
+  bool safety_layer = true;  // off: only the bodies stop robots (the last resort, in tests)
+  double stop_gap = 0.1;     // m (robots.stop_gap)
+  double deadlock_s = 3.0;   // s
 };
 
 /// The loop's trajectory as the simulator's timed path (task points become task-view samples).

@@ -63,6 +63,34 @@ std::optional<std::string> fallback_record(const std::string& stage, const Solve
   return fmt::format("{}: {} -> {} ({})", stage, s.fallback_from, s.backend, s.message);
 }
 
+// `grid` with the cells within `reach` of every robot but `self` blocked; within `touch` (two
+// radii) of a teammate closer than `reach` (robots leaving a start cluster), so that the robot's
+// own cell stays free.
+TraversableGrid without_teammates(const TraversableGrid& grid,
+                                  const std::vector<PlannerRobot>& robots, int self, double touch,
+                                  double reach) {
+  TraversableGrid out = grid;
+  const GridGeometry& g = out.geometry();
+  const auto me = std::find_if(robots.begin(), robots.end(),
+                               [&](const PlannerRobot& r) { return r.id == self; });
+  for (const PlannerRobot& other : robots) {
+    if (other.id == self) continue;
+    double keep = reach;
+    if (me != robots.end()) {
+      const double d = distance(me->pose.position(), other.pose.position());
+      keep = std::min(reach, std::max(touch, d - g.resolution));
+    }
+    const int r = static_cast<int>(std::ceil(keep / g.resolution));
+    const Cell c = g.world_to_cell(other.pose.position());
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const Cell q{c.ix + dx, c.iy + dy};
+        if (g.in_bounds(q) && distance(g.cell_center(q), other.pose.position()) <= keep) out[q] = 0;
+      }
+  }
+  return out;
+}
+
 std::string config_file(const ResolvedConfig& config) {
   return config.sources.empty() ? std::string() : config.sources.back();
 }
@@ -79,6 +107,8 @@ PlannerOptions PlannerOptions::from_config(const ResolvedConfig& config) {
   o.threshold = loop.get_double("termination_threshold");
   o.path_spacing = path.get_double("spacing");
   o.lambda = path.get_double("lambda");
+  o.avoid_teammates = robots.get_bool("physical");
+  o.teammate_gap = robots.get_double("stop_gap") + 0.1;
   if (config.has("dispatch")) {
     const ParamSet& dp = config.params("dispatch");
     if (dp.has("objective"))
@@ -98,6 +128,8 @@ std::string PlannerOptions::validate() const {
   if (!positive(max_yaw_rate)) return fmt::format("max_yaw_rate must be > 0 (is {})", max_yaw_rate);
   if (!(std::isfinite(threshold) && threshold >= 0.0))
     return fmt::format("threshold must be >= 0 (is {})", threshold);
+  if (!(std::isfinite(teammate_gap) && teammate_gap >= 0.0))
+    return fmt::format("teammate_gap must be >= 0 (is {})", teammate_gap);
   if (!(std::isfinite(snap_radius) && snap_radius >= 0.0))
     return fmt::format("snap_radius must be >= 0 (is {})", snap_radius);
   return {};
@@ -238,11 +270,20 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   for (RobotPlan& plan : out.plans) {
     const PlannerRobot& robot = *by_id.at(plan.robot);
     ss.speed = robot.speed;
+    // The route's own grid: the interval's, or with the teammates' discs blocked.
+    std::unique_ptr<GeodesicOracle> own;
+    if (options_.avoid_teammates && robots.size() > 1) {
+      own = std::make_unique<GeodesicOracle>(
+          without_teammates(oracle.grid(), robots, robot.id, 2.0 * options_.radius,
+                            2.0 * options_.radius + options_.teammate_gap),
+          options_.snap_radius);
+    }
+    const GeodesicOracle& route_oracle = own ? *own : oracle;
     std::vector<Pose2> views;
     std::vector<int> kept;
     for (int t : plan.tasks) {
       const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
-      if (std::isfinite(oracle.distance(robot.pose.position(), v.position()))) {
+      if (std::isfinite(route_oracle.distance(robot.pose.position(), v.position()))) {
         views.push_back(v);
         kept.push_back(t);
       } else {
@@ -254,7 +295,7 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
     plan.tasks = kept;
     if (views.empty()) continue;
     try {
-      SmoothingProblem problem = build_smoothing_problem(robot.pose, views, oracle, eta, ss);
+      SmoothingProblem problem = build_smoothing_problem(robot.pose, views, route_oracle, eta, ss);
       plan.raw_route = problem.polyline;
       plan.smoothing = backends_.smoother->smooth(problem);
       if (auto f =

@@ -72,6 +72,13 @@ struct PlannerOptions {
   double snap_radius = 0.5;       // points this close to free space are snapped onto it, m
   /// The joint dispatchers' objective (dispatch.objective), posed into their problem.
   MultiObjective dispatch_objective = MultiObjective::kMinSum;
+  /// Physical teams (robots.physical): each robot's route keeps its disc off the teammates where
+  /// they stand when it is planned (a task that only leads through one is dropped this interval),
+  /// so that a robot stopped by a deadlock is not sent the same way again.
+  bool avoid_teammates = false;
+  /// How far beyond touching (two radii) routes keep off the teammates, m: more than the safety
+  /// layer's stop gap, so that passing one does not make the robot hold.
+  double teammate_gap = 0.2;
 
   static PlannerOptions from_config(const ResolvedConfig& config);
   /// "" when valid, else the first violated constraint, naming the field.

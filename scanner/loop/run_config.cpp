@@ -33,6 +33,9 @@ ConfigSchema run_config_schema() {
        P::boolean("physical", false,
                   "robots see each other (bodies in every camera and lidar, filtered out of "
                   "the maps) and cannot drive through each other"),
+       P::real("stop_gap", 0.1, 0.0, 5.0,
+               "physical teams: a robot holds while a teammate's disc is this close ahead, m "
+               "(routes keep 0.1 m more off teammates standing still)"),
        P::real("start_spread", 1.0, 0.0, 100.0,
                "robots start within this distance of the start point, m"),
        P::real("start_clearance", 0.6, 0.0, 10.0,

@@ -75,6 +75,24 @@ class FailingDispatcher final : public Dispatcher {
   }
 };
 
+// Gives every task to the first robot (to steer a test's routes).
+class AllToFirst final : public Assigner {
+ public:
+  std::string_view name() const override { return "all_to_first"; }
+
+ protected:
+  AssignmentResult solve(const AssignmentGeodesics& geo) const override {
+    const auto& p = geo.problem();
+    AssignmentResult r;
+    r.assignment = Assignment::empty(p.robots.size(), p.tasks.size());
+    r.assignment.unassigned.clear();
+    for (std::size_t k = 0; k < p.tasks.size(); ++k)
+      r.assignment.tasks_of_robot[0].push_back(static_cast<int>(k));
+    r.summary = SolveSummary::success("all_to_first", 1, "");
+    return r;
+  }
+};
+
 template <class Interface, class Stub>
 std::unique_ptr<Interface> failing_then(const Registry<Interface>& registry, const char* fallback) {
   auto stub = std::make_unique<Stub>();
@@ -294,6 +312,35 @@ TEST_F(FreeFloor, KnownSceneNavigationBlocksWhatTheRobotsFound) {
   EXPECT_THROW(KnownSceneNavigation(nullptr), InvalidArgument);
 }
 
+// The closest a plan's raw route comes to `p`.
+double closest_approach(const RobotPlan& plan, Point2 p) {
+  double d = 1e9;
+  for (const Point2& q : plan.raw_route) d = std::min(d, distance(q, p));
+  return d;
+}
+
+TEST_F(FreeFloor, PhysicalRobotsRouteAroundATeammateWhereItStands) {
+  const std::vector<PlannerRobot> team{{0, {0.5, 1.5, 0.0}, 0.3}, {2, {2.0, 1.5, 0.0}, 0.3}};
+  for (const bool avoid : {false, true}) {
+    PlannerBackends b = two_stage();
+    b.tasks = std::make_unique<FixedTasks>(std::vector<Pose2>{{3.5, 1.5, 0.0}});
+    b.assigner = std::make_unique<AllToFirst>();
+    PlannerOptions o;
+    o.avoid_teammates = avoid;
+    Planner planner(o, std::move(b));
+    const IntervalPlan p = planner.plan(floor_, team, 0);
+    ASSERT_EQ(p.plans.size(), 1u) << avoid;
+    ASSERT_EQ(p.plans[0].robot, 0);
+    const double d = closest_approach(p.plans[0], {2.0, 1.5});
+    if (avoid) {
+      // Around robot 2's disc with the gap (cell centres of 0.1 m: a chord cuts 0.05 m in).
+      EXPECT_GT(d, 2 * o.radius + o.teammate_gap - 0.05);
+    } else {
+      EXPECT_LT(d, 0.1);  // straight through where robot 2 stands
+    }
+  }
+}
+
 TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   const PlannerOptions a = PlannerOptions::from_config(default_config(run_config_schema()));
   const PlannerOptions b;
@@ -304,6 +351,8 @@ TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   EXPECT_EQ(a.threshold, b.threshold);
   EXPECT_EQ(a.snap_radius, b.snap_radius);
   EXPECT_EQ(a.dispatch_objective, b.dispatch_objective);
+  EXPECT_EQ(a.avoid_teammates, b.avoid_teammates);
+  EXPECT_EQ(a.teammate_gap, b.teammate_gap);
   EXPECT_EQ(b.validate(), "");
 }
 

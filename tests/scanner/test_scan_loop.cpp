@@ -284,6 +284,8 @@ TEST(ScanLoopOptions, FromConfigGivesTheDefaults) {
   EXPECT_EQ(a.max_intervals, b.max_intervals);
   EXPECT_EQ(a.dt, b.dt);
   EXPECT_EQ(a.initial_scan, b.initial_scan);
+  EXPECT_EQ(a.teammate_filter, b.teammate_filter);
+  EXPECT_EQ(a.body_height, b.body_height);
   EXPECT_EQ(a.radius, b.radius);
   EXPECT_DOUBLE_EQ(a.yaw_rate, b.yaw_rate);
   EXPECT_EQ(b.validate(), "");

@@ -93,7 +93,7 @@ TEST(PhysicalTeam, RobotsDrivingHeadOnStopAtContactAndNeverOverlap) {
   SimTeamOptions o;
   o.range_sensor.enabled = false;
   o.physical = true;
-  o.stop_gap = 0.0;  // the safety layer holds only at contact: the bodies stop them
+  o.safety_layer = false;  // nothing holds them: the bodies stop them
   const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
   SimTeam team(starts, camera, collider, o, Rng(4));
   team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
