@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -63,6 +64,16 @@ void PathFollower::follow(TimedPath path) {
 
 void PathFollower::stop() {
   has_path_ = false;
+}
+
+double PathFollower::clearance_ahead(Point2 p, double metres) const {
+  if (!has_path_) return std::numeric_limits<double>::infinity();
+  const double s0 = length_at(tau_), s1 = std::min(s0 + metres, lengths_.back());
+  double best = distance(pose_.position(), p);
+  constexpr double kStep = 0.05;
+  for (double s = s0; s < s1 + kStep; s += kStep)
+    best = std::min(best, distance(position_at(tau_at_length(std::min(s, s1))), p));
+  return best;
 }
 
 std::optional<Point2> PathFollower::motion_direction(double ahead) const {

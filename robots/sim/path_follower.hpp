@@ -84,6 +84,9 @@ class PathFollower {
   /// The unit direction the robot is about to move in (along its path, `ahead` metres on), or
   /// none when it is not moving along a path.
   std::optional<Point2> motion_direction(double ahead = 0.1) const;
+  /// The least distance from `p` to the path over the next `metres` (from where the robot is),
+  /// +inf without a path.
+  double clearance_ahead(Point2 p, double metres) const;
 
   /// Advances the clock by dt and moves.
   StepResult step();

@@ -140,6 +140,7 @@ void SimTeam::hold_for_teammates(TeamStep& out) {
   // then stops clear of the other's way, not in it.
   const double reach_still = 2.0 * options_.motion.radius + options_.stop_gap;
   const double reach_moving = reach_still + options_.motion.speed * 1.0;
+  constexpr double kPassLookahead = 1.5;  // m of its path the robot that goes first must have clear
   std::vector<std::optional<Point2>> dir(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!stale(static_cast<int>(i))) dir[i] = robots_[i]->motion().motion_direction();
@@ -155,9 +156,13 @@ void SimTeam::hold_for_teammates(TeamStep& out) {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n && blocker[i] < 0; ++j) {
       if (j == i || !in_way(i, j)) continue;
-      // Crossing, each in the other's way: the lower id goes first. Head-on both hold.
-      const bool crossing = in_way(j, i) && dir[j] && dir[i]->dot(*dir[j]) > -0.5;
-      if (crossing && i < j) continue;
+      // Each in the other's way: the lower id goes first, if its way ahead keeps clear of the
+      // other (which then holds where it is); head-on neither can, and both hold.
+      const bool mutual = in_way(j, i);
+      if (mutual && i < j &&
+          robots_[i]->motion().clearance_ahead(robots_[j]->pose().position(), kPassLookahead) >=
+              reach_still)
+        continue;
       blocker[i] = static_cast<int>(j);
     }
   }

@@ -32,8 +32,9 @@ struct SimTeamOptions {
   double body_height = 0.5;  // m above the floor
   /// The reactive safety layer (physical teams): a robot holds while a teammate is within
   /// 2 radii + stop_gap (plus a second of travel when the teammate is moving) and its next move
-  /// would bring it closer, and goes on when the way is clear. Of two robots crossing, each in the
-  /// other's way, the lower id goes first; head-on both hold. A robot held for deadlock_s by a
+  /// would bring it closer, and goes on when the way is clear. Of two robots each in the other's
+  /// way, the lower id goes first if its next 1.5 m keep clear of the other, which holds (a
+  /// crossing); head-on neither can and both hold. A robot held for deadlock_s by a
   /// teammate that stands still (parked, or holding itself) is stopped (a kDeadlock event) so that
   /// the loop replans.
   bool safety_layer = true;  // off: only the bodies stop robots (the last resort, in tests)

@@ -267,48 +267,62 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   ss.lambda = options_.lambda;
   ss.clearance = nav_clearance(options_.radius, nav.eta.grid().resolution());
   ss.max_yaw_rate = options_.max_yaw_rate;
-  for (RobotPlan& plan : out.plans) {
-    const PlannerRobot& robot = *by_id.at(plan.robot);
-    ss.speed = robot.speed;
-    // The route's own grid: the interval's, or with the teammates' discs blocked.
-    std::unique_ptr<GeodesicOracle> own;
-    if (options_.avoid_teammates && robots.size() > 1) {
-      own = std::make_unique<GeodesicOracle>(
-          without_teammates(oracle.grid(), robots, robot.id, 2.0 * options_.radius,
-                            2.0 * options_.radius + options_.teammate_gap),
-          options_.snap_radius);
-    }
-    const GeodesicOracle& route_oracle = own ? *own : oracle;
-    std::vector<Pose2> views;
-    std::vector<int> kept;
-    for (int t : plan.tasks) {
-      const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
-      if (std::isfinite(route_oracle.distance(robot.pose.position(), v.position()))) {
-        views.push_back(v);
-        kept.push_back(t);
-      } else {
-        out.robot_of_task[static_cast<std::size_t>(t)] = -1;
-        out.notes.push_back(
-            fmt::format("robot {}: task {} unreachable from it, dropped", robot.id, t));
+  const std::vector<RobotPlan> dispatched = out.plans;
+  const std::vector<int> dispatched_to = out.robot_of_task;
+  const auto smooth_all = [&](bool avoid) {
+    for (RobotPlan& plan : out.plans) {
+      const PlannerRobot& robot = *by_id.at(plan.robot);
+      ss.speed = robot.speed;
+      // The route's own grid: the interval's, or with the teammates' discs blocked.
+      std::unique_ptr<GeodesicOracle> own;
+      if (avoid && robots.size() > 1) {
+        own = std::make_unique<GeodesicOracle>(
+            without_teammates(oracle.grid(), robots, robot.id, 2.0 * options_.radius,
+                              2.0 * options_.radius + options_.teammate_gap),
+            options_.snap_radius);
+      }
+      const GeodesicOracle& route_oracle = own ? *own : oracle;
+      std::vector<Pose2> views;
+      std::vector<int> kept;
+      for (int t : plan.tasks) {
+        const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
+        if (std::isfinite(route_oracle.distance(robot.pose.position(), v.position()))) {
+          views.push_back(v);
+          kept.push_back(t);
+        } else {
+          out.robot_of_task[static_cast<std::size_t>(t)] = -1;
+          out.notes.push_back(
+              fmt::format("robot {}: task {} unreachable from it, dropped", robot.id, t));
+        }
+      }
+      plan.tasks = kept;
+      if (views.empty()) continue;
+      try {
+        SmoothingProblem problem =
+            build_smoothing_problem(robot.pose, views, route_oracle, eta, ss);
+        plan.raw_route = problem.polyline;
+        plan.smoothing = backends_.smoother->smooth(problem);
+        if (auto f = fallback_record(fmt::format("smoothing robot {}", robot.id),
+                                     plan.smoothing.summary))
+          out.fallbacks.push_back(*f);
+      } catch (const InvalidArgument& e) {
+        out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", robot.id, e.what()));
+        plan.tasks.clear();
       }
     }
-    plan.tasks = kept;
-    if (views.empty()) continue;
-    try {
-      SmoothingProblem problem = build_smoothing_problem(robot.pose, views, route_oracle, eta, ss);
-      plan.raw_route = problem.polyline;
-      plan.smoothing = backends_.smoother->smooth(problem);
-      if (auto f =
-              fallback_record(fmt::format("smoothing robot {}", robot.id), plan.smoothing.summary))
-        out.fallbacks.push_back(*f);
-    } catch (const InvalidArgument& e) {
-      out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", robot.id, e.what()));
-      plan.tasks.clear();
-    }
+    std::erase_if(out.plans, [](const RobotPlan& p) {
+      return p.tasks.empty() || p.smoothing.trajectory.points.empty();
+    });
+  };
+  smooth_all(options_.avoid_teammates);
+  if (options_.avoid_teammates && out.plans.empty() && !dispatched.empty()) {
+    // Teammates stand in every route: an empty plan would end the scan with work left, so plan
+    // through them and let the safety layer hold.
+    out.plans = dispatched;
+    out.robot_of_task = dispatched_to;
+    out.notes.push_back("teammates stand in every route: planned through them");
+    smooth_all(false);
   }
-  std::erase_if(out.plans, [](const RobotPlan& p) {
-    return p.tasks.empty() || p.smoothing.trajectory.points.empty();
-  });
   out.times.smooth_ms = ms_since(t0);
   return out;
 }
