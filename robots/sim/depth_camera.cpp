@@ -27,6 +27,22 @@ DepthFrame frame_for(Pose2 pose, double height, const CameraModel& camera) {
   return f;
 }
 
+// DepthFrame::ray(u, v) without a sin/cos per pixel: unit z_cam, so a distance along it is depth.
+struct PixelRays {
+  explicit PixelRays(const DepthFrame& f)
+      : c(std::cos(f.yaw)),
+        sn(std::sin(f.yaw)),
+        fx(f.camera.sim_fx()),
+        fy(f.camera.sim_fy()),
+        cx(f.camera.sim_cx()),
+        cy(f.camera.sim_cy()) {}
+  Vec3 dir(int u, int v) const {
+    const double xc = (u + 0.5 - cx) / fx, yc = (v + 0.5 - cy) / fy;
+    return {c + xc * sn, sn - xc * c, -yc};
+  }
+  double c, sn, fx, fy, cx, cy;
+};
+
 struct Scratch {
   std::vector<Ray> rays;
   std::vector<RayHit> hits;
@@ -41,10 +57,7 @@ std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double f
   const std::size_t n = static_cast<std::size_t>(tiles_x) * tiles_y * kTile * kTile;
   s.rays.resize(n);
   s.hits.resize(n);
-  // DepthFrame::ray(u, v) without a sin/cos per pixel.
-  const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
-  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy();
-  const double cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
+  const PixelRays pixel(f);
   std::size_t k = 0;
   for (int ty = 0; ty < tiles_y; ++ty) {
     for (int tx = 0; tx < tiles_x; ++tx) {
@@ -52,8 +65,7 @@ std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double f
         for (int dx = 0; dx < kTile; ++dx, ++k) {
           const int u = tx * kTile + dx, v = ty * kTile + dy;
           if (u < w && v < h) {
-            const double xc = (u + 0.5 - cx) / fx, yc = (v + 0.5 - cy) / fy;
-            s.rays[k] = Ray{f.origin, {c + xc * sn, sn - xc * c, -yc}, far};
+            s.rays[k] = Ray{f.origin, pixel.dir(u, v), far};
           } else {
             s.rays[k] = Ray{f.origin, {1, 0, 0}, -1.0};  // padding lane, inactive
           }
@@ -87,14 +99,10 @@ void add_bodies(std::vector<float>& depth, const DepthFrame& f, std::span<const 
   for (const OwnedBody& b : bodies) any = any || b.owner != self;
   if (!any) return;
   const int w = f.width(), h = f.height();
-  const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
-  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy();
-  const double cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
+  const PixelRays pixel(f);
   for (int v = 0; v < h; ++v) {
-    const double yc = (v + 0.5 - cy) / fy;
     for (int u = 0; u < w; ++u) {
-      const double xc = (u + 0.5 - cx) / fx;
-      const double t = ray_bodies_distance(f.origin, {c + xc * sn, sn - xc * c, -yc}, bodies, self);
+      const double t = ray_bodies_distance(f.origin, pixel.dir(u, v), bodies, self);
       float& z = depth[static_cast<std::size_t>(v) * w + u];
       if (t <= far && t < z) z = static_cast<float>(t);
     }
@@ -155,17 +163,13 @@ DepthCapture DepthCamera::capture(const CaptureRequest& req) const {
     valid += z > 0.0f;
   }
   out.points.reserve(valid);
-  const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
-  const double fx = f.camera.sim_fx(), fy = f.camera.sim_fy();
-  const double cx = f.camera.sim_cx(), cy = f.camera.sim_cy();
+  const PixelRays pixel(f);
   for (int v = 0; v < h; ++v) {
-    const double yc = (v + 0.5 - cy) / fy;
     for (int u = 0; u < w; ++u) {
       const double d = f.depth[static_cast<std::size_t>(v) * w + u];
       if (d == 0.0) continue;
-      const double xc = (u + 0.5 - cx) / fx;  // as DepthFrame::point(u, v)
-      out.points.push_back(
-          {f.origin.x + d * (c + xc * sn), f.origin.y + d * (sn - xc * c), f.origin.z - d * yc});
+      const Vec3 r = pixel.dir(u, v);  // as DepthFrame::point(u, v)
+      out.points.push_back({f.origin.x + d * r.x, f.origin.y + d * r.y, f.origin.z + d * r.z});
     }
   }
   return out;

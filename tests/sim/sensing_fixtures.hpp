@@ -6,7 +6,9 @@
 #include <array>
 #include <cstdint>
 
+#include "core/geometry.hpp"
 #include "core/vec3.hpp"
+#include "formulations/smoothing/camera_trajectory.hpp"
 #include "robots/sim/scene.hpp"
 
 namespace omtscan::sim::test {
@@ -62,6 +64,14 @@ inline double room_hit(Vec3 o, Vec3 d, double x0, double y0, double x1, double y
   plane(o.y, d.y, y1);
   plane(o.z, d.z, 0.0);
   plane(o.z, d.z, h);
+  return t;
+}
+
+/// A straight drive from `from` to `to` at `speed`, the camera keeping from's yaw.
+inline TimedTrajectory straight_drive(Pose2 from, Point2 to, double speed) {
+  TimedTrajectory t;
+  const double d = distance(from.position(), to);
+  t.points = {{0.0, from.x, from.y, from.theta, -1}, {d / speed, to.x, to.y, from.theta, -1}};
   return t;
 }
 

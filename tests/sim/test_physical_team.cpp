@@ -79,25 +79,29 @@ TEST(Bodies, TheLidarSeesATeammate) {
             range_sweep(*w.caster, 0.0, {1.0, 2.0, 0.0}, o).size());
 }
 
-TimedTrajectory drive_straight(Pose2 from, Point2 to, double speed) {
-  TimedTrajectory t;
-  const double d = distance(from.position(), to);
-  t.points = {{0.0, from.x, from.y, from.theta, -1}, {d / speed, to.x, to.y, from.theta, -1}};
-  return t;
-}
-
-TEST(PhysicalTeam, RobotsDrivingHeadOnStopAtContactAndNeverOverlap) {
+// A physical team of robots without lidars in the 6 m x 4 m room.
+class PhysicalTeam : public ::testing::Test {
+ protected:
+  PhysicalTeam() {
+    o.range_sensor.enabled = false;
+    o.physical = true;
+  }
+  std::unique_ptr<SimTeam> make(const std::vector<Pose2>& starts) const {
+    return std::make_unique<SimTeam>(starts, camera, collider, o, Rng(4));
+  }
   const PhysicalRoom w;
-  const DepthCamera camera(w.caster, 0.0);
-  const MeshDiscCollider collider(w.caster, 0.0);
+  const DepthCamera camera{w.caster, 0.0};
+  const MeshDiscCollider collider{w.caster, 0.0};
   SimTeamOptions o;
-  o.range_sensor.enabled = false;
-  o.physical = true;
+};
+
+TEST_F(PhysicalTeam, RobotsDrivingHeadOnStopAtContactAndNeverOverlap) {
   o.safety_layer = false;  // nothing holds them: the bodies stop them
   const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
-  SimTeam team(starts, camera, collider, o, Rng(4));
-  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
-  team.follow(1, drive_straight(starts[1], {1.0, 2.0}, o.motion.speed));
+  auto team_ptr = make(starts);
+  SimTeam& team = *team_ptr;
+  team.follow(0, test::straight_drive(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, test::straight_drive(starts[1], {1.0, 2.0}, o.motion.speed));
   std::vector<RobotEvent> contacts;
   int collisions = 0;
   double closest = 1e9;
@@ -143,17 +147,12 @@ Drive drive(SimTeam& team, int steps) {
   return d;
 }
 
-TEST(PhysicalTeam, HeadOnRobotsHoldApartAndTheDeadlockIsReported) {
-  const PhysicalRoom w;
-  const DepthCamera camera(w.caster, 0.0);
-  const MeshDiscCollider collider(w.caster, 0.0);
-  SimTeamOptions o;
-  o.range_sensor.enabled = false;
-  o.physical = true;
+TEST_F(PhysicalTeam, HeadOnRobotsHoldApartAndTheDeadlockIsReported) {
   const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
-  SimTeam team(starts, camera, collider, o, Rng(4));
-  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
-  team.follow(1, drive_straight(starts[1], {1.0, 2.0}, o.motion.speed));
+  auto team_ptr = make(starts);
+  SimTeam& team = *team_ptr;
+  team.follow(0, test::straight_drive(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, test::straight_drive(starts[1], {1.0, 2.0}, o.motion.speed));
   const Drive d = drive(team, 400);
   EXPECT_TRUE(d.contacts.empty());
   EXPECT_EQ(d.collisions, 0);
@@ -165,16 +164,11 @@ TEST(PhysicalTeam, HeadOnRobotsHoldApartAndTheDeadlockIsReported) {
   EXPECT_NEAR(team.state(0).wait_s, o.deadlock_s, 0.1);
 }
 
-TEST(PhysicalTeam, ARobotWaitsForATeammateParkedInItsWay) {
-  const PhysicalRoom w;
-  const DepthCamera camera(w.caster, 0.0);
-  const MeshDiscCollider collider(w.caster, 0.0);
-  SimTeamOptions o;
-  o.range_sensor.enabled = false;
-  o.physical = true;
+TEST_F(PhysicalTeam, ARobotWaitsForATeammateParkedInItsWay) {
   const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {3.0, 2.0, 0.0}};  // robot 1 stays put
-  SimTeam team(starts, camera, collider, o, Rng(4));
-  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
+  auto team_ptr = make(starts);
+  SimTeam& team = *team_ptr;
+  team.follow(0, test::straight_drive(starts[0], {5.0, 2.0}, o.motion.speed));
   const Drive d = drive(team, 200);
   EXPECT_TRUE(d.contacts.empty());
   ASSERT_EQ(d.deadlocks.size(), 1u);
@@ -183,18 +177,13 @@ TEST(PhysicalTeam, ARobotWaitsForATeammateParkedInItsWay) {
   EXPECT_LT(team.state(0).pose.x, 3.0 - 2 * o.motion.radius);
 }
 
-TEST(PhysicalTeam, OfTwoRobotsCrossingTheLowerIdGoesFirstAndBothArrive) {
-  const PhysicalRoom w;
-  const DepthCamera camera(w.caster, 0.0);
-  const MeshDiscCollider collider(w.caster, 0.0);
-  SimTeamOptions o;
-  o.range_sensor.enabled = false;
-  o.physical = true;
+TEST_F(PhysicalTeam, OfTwoRobotsCrossingTheLowerIdGoesFirstAndBothArrive) {
   // They reach the crossing point (3, 2) at about the same time.
   const std::vector<Pose2> starts{{1.5, 2.0, 0.0}, {3.0, 0.5, std::numbers::pi / 2}};
-  SimTeam team(starts, camera, collider, o, Rng(4));
-  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
-  team.follow(1, drive_straight(starts[1], {3.0, 3.5}, o.motion.speed));
+  auto team_ptr = make(starts);
+  SimTeam& team = *team_ptr;
+  team.follow(0, test::straight_drive(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, test::straight_drive(starts[1], {3.0, 3.5}, o.motion.speed));
   const Drive d = drive(team, 600);
   EXPECT_TRUE(d.contacts.empty());
   EXPECT_TRUE(d.deadlocks.empty());
@@ -205,16 +194,13 @@ TEST(PhysicalTeam, OfTwoRobotsCrossingTheLowerIdGoesFirstAndBothArrive) {
   EXPECT_GT(team.state(1).wait_s, 0.5);  // ... the other let it pass
 }
 
-TEST(PhysicalTeam, NotPhysicalTheyStillPassThrough) {
-  const PhysicalRoom w;
-  const DepthCamera camera(w.caster, 0.0);
-  const MeshDiscCollider collider(w.caster, 0.0);
-  SimTeamOptions o;
-  o.range_sensor.enabled = false;
+TEST_F(PhysicalTeam, NotPhysicalTheyStillPassThrough) {
+  o.physical = false;
   const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}};
-  SimTeam team(starts, camera, collider, o, Rng(4));
-  team.follow(0, drive_straight(starts[0], {5.0, 2.0}, o.motion.speed));
-  team.follow(1, drive_straight(starts[1], {1.0, 2.0}, o.motion.speed));
+  auto team_ptr = make(starts);
+  SimTeam& team = *team_ptr;
+  team.follow(0, test::straight_drive(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, test::straight_drive(starts[1], {1.0, 2.0}, o.motion.speed));
   for (int k = 0; k < 400; ++k) team.advance(0.05);
   EXPECT_NEAR(team.state(0).pose.x, 5.0, 0.05);
 }

@@ -18,13 +18,6 @@ struct EmptyRoom {
   std::shared_ptr<const RayCaster> caster = std::make_shared<const RayCaster>(scene.mesh);
 };
 
-TimedTrajectory straight(Pose2 from, Point2 to, double speed) {
-  TimedTrajectory t;
-  const double d = distance(from.position(), to);
-  t.points = {{0.0, from.x, from.y, from.theta, -1}, {d / speed, to.x, to.y, from.theta, -1}};
-  return t;
-}
-
 TEST(SimTeam, RobotsPassingThroughEachOtherAreReportedOncePerEncounter) {
   const EmptyRoom w;
   const DepthCamera camera(w.caster, w.scene.floor_z);
@@ -34,8 +27,8 @@ TEST(SimTeam, RobotsPassingThroughEachOtherAreReportedOncePerEncounter) {
   o.range_sensor.enabled = false;
   const std::vector<Pose2> starts{{1.0, 2.0, 0.0}, {5.0, 2.0, std::numbers::pi}, {1.0, 0.6, 0.0}};
   SimTeam team(starts, camera, collider, o, Rng(4));
-  team.follow(0, straight(starts[0], {5.0, 2.0}, o.motion.speed));
-  team.follow(1, straight(starts[1], {1.0, 2.0}, o.motion.speed));
+  team.follow(0, test::straight_drive(starts[0], {5.0, 2.0}, o.motion.speed));
+  team.follow(1, test::straight_drive(starts[1], {1.0, 2.0}, o.motion.speed));
   std::vector<RobotEvent> contacts;
   int collisions = 0;
   for (int k = 0; k < 400; ++k) {
@@ -56,7 +49,7 @@ TEST(SimTeam, RobotsPassingThroughEachOtherAreReportedOncePerEncounter) {
   EXPECT_NEAR(team.state(0).pose.x, 5.0, 0.05);
   EXPECT_NEAR(team.state(1).pose.x, 1.0, 0.05);
   // Driving back meets again: a second encounter, a second event.
-  team.follow(0, straight(team.state(0).pose, {1.0, 2.0}, o.motion.speed));
+  team.follow(0, test::straight_drive(team.state(0).pose, {1.0, 2.0}, o.motion.speed));
   int again = 0;
   for (int k = 0; k < 400; ++k)
     for (const RobotEvent& e : team.advance(0.05).events)
