@@ -62,6 +62,45 @@ TEST(Bodies, TheDepthCameraSeesATeammateButNotItself) {
   EXPECT_EQ(empty.frame.depth[static_cast<std::size_t>(v) * f.width() + u], 0.0f);
 }
 
+// The camera only tests the image columns a body can cover: the same image as testing every
+// pixel against every body.
+TEST(Bodies, TheCameraFindsEveryBodyPixelThatABruteForceFinds) {
+  const PhysicalRoom w;
+  DepthCameraOptions o;
+  o.noise.enabled = false;
+  const DepthCamera camera(w.caster, 0.0, o);
+  Rng rng(11);
+  int body_pixels = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    CaptureRequest req;
+    req.pose = {rng.uniform(1.0, 5.0), rng.uniform(1.0, 3.0), rng.uniform(-3.14, 3.14)};
+    req.robot = 0;
+    for (int k = 1; k <= 8; ++k) {
+      req.bodies.push_back({k, Body{{rng.uniform(0.3, 5.7), rng.uniform(0.3, 3.7)},
+                                    rng.uniform(0.1, 0.4),
+                                    0.0,
+                                    rng.uniform(0.3, 1.5)}});
+    }
+    const DepthCapture c = camera.capture(req);
+    const std::vector<float> mesh = camera.clean_depth(req.pose);
+    const DepthFrame& f = c.frame;
+    for (int v = 0; v < f.height(); ++v) {
+      for (int u = 0; u < f.width(); ++u) {
+        const std::size_t k = static_cast<std::size_t>(v) * f.width() + u;
+        const double tb = ray_bodies_distance(f.origin, f.ray(u, v), req.bodies, 0);
+        float z = mesh[k];
+        if (tb <= o.max_range * 1.05 + 0.05 && tb < z) {
+          z = static_cast<float>(tb);
+          ++body_pixels;
+        }
+        if (!(z >= o.min_range && z <= o.max_range)) z = 0.0f;
+        ASSERT_NEAR(f.depth[k], z, 1e-4) << "trial " << trial << " pixel " << u << "," << v;
+      }
+    }
+  }
+  EXPECT_GT(body_pixels, 1000);
+}
+
 TEST(Bodies, TheLidarSeesATeammate) {
   const PhysicalRoom w;
   RangeSensorOptions o;
