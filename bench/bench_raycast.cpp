@@ -167,11 +167,11 @@ void frame_with_teammates(benchmark::State& state, const std::string& which) {
     req.robot = 0;
     for (int k = 0; k < n; ++k) {
       const double a = 2.0 * kPi * k / std::max(1, n);
-      req.bodies.push_back(
-          {k + 1, Body{{req.pose.x + 1.5 * std::cos(a), req.pose.y + 1.5 * std::sin(a)},
-                       0.18,
-                       w->scene.floor_z,
-                       w->scene.floor_z + 0.5}});
+      req.bodies.push_back({k + 1,
+                            {req.pose.x + 1.5 * std::cos(a), req.pose.y + 1.5 * std::sin(a)},
+                            0.18,
+                            w->scene.floor_z,
+                            w->scene.floor_z + 0.5});
     }
     const DepthCapture c = cam.capture(req);
     benchmark::DoNotOptimize(c.points.data());

@@ -9,14 +9,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-bool inside_body(const Vec3& p, const Body& b, double margin) {
-  const double dx = p.x - b.centre.x, dy = p.y - b.centre.y;
-  const double r = b.radius + margin;
-  return dx * dx + dy * dy <= r * r && p.z >= b.z_lo - margin && p.z <= b.z_hi + margin;
-}
-
-double ray_body_distance(const Vec3& o, const Vec3& d, const Body& b) {
-  if (inside_body(o, b)) return kInf;
+double ray_body_distance(const Vec3& o, const Vec3& d, const TeammateBody& b) {
+  if (in_teammate_body(o, b, 0.0)) return kInf;
   double best = kInf;
   // Side: |(o + t d)_xy - c|^2 = r^2 with z in [z_lo, z_hi].
   const double ox = o.x - b.centre.x, oy = o.y - b.centre.y;
@@ -45,17 +39,11 @@ double ray_body_distance(const Vec3& o, const Vec3& d, const Body& b) {
   return best;
 }
 
-double ray_bodies_distance(const Vec3& o, const Vec3& d, std::span<const Body> bodies) {
-  double best = kInf;
-  for (const Body& b : bodies) best = std::min(best, ray_body_distance(o, d, b));
-  return best;
-}
-
-double ray_bodies_distance(const Vec3& o, const Vec3& d, std::span<const OwnedBody> bodies,
+double ray_bodies_distance(const Vec3& o, const Vec3& d, std::span<const TeammateBody> bodies,
                            int self) {
   double best = kInf;
-  for (const OwnedBody& b : bodies)
-    if (b.owner != self) best = std::min(best, ray_body_distance(o, d, b.body));
+  for (const TeammateBody& b : bodies)
+    if (b.robot != self) best = std::min(best, ray_body_distance(o, d, b));
   return best;
 }
 

@@ -93,7 +93,7 @@ std::vector<float> render(const RayCaster& caster, const DepthFrame& f, double f
 
 // Teammates in view: a pixel's depth becomes the nearest body's where that is nearer than the
 // mesh (the ray directions have unit z_cam, so the distance along them is the depth).
-void add_bodies(std::vector<float>& depth, const DepthFrame& f, std::span<const OwnedBody> all,
+void add_bodies(std::vector<float>& depth, const DepthFrame& f, std::span<const TeammateBody> all,
                 int self, double far) {
   // Only bodies that can be in the image: in range and not wholly behind the camera. `far` is a
   // depth; along the image's outermost rays it is this much farther.
@@ -102,11 +102,10 @@ void add_bodies(std::vector<float>& depth, const DepthFrame& f, std::span<const 
   double longest = 0.0;
   for (const int u : {0, f.width() - 1})
     for (const int v : {0, f.height() - 1}) longest = std::max(longest, f.ray(u, v).norm());
-  std::vector<OwnedBody> bodies;
-  for (const OwnedBody& b : all) {
-    const Point2 v = b.body.centre - Point2{f.origin.x, f.origin.y};
-    if (b.owner == self || v.norm() > far * longest + b.body.radius ||
-        v.dot(forward) < -b.body.radius)
+  std::vector<TeammateBody> bodies;
+  for (const TeammateBody& b : all) {
+    const Point2 v = b.centre - Point2{f.origin.x, f.origin.y};
+    if (b.robot == self || v.norm() > far * longest + b.radius || v.dot(forward) < -b.radius)
       continue;
     bodies.push_back(b);
   }
@@ -114,15 +113,15 @@ void add_bodies(std::vector<float>& depth, const DepthFrame& f, std::span<const 
   const int w = f.width(), h = f.height();
   const PixelRays pixel(f);
   const Point2 right{pixel.sn, -pixel.c};  // the image's +u direction, horizontally
-  for (const OwnedBody& b : bodies) {
+  for (const TeammateBody& b : bodies) {
     // The columns the body can cover: its disc seen from the camera spans the horizontal angles
     // within asin(r / d) of its centre's (all columns when the camera is that close to it).
     int u0 = 0, u1 = w - 1;
-    const Point2 v = b.body.centre - Point2{f.origin.x, f.origin.y};
+    const Point2 v = b.centre - Point2{f.origin.x, f.origin.y};
     const double d = v.norm();
-    if (d > b.body.radius) {
+    if (d > b.radius) {
       const double centre = std::atan2(v.dot(right), v.dot(forward));
-      const double half = std::asin(b.body.radius / d);
+      const double half = std::asin(b.radius / d);
       const double lo = centre - half, hi = centre + half;
       if (lo > -0.5 * kPi && hi < 0.5 * kPi) {
         // Pixel centre u looks along xc = (u + 0.5 - cx) / fx = tan(angle), angle towards +u.
@@ -134,7 +133,7 @@ void add_bodies(std::vector<float>& depth, const DepthFrame& f, std::span<const 
     }
     for (int row = 0; row < h; ++row) {
       for (int u = u0; u <= u1; ++u) {
-        const double t = ray_body_distance(f.origin, pixel.dir(u, row), b.body);
+        const double t = ray_body_distance(f.origin, pixel.dir(u, row), b);
         float& z = depth[static_cast<std::size_t>(row) * w + u];
         if (t <= far && t < z) z = static_cast<float>(t);
       }

@@ -38,7 +38,7 @@ struct CaptureRequest {
   bool at_task_view = false;
   Rng* rng = nullptr;  // noise stream; required when noise is enabled
   /// Moving bodies in view besides the mesh (teammates); one whose owner is `robot` is skipped.
-  std::vector<OwnedBody> bodies{};
+  std::vector<TeammateBody> bodies{};
 };
 
 struct DepthCapture {

@@ -23,8 +23,8 @@ void RangeSensorOptions::validate() const {
 }
 
 std::vector<Vec3> range_sweep(const RayCaster& caster, double floor_z, const Pose2& at,
-                              const RangeSensorOptions& options, std::span<const OwnedBody> bodies,
-                              int self) {
+                              const RangeSensorOptions& options,
+                              std::span<const TeammateBody> bodies, int self) {
   options.validate();
   const auto rings = static_cast<std::size_t>(options.rings),
              beams = static_cast<std::size_t>(options.beams);

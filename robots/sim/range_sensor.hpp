@@ -30,6 +30,6 @@ struct RangeSensorOptions {
 /// not owned by `self` where that is nearer (teammates), in the world frame.
 std::vector<Vec3> range_sweep(const RayCaster& caster, double floor_z, const Pose2& at,
                               const RangeSensorOptions& options,
-                              std::span<const OwnedBody> bodies = {}, int self = -1);
+                              std::span<const TeammateBody> bodies = {}, int self = -1);
 
 }  // namespace omtscan::sim

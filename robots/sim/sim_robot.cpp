@@ -23,7 +23,7 @@ CaptureRequest SimRobot::request(const FrameTrigger& trigger) {
   return CaptureRequest{trigger.pose, id_, trigger.t, trigger.at_task_view(), &noise_};
 }
 
-DepthCapture SimRobot::capture(const FrameTrigger& trigger, std::vector<OwnedBody> bodies) {
+DepthCapture SimRobot::capture(const FrameTrigger& trigger, std::vector<TeammateBody> bodies) {
   CaptureRequest req = request(trigger);
   req.bodies = std::move(bodies);
   DepthCapture c = camera_->capture(req);
@@ -38,7 +38,7 @@ std::optional<DepthCapture> SimRobot::advance() {
 }
 
 StepAllResult step_all(std::span<SimRobot* const> robots,
-                       const std::function<std::vector<OwnedBody>()>& bodies) {
+                       const std::function<std::vector<TeammateBody>()>& bodies) {
   StepAllResult out;
   std::vector<std::pair<SimRobot*, FrameTrigger>> triggered;
   for (SimRobot* robot : robots) {
@@ -48,8 +48,8 @@ StepAllResult step_all(std::span<SimRobot* const> robots,
     if (r.frame) triggered.emplace_back(robot, *r.frame);
   }
   out.frames.resize(triggered.size());
-  const std::vector<OwnedBody> seen =
-      bodies && !triggered.empty() ? bodies() : std::vector<OwnedBody>{};
+  const std::vector<TeammateBody> seen =
+      bodies && !triggered.empty() ? bodies() : std::vector<TeammateBody>{};
   tbb::parallel_for(std::size_t{0}, triggered.size(), [&](std::size_t i) {
     out.frames[i] = triggered[i].first->capture(triggered[i].second, seen);
   });

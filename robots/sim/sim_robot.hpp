@@ -43,7 +43,7 @@ class SimRobot {
   StepResult step();
   /// What the camera needs to render a triggered frame (uses this robot's noise stream).
   CaptureRequest request(const FrameTrigger& trigger);
-  DepthCapture capture(const FrameTrigger& trigger, std::vector<OwnedBody> bodies = {});
+  DepthCapture capture(const FrameTrigger& trigger, std::vector<TeammateBody> bodies = {});
   /// step() and, when a frame is triggered, capture().
   std::optional<DepthCapture> advance();
 
@@ -66,6 +66,6 @@ struct StepAllResult {
 /// given, is asked once after the motion for the moving bodies every camera sees (its own left
 /// out).
 StepAllResult step_all(std::span<SimRobot* const> robots,
-                       const std::function<std::vector<OwnedBody>()>& bodies = {});
+                       const std::function<std::vector<TeammateBody>()>& bodies = {});
 
 }  // namespace omtscan::sim

@@ -83,13 +83,13 @@ SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
 
 SimTeam::~SimTeam() = default;
 
-std::vector<OwnedBody> SimTeam::bodies() const {
-  std::vector<OwnedBody> out;
+std::vector<TeammateBody> SimTeam::bodies() const {
+  std::vector<TeammateBody> out;
   if (!options_.physical) return out;
   const double z0 = camera_->floor_z();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
-    out.push_back({static_cast<int>(i), Body{robots_[i]->pose().position(), options_.motion.radius,
-                                             z0, z0 + options_.body_height}});
+    out.push_back({static_cast<int>(i), robots_[i]->pose().position(), options_.motion.radius, z0,
+                   z0 + options_.body_height});
   }
   return out;
 }
@@ -122,7 +122,7 @@ void SimTeam::stop(int i) {
 
 void SimTeam::sweep(TeamStep& out) {
   const RangeSensorOptions& o = options_.range_sensor;
-  const std::vector<OwnedBody> seen = bodies();
+  const std::vector<TeammateBody> seen = bodies();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     if (stale(static_cast<int>(i))) continue;
     const Pose2 at = robots_[i]->pose();

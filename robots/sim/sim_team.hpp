@@ -68,7 +68,7 @@ class SimTeam : public RobotTeam {
   // overlap a kRobotContact event records what a real team would have bumped into.
   void robot_contacts(TeamStep& out);
   /// Every robot's body where it stands now (physical teams; empty otherwise).
-  std::vector<OwnedBody> bodies() const;
+  std::vector<TeammateBody> bodies() const;
   /// The reactive safety layer, before each motion step (physical teams).
   void hold_for_teammates(TeamStep& out);
   bool stale(int i) const { return i == options_.stale_robot && now_ >= options_.stale_after_s; }

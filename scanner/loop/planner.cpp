@@ -80,13 +80,7 @@ TraversableGrid without_teammates(const TraversableGrid& grid,
       const double d = distance(me->pose.position(), other.pose.position());
       keep = std::min(reach, std::max(touch, d - g.resolution));
     }
-    const int r = static_cast<int>(std::ceil(keep / g.resolution));
-    const Cell c = g.world_to_cell(other.pose.position());
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx) {
-        const Cell q{c.ix + dx, c.iy + dy};
-        if (g.in_bounds(q) && distance(g.cell_center(q), other.pose.position()) <= keep) out[q] = 0;
-      }
+    block_around(out, other.pose.position(), keep);
   }
   return out;
 }
@@ -179,7 +173,6 @@ PlannerBackends planner_backends_from_config(const ResolvedConfig& config, std::
   check_dispatch_combination(config);
   if (config.has("dispatch")) {
     const ResolvedSection section = config.section("dispatch");
-    b.dispatcher_name = section.backend;
     // Fails now, not at the first interval, for a bad parameter.
     (void)create_seeded(dispatcher_registry(), section, seed);
     b.dispatcher = [section, seed](int interval) {
@@ -399,7 +392,7 @@ void Planner::dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>&
   out.times.assign_ms = ms_since(t0);
   if (!d.summary.usable()) {
     out.fallbacks.push_back(fmt::format("dispatch: {} failed ({}); no plan this interval",
-                                        backends_.dispatcher_name, d.summary.brief()));
+                                        dispatcher->name(), d.summary.brief()));
     return;
   }
   for (std::size_t r = 0; r < d.routes.size() && r < robots.size(); ++r) {

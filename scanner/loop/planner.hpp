@@ -99,7 +99,6 @@ struct PlannerBackends {
   DispatcherFactory dispatcher;          // ... or joint dispatch
   std::unique_ptr<Smoother> smoother;
   std::unique_ptr<NavigationSource> navigation;  // null: the scanned floor
-  std::string dispatcher_name;                   // for the record of a failed dispatch
 
   bool joint() const { return static_cast<bool>(dispatcher); }
   /// "" when complete and consistent, else what is missing or combined wrongly.

@@ -10,6 +10,10 @@
 
 namespace omtscan {
 
+/// Blocks (0) the cells of `grid` whose offset from the cell containing `centre` is within
+/// `reach` (the rule both UB's reference navigation and the physical team's routes use).
+void block_around(TraversableGrid& grid, Point2 centre, double reach);
+
 class NavigationSource {
  public:
   virtual ~NavigationSource() = default;

@@ -129,7 +129,6 @@ class FreeFloor : public ::testing::Test {
     PlannerBackends b;
     b.tasks = std::make_unique<FixedTasks>(views());
     b.dispatcher = [](int) { return dispatcher_registry().create("genetic_mtsp"); };
-    b.dispatcher_name = "genetic_mtsp";
     b.smoother = smoother_registry().create("none");
     return b;
   }
@@ -272,7 +271,6 @@ TEST_F(FreeFloor, AFailingSequencerFallsBackPerRobotAndItIsRecorded) {
 TEST_F(FreeFloor, AFailingDispatcherLeavesTheIntervalWithoutAPlan) {
   PlannerBackends b = joint();
   b.dispatcher = [](int) { return std::make_unique<FailingDispatcher>(); };
-  b.dispatcher_name = "stub";
   Planner planner(PlannerOptions{}, std::move(b));
   const IntervalPlan p = planner.plan(floor_, robots(), 0);
   EXPECT_TRUE(p.plans.empty());

@@ -22,7 +22,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(Bodies, RaysMeetTheSideAndTheTopOfACylinder) {
-  const Body b{{2.0, 0.0}, 0.2, 0.0, 0.5};
+  const TeammateBody b{0, {2.0, 0.0}, 0.2, 0.0, 0.5};
   EXPECT_NEAR(ray_body_distance({0, 0, 0.3}, {1, 0, 0}, b), 1.8, 1e-12);   // side
   EXPECT_NEAR(ray_body_distance({0, 0, 0.3}, {2, 0, 0}, b), 0.9, 1e-12);   // non-unit
   EXPECT_NEAR(ray_body_distance({2, 0, 1.0}, {0, 0, -1}, b), 0.5, 1e-12);  // top cap
@@ -33,7 +33,7 @@ TEST(Bodies, RaysMeetTheSideAndTheTopOfACylinder) {
   // Grazing down onto the top edge from far away hits the cap, not the side below it.
   const double t = ray_body_distance({0, 0, 1.0}, {1, 0, -0.25}, b);
   EXPECT_NEAR(1.0 - 0.25 * t, 0.5, 1e-12);
-  const std::vector<OwnedBody> two{{0, b}, {1, Body{{1.0, 0.0}, 0.2, 0.0, 0.5}}};
+  const std::vector<TeammateBody> two{b, {1, {1.0, 0.0}, 0.2, 0.0, 0.5}};
   EXPECT_NEAR(ray_bodies_distance({0, 0, 0.3}, {1, 0, 0}, two, -1), 0.8, 1e-12);
   EXPECT_NEAR(ray_bodies_distance({0, 0, 0.3}, {1, 0, 0}, two, 1), 1.8, 1e-12);  // own skipped
 }
@@ -53,7 +53,7 @@ TEST(Bodies, TheDepthCameraSeesATeammateButNotItself) {
   req.robot = 0;
   const DepthCapture empty = camera.capture(req);
   // A teammate 1.5 m ahead, 1.2 m tall (the camera at 1.1 m looks over a 0.5 m one up close).
-  req.bodies = {{0, Body{{1.0, 2.0}, 0.18, 0.0, 1.2}}, {1, Body{{2.5, 2.0}, 0.18, 0.0, 1.2}}};
+  req.bodies = {{0, {1.0, 2.0}, 0.18, 0.0, 1.2}, {1, {2.5, 2.0}, 0.18, 0.0, 1.2}};
   const DepthCapture seen = camera.capture(req);
   const DepthFrame& f = seen.frame;
   const int u = f.width() / 2, v = f.height() / 2;
@@ -76,10 +76,11 @@ TEST(Bodies, TheCameraFindsEveryBodyPixelThatABruteForceFinds) {
     req.pose = {rng.uniform(1.0, 5.0), rng.uniform(1.0, 3.0), rng.uniform(-3.14, 3.14)};
     req.robot = 0;
     for (int k = 1; k <= 8; ++k) {
-      req.bodies.push_back({k, Body{{rng.uniform(0.3, 5.7), rng.uniform(0.3, 3.7)},
-                                    rng.uniform(0.1, 0.4),
-                                    0.0,
-                                    rng.uniform(0.3, 1.5)}});
+      req.bodies.push_back({k,
+                            {rng.uniform(0.3, 5.7), rng.uniform(0.3, 3.7)},
+                            rng.uniform(0.1, 0.4),
+                            0.0,
+                            rng.uniform(0.3, 1.5)});
     }
     const DepthCapture c = camera.capture(req);
     const std::vector<float> mesh = camera.clean_depth(req.pose);
@@ -107,13 +108,13 @@ TEST(Bodies, TheLidarSeesATeammate) {
   o.rings = 1;
   o.vertical_fov_deg = 0.0;
   o.beams = 360;
-  const std::vector<OwnedBody> bodies{{1, Body{{2.5, 2.0}, 0.18, 0.0, 0.5}}};
+  const std::vector<TeammateBody> bodies{{1, {2.5, 2.0}, 0.18, 0.0, 0.5}};
   const std::vector<Vec3> hits = range_sweep(*w.caster, 0.0, {1.0, 2.0, 0.0}, o, bodies, 0);
   bool on_body = false;
   for (const Vec3& h : hits) on_body = on_body || std::abs(h.x - (2.5 - 0.18)) < 1e-6;
   EXPECT_TRUE(on_body);
   // Its own robot's sensor does not see the body it sits on.
-  const std::vector<OwnedBody> own{{0, Body{{1.0, 2.0}, 0.18, 0.0, 0.5}}};
+  const std::vector<TeammateBody> own{{0, {1.0, 2.0}, 0.18, 0.0, 0.5}};
   EXPECT_EQ(range_sweep(*w.caster, 0.0, {1.0, 2.0, 0.0}, o, own, 0).size(),
             range_sweep(*w.caster, 0.0, {1.0, 2.0, 0.0}, o).size());
 }
