@@ -1,6 +1,7 @@
 # The mathematics, solver-independent. Each area lists its own sources (sorted) in sources.cmake.
 set(OMTSCAN_FORMULATIONS_SOURCES)
 include(assignment/sources.cmake)
+include(coordination/sources.cmake)
 include(grid/sources.cmake)
 include(routing/sources.cmake)
 include(smoothing/sources.cmake)

@@ -2,6 +2,7 @@
 # fills its registry explicitly in register_<family>.cpp.
 set(OMTSCAN_SOLVERS_SOURCES)
 include(assignment/sources.cmake)
+include(coordination/sources.cmake)
 include(routing/sources.cmake)
 include(smoothing/sources.cmake)
 omtscan_library(solvers

@@ -7,14 +7,16 @@
 
 namespace omtscan {
 
-class Assigner;    // solvers/assignment/assigner.hpp
-class Sequencer;   // solvers/routing/sequencer.hpp
-class Dispatcher;  // solvers/routing/dispatcher.hpp
-class Smoother;    // solvers/smoothing/smoother.hpp
+class Assigner;     // solvers/assignment/assigner.hpp
+class Coordinator;  // solvers/coordination/coordinator.hpp
+class Sequencer;    // solvers/routing/sequencer.hpp
+class Dispatcher;   // solvers/routing/dispatcher.hpp
+class Smoother;     // solvers/smoothing/smoother.hpp
 
 const Registry<Assigner>& assigner_registry();
 const Registry<Sequencer>& sequencer_registry();
 const Registry<Dispatcher>& dispatcher_registry();
 const Registry<Smoother>& smoother_registry();
+const Registry<Coordinator>& coordinator_registry();
 
 }  // namespace omtscan
