@@ -54,8 +54,11 @@ void print_metrics(const EpisodeReport& r, const std::string& out, bool physical
   if (physical) {
     fmt::print("{:<28} {} (a robot stopped by another)\n", "robot-robot contacts",
                m.robot_contacts);
-    fmt::print("{:<28} {:.1f} robot-s waiting, {} deadlocks stopped to replan\n", "coordination",
-               m.coordination_wait_s, m.deadlocks_resolved);
+    fmt::print(
+        "{:<28} {:.1f} robot-s waiting: {} planned waits ({:.1f} s, o in paths.png), {:.1f} s "
+        "held by the safety layer; {} space-time detours, {} deadlocks stopped to replan\n",
+        "coordination", m.coordination_wait_s, m.planned_waits, m.planned_wait_s, m.safety_hold_s,
+        m.coordination_replans, m.deadlocks_resolved);
     fmt::print("{:<28} {} depth pixels, {} lidar hits on teammates not fused\n", "teammate filter",
                m.teammate_pixels_dropped, m.teammate_hits_dropped);
   } else {

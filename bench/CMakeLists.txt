@@ -14,6 +14,7 @@ omtscan_bench(bench_routing SOURCES bench_routing.cpp DEPS omtscan::io omtscan::
 omtscan_bench(bench_raycast SOURCES bench_raycast.cpp DEPS omtscan::robots_sim)
 omtscan_bench(bench_assignment SOURCES bench_assignment.cpp DEPS omtscan::solvers)
 omtscan_bench(bench_smoothing SOURCES bench_smoothing.cpp DEPS omtscan::solvers)
+omtscan_bench(bench_coordination SOURCES bench_coordination.cpp DEPS omtscan::solvers)
 omtscan_bench(bench_mapping SOURCES bench_mapping.cpp DEPS omtscan::robots_sim)
 omtscan_bench(bench_loop SOURCES bench_loop.cpp DEPS omtscan::run)
 target_compile_definitions(bench_loop PRIVATE OMTSCAN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

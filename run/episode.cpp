@@ -161,6 +161,10 @@ json metrics_json(const EpisodeMetrics& m) {
           {"collisions", m.collisions},
           {"robot_contacts", m.robot_contacts},
           {"coordination_wait_s", m.coordination_wait_s},
+          {"planned_wait_s", m.planned_wait_s},
+          {"safety_hold_s", m.safety_hold_s},
+          {"coordination_replans", m.coordination_replans},
+          {"planned_waits", m.planned_waits},
           {"deadlocks_resolved", m.deadlocks_resolved},
           {"teammate_pixels_dropped", m.teammate_pixels_dropped},
           {"teammate_hits_dropped", m.teammate_hits_dropped},
@@ -389,7 +393,11 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.deadlocks_resolved = r.count(RobotEvent::Kind::kDeadlock);
   m.teammate_pixels_dropped = r.teammate_pixels_dropped;
   m.teammate_hits_dropped = r.teammate_hits_dropped;
-  for (int i = 0; i < team.size(); ++i) m.coordination_wait_s += team.state(i).wait_s;
+  for (int i = 0; i < team.size(); ++i) m.safety_hold_s += team.state(i).wait_s;
+  m.planned_wait_s = r.planned_wait_s;
+  m.coordination_wait_s = m.safety_hold_s + m.planned_wait_s;
+  m.coordination_replans = r.coordination_replans;
+  m.planned_waits = static_cast<int>(r.waits.size());
   m.blocked_replans = r.blocked_replans();
   m.stale_events = r.count(RobotEvent::Kind::kStale);
   double objective_sum = 0.0;

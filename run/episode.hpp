@@ -46,9 +46,11 @@ struct EpisodeMetrics {
   double energy_m = 0.0, energy_per_m2 = 0.0, load_balance_cov = 0.0;
   int frames = 0, intervals = 0, collisions = 0, blocked_replans = 0, fallbacks = 0,
       stale_events = 0, robot_contacts = 0;
-  // Physical teams: robot-seconds held by the safety layer, deadlocks stopped to replan, and
-  // teammate returns the filter kept out of the maps.
-  double coordination_wait_s = 0.0;
+  // Physical teams: robot-seconds spent waiting (planned waits of the coordination stage as
+  // executed, plus holds of the reactive safety layer, also apart), space-time detours, deadlocks
+  // stopped to replan, and teammate returns the filter kept out of the maps.
+  double coordination_wait_s = 0.0, planned_wait_s = 0.0, safety_hold_s = 0.0;
+  int coordination_replans = 0, planned_waits = 0;
   int deadlocks_resolved = 0, teammate_pixels_dropped = 0, teammate_hits_dropped = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
   double planning_ms_mean = 0.0, planning_ms_max = 0.0, interval_s_mean = 0.0;

@@ -78,6 +78,11 @@ void draw_paths_png(const fs::path& path, const sim::GroundTruthMap& gt, const E
     if (!lines[static_cast<std::size_t>(i)].empty())
       view.draw_circle(lines[static_cast<std::size_t>(i)].back(), 0.09, c, true);
   }
+  // A ring per planned wait of the coordination stage, in the robot's colour.
+  for (const CoordinationWait& w : r.waits) {
+    view.draw_circle(w.where, 0.14, {0, 0, 0}, false, 0.03);
+    view.draw_circle(w.where, 0.1, palette_color(w.robot), false, 0.03);
+  }
   view.draw_text_px(8, 18, title, {0, 0, 0}, 14);
   view.write_png(path);
 }
@@ -104,6 +109,15 @@ void IntervalDumper::dump(const IntervalRecord& rec, const IntervalPlan& plan,
     }
   }
   write_file_atomic(d / "routes.csv", routes);
+  if (plan.coordination) {
+    // The reservations: every robot's timed footprint as it was handed to the robot.
+    std::string res = "robot,t,x,y,yaw,task\n";
+    for (const RobotPlan& p : plan.plans)
+      for (const TrajectoryPoint& q : p.smoothing.trajectory.points)
+        res += fmt::format("{},{:.3f},{:.4f},{:.4f},{:.4f},{}\n", p.robot, q.t, q.x, q.y, q.yaw,
+                           q.task);
+    write_file_atomic(d / "reservations.csv", res);
+  }
   write_file_atomic(d / "floor.csv",
                     grid_csv(maps.floor.floor, [](std::uint8_t v) { return std::to_string(v); }));
   json meta{{"interval", rec.index},
@@ -115,6 +129,25 @@ void IntervalDumper::dump(const IntervalRecord& rec, const IntervalPlan& plan,
   for (const PlannerRobot& r : rec.robots)
     robots.push_back({{"id", r.id}, {"x", r.pose.x}, {"y", r.pose.y}, {"theta", r.pose.theta}});
   meta["robots"] = robots;
+  if (plan.coordination) {
+    const CoordinationRecord& c = *plan.coordination;
+    json waits = json::array();
+    for (const RobotPlan& p : plan.plans)
+      for (const CoordinationWait& w : p.waits)
+        waits.push_back({{"robot", w.robot},
+                         {"x", w.where.x},
+                         {"y", w.where.y},
+                         {"t", w.t},
+                         {"duration", w.duration}});
+    meta["coordination"] = {{"summary", c.summary},
+                            {"conflicts_before", c.conflicts_before},
+                            {"conflicts_left", c.conflicts},
+                            {"detours", c.replans},
+                            {"wait_s", c.wait_s},
+                            {"priority_order", c.order},
+                            {"waits", waits},
+                            {"reservations", "reservations.csv"}};
+  }
   if (maps.state) {
     // The 2D uncertainty map (the paper's Fig. 4): mean voxel uncertainty of each column in the
     // band.
@@ -204,12 +237,24 @@ void write_episode_files(const EpisodeFiles& f) {
                            {"assign", i.times.assign_ms},
                            {"route", i.times.route_ms},
                            {"smooth", i.times.smooth_ms},
+                           {"coordinate", i.times.coordinate_ms},
                            {"total", i.times.total_ms()}}},
                          {"objective", objective_json(i.objective)},
                          {"fallbacks", i.fallbacks},
                          {"notes", i.notes}});
+    if (i.coordination)
+      intervals.back()["coordination"] = {{"conflicts_before", i.coordination->conflicts_before},
+                                          {"conflicts_left", i.coordination->conflicts},
+                                          {"detours", i.coordination->replans},
+                                          {"wait_s", i.coordination->wait_s},
+                                          {"summary", i.coordination->summary}};
   }
   run["intervals"] = intervals;
+  json waits = json::array();
+  for (const CoordinationWait& w : r.waits)
+    waits.push_back(
+        {{"robot", w.robot}, {"t", w.t}, {"x", w.where.x}, {"y", w.where.y}, {"s", w.duration}});
+  run["waits"] = waits;
   json events = json::array();
   for (const RobotEvent& e : r.events) {
     json ev = {{"kind", to_string(e.kind)},

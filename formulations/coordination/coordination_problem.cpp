@@ -71,25 +71,44 @@ std::vector<FootprintConflict> footprint_conflicts(const CoordinationProblem& pr
     throw InvalidArgument(
         fmt::format("footprint_conflicts: {} trajectories for {} robots", trajectories.size(), n));
   if (!(time_step > 0.0)) throw InvalidArgument("footprint_conflicts: time_step must be > 0");
-  std::vector<FootprintConflict> out;
-  std::vector<char> found(n * n, 0);
   const int steps = static_cast<int>(std::ceil(problem.horizon_s / time_step - 1e-9));
-  std::vector<Point2> at(n);
-  for (int k = 0; k <= steps; ++k) {
-    const double t = std::min(k * time_step, problem.horizon_s);
-    for (std::size_t i = 0; i < n; ++i) at[i] = position_at(problem.robots[i], trajectories[i], t);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) {
-        if (found[i * n + j]) continue;
-        const double gap = distance(at[i], at[j]) - problem.keep_apart(i, j);
+  const auto K = static_cast<std::size_t>(steps) + 1;
+  // Every centre at every instant, and the box each robot sweeps: pairs whose boxes stay apart by
+  // more than they must keep cannot conflict.
+  std::vector<Point2> at(n * K);
+  std::vector<Point2> lo(n), hi(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = hi[i] = problem.robots[i].position;
+    for (std::size_t k = 0; k < K; ++k) {
+      const double t = std::min(static_cast<double>(k) * time_step, problem.horizon_s);
+      const Point2 p = position_at(problem.robots[i], trajectories[i], t);
+      at[i * K + k] = p;
+      lo[i] = {std::min(lo[i].x, p.x), std::min(lo[i].y, p.y)};
+      hi[i] = {std::max(hi[i].x, p.x), std::max(hi[i].y, p.y)};
+    }
+  }
+  std::vector<FootprintConflict> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double keep = problem.keep_apart(i, j);
+      if (lo[i].x - keep > hi[j].x || lo[j].x - keep > hi[i].x || lo[i].y - keep > hi[j].y ||
+          lo[j].y - keep > hi[i].y)
+        continue;
+      for (std::size_t k = 0; k < K; ++k) {
+        const Point2 a = at[i * K + k], b = at[j * K + k];
+        const double gap = distance(a, b) - keep;
         if (gap >= -1e-9) continue;
-        found[i * n + j] = 1;
-        const int a = std::min(problem.robots[i].id, problem.robots[j].id);
-        const int b = std::max(problem.robots[i].id, problem.robots[j].id);
-        out.push_back({a, b, t, (at[i] + at[j]) * 0.5, gap});
+        out.push_back({std::min(problem.robots[i].id, problem.robots[j].id),
+                       std::max(problem.robots[i].id, problem.robots[j].id),
+                       std::min(static_cast<double>(k) * time_step, problem.horizon_s),
+                       (a + b) * 0.5, gap});
+        break;
       }
     }
   }
+  std::sort(out.begin(), out.end(), [](const FootprintConflict& x, const FootprintConflict& y) {
+    return x.t != y.t ? x.t < y.t : (x.a != y.a ? x.a < y.a : x.b < y.b);
+  });
   return out;
 }
 

@@ -103,6 +103,10 @@ PlannerOptions PlannerOptions::from_config(const ResolvedConfig& config) {
   o.lambda = path.get_double("lambda");
   o.avoid_teammates = robots.get_bool("physical");
   o.teammate_gap = robots.get_double("stop_gap") + 0.1;
+  // Reservations keep more than the safety layer's stop gap, so a plan kept does not make it hold;
+  // they cover the loop's horizon and a margin for robots running late.
+  o.coordination_margin = robots.get_double("stop_gap") + 0.05;
+  o.coordination_horizon_s = loop.get_double("horizon_s") + 5.0;
   if (config.has("dispatch")) {
     const ParamSet& dp = config.params("dispatch");
     if (dp.has("objective"))
@@ -126,6 +130,12 @@ std::string PlannerOptions::validate() const {
     return fmt::format("teammate_gap must be >= 0 (is {})", teammate_gap);
   if (!(std::isfinite(snap_radius) && snap_radius >= 0.0))
     return fmt::format("snap_radius must be >= 0 (is {})", snap_radius);
+  if (!(std::isfinite(coordination_margin) && coordination_margin >= 0.0))
+    return fmt::format("coordination_margin must be >= 0 (is {})", coordination_margin);
+  if (!positive(coordination_step))
+    return fmt::format("coordination_step must be > 0 (is {})", coordination_step);
+  if (!positive(coordination_horizon_s))
+    return fmt::format("coordination_horizon_s must be > 0 (is {})", coordination_horizon_s);
   return {};
 }
 
@@ -188,6 +198,9 @@ PlannerBackends planner_backends_from_config(const ResolvedConfig& config, std::
   if (!config.has("smoothing")) throw ConfigError({}, "smoothing.backend", "no smoother chosen");
   b.smoother = smoother_registry().create_with_fallbacks(config.section("smoothing").backend,
                                                          config.params("smoothing"));
+  if (config.params("robots").get_bool("physical") && config.has("coordination"))
+    b.coordinator = coordinator_registry().create_with_fallbacks(
+        config.section("coordination").backend, config.params("coordination"));
   return b;
 }
 
@@ -317,7 +330,76 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
     smooth_all(false);
   }
   out.times.smooth_ms = ms_since(t0);
+  if (backends_.coordinator && !out.plans.empty()) {
+    t0 = Clock::now();
+    coordinate(out, robots, oracle);
+    out.times.coordinate_ms = ms_since(t0);
+  }
   return out;
+}
+
+// Every active robot's trajectory (the ones without a plan stand still) made safe to execute
+// together; tasks a robot no longer reaches this interval go back to the pool.
+void Planner::coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                         const GeodesicOracle& oracle) {
+  CoordinationProblem problem;
+  problem.safety_margin = options_.coordination_margin;
+  problem.time_step = options_.coordination_step;
+  problem.horizon_s = options_.coordination_horizon_s;
+  problem.free = &oracle.grid();
+  std::unordered_map<int, std::size_t> plan_of;
+  for (std::size_t k = 0; k < out.plans.size(); ++k) plan_of[out.plans[k].robot] = k;
+  for (const PlannerRobot& r : robots) {
+    CoordinationRobot c{r.id, r.pose.position(), options_.radius, r.speed, {}};
+    if (auto it = plan_of.find(r.id); it != plan_of.end()) {
+      c.trajectory = out.plans[it->second].smoothing.trajectory;
+      // The trajectory starts at the robot (path[0] = robot); pin it exactly.
+      if (!c.trajectory.points.empty()) {
+        c.trajectory.points.front().x = c.position.x;
+        c.trajectory.points.front().y = c.position.y;
+      }
+    }
+    problem.robots.push_back(std::move(c));
+  }
+  const CoordinationResult result = backends_.coordinator->coordinate(problem);
+  CoordinationRecord rec;
+  rec.summary = result.summary.brief();
+  if (auto f = fallback_record("coordination", result.summary)) out.fallbacks.push_back(*f);
+  if (!result.summary.usable() || result.trajectories.size() != problem.robots.size()) {
+    out.notes.push_back("coordination: " + rec.summary + "; the plans as smoothed");
+    out.coordination = rec;
+    return;
+  }
+  rec.conflicts_before = result.conflicts_before;
+  rec.conflicts = result.conflicts;
+  rec.replans = result.replans;
+  rec.wait_s = result.wait_s;
+  rec.order = result.order;
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    const auto it = plan_of.find(problem.robots[i].id);
+    if (it == plan_of.end()) continue;
+    RobotPlan& plan = out.plans[it->second];
+    const TimedTrajectory& t = result.trajectories[i];
+    // Task views are a prefix of the plan's (checked by the coordinator): the rest are returned.
+    std::size_t reached = 0;
+    for (const TrajectoryPoint& p : t.points)
+      if (p.is_task()) reached = static_cast<std::size_t>(p.task) + 1;
+    for (std::size_t k = reached; k < plan.tasks.size(); ++k)
+      out.robot_of_task[static_cast<std::size_t>(plan.tasks[k])] = -1;
+    if (reached < plan.tasks.size()) {
+      out.notes.push_back(fmt::format("robot {}: {} of its {} task views left for later ({})",
+                                      plan.robot, plan.tasks.size() - reached, plan.tasks.size(),
+                                      reached == 0 ? "out of a teammate's way" : "cut short"));
+      plan.tasks.resize(reached);
+    }
+    plan.detour = reached == 0;
+    plan.smoothing.trajectory = t;
+    for (const CoordinationWait& w : result.waits)
+      if (w.robot == plan.robot) plan.waits.push_back(w);
+  }
+  std::erase_if(out.plans,
+                [](const RobotPlan& p) { return p.smoothing.trajectory.points.empty(); });
+  out.coordination = rec;
 }
 
 void Planner::dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRobot>& robots,

@@ -24,6 +24,7 @@
 #include "scanner/mapping/planning_maps.hpp"
 #include "scanner/tasks/task_source.hpp"
 #include "solvers/assignment/assigner.hpp"
+#include "solvers/coordination/coordinator.hpp"
 #include "solvers/routing/dispatcher.hpp"
 #include "solvers/routing/sequencer.hpp"
 #include "solvers/smoothing/smoother.hpp"
@@ -37,15 +38,30 @@ struct PlannerRobot {
 };
 
 struct RobotPlan {
-  int robot = 0;                  // team id
-  std::vector<int> tasks;         // indices into IntervalPlan::tasks.tasks, in visiting order
-  std::vector<Point2> raw_route;  // the sampled grid route before smoothing
-  SmoothingResult smoothing;      // smoothed path and camera trajectory
+  int robot = 0;                        // team id
+  std::vector<int> tasks;               // indices into IntervalPlan::tasks.tasks, in visiting order
+  std::vector<Point2> raw_route;        // the sampled grid route before smoothing
+  SmoothingResult smoothing;            // smoothed path and camera trajectory (after coordination)
+  std::vector<CoordinationWait> waits;  // planned waits (times from the plan's start)
+  bool detour = false;  // coordination sent it out of a teammate's way instead of to its tasks
+};
+
+/// What the coordination stage did this interval.
+struct CoordinationRecord {
+  int conflicts_before = 0;  // robot pairs whose footprints would overlap as smoothed
+  int conflicts = 0;         // ... left to the reactive safety layer
+  int replans = 0;           // space-time detours
+  double wait_s = 0.0;       // planned waiting within the horizon, robot-seconds
+  std::vector<int> order;    // team ids in priority order
+  std::string summary;       // SolveSummary::brief()
 };
 
 struct StageTimes {
   double maps_ms = 0.0, tasks_ms = 0.0, assign_ms = 0.0, route_ms = 0.0, smooth_ms = 0.0;
-  double total_ms() const { return maps_ms + tasks_ms + assign_ms + route_ms + smooth_ms; }
+  double coordinate_ms = 0.0;
+  double total_ms() const {
+    return maps_ms + tasks_ms + assign_ms + route_ms + smooth_ms + coordinate_ms;
+  }
 };
 
 struct IntervalPlan {
@@ -58,6 +74,7 @@ struct IntervalPlan {
   std::optional<ObjectiveTerms> objective;
   std::vector<std::string> fallbacks;  // "assignment: lloyd_capacity -> greedy (reason)", ...
   std::vector<std::string> notes;      // other things worth recording
+  std::optional<CoordinationRecord> coordination;  // when the coordination stage ran
   StageTimes times;
   bool no_tasks() const { return tasks.tasks.empty(); }
 };
@@ -79,6 +96,11 @@ struct PlannerOptions {
   /// How far beyond touching (two radii) routes keep off the teammates, m: more than the safety
   /// layer's stop gap, so that passing one does not make the robot hold.
   double teammate_gap = 0.2;
+  /// The coordination stage's footprints (physical teams): discs this far apart beyond touching,
+  /// checked every coordination_step over coordination_horizon_s.
+  double coordination_margin = 0.15;
+  double coordination_step = 0.1;
+  double coordination_horizon_s = 20.0;
 
   static PlannerOptions from_config(const ResolvedConfig& config);
   /// "" when valid, else the first violated constraint, naming the field.
@@ -99,6 +121,7 @@ struct PlannerBackends {
   DispatcherFactory dispatcher;          // ... or joint dispatch
   std::unique_ptr<Smoother> smoother;
   std::unique_ptr<NavigationSource> navigation;  // null: the scanned floor
+  std::unique_ptr<Coordinator> coordinator;      // null: no coordination stage
 
   bool joint() const { return static_cast<bool>(dispatcher); }
   /// "" when complete and consistent, else what is missing or combined wrongly.
@@ -109,7 +132,8 @@ struct PlannerBackends {
 /// back-ends, but not both.
 void check_dispatch_combination(const ResolvedConfig& config);
 
-/// The back-ends named in the config, created from the registries. `seed` feeds every back-end
+/// The back-ends named in the config, created from the registries (the coordinator for
+/// physical teams only: robots that pass through each other need none). `seed` feeds every back-end
 /// that declares a `seed` parameter (the dispatcher's a stream per interval, so runs with the
 /// same seed repeat exactly). `known_scene`: the complete scene's maps, required by (and only
 /// used for) the known_scene task source, which then also navigates on them. Throws ConfigError
@@ -142,6 +166,8 @@ class Planner final : public IntervalPlanner {
  private:
   void dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
                       const GeodesicOracle& oracle, const std::vector<int>& task_ids, int interval);
+  void coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
+                  const GeodesicOracle& oracle);
   void dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
                           const GeodesicOracle& oracle, const std::vector<int>& task_ids);
 

@@ -15,7 +15,7 @@ std::string default_if_registered(const FamilyInfo& f, const std::string& name) 
 
 std::vector<FamilyInfo> all_families() {
   return {task_source_registry().info(), assigner_registry().info(), sequencer_registry().info(),
-          dispatcher_registry().info(), smoother_registry().info()};
+          dispatcher_registry().info(),  smoother_registry().info(), coordinator_registry().info()};
 }
 
 ConfigSchema run_config_schema() {
@@ -111,6 +111,10 @@ ConfigSchema run_config_schema() {
   s.add_family("dispatch", "joint assignment and routing (replaces assignment + routing)", dispatch,
                "");
   s.add_family("smoothing", "path optimisation", smooth, default_if_registered(smooth, "ipopt"));
+  const FamilyInfo coordinate = coordinator_registry().info();
+  s.add_family("coordination",
+               "the team's timed paths made safe to execute together (physical teams only)",
+               coordinate, default_if_registered(coordinate, "priority_reservations"));
   return s;
 }
 

@@ -408,6 +408,8 @@ EpisodeResult ScanLoop::run() {
     rec.objective = plan.objective;
     rec.fallbacks = plan.fallbacks;
     rec.notes = plan.notes;
+    rec.coordination = plan.coordination;
+    if (plan.coordination) result.coordination_replans += plan.coordination->replans;
     result.planning_time_ms += plan.times.total_ms();
     if (observer_) observer_->on_plan(rec, plan, maps);
     if (plan.plans.empty()) {
@@ -434,8 +436,18 @@ EpisodeResult ScanLoop::run() {
     for (int i = 0; i < team_.size(); ++i) {
       if (!planned[static_cast<std::size_t>(i)]) team_.stop(i);  // robots without tasks wait
     }
+    const double t_plan = team_.now();
     execute(options_.horizon_s, planned, result);
     rec.t_end = team_.now();
+    // The planned waits that fell before the interval ended (a replan drops the rest).
+    for (const RobotPlan& p : plan.plans) {
+      for (const CoordinationWait& w : p.waits) {
+        const double done = std::min(w.duration, rec.t_end - (t_plan + w.t));
+        if (done <= 1e-9) continue;
+        result.waits.push_back({w.robot, w.where, t_plan + w.t, done});
+        result.planned_wait_s += done;
+      }
+    }
     rec.frames_total = result.frames;
     result.intervals.push_back(rec);
     result.last_plan = std::move(plan);

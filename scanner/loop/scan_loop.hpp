@@ -43,6 +43,7 @@ struct IntervalRecord {
   int frames_total = 0;  // frames fused before planning; after execution, up to its end
   std::vector<std::string> fallbacks;
   std::vector<std::string> notes;
+  std::optional<CoordinationRecord> coordination;  // physical teams: what the stage did
 };
 
 struct PathSample {
@@ -67,6 +68,11 @@ struct EpisodeResult {
   int frames = 0;
   int teammate_pixels_dropped = 0;  // depth pixels on a teammate's body, not fused
   int teammate_hits_dropped = 0;    // range hits on a teammate's body, not used
+  /// The coordination stage's planned waits as executed (absolute start time; the part of each
+  /// that fell before its interval ended), and its space-time detours.
+  std::vector<CoordinationWait> waits;
+  double planned_wait_s = 0.0;
+  int coordination_replans = 0;
   double sim_time_s = 0.0;
   double planning_time_ms = 0.0;           // summed over intervals
   IntervalPlan last_plan;                  // the last non-empty plan (for pictures)

@@ -22,11 +22,12 @@ TEST(RunConfig, DefaultsMatchDesignTable) {
 
 TEST(RunConfig, EveryFamilyHasASection) {
   const ConfigSchema s = run_config_schema();
-  for (const char* name : {"tasks", "assignment", "routing", "dispatch", "smoothing"}) {
+  for (const char* name :
+       {"tasks", "assignment", "routing", "dispatch", "smoothing", "coordination"}) {
     ASSERT_NE(s.find(name), nullptr) << name;
     EXPECT_TRUE(s.find(name)->is_family) << name;
   }
-  EXPECT_EQ(all_families().size(), 5u);
+  EXPECT_EQ(all_families().size(), 6u);
 }
 
 }  // namespace

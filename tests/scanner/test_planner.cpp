@@ -339,6 +339,61 @@ TEST_F(FreeFloor, PhysicalRobotsRouteAroundATeammateWhereItStands) {
   }
 }
 
+// Gives task k to robot k (to steer a test's routes).
+class ByIndex final : public Assigner {
+ public:
+  std::string_view name() const override { return "by_index"; }
+
+ protected:
+  AssignmentResult solve(const AssignmentGeodesics& geo) const override {
+    const auto& p = geo.problem();
+    AssignmentResult r;
+    r.assignment = Assignment::empty(p.robots.size(), p.tasks.size());
+    r.assignment.unassigned.clear();
+    for (std::size_t k = 0; k < p.tasks.size(); ++k)
+      r.assignment.tasks_of_robot[k % p.robots.size()].push_back(static_cast<int>(k));
+    r.summary = SolveSummary::success("by_index", 1, "");
+    return r;
+  }
+};
+
+TEST_F(FreeFloor, TheCoordinationStageRetimesCrossingRobots) {
+  // Robot 0 drives along y = 1.5, robot 2 across it along x = 2; they would meet near (2, 1.5).
+  const std::vector<PlannerRobot> team{{0, {0.5, 1.5, 0.0}, 0.3}, {2, {2.0, 0.4, kPi / 2}, 0.3}};
+  for (const bool coordinate : {false, true}) {
+    PlannerBackends b = two_stage();
+    b.tasks =
+        std::make_unique<FixedTasks>(std::vector<Pose2>{{3.5, 1.5, 0.0}, {2.0, 2.7, kPi / 2}});
+    b.assigner = std::make_unique<ByIndex>();
+    if (coordinate) b.coordinator = coordinator_registry().create("priority_reservations");
+    Planner planner(PlannerOptions{}, std::move(b));
+    const IntervalPlan p = planner.plan(floor_, team, 0);
+    ASSERT_EQ(p.plans.size(), 2u);
+    expect_team_ids(p, team);
+    if (!coordinate) {
+      EXPECT_FALSE(p.coordination.has_value());
+      continue;
+    }
+    ASSERT_TRUE(p.coordination.has_value());
+    EXPECT_GE(p.coordination->conflicts_before, 1) << "precondition: the smoothed plans meet";
+    EXPECT_EQ(p.coordination->conflicts, 0) << p.coordination->summary;
+    EXPECT_GT(p.coordination->wait_s, 0.0);
+    std::size_t waits = 0;
+    for (const RobotPlan& plan : p.plans) {
+      waits += plan.waits.size();
+      EXPECT_EQ(plan.tasks.size(), 1u) << "waiting keeps every task";
+      EXPECT_FALSE(plan.detour);
+    }
+    EXPECT_GE(waits, 1u);
+    // What the robots are handed keeps them apart by the reservations' margin.
+    for (double t = 0.0; t < 20.0; t += 0.05) {
+      const TrajectoryPoint a = p.plans[0].smoothing.trajectory.at(t);
+      const TrajectoryPoint c = p.plans[1].smoothing.trajectory.at(t);
+      EXPECT_GE(std::hypot(a.x - c.x, a.y - c.y), 2 * 0.18 + 0.1) << "t = " << t;
+    }
+  }
+}
+
 TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   const PlannerOptions a = PlannerOptions::from_config(default_config(run_config_schema()));
   const PlannerOptions b;
@@ -351,6 +406,8 @@ TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   EXPECT_EQ(a.dispatch_objective, b.dispatch_objective);
   EXPECT_EQ(a.avoid_teammates, b.avoid_teammates);
   EXPECT_EQ(a.teammate_gap, b.teammate_gap);
+  EXPECT_DOUBLE_EQ(a.coordination_margin, b.coordination_margin);
+  EXPECT_DOUBLE_EQ(a.coordination_horizon_s, b.coordination_horizon_s);
   EXPECT_EQ(b.validate(), "");
 }
 
