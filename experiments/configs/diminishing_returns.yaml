@@ -18,6 +18,20 @@ profiles:
     robots: [1, 3, 5, 7, 9]
     seeds: [1, 2, 3]
     timeout_s: 7200
+  physical:  # Fig. 15 on suncg1_like with robots that interfere (issue 18)
+    methods: [full, mtsp, seg, grd]
+    scenes: [builtin:suncg1_like]
+    robots: [1, 3, 5, 7, 9]
+    seeds: [1, 2]
+    set:
+      robots.physical: true
+    timeout_s: 3600
+  pass_through:  # ... the same runs with robots that pass through each other
+    methods: [full, mtsp, seg, grd]
+    scenes: [builtin:suncg1_like]
+    robots: [1, 3, 5, 7, 9]
+    seeds: [1, 2]
+    timeout_s: 3600
 slurm:
   cpus_per_task: 2
   mem: 4G

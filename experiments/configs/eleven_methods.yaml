@@ -30,6 +30,18 @@ profiles:
     robots: [6]
     seeds: [1]
     timeout_s: 600
+  physical:  # the full grid with physical robots and the coordination stage (issue 18)
+    methods: [full, no_tv, no_tsp, no_lloyd, no_refine, no_po, grd, seg, mtsp, amtsp, ub]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [6]
+    seeds: [1, 2, 3]
+    set:
+      robots.physical: true
+    timeout_s: 3600
   one_run:  # one run of each method (a quick check that a change leaves every method's metrics)
     methods: [full, no_tv, no_tsp, no_lloyd, no_refine, no_po, grd, seg, mtsp, amtsp, ub]
     scenes: [builtin:suncg1_like]

@@ -30,6 +30,31 @@ profiles:
     robots: [3, 6]
     seeds: [1, 2, 3]
     timeout_s: 3600
+  physical:  # the same 24 runs with physical robots and the coordination stage (issue 18)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      robots.physical: true
+    timeout_s: 3600
+  physical_none:  # ... with the coordination stage off (the reactive safety layer alone)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      robots.physical: true
+      coordination.backend: none
+    timeout_s: 3600
 slurm:
   cpus_per_task: 2
   mem: 4G

@@ -114,8 +114,18 @@ void check_options(std::span<const Point2> path, std::span<const SmoothingTask> 
 
 TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
                                        std::span<const SmoothingTask> tasks, double start_yaw,
-                                       const CameraOptions& options) {
+                                       const CameraOptions& options,
+                                       std::span<const CameraLook> looks) {
   check_options(path, tasks, start_yaw, options);
+  for (std::size_t j = 0; j < looks.size(); ++j) {
+    if (looks[j].sample >= path.size() || (j > 0 && looks[j].sample < looks[j - 1].sample) ||
+        !std::isfinite(looks[j].yaw))
+      throw InvalidArgument(fmt::format(
+          "plan_camera_trajectory: look {} (sample {}) is out of order or beyond the path's {} "
+          "samples",
+          j, looks[j].sample, path.size()));
+  }
+  if (options.interpolation == YawInterpolation::kTurnInPlace) looks = {};
   TimedTrajectory out;
   if (path.empty()) return out;
   const double rate = options.max_yaw_rate;
@@ -123,11 +133,21 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
   for (std::size_t i = 1; i < path.size(); ++i)
     arc[i] = arc[i - 1] + distance(path[i - 1], path[i]);
 
-  // Keys: the start and each task, yaw unwrapped along the sequence; a task that needs neither
-  // distance nor turning from the previous key merges into it.
+  // Keys: the start, each task and each look, yaw unwrapped along the sequence; a task that needs
+  // neither distance nor turning from the previous key merges into it; a look on the sample of a
+  // task or of the previous key is left out.
   std::vector<Key> keys{{0, start_yaw, -1}};
-  std::vector<std::vector<int>> merged(1);
+  std::size_t next_look = 0;
+  const auto add_looks_before = [&](std::size_t sample) {
+    for (; next_look < looks.size() && looks[next_look].sample < sample; ++next_look) {
+      const CameraLook& l = looks[next_look];
+      if (l.sample <= keys.back().sample) continue;
+      keys.push_back({l.sample, keys.back().yaw + angle_diff(l.yaw, keys.back().yaw), -1});
+    }
+    while (next_look < looks.size() && looks[next_look].sample == sample) ++next_look;
+  };
   for (std::size_t k = 0; k < tasks.size(); ++k) {
+    add_looks_before(tasks[k].sample);
     const Key& prev = keys.back();
     const double yaw = prev.yaw + angle_diff(tasks[k].theta, prev.yaw);
     if (arc[tasks[k].sample] == arc[prev.sample] && yaw == prev.yaw) {
@@ -136,6 +156,7 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
     }
     keys.push_back({tasks[k].sample, yaw, static_cast<int>(k)});
   }
+  add_looks_before(path.size());
   // A tail after the last task (none when the path ends at it) keeps the yaw.
   if (keys.back().sample + 1 < path.size() && arc.back() > arc[keys.back().sample]) {
     keys.push_back({path.size() - 1, keys.back().yaw, -1});
@@ -250,6 +271,43 @@ TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
       prev = tau;
     }
     t0 += s.total;
+  }
+  return out;
+}
+
+std::vector<CameraLook> look_ahead_keys(std::span<const Point2> path,
+                                        std::span<const SmoothingTask> tasks,
+                                        const Grid2D<std::uint8_t>& unseen, double distance) {
+  std::vector<CameraLook> out;
+  if (path.size() < 2 || !(distance > 0.0)) return out;
+  std::vector<double> arc(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    arc[i] = arc[i - 1] + omtscan::distance(path[i - 1], path[i]);
+  constexpr double kSpacing = 0.5;   // m of unseen path per look
+  constexpr double kKeepOff = 0.3;   // m of path around a task sample (and the start) left alone
+  std::size_t first = 1;  // the first sample off the start
+  while (first + 1 < path.size() && arc[first] < kKeepOff) ++first;
+  const auto near_task = [&](std::size_t s) {
+    for (const SmoothingTask& t : tasks)
+      if (std::abs(arc[t.sample] - arc[s]) < kKeepOff) return true;
+    return false;
+  };
+  double last_target = -1e18;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (unseen.value_at(path[i], 0) == 0 || arc[i] - last_target < kSpacing) continue;
+    last_target = arc[i];
+    // The sample `distance` before i (the first one after the start when i is closer).
+    std::size_t a = i;
+    while (a > first && arc[i] - arc[a] < distance) --a;
+    if (a >= i || near_task(a)) continue;
+    const Point2 d = path[i] - path[a];
+    if (d.norm() < 1e-6) continue;
+    const double yaw = std::atan2(d.y, d.x);
+    if (!out.empty() && out.back().sample >= a) {
+      out.back().yaw = yaw;  // the later target wins the sample
+      continue;
+    }
+    out.push_back({a, yaw});
   }
   return out;
 }

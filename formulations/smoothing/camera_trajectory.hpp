@@ -7,11 +7,14 @@
 // at each task.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
 #include "core/enum_names.hpp"
 #include "core/geometry.hpp"
+#include "core/grid2d.hpp"
 #include "formulations/smoothing/smoothing_problem.hpp"
 
 namespace omtscan {
@@ -42,10 +45,27 @@ struct TimedTrajectory {
   TrajectoryPoint at(double t) const;
 };
 
+/// A yaw the camera must have at a path sample that is no task view (a look ahead).
+struct CameraLook {
+  std::size_t sample = 0;
+  double yaw = 0.0;
+};
+
 /// The trajectory along `path` (p_0 first) with the camera starting at start_yaw and looking along
-/// tasks[k].theta at sample tasks[k].sample. Throws InvalidArgument for bad options or tasks.
+/// tasks[k].theta at sample tasks[k].sample, and along looks[j].yaw at looks[j].sample (sorted by
+/// sample; a look on or beside a task's sample gives way to it; turn-in-place mode ignores them).
+/// Throws InvalidArgument for bad options, tasks or looks.
 TimedTrajectory plan_camera_trajectory(std::span<const Point2> path,
                                        std::span<const SmoothingTask> tasks, double start_yaw,
-                                       const CameraOptions& options);
+                                       const CameraOptions& options,
+                                       std::span<const CameraLook> looks = {});
+
+/// Where the path enters cells flagged in `unseen` (same world frame; 1 = not yet seen at every
+/// height), the camera looks at that point from `distance` metres of path before it (or from the
+/// first sample when the robot is closer): one look per 0.5 m of unseen path, none within 0.3 m of
+/// a task sample or of the start. Sorted by sample.
+std::vector<CameraLook> look_ahead_keys(std::span<const Point2> path,
+                                        std::span<const SmoothingTask> tasks,
+                                        const Grid2D<std::uint8_t>& unseen, double distance);
 
 }  // namespace omtscan

@@ -67,7 +67,8 @@ std::string SmoothingProblem::validate() const {
        {require_non_negative(lambda, "lambda"), require_positive(eta_floor, "eta_floor"),
         require_non_negative(clearance, "clearance"),
         require_non_negative(clearance_margin, "clearance_margin"),
-        require_positive(speed, "speed"), require_positive(max_yaw_rate, "max_yaw_rate")}) {
+        require_positive(speed, "speed"), require_positive(max_yaw_rate, "max_yaw_rate"),
+        require_non_negative(look_ahead, "look_ahead")}) {
     if (!e.empty()) return e;
   }
   if (!std::isfinite(start_yaw)) return smoothing_broken("start_yaw", "is not finite");

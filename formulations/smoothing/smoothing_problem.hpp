@@ -44,6 +44,10 @@ struct SmoothingProblem {
   double speed = 0.3;             // robot speed for the time parameterisation, m/s
   double max_yaw_rate = kPi / 2;  // camera yaw-rate limit, rad/s
   double start_yaw = 0.0;         // camera yaw at p_0, rad
+  /// Optional: free cells not yet seen at every height (1), same geometry as eta. With it and a
+  /// look_ahead > 0 the camera looks along the path where it enters them (look_ahead_keys).
+  std::shared_ptr<const Grid2D<std::uint8_t>> unseen;
+  double look_ahead = 0.0;  // m
 
   std::size_t size() const { return polyline.size(); }
   /// Empty when the problem is well formed, else the first broken field and why

@@ -107,6 +107,7 @@ PlannerOptions PlannerOptions::from_config(const ResolvedConfig& config) {
   // they cover the loop's horizon and a margin for robots running late.
   o.coordination_margin = robots.get_double("stop_gap") + 0.05;
   o.coordination_horizon_s = loop.get_double("horizon_s") + 5.0;
+  o.look_ahead = robots.get_bool("physical") ? path.get_double("look_ahead") : 0.0;
   if (config.has("dispatch")) {
     const ParamSet& dp = config.params("dispatch");
     if (dp.has("objective"))
@@ -132,6 +133,8 @@ std::string PlannerOptions::validate() const {
     return fmt::format("snap_radius must be >= 0 (is {})", snap_radius);
   if (!(std::isfinite(coordination_margin) && coordination_margin >= 0.0))
     return fmt::format("coordination_margin must be >= 0 (is {})", coordination_margin);
+  if (!(std::isfinite(look_ahead) && look_ahead >= 0.0))
+    return fmt::format("look_ahead must be >= 0 (is {})", look_ahead);
   if (!positive(coordination_step))
     return fmt::format("coordination_step must be > 0 (is {})", coordination_step);
   if (!positive(coordination_horizon_s))
@@ -231,8 +234,15 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
 
   t0 = Clock::now();
   const Traversability2D& nav = backends_.navigation->floor(maps);
-  GeodesicOracle oracle(backends_.navigation->free_cells(maps, options_.radius),
-                        options_.snap_radius);
+  std::vector<Pose2> poses;
+  for (const auto& r : robots) poses.push_back(r.pose);
+  // Opened around the robots as the task source's reachability is (reachable_cells), so that a
+  // robot whose cell touches what it sees only at a corner can still get there; only where the
+  // scanned floor is free and clear of obstacles (contacts included).
+  GeodesicOracle oracle(
+      open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor,
+                         poses, options_.radius, maps.floor.near_cost),
+      options_.snap_radius);
   {
     // Every stage below reads fields from the robots and the tasks: compute them all at once.
     std::vector<Point2> sites;
@@ -268,6 +278,10 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   std::unordered_map<int, const PlannerRobot*> by_id;
   for (const PlannerRobot& r : robots) by_id[r.id] = &r;
   const auto eta = std::make_shared<const DistanceField>(nav.eta);
+  // The scanned floor's unseen cells (UB navigates on the reference, but sees what it scanned).
+  std::shared_ptr<const Grid2D<std::uint8_t>> unseen;
+  if (options_.look_ahead > 0.0 && maps.floor.unseen.geometry() == nav.eta.grid().geometry())
+    unseen = std::make_shared<const Grid2D<std::uint8_t>>(maps.floor.unseen);
   SmoothingSettings ss;
   ss.spacing = options_.path_spacing;
   ss.lambda = options_.lambda;
@@ -307,6 +321,8 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
         SmoothingProblem problem =
             build_smoothing_problem(robot.pose, views, route_oracle, eta, ss);
         plan.raw_route = problem.polyline;
+        problem.unseen = unseen;
+        problem.look_ahead = options_.look_ahead;
         plan.smoothing = backends_.smoother->smooth(problem);
         if (auto f = fallback_record(fmt::format("smoothing robot {}", robot.id),
                                      plan.smoothing.summary))

@@ -99,6 +99,9 @@ struct PlannerOptions {
   /// The coordination stage's footprints (physical teams): discs this far apart beyond touching,
   /// checked every coordination_step over coordination_horizon_s.
   double coordination_margin = 0.15;
+  /// Physical teams: where a path enters floor not yet seen at every height, the camera looks
+  /// along it from this far before (path.look_ahead; 0: off), m.
+  double look_ahead = 0.0;
   double coordination_step = 0.1;
   double coordination_horizon_s = 20.0;
 

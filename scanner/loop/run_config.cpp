@@ -74,6 +74,9 @@ ConfigSchema run_config_schema() {
        P::real("tsdf_truncation", 0.15, 0.01, 5.0, "TSDF truncation distance, m"),
        P::real("band_min", 0.1, 0.0, 5.0, "lower edge of the obstacle height band, m"),
        P::real("band_max", 1.5, 0.0, 10.0, "upper edge of the obstacle height band, m"),
+       P::real("seen_min", 0.5, 0.0, 10.0,
+               "a free cell counts as seen once its column is known from this height to "
+               "band_max (physical teams look ahead where a path enters unseen cells), m"),
        P::integer(
            "near_obstacle_cost", 3, 1, 255,
            "route cost factor of cells within robot radius + one cell of an obstacle (1: off)"),
@@ -98,7 +101,10 @@ ConfigSchema run_config_schema() {
   s.add_section(
       "path", "route sampling and smoothing energy",
       {P::real("spacing", 0.1, 0.01, 2.0, "distance between route samples, m"),
-       P::real("lambda", 10.0, 0.0, 1e6, "weight of the task anchors in the smoothing energy")});
+       P::real("lambda", 10.0, 0.0, 1e6, "weight of the task anchors in the smoothing energy"),
+       P::real("look_ahead", 1.5, 0.0, 100.0,
+               "physical teams: where a path enters floor not yet seen at every height, the "
+               "camera looks along it from this far before (0: off), m")});
   const FamilyInfo tasks = task_source_registry().info();
   const FamilyInfo assign = assigner_registry().info();
   const FamilyInfo route = sequencer_registry().info();

@@ -75,6 +75,7 @@ ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
   o.radius = robots.get_double("radius");
   o.yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
   o.teammate_filter = robots.get_bool("physical");
+  o.camera_replan = robots.get_bool("physical");
   o.body_height = robots.get_double("height");
   if (const std::string why = o.validate(); !why.empty())
     throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()}, "loop",
@@ -155,8 +156,17 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
           drop_teammate_hits(scan.hits, scan.robot, bodies_at(scan.t), options_.teammate_margin);
     }
   }
+  const MapOptions& mo = maps_.options();
   for (DepthFrame& f : step.frames) {
-    maps_.integrate(f);
+    const MapChange change = maps_.integrate(f);
+    if (options_.camera_replan) {
+      const OccupancyMap& occ = maps_.state().occupancy();
+      for (const VoxelIndex& v : change.occupancy) {
+        if (occ.state(v) != VoxelState::kOccupied) continue;
+        const Vec3 c = occ.center_of(v);
+        if (c.z >= mo.band_min && c.z <= mo.band_max) fresh_hits_.push_back({c.x, c.y});
+      }
+    }
     ++result.frames;
     if (f.robot >= 0 && static_cast<std::size_t>(f.robot) < result.frames_per_robot.size()) {
       ++result.frames_per_robot[static_cast<std::size_t>(f.robot)];
@@ -164,7 +174,6 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
   }
   // Range hits inside the obstacle band: occupied floor cells (what the camera at h_s misses
   // close by). Hits below it are the floor, above it nothing a robot can touch.
-  const MapOptions& mo = maps_.options();
   for (const RangeScan& scan : step.scans) {
     for (const Vec3& h : scan.hits) {
       if (h.z < mo.band_min || h.z > mo.band_max) continue;
@@ -270,7 +279,7 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
           if (d > 1e-9) maps_.mark_contact(h + (q - h) * (std::min(kContactInset, 0.5 * d) / d));
           result.events.push_back(
               {RobotEvent::Kind::kBlocked, i, team_.now(), h,
-               "range sensor: an obstacle on the planned path; stopped, replanning", std::nullopt});
+               "an obstacle seen on the planned path (range sensor or camera); stopped, replanning", std::nullopt});
           log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning",
                     i, h.x, h.y, team_.now());
         }

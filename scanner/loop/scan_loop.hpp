@@ -117,6 +117,10 @@ struct ScanLoopOptions {
   /// physical robots (robots.physical; always on real robots).
   bool teammate_filter = false;
   double body_height = 0.5;      // robots.height, m
+  /// Band voxels a depth frame newly finds occupied count like range hits: one on a robot's
+  /// remaining path stops it and replans (a table top seen only when the camera looks ahead).
+  /// On for physical robots.
+  bool camera_replan = false;
   double teammate_margin = 0.1;  // m
 
   static ScanLoopOptions from_config(const ResolvedConfig& config);

@@ -48,6 +48,7 @@ MapOptions map_options_from_config(const ResolvedConfig& config) {
   o.scanner_height = sensor.get_double("mount_height");
   o.band_min = maps.get_double("band_min");
   o.band_max = maps.get_double("band_max");
+  o.seen_min = maps.get_double("seen_min");
   o.robot_radius = config.params("robots").get_double("radius");
   o.near_obstacle_cost = static_cast<int>(maps.get_int("near_obstacle_cost"));
   o.yaw_bins = static_cast<int>(maps.get_int("yaw_bins"));

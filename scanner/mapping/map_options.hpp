@@ -15,6 +15,10 @@ struct MapOptions {
   double scanner_height = 1.1;  // h_s, m
   double band_min = 0.1;        // obstacle height band, m
   double band_max = 1.5;
+  /// A free floor cell counts as seen (Traversability2D::unseen) once every voxel of its column
+  /// from this height to band_max is known: what the camera must have looked at (the low lidar
+  /// covers below). m.
+  double seen_min = 0.5;
   /// m; traversable cells are farther than this from unknown cells' centres and from every point
   /// of an occupied cell (their centres farther than nav_clearance(), radius + half a cell
   /// diagonal, from its centre: an obstacle's surface can lie anywhere inside its cell).

@@ -1,5 +1,6 @@
 #include "scanner/mapping/traversability.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace omtscan {
@@ -67,6 +68,36 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
   return out;
 }
 
+namespace {
+
+// Free cells with an unknown voxel in [seen_min, band_max] (outside the mapped box: unknown).
+Grid2D<std::uint8_t> unseen_cells(const ScanState& state, const MapOptions& options,
+                                  const Grid2D<std::uint8_t>& floor) {
+  Grid2D<std::uint8_t> out(floor.geometry(), 0);
+  const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
+  const VoxelBox& box = s.box();
+  const auto fre = static_cast<std::uint8_t>(FloorState::kFree);
+  if (box.empty()) return out;
+  const double inv = 1.0 / state.resolution();
+  const int z0 = voxel_coord(options.seen_min + 1e-9, inv);
+  const int z1 = voxel_coord(options.band_max - 1e-9, inv);
+  const auto unknown = static_cast<std::uint8_t>(VoxelState::kUnknown);
+  const GridGeometry& geo = floor.geometry();
+  for (int j = 0; j < geo.height; ++j) {
+    for (int i = 0; i < geo.width; ++i) {
+      if (floor[Cell{i, j}] != fre) continue;
+      const int x = box.lo.x + i, y = box.lo.y + j;
+      bool seen = z0 >= box.lo.z && z1 < box.hi.z;
+      for (int z = std::max(z0, box.lo.z); seen && z <= std::min(z1, box.hi.z - 1); ++z)
+        seen = s[s.index({x, y, z})] != unknown;
+      out[Cell{i, j}] = seen ? 0 : 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Traversability2D Traversability2D::build(const ScanState& state, const MapOptions& options) {
   options.validate();
   Traversability2D t;
@@ -80,6 +111,9 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
   t.clearance = euclidean_distance_transform(nonfree);
   t.eta = DistanceField::from_occupancy(occupied);
   t.traversable = TraversableGrid(geo, 0);
+  t.unseen = unseen_cells(state, options, t.floor);
+  t.robot_radius = options.robot_radius;
+  t.near_cost = static_cast<std::uint8_t>(options.near_obstacle_cost);
   const double keep = nav_clearance(options.robot_radius, geo.resolution);
   const double near = keep + geo.resolution;
   const auto near_cost = static_cast<std::uint8_t>(options.near_obstacle_cost);
@@ -92,6 +126,34 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     t.traversable[i] = t.eta.grid()[i] < near ? near_cost : std::uint8_t{1};
   }
   return t;
+}
+
+TraversableGrid Traversability2D::traversable_around(std::span<const Pose2> robots) const {
+  return open_around_robots(traversable, *this, robots, robot_radius, near_cost);
+}
+
+TraversableGrid open_around_robots(TraversableGrid grid, const Traversability2D& floor,
+                                   std::span<const Pose2> robots, double radius,
+                                   std::uint8_t cost) {
+  const GridGeometry& g = grid.geometry();
+  if (!(g == floor.geometry())) return grid;
+  // The cells the disc touches: centres within the radius plus half a cell diagonal.
+  const double keep = nav_clearance(radius, g.resolution);
+  const int reach = static_cast<int>(std::ceil(keep / g.resolution));
+  for (const Pose2& r : robots) {
+    const Cell c0 = g.world_to_cell(r.position());
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const Cell c{c0.ix + dx, c0.iy + dy};
+        if (!g.in_bounds(c) || grid[c] != 0) continue;
+        if (distance(g.cell_center(c), r.position()) > keep) continue;
+        if (floor.floor[c] != static_cast<std::uint8_t>(FloorState::kFree)) continue;
+        if (!(floor.eta.grid()[c] > keep)) continue;
+        grid[c] = std::max<std::uint8_t>(cost, 1);
+      }
+    }
+  }
+  return grid;
 }
 
 }  // namespace omtscan

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "core/grid2d.hpp"
 #include "formulations/grid/distance_field.hpp"
@@ -36,14 +37,31 @@ struct Traversability2D {
   TraversableGrid traversable;  // free, clearance > robot radius and eta > nav_clearance(): 1, or
                                 // near_obstacle_cost near an obstacle
   DistanceField eta;            // outside distance: m to the nearest occupied cell (0 on them)
+  /// 1 on free cells whose column is not yet known from MapOptions::seen_min to band_max (a
+  /// table top the camera has not looked at may be there), else 0.
+  Grid2D<std::uint8_t> unseen;
+  double robot_radius = 0.18;   // what `traversable` was built for
+  std::uint8_t near_cost = 3;   // its cost near obstacles
 
   static Traversability2D build(const ScanState& state, const MapOptions& options);
   const GridGeometry& geometry() const { return floor.geometry(); }
+  /// `traversable` opened around the robots standing at `robots` (open_around_robots).
+  TraversableGrid traversable_around(std::span<const Pose2> robots) const;
   /// Free cell whose clearance exceeds min_clearance (candidate task-view positions).
   bool clear(Cell c, double min_clearance) const {
     return floor.in_bounds(c) && floor[c] == static_cast<std::uint8_t>(FloorState::kFree) &&
            clearance[c] > min_clearance;
   }
 };
+
+/// `grid` with the cells each robot's disc touches (centres within nav_clearance(radius) of it)
+/// open wherever the
+/// floor there is known free and keeps the clearance from obstacles: a robot's disc stands on
+/// them. Without this a robot whose cell touches the free space it sees only at a corner, or
+/// across a cell of too little clearance from unknown space (a frame at a diagonal heading), is
+/// an island: nothing it sees is reachable. Opened cells get the near-obstacle cost.
+TraversableGrid open_around_robots(TraversableGrid grid, const Traversability2D& floor,
+                                   std::span<const Pose2> robots, double radius,
+                                   std::uint8_t cost);
 
 }  // namespace omtscan

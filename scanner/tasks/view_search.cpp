@@ -87,13 +87,13 @@ std::vector<SeedVoxel> surface_seeds(const ScanState& state, double z_min, doubl
 Grid2D<std::uint8_t> reachable_cells(const Traversability2D& floor, std::span<const Pose2> robots,
                                      double snap_radius) {
   Grid2D<std::uint8_t> out(floor.geometry(), 0);
+  const TraversableGrid free = floor.traversable_around(robots);
   std::vector<Cell> sources;
   for (const Pose2& r : robots) {
-    if (auto c = nearest_free_cell(floor.traversable, r.position(), snap_radius))
-      sources.push_back(*c);
+    if (auto c = nearest_free_cell(free, r.position(), snap_radius)) sources.push_back(*c);
   }
   if (sources.empty()) return out;
-  const GeodesicField field = geodesic_field(floor.traversable, sources);
+  const GeodesicField field = geodesic_field(free, sources);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::isfinite(field.distance[i]) ? 1 : 0;
   return out;
 }

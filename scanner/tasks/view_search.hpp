@@ -31,7 +31,8 @@ std::vector<SeedVoxel> uncertain_seeds(const ScanState& state, double z_min, dou
 std::vector<SeedVoxel> surface_seeds(const ScanState& state, double z_min, double z_max);
 
 /// 1 on traversable cells some robot can reach (multi-source geodesic field from the robots'
-/// snapped cells); all zero when no robot can be snapped within snap_radius.
+/// snapped cells, on the grid opened around the robots: Traversability2D::traversable_around);
+/// all zero when no robot can be snapped within snap_radius.
 Grid2D<std::uint8_t> reachable_cells(const Traversability2D& floor, std::span<const Pose2> robots,
                                      double snap_radius = 0.5);
 

@@ -84,7 +84,11 @@ SmoothingResult Smoother::smooth(const SmoothingProblem& problem) const {
   camera.speed = problem.speed;
   camera.max_yaw_rate = problem.max_yaw_rate;
   camera.interpolation = yaw_;
-  out.trajectory = plan_camera_trajectory(out.path, problem.tasks, problem.start_yaw, camera);
+  std::vector<CameraLook> looks;
+  if (problem.unseen && problem.look_ahead > 0.0)
+    looks = look_ahead_keys(out.path, problem.tasks, *problem.unseen, problem.look_ahead);
+  out.trajectory =
+      plan_camera_trajectory(out.path, problem.tasks, problem.start_yaw, camera, looks);
   return out;
 }
 

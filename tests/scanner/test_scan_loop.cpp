@@ -236,6 +236,49 @@ TEST(ScanLoop, AnObstacleOnTheRouteStopsTheRobotAndReplans) {
   EXPECT_FALSE(maps.state().contact_cells().empty());  // the floor just off the hit is occupied
 }
 
+// A depth frame from a camera at (x, y, 1.1) looking along +x whose only returns are a patch
+// `ahead` m in front at height z (a table edge); every other pixel is dropped.
+DepthFrame table_edge_frame(Pose2 at, double ahead, double z, double t) {
+  DepthFrame f;
+  f.robot = 0;
+  f.stamp_s = t;
+  f.origin = {at.x, at.y, 1.1};
+  f.yaw = 0.0;
+  f.depth.assign(static_cast<std::size_t>(f.width()) * f.height(), kDroppedDepth);
+  const int u0 = static_cast<int>(f.camera.sim_cx());
+  const int v0 = static_cast<int>(f.camera.sim_cy() + (1.1 - z) / ahead * f.camera.sim_fy());
+  for (int v = v0 - 2; v <= v0 + 2; ++v)
+    for (int u = u0 - 2; u <= u0 + 2; ++u)
+      f.depth[static_cast<std::size_t>(v) * f.width() + u] = static_cast<float>(ahead);
+  return f;
+}
+
+TEST(ScanLoop, ATableEdgeTheCameraSeesOnTheRouteStopsTheRobotWhenCameraReplanIsOn) {
+  for (const bool on : {false, true}) {
+    FakeTeam team(row(1));
+    bool sent = false;
+    team.on_step = [&](FakeTeam& t, TeamStep& step) {
+      if (sent || t.now() < 1.0) return;
+      sent = true;
+      step.frames.push_back(table_edge_frame(t.state(0).pose, 1.4, 0.75, t.now()));
+    };
+    StubPlanner planner;
+    planner.team = &team;
+    planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+      return interval < 2 ? drive_each(robots, 3.0) : IntervalPlan{};
+    };
+    ScanMaps maps;
+    ScanLoopOptions o = quick_options();
+    o.camera_replan = on;
+    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    EXPECT_EQ(r.blocked_replans(), on ? 1 : 0) << on;
+    if (on) {
+      ASSERT_GE(planner.at.size(), 2u);
+      EXPECT_NEAR(planner.at[1], 1.0, 0.06);  // replanned at once
+    }
+  }
+}
+
 TEST(ScanLoop, AReturnAboveTheBandDoesNotBlock) {
   FakeTeam team(row(1));
   team.on_step = [&](FakeTeam& t, TeamStep& step) {

@@ -9,6 +9,7 @@ omtscan_test(test_sensing
     test_sim_robot.cpp
     test_sim_team.cpp
     test_start_positions.cpp
+    test_view_headings.cpp
   DEPS omtscan::robots_sim)
 omtscan_test(test_scenes
   SOURCES

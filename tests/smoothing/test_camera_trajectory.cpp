@@ -178,5 +178,58 @@ TEST(CameraTrajectory, RejectsBadOptions) {
   EXPECT_THROW(yaw_interpolation_names().parse("cubic"), UnknownNameError);
 }
 
+// The yaw the trajectory has when the base reaches sample `s` of `path`.
+double yaw_at_sample(const TimedTrajectory& t, const std::vector<Point2>& path, std::size_t s) {
+  for (const TrajectoryPoint& p : t.points)
+    if (distance({p.x, p.y}, path[s]) < 1e-9) return p.yaw;
+  return std::nan("");
+}
+
+TEST(CameraTrajectory, LooksAheadWhereThePathEntersUnseenFloor) {
+  // An L-shaped path: 3 m along +x, then 2 m along +y; the floor beyond x = 2.5 is not yet seen.
+  std::vector<Point2> path = straight(31);
+  for (int i = 1; i <= 20; ++i) path.push_back({3.0, 0.1 * i});
+  GridGeometry g;
+  g.origin = {-1.0, -1.0};
+  g.resolution = 0.1;
+  g.width = 60;
+  g.height = 40;
+  Grid2D<std::uint8_t> unseen(g, 0);
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i)
+      if (g.cell_center({i, j}).x > 2.5) unseen[Cell{i, j}] = 1;
+  // The only task view, at the path's end, looks back along -x (away from the way ahead).
+  const std::vector<SmoothingTask> tasks{{path.size() - 1, path.back(), kPi}};
+  const std::vector<CameraLook> looks = look_ahead_keys(path, tasks, unseen, 1.5);
+  ASSERT_FALSE(looks.empty());
+  // The first look is 1.5 m of path before the first unseen sample (x = 2.6), towards it.
+  EXPECT_LE(std::abs(static_cast<int>(looks.front().sample) - 11), 1);
+  EXPECT_NEAR(looks.front().yaw, 0.0, 1e-9);
+  for (std::size_t j = 1; j < looks.size(); ++j) EXPECT_GT(looks[j].sample, looks[j - 1].sample);
+  for (const CameraLook& l : looks) {
+    EXPECT_GE(l.sample, 3u) << "none at the start";
+    EXPECT_LT(l.sample + 3, tasks.front().sample) << "none beside a task";
+  }
+  CameraOptions o;
+  const TimedTrajectory with = plan_camera_trajectory(path, tasks, kPi / 2, o, looks);
+  for (const CameraLook& l : looks)
+    EXPECT_NEAR(wrap_angle(yaw_at_sample(with, path, l.sample) - l.yaw), 0.0, 1e-9) << l.sample;
+  EXPECT_NEAR(wrap_angle(with.points.back().yaw - kPi), 0.0, 1e-9) << "the task is still hit";
+  EXPECT_EQ(with.points.back().task, 0);
+  // Without looks the camera turns from the start yaw straight to the task's: it does not look
+  // along +x at sample 11.
+  const TimedTrajectory without = plan_camera_trajectory(path, tasks, kPi / 2, o);
+  EXPECT_GT(std::abs(wrap_angle(yaw_at_sample(without, path, 11))), 0.5);
+  // Turn-in-place mode (NoPO) holds the yaw while driving: looks are ignored.
+  o.interpolation = YawInterpolation::kTurnInPlace;
+  EXPECT_EQ(plan_camera_trajectory(path, tasks, kPi / 2, o, looks).points.size(),
+            plan_camera_trajectory(path, tasks, kPi / 2, o).points.size());
+  // All seen: no looks.
+  EXPECT_TRUE(look_ahead_keys(path, tasks, Grid2D<std::uint8_t>(g, 0), 1.5).empty());
+  // Looks out of order are rejected.
+  const std::vector<CameraLook> bad{{20, 0.0}, {10, 0.0}};
+  EXPECT_THROW(plan_camera_trajectory(path, tasks, 0.0, CameraOptions{}, bad), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace omtscan
