@@ -268,6 +268,10 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   to.physical = robots.get_bool("physical");
   to.body_height = robots.get_double("height");
   to.stop_gap = robots.get_double("stop_gap");
+  // With the coordination stage the reservations keep robots apart in time; the safety layer then
+  // stops only for contact close ahead.
+  if (to.physical && cfg.has("coordination") && cfg.section("coordination").backend != "none")
+    to.moving_lead_s = 0.0;
   to.speeds = opt.speeds;
   to.stale_robot = opt.stale_robot;
   to.stale_after_s = opt.stale_after_s;

@@ -22,6 +22,9 @@ struct CoordinationRobot {
   /// What it is to follow from now (t = 0, its first point at `position`); empty: it stands still
   /// for the whole horizon (idle, stalled or without tasks) and holds its cells.
   TimedTrajectory trajectory;
+  /// Standing still but free to be sent out of the way (an active robot without tasks); false: it
+  /// holds its cells whatever happens (stalled, unresponsive).
+  bool movable = false;
   bool moving() const { return !trajectory.points.empty(); }
 };
 

@@ -283,9 +283,9 @@ std::vector<CameraLook> look_ahead_keys(std::span<const Point2> path,
   std::vector<double> arc(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i)
     arc[i] = arc[i - 1] + omtscan::distance(path[i - 1], path[i]);
-  constexpr double kSpacing = 0.5;   // m of unseen path per look
-  constexpr double kKeepOff = 0.3;   // m of path around a task sample (and the start) left alone
-  std::size_t first = 1;  // the first sample off the start
+  constexpr double kSpacing = 0.5;  // m of unseen path per look
+  constexpr double kKeepOff = 0.3;  // m of path around a task sample (and the start) left alone
+  std::size_t first = 1;            // the first sample off the start
   while (first + 1 < path.size() && arc[first] < kKeepOff) ++first;
   const auto near_task = [&](std::size_t s) {
     for (const SmoothingTask& t : tasks)

@@ -68,6 +68,8 @@ SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
     throw InvalidArgument("SimTeam: body_height must be > 0");
   if (!(options.stop_gap >= 0.0 && std::isfinite(options.stop_gap)))
     throw InvalidArgument("SimTeam: stop_gap must be >= 0");
+  if (!(options.moving_lead_s >= 0.0 && std::isfinite(options.moving_lead_s)))
+    throw InvalidArgument("SimTeam: moving_lead_s must be >= 0");
   if (!(options.deadlock_s > 0.0)) throw InvalidArgument("SimTeam: deadlock_s must be > 0");
   for (std::size_t i = 0; i < starts.size(); ++i)
     colliders_.push_back(std::make_unique<TeamCollider>(collider, *this, static_cast<int>(i)));
@@ -139,7 +141,7 @@ void SimTeam::hold_for_teammates(TeamStep& out) {
   // A teammate on the move is given a second of its travel more: a robot that yields at a crossing
   // then stops clear of the other's way, not in it.
   const double reach_still = 2.0 * options_.motion.radius + options_.stop_gap;
-  const double reach_moving = reach_still + options_.motion.speed * 1.0;
+  const double reach_moving = reach_still + options_.motion.speed * options_.moving_lead_s;
   constexpr double kPassLookahead = 1.5;  // m of its path the robot that goes first must have clear
   std::vector<std::optional<Point2>> dir(n);
   for (std::size_t i = 0; i < n; ++i) {

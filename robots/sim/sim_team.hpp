@@ -31,7 +31,8 @@ struct SimTeamOptions {
   bool physical = false;
   double body_height = 0.5;  // m above the floor
   /// The reactive safety layer (physical teams): a robot holds while a teammate is within
-  /// 2 radii + stop_gap (plus a second of travel when the teammate is moving) and its next move
+  /// 2 radii + stop_gap (plus moving_lead_s of its travel when the teammate is moving) and its next
+  /// move
   /// would bring it closer, and goes on when the way is clear. Of two robots each in the other's
   /// way, the lower id goes first if its next 1.5 m keep clear of the other, which holds (a
   /// crossing); head-on neither can and both hold. A robot held for deadlock_s by a
@@ -40,6 +41,10 @@ struct SimTeamOptions {
   bool safety_layer = true;  // off: only the bodies stop robots (the last resort, in tests)
   double stop_gap = 0.1;     // m (robots.stop_gap)
   double deadlock_s = 3.0;   // s
+  /// s of a moving teammate's travel added to the stop distance: without coordination a robot
+  /// that yields at a crossing then stops clear of the other's way; with the coordination stage
+  /// (whose reservations keep robots apart in time) 0, so that only contact close ahead stops.
+  double moving_lead_s = 1.0;
 };
 
 /// The loop's trajectory as the simulator's timed path (task points become task-view samples).

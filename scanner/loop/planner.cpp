@@ -240,8 +240,8 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   // robot whose cell touches what it sees only at a corner can still get there; only where the
   // scanned floor is free and clear of obstacles (contacts included).
   GeodesicOracle oracle(
-      open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor,
-                         poses, options_.radius, maps.floor.near_cost),
+      open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor, poses,
+                         options_.radius, maps.floor.near_cost),
       options_.snap_radius);
   {
     // Every stage below reads fields from the robots and the tasks: compute them all at once.
@@ -367,6 +367,7 @@ void Planner::coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& rob
   for (std::size_t k = 0; k < out.plans.size(); ++k) plan_of[out.plans[k].robot] = k;
   for (const PlannerRobot& r : robots) {
     CoordinationRobot c{r.id, r.pose.position(), options_.radius, r.speed, {}};
+    c.movable = true;  // active robots without work may make way
     if (auto it = plan_of.find(r.id); it != plan_of.end()) {
       c.trajectory = out.plans[it->second].smoothing.trajectory;
       // The trajectory starts at the robot (path[0] = robot); pin it exactly.
@@ -393,7 +394,20 @@ void Planner::coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& rob
   rec.order = result.order;
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     const auto it = plan_of.find(problem.robots[i].id);
-    if (it == plan_of.end()) continue;
+    if (it == plan_of.end()) {
+      // A robot without work that is sent out of another's way.
+      if (result.trajectories[i].points.empty()) continue;
+      RobotPlan way;
+      way.robot = problem.robots[i].id;
+      way.detour = true;
+      way.smoothing.trajectory = result.trajectories[i];
+      for (const TrajectoryPoint& q : way.smoothing.trajectory.points)
+        way.smoothing.path.push_back({q.x, q.y});
+      way.raw_route = way.smoothing.path;
+      out.notes.push_back(fmt::format("robot {}: makes way for a teammate", way.robot));
+      out.plans.push_back(std::move(way));
+      continue;
+    }
     RobotPlan& plan = out.plans[it->second];
     const TimedTrajectory& t = result.trajectories[i];
     // Task views are a prefix of the plan's (checked by the coordinator): the rest are returned.
@@ -410,6 +424,19 @@ void Planner::coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& rob
     }
     plan.detour = reached == 0;
     plan.smoothing.trajectory = t;
+    // Waiting out the whole horizon where it stands (a teammate in its way that cannot make way)
+    // is no plan: its tasks go back, so that the same wait is not planned interval after interval.
+    const TrajectoryPoint end = t.at(problem.horizon_s);
+    if (!plan.tasks.empty() && distance({end.x, end.y}, problem.robots[i].position) < 0.01) {
+      for (int k : plan.tasks) out.robot_of_task[static_cast<std::size_t>(k)] = -1;
+      out.notes.push_back(fmt::format(
+          "robot {}: a teammate that cannot make way stands in its way; its {} task views are left "
+          "for later",
+          plan.robot, plan.tasks.size()));
+      plan.tasks.clear();
+      plan.smoothing.trajectory.points.clear();
+      continue;
+    }
     for (const CoordinationWait& w : result.waits)
       if (w.robot == plan.robot) plan.waits.push_back(w);
   }

@@ -164,7 +164,7 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
       for (const VoxelIndex& v : change.occupancy) {
         if (occ.state(v) != VoxelState::kOccupied) continue;
         const Vec3 c = occ.center_of(v);
-        if (c.z >= mo.band_min && c.z <= mo.band_max) fresh_hits_.push_back({c.x, c.y});
+        if (c.z >= mo.band_min && c.z <= mo.band_max) fresh_voxels_.push_back({c.x, c.y});
       }
     }
     ++result.frames;
@@ -243,6 +243,10 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
     if (q.t <= t) continue;
     const Point2 to{q.x, q.y};
     if (auto c = conflict(fresh_hits_, from, to)) return c;
+    if (auto c = conflict(fresh_voxels_, from, to)) {
+      c->mapped = true;
+      return c;
+    }
     if (ahead < kOwnSweepLookahead) {
       if (auto c = conflict(own, from, to)) return c;
     }
@@ -255,13 +259,14 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
 void ScanLoop::execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result) {
   const double t0 = team_.now();
   fresh_hits_.clear();  // the plan knew those
+  fresh_voxels_.clear();
   for (auto& hits : sweep_hits_) hits.clear();
   while (team_.now() - t0 < horizon - 1e-9) {
     TeamStep step = team_.advance(options_.dt);
     fuse(step, result);
     // An obstacle the plan did not know on a robot's way: stop it there and replan for everyone.
     bool blocked = false;
-    bool any_hits = !fresh_hits_.empty();
+    bool any_hits = !fresh_hits_.empty() || !fresh_voxels_.empty();
     for (const auto& hits : sweep_hits_) any_hits = any_hits || !hits.empty();
     if (any_hits) {
       for (int i = 0; i < team_.size(); ++i) {
@@ -276,16 +281,20 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
           const Point2 h = c->hit;
           const Point2 q = closest_point_on_segment(h, c->from, c->to);
           const double d = distance(h, q);
-          if (d > 1e-9) maps_.mark_contact(h + (q - h) * (std::min(kContactInset, 0.5 * d) / d));
+          // A camera voxel is in the map already, and marking beside it would narrow doorways.
+          if (d > 1e-9 && !c->mapped)
+            maps_.mark_contact(h + (q - h) * (std::min(kContactInset, 0.5 * d) / d));
           result.events.push_back(
               {RobotEvent::Kind::kBlocked, i, team_.now(), h,
-               "an obstacle seen on the planned path (range sensor or camera); stopped, replanning", std::nullopt});
+               "an obstacle seen on the planned path (range sensor or camera); stopped, replanning",
+               std::nullopt});
           log::info("robot {}: obstacle at ({:.2f}, {:.2f}) on its path, t = {:.1f} s; replanning",
                     i, h.x, h.y, team_.now());
         }
       }
     }
     fresh_hits_.clear();
+    fresh_voxels_.clear();
     for (auto& hits : sweep_hits_) hits.clear();
     if (blocked) break;
     bool any_finished = false, any_busy = false;
@@ -346,6 +355,7 @@ EpisodeResult ScanLoop::run() {
   plans_.assign(n, TimedTrajectory{});
   plan_t0_.assign(n, 0.0);
   fresh_hits_.clear();
+  fresh_voxels_.clear();
   sweep_hits_.assign(n, {});
   pose_history_.assign(n, {});
   // Every robot's start is known free, whatever the camera saw.

@@ -116,7 +116,7 @@ struct ScanLoopOptions {
   /// teammate_margin, at its pose at the frame's stamp) are dropped before fusion. On for
   /// physical robots (robots.physical; always on real robots).
   bool teammate_filter = false;
-  double body_height = 0.5;      // robots.height, m
+  double body_height = 0.5;  // robots.height, m
   /// Band voxels a depth frame newly finds occupied count like range hits: one on a robot's
   /// remaining path stops it and replans (a table top seen only when the camera looks ahead).
   /// On for physical robots.
@@ -146,6 +146,7 @@ class ScanLoop {
   /// segment): one in a cell first marked during execution, or one of its own latest sweep.
   struct PathConflict {
     Point2 hit, from, to;  // the hit and the path segment
+    bool mapped = false;   // a camera voxel (in the occupancy map already), not a range hit
   };
   static constexpr double kOwnSweepLookahead =
       1.0;                                       // m of path checked against the robot's own sweep
@@ -159,9 +160,10 @@ class ScanLoop {
   LoopObserver* observer_;
   std::vector<Point2> last_footprint_;
   std::vector<bool> stale_;
-  std::vector<TimedTrajectory> plans_;           // per robot: what it follows now ...
-  std::vector<double> plan_t0_;                  // ... since this time
-  std::vector<Point2> fresh_hits_;               // range hits in newly marked cells since the plan
+  std::vector<TimedTrajectory> plans_;  // per robot: what it follows now ...
+  std::vector<double> plan_t0_;         // ... since this time
+  std::vector<Point2> fresh_hits_;      // range hits in newly marked cells since the plan
+  std::vector<Point2> fresh_voxels_;    // band voxels a frame newly found occupied (camera_replan)
   std::vector<std::vector<Point2>> sweep_hits_;  // per robot: its sweep's in-band hits this step
   /// Every robot's recent poses (time, position), for the teammate filter at a frame's stamp.
   std::vector<std::vector<std::pair<double, Point2>>> pose_history_;

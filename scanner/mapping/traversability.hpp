@@ -40,8 +40,8 @@ struct Traversability2D {
   /// 1 on free cells whose column is not yet known from MapOptions::seen_min to band_max (a
   /// table top the camera has not looked at may be there), else 0.
   Grid2D<std::uint8_t> unseen;
-  double robot_radius = 0.18;   // what `traversable` was built for
-  std::uint8_t near_cost = 3;   // its cost near obstacles
+  double robot_radius = 0.18;  // what `traversable` was built for
+  std::uint8_t near_cost = 3;  // its cost near obstacles
 
   static Traversability2D build(const ScanState& state, const MapOptions& options);
   const GridGeometry& geometry() const { return floor.geometry(); }
@@ -61,7 +61,6 @@ struct Traversability2D {
 /// across a cell of too little clearance from unknown space (a frame at a diagonal heading), is
 /// an island: nothing it sees is reachable. Opened cells get the near-obstacle cost.
 TraversableGrid open_around_robots(TraversableGrid grid, const Traversability2D& floor,
-                                   std::span<const Pose2> robots, double radius,
-                                   std::uint8_t cost);
+                                   std::span<const Pose2> robots, double radius, std::uint8_t cost);
 
 }  // namespace omtscan

@@ -28,7 +28,14 @@ std::string check_coordination(const CoordinationProblem& problem,
     const CoordinationRobot& r = problem.robots[i];
     const TimedTrajectory& t = result.trajectories[i];
     if (!r.moving()) {
-      if (!t.points.empty()) return fmt::format("robot {} stands still but was given a path", r.id);
+      if (!t.points.empty() && !r.movable)
+        return fmt::format("robot {} cannot move but was given a path", r.id);
+      for (const TrajectoryPoint& p : t.points)
+        if (p.is_task()) return fmt::format("robot {} was given a task view it did not have", r.id);
+      if (!t.points.empty() &&
+          (std::abs(t.points.front().t) > 1e-9 ||
+           distance(Point2{t.points.front().x, t.points.front().y}, r.position) > 1e-6))
+        return fmt::format("robot {}: trajectory does not start now at the robot", r.id);
       continue;
     }
     if (t.points.empty()) continue;  // stopped where it is

@@ -25,11 +25,12 @@ struct CoordinationWait {
 struct CoordinationResult {
   /// One per problem robot, in its order: the trajectory to follow (empty: stands still). A
   /// retimed trajectory has the same points with waits inserted; a replanned one (a detour in
-  /// space-time, out of another's way) keeps none of the robot's task views; a truncated one is a
-  /// prefix of the original (task views after its end are left for the next interval).
+  /// space-time, out of another's way; also given to a movable robot standing in a path) keeps
+  /// none of the robot's task views; a truncated one is a prefix of the original (task views
+  /// after its end are left for the next interval).
   std::vector<TimedTrajectory> trajectories;
   std::vector<CoordinationWait> waits;
-  std::vector<int> order;    // team ids in priority order (the still ones first)
+  std::vector<int> order;    // team ids in priority order: immovable, movable, then moving ones
   int replans = 0;           // robots given a space-time detour
   int conflicts_before = 0;  // pairs whose footprints overlap with the input trajectories
   int conflicts = 0;         // pairs whose footprints still overlap (left to the safety layer)

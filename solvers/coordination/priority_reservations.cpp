@@ -274,7 +274,10 @@ std::optional<TimedTrajectory> detour(const CoordinationProblem& problem, std::s
             chain.push_back(nodes[static_cast<std::size_t>(at)].at);
           std::reverse(chain.begin(), chain.end());
           TimedTrajectory t;
-          const double yaw = robot.trajectory.points.front().yaw;
+          // A robot making way looks where it goes; one leaving its path keeps its yaw.
+          const Point2 way = chain.back() - chain.front();
+          const double yaw = robot.trajectory.points.empty() ? std::atan2(way.y, way.x)
+                                                             : robot.trajectory.points.front().yaw;
           for (std::size_t s = 0; s < chain.size(); ++s)
             t.points.push_back({static_cast<double>(s) * m * dt, chain[s].x, chain[s].y, yaw, -1});
           return t;
@@ -284,6 +287,74 @@ std::optional<TimedTrajectory> detour(const CoordinationProblem& problem, std::s
     }
     if (next.empty()) return std::nullopt;
     frontier = std::move(next);
+  }
+  return std::nullopt;
+}
+
+// Where a robot without work goes to be out of the moving robots' ways: the nearest free cell
+// (8-connected, no corner cutting, within kMakeWayReach of path) whose centre keeps two radii and
+// the margin from every point the moving robots' trajectories pass within the horizon, and from
+// every other robot and every place already chosen; the way there avoids the other robots too
+// (bar the cells beside its own start). Timed at its speed, the camera looking where it goes.
+std::optional<TimedTrajectory> make_way(const CoordinationProblem& problem, std::size_t self,
+                                        const std::vector<Point2>& swept,
+                                        const std::vector<Point2>& others) {
+  constexpr double kMakeWayReach = 6.0;  // m of path searched
+  if (!problem.free) return std::nullopt;
+  const TraversableGrid& grid = *problem.free;
+  const GridGeometry& g = grid.geometry();
+  const CoordinationRobot& robot = problem.robots[self];
+  const auto start = g.checked_cell(robot.position);
+  if (!start) return std::nullopt;
+  const double keep = 2.0 * robot.radius + problem.safety_margin;
+  const auto near_any = [&](Point2 c, const std::vector<Point2>& pts, double d) {
+    for (Point2 q : pts)
+      if (squared_distance(c, q) < d * d) return true;
+    return false;
+  };
+  std::vector<int> parent(grid.size(), -2);
+  std::vector<double> dist(grid.size(), 0.0);
+  std::vector<std::size_t> queue{g.index(*start)};
+  parent[queue.front()] = -1;
+  constexpr int kDx[] = {1, -1, 0, 0, 1, 1, -1, -1};
+  constexpr int kDy[] = {0, 0, 1, -1, 1, -1, 1, -1};
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t ci = queue[head];
+    const Cell c = g.cell_of_index(ci);
+    const Point2 p = g.cell_center(c);
+    if (head > 0 && !near_any(p, swept, keep + g.resolution) && !near_any(p, others, keep)) {
+      std::vector<Point2> chain;
+      for (int at = static_cast<int>(ci); at >= 0; at = parent[static_cast<std::size_t>(at)])
+        chain.push_back(g.cell_center(g.cell_of_index(static_cast<std::size_t>(at))));
+      chain.back() = robot.position;  // the start is where the robot stands, not its cell centre
+      std::reverse(chain.begin(), chain.end());
+      const Point2 way = chain.back() - chain.front();
+      const double yaw = std::atan2(way.y, way.x);
+      TimedTrajectory t;
+      double now = 0.0;
+      t.points.push_back({0.0, chain[0].x, chain[0].y, yaw, -1});
+      for (std::size_t k = 1; k < chain.size(); ++k) {
+        now += distance(chain[k - 1], chain[k]) / robot.speed;
+        t.points.push_back({now, chain[k].x, chain[k].y, yaw, -1});
+      }
+      return t;
+    }
+    for (int a = 0; a < 8; ++a) {
+      const Cell n{c.ix + kDx[a], c.iy + kDy[a]};
+      if (!g.in_bounds(n) || grid[n] == 0) continue;
+      if (a >= 4 && (grid[Cell{c.ix + kDx[a], c.iy}] == 0 || grid[Cell{c.ix, c.iy + kDy[a]}] == 0))
+        continue;
+      const std::size_t ni = g.index(n);
+      if (parent[ni] != -2) continue;
+      const double d = dist[ci] + g.resolution * (a >= 4 ? std::sqrt(2.0) : 1.0);
+      if (d > kMakeWayReach) continue;
+      const Point2 q = g.cell_center(n);
+      if (distance(q, robot.position) > robot.radius + g.resolution && near_any(q, others, keep))
+        continue;
+      parent[ni] = static_cast<int>(ci);
+      dist[ni] = d;
+      queue.push_back(ni);
+    }
   }
   return std::nullopt;
 }
@@ -302,10 +373,43 @@ Attempt run_order(const CoordinationProblem& problem, const std::vector<std::siz
   r.trajectories.assign(n, {});
   std::vector<Reserved> reserved;
   reserved.reserve(n);
+  std::vector<std::size_t> movable;
   for (std::size_t i = 0; i < n; ++i) {
     if (problem.robots[i].moving()) continue;
+    if (problem.robots[i].movable) {
+      movable.push_back(i);
+      continue;
+    }
     reserved.push_back(reserve(problem, i, {}));
     r.order.push_back(problem.robots[i].id);
+  }
+  // Robots without work reserve next: where they stand, or - when a moving robot's trajectory
+  // comes over them - a way out of it, which the moving robots then wait for.
+  std::vector<Point2> swept;
+  for (std::size_t i : order) {
+    const CoordinationRobot& m = problem.robots[i];
+    for (double t = 0.0; t <= problem.horizon_s + 1e-9; t += problem.time_step)
+      swept.push_back(position_at(m, m.trajectory, t));
+  }
+  std::vector<Point2> taken;  // where every robot but the one at hand stands or goes
+  for (std::size_t i = 0; i < n; ++i) taken.push_back(problem.robots[i].position);
+  for (std::size_t i : movable) {
+    r.order.push_back(problem.robots[i].id);
+    const CoordinationRobot& b = problem.robots[i];
+    const double keep = 2.0 * b.radius + problem.safety_margin;
+    bool in_way = false;
+    for (Point2 q : swept) in_way = in_way || squared_distance(q, b.position) < keep * keep;
+    if (in_way && options.replan) {
+      std::vector<Point2> others;
+      for (std::size_t j = 0; j < taken.size(); ++j)
+        if (j != i) others.push_back(taken[j]);
+      if (std::optional<TimedTrajectory> w = make_way(problem, i, swept, others)) {
+        taken[i] = {w->points.back().x, w->points.back().y};
+        r.trajectories[i] = std::move(*w);
+        ++r.replans;
+      }
+    }
+    reserved.push_back(reserve(problem, i, r.trajectories[i]));
   }
   for (std::size_t i : order) {
     const CoordinationRobot& robot = problem.robots[i];

@@ -9,8 +9,13 @@
 // breadth-first search over (grid cell, time) for the earliest cell it can reach and stay on
 // safely, its task views left for the next interval. A robot that needed a detour or kept a
 // conflict is moved to the front and the order tried again (at most `restarts` times); the
-// attempt with the fewest conflicts left, then detours, then waiting, is kept. Priorities and
-// tie-breaks are deterministic.
+// attempt with the fewest conflicts left, then detours, then waiting, is kept. Movable robots
+// without work (CoordinationRobot::movable) reserve right after the immovable ones: where they
+// stand, or - when a moving robot's trajectory comes over them - a way to the nearest free cell
+// clear of every moving trajectory and every other robot, which the moving robots then wait
+// for (so a robot parked in the only doorway, or boxed in a start cluster, lets the others
+// through). Priorities and tie-breaks are
+// deterministic.
 #pragma once
 
 #include <string>

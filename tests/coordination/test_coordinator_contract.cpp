@@ -256,6 +256,26 @@ TEST(PriorityReservations, AParkedRobotIsAnObstacleNotAGap) {
       s.problem.keep_apart(0, 1) - 1e-9);
 }
 
+TEST(PriorityReservations, AMovableRobotInTheDoorwayMakesWay) {
+  Situation s = situations()[2];
+  s.problem.free = &s.free;
+  s.problem.robots[1].movable = true;  // an active robot without work, not a stalled one
+  const CoordinationResult r = reserve(s);
+  EXPECT_EQ(r.conflicts, 0) << r.summary.brief();
+  EXPECT_EQ(r.replans, 1);
+  EXPECT_EQ(r.order.front(), 1) << "robots without work reserve before the moving ones";
+  ASSERT_FALSE(r.trajectories[1].points.empty()) << "it leaves the doorway";
+  // The robot with work gets through and keeps its task.
+  EXPECT_EQ(tasks_of(r.trajectories[0]), tasks_of(s.problem.robots[0].trajectory));
+  EXPECT_NEAR(position_at(s.problem.robots[0], r.trajectories[0], s.problem.horizon_s).x, 2.0,
+              1e-9);
+  ExpectNoContact(s.problem, r.trajectories);
+  // `none` leaves it where it is.
+  const CoordinationResult n = coordinator_registry().create("none")->coordinate(s.problem);
+  EXPECT_TRUE(n.trajectories[1].points.empty());
+  EXPECT_GT(n.conflicts, 0);
+}
+
 TEST(PriorityReservations, APathOverATeammatesStartWaitsUntilItHasLeft) {
   const Situation& s = situations()[3];
   const CoordinationResult r = reserve(s);

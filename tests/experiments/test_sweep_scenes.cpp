@@ -251,11 +251,10 @@ TEST(ShippedSweeps, EverySweepResolvesAndQuickProfilesFitTheCiBudget) {
       }
     }
   }
-  EXPECT_EQ(names,
-            (std::set<std::string>{"ablation", "comparison", "delta", "diminishing_returns",
-                                   "eleven_methods", "four_scenes", "gallery", "initialisations",
-                                   "kappa", "large_teams", "refinement", "robot_count", "termination",
-                                   "timing"}));
+  EXPECT_EQ(names, (std::set<std::string>{"ablation", "comparison", "delta", "diminishing_returns",
+                                          "eleven_methods", "four_scenes", "gallery",
+                                          "initialisations", "kappa", "large_teams", "refinement",
+                                          "robot_count", "termination", "timing"}));
   // The CI budget (about 10 minutes on 2 cores): runs of 5-15 s each.
   EXPECT_LE(quick_runs, 110u);
 }
