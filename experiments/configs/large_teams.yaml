@@ -21,6 +21,7 @@ profiles:
     seeds: [1]
     set:
       robots.physical: true
+      robots.start_spread: 2.0  # 20 robots do not fit within 1 m of the start
     timeout_s: 7200
   physical:
     methods: [full]
@@ -29,6 +30,7 @@ profiles:
     seeds: [1]
     set:
       robots.physical: true
+      robots.start_spread: 2.0  # 20 robots do not fit within 1 m of the start
     timeout_s: 7200
   physical_none:
     methods: [full]
@@ -37,6 +39,7 @@ profiles:
     seeds: [1]
     set:
       robots.physical: true
+      robots.start_spread: 2.0  # 20 robots do not fit within 1 m of the start
       coordination.backend: none
     timeout_s: 7200
   cross:

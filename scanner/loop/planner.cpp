@@ -426,8 +426,15 @@ void Planner::coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& rob
     plan.smoothing.trajectory = t;
     // Waiting out the whole horizon where it stands (a teammate in its way that cannot make way)
     // is no plan: its tasks go back, so that the same wait is not planned interval after interval.
+    // (A task view where the robot stands, reached by turning, is not that: it is reached.)
+    const auto first_task_by = [&](const TimedTrajectory& tr) {
+      for (const TrajectoryPoint& q : tr.points)
+        if (q.is_task()) return q.t <= problem.horizon_s;
+      return false;
+    };
     const TrajectoryPoint end = t.at(problem.horizon_s);
-    if (!plan.tasks.empty() && distance({end.x, end.y}, problem.robots[i].position) < 0.01) {
+    if (!plan.tasks.empty() && first_task_by(problem.robots[i].trajectory) && !first_task_by(t) &&
+        distance({end.x, end.y}, problem.robots[i].position) < 0.01) {
       for (int k : plan.tasks) out.robot_of_task[static_cast<std::size_t>(k)] = -1;
       out.notes.push_back(fmt::format(
           "robot {}: a teammate that cannot make way stands in its way; its {} task views are left "

@@ -75,10 +75,12 @@ class FailingDispatcher final : public Dispatcher {
   }
 };
 
-// Gives every task to the first robot (to steer a test's routes).
-class AllToFirst final : public Assigner {
+// Gives task k to robot robot_of(k, R) (to steer a test's routes).
+class SteeredAssigner final : public Assigner {
  public:
-  std::string_view name() const override { return "all_to_first"; }
+  using Rule = std::size_t (*)(std::size_t task, std::size_t robots);
+  explicit SteeredAssigner(Rule rule) : rule_(rule) {}
+  std::string_view name() const override { return "steered"; }
 
  protected:
   AssignmentResult solve(const AssignmentGeodesics& geo) const override {
@@ -87,11 +89,21 @@ class AllToFirst final : public Assigner {
     r.assignment = Assignment::empty(p.robots.size(), p.tasks.size());
     r.assignment.unassigned.clear();
     for (std::size_t k = 0; k < p.tasks.size(); ++k)
-      r.assignment.tasks_of_robot[0].push_back(static_cast<int>(k));
-    r.summary = SolveSummary::success("all_to_first", 1, "");
+      r.assignment.tasks_of_robot[rule_(k, p.robots.size())].push_back(static_cast<int>(k));
+    r.summary = SolveSummary::success("steered", 1, "");
     return r;
   }
+
+ private:
+  Rule rule_;
 };
+
+std::unique_ptr<Assigner> all_to_first() {
+  return std::make_unique<SteeredAssigner>([](std::size_t, std::size_t) { return std::size_t{0}; });
+}
+std::unique_ptr<Assigner> by_index() {
+  return std::make_unique<SteeredAssigner>([](std::size_t k, std::size_t n) { return k % n; });
+}
 
 template <class Interface, class Stub>
 std::unique_ptr<Interface> failing_then(const Registry<Interface>& registry, const char* fallback) {
@@ -322,7 +334,7 @@ TEST_F(FreeFloor, PhysicalRobotsRouteAroundATeammateWhereItStands) {
   for (const bool avoid : {false, true}) {
     PlannerBackends b = two_stage();
     b.tasks = std::make_unique<FixedTasks>(std::vector<Pose2>{{3.5, 1.5, 0.0}});
-    b.assigner = std::make_unique<AllToFirst>();
+    b.assigner = all_to_first();
     PlannerOptions o;
     o.avoid_teammates = avoid;
     Planner planner(o, std::move(b));
@@ -339,24 +351,6 @@ TEST_F(FreeFloor, PhysicalRobotsRouteAroundATeammateWhereItStands) {
   }
 }
 
-// Gives task k to robot k (to steer a test's routes).
-class ByIndex final : public Assigner {
- public:
-  std::string_view name() const override { return "by_index"; }
-
- protected:
-  AssignmentResult solve(const AssignmentGeodesics& geo) const override {
-    const auto& p = geo.problem();
-    AssignmentResult r;
-    r.assignment = Assignment::empty(p.robots.size(), p.tasks.size());
-    r.assignment.unassigned.clear();
-    for (std::size_t k = 0; k < p.tasks.size(); ++k)
-      r.assignment.tasks_of_robot[k % p.robots.size()].push_back(static_cast<int>(k));
-    r.summary = SolveSummary::success("by_index", 1, "");
-    return r;
-  }
-};
-
 TEST_F(FreeFloor, TheCoordinationStageRetimesCrossingRobots) {
   // Robot 0 drives along y = 1.5, robot 2 across it along x = 2; they would meet near (2, 1.5).
   const std::vector<PlannerRobot> team{{0, {0.5, 1.5, 0.0}, 0.3}, {2, {2.0, 0.4, kPi / 2}, 0.3}};
@@ -364,7 +358,7 @@ TEST_F(FreeFloor, TheCoordinationStageRetimesCrossingRobots) {
     PlannerBackends b = two_stage();
     b.tasks =
         std::make_unique<FixedTasks>(std::vector<Pose2>{{3.5, 1.5, 0.0}, {2.0, 2.7, kPi / 2}});
-    b.assigner = std::make_unique<ByIndex>();
+    b.assigner = by_index();
     if (coordinate) b.coordinator = coordinator_registry().create("priority_reservations");
     Planner planner(PlannerOptions{}, std::move(b));
     const IntervalPlan p = planner.plan(floor_, team, 0);
@@ -392,6 +386,19 @@ TEST_F(FreeFloor, TheCoordinationStageRetimesCrossingRobots) {
       EXPECT_GE(std::hypot(a.x - c.x, a.y - c.y), 2 * 0.18 + 0.1) << "t = " << t;
     }
   }
+}
+
+TEST_F(FreeFloor, ATaskViewWhereTheRobotStandsIsKeptUnderCoordination) {
+  // Reached by turning on the spot: the robot never moves, and that is not waiting for anyone.
+  const std::vector<PlannerRobot> team{{0, {1.0, 1.0, 0.0}, 0.3}};
+  PlannerBackends b = two_stage();
+  b.tasks = std::make_unique<FixedTasks>(std::vector<Pose2>{{1.0, 1.0, kPi / 2}});
+  b.coordinator = coordinator_registry().create("priority_reservations");
+  Planner planner(PlannerOptions{}, std::move(b));
+  const IntervalPlan p = planner.plan(floor_, team, 0);
+  ASSERT_EQ(p.plans.size(), 1u);
+  EXPECT_EQ(p.plans[0].tasks.size(), 1u);
+  EXPECT_EQ(p.robot_of_task[0], 0);
 }
 
 TEST(PlannerOptions, FromConfigGivesTheDefaults) {

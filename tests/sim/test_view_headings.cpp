@@ -24,15 +24,27 @@ struct OneFrame {
   int traversable = 0;
 };
 
-OneFrame views_after_one_frame(const sim::DepthCamera& camera, Pose2 pose) {
+// The maps after one noise-free frame at `pose` (with the robot's footprint when `footprint`).
+ScanMaps one_frame(const sim::DepthCamera& camera, Pose2 pose, bool footprint) {
   ScanMaps maps;
   Rng rng(1);
   sim::CaptureRequest r;
   r.pose = pose;
   r.robot = 0;
   r.rng = &rng;
-  maps.mark_footprint(pose.position(), maps.options().robot_radius);
+  if (footprint) maps.mark_footprint(pose.position(), maps.options().robot_radius);
   maps.integrate(camera.capture(r).frame);
+  return maps;
+}
+
+sim::DepthCamera noise_free_camera(const Scene& scene) {
+  sim::DepthCameraOptions co;
+  co.noise.enabled = false;
+  return sim::DepthCamera(scene, co);
+}
+
+OneFrame views_after_one_frame(const sim::DepthCamera& camera, Pose2 pose) {
+  ScanMaps maps = one_frame(camera, pose, true);
   const PlanningMaps pm = maps.planning_maps();
   TaskContext ctx;
   ctx.robots = {pose, pose, pose};  // as plan-once: three robots, a cap of 18 views
@@ -50,9 +62,7 @@ OneFrame views_after_one_frame(const sim::DepthCamera& camera, Pose2 pose) {
 
 TEST(ViewHeadings, OneFrameGivesViewsAtEveryHeading) {
   const Scene scene = load_scene("builtin:empty_square");
-  sim::DepthCameraOptions co;
-  co.noise.enabled = false;
-  const sim::DepthCamera camera(scene, co);
+  const sim::DepthCamera camera = noise_free_camera(scene);
   int fewest = 1 << 30, most = 0;
   std::string counts;
   for (int deg = 0; deg < 360; deg += 5) {
@@ -72,16 +82,7 @@ TEST(ViewHeadings, OneFrameGivesViewsAtEveryHeading) {
 
 TEST(UnseenFloor, FreeFloorTheCameraSawOnlyAtScannerHeightIsUnseen) {
   const Scene scene = load_scene("builtin:empty_square");
-  sim::DepthCameraOptions co;
-  co.noise.enabled = false;
-  const sim::DepthCamera camera(scene, co);
-  ScanMaps maps;
-  Rng rng(1);
-  sim::CaptureRequest r;
-  r.pose = {0.0, 0.0, 0.0};
-  r.robot = 0;
-  r.rng = &rng;
-  maps.integrate(camera.capture(r).frame);
+  ScanMaps maps = one_frame(noise_free_camera(scene), {0.0, 0.0, 0.0}, false);
   const PlanningMaps pm = maps.planning_maps();
   const auto free = static_cast<std::uint8_t>(FloorState::kFree);
   // 0.7 m ahead the lowest rays pass above 0.5 m: free at scanner height, not seen below.
