@@ -313,7 +313,11 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
                                  "pose is back", std::nullopt});
       }
       if (!planned[static_cast<std::size_t>(i)] || stale_[static_cast<std::size_t>(i)]) continue;
-      if (s.idle)
+      // A plan with nothing to drive or turn (a task view where the robot already stands, as it
+      // stands: teammates may hide what it is for) is done at once; replanning for it alone would
+      // give the same plan again, step after step.
+      const bool instant = plans_[static_cast<std::size_t>(i)].duration() <= options_.dt;
+      if (s.idle && !instant)
         any_finished = true;
       else
         any_busy = true;
