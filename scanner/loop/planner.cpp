@@ -234,14 +234,12 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
 
   t0 = Clock::now();
   const Traversability2D& nav = backends_.navigation->floor(maps);
-  std::vector<Pose2> poses;
-  for (const auto& r : robots) poses.push_back(r.pose);
   // Opened around the robots as the task source's reachability is (reachable_cells), so that a
   // robot whose cell touches what it sees only at a corner can still get there; only where the
   // scanned floor is free and clear of obstacles (contacts included).
   GeodesicOracle oracle(
-      open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor, poses,
-                         options_.radius, maps.floor.near_cost),
+      open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor,
+                         ctx.robots, options_.radius, maps.floor.near_cost),
       options_.snap_radius);
   {
     // Every stage below reads fields from the robots and the tasks: compute them all at once.
@@ -281,7 +279,7 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   // The scanned floor's unseen cells (UB navigates on the reference, but sees what it scanned).
   std::shared_ptr<const Grid2D<std::uint8_t>> unseen;
   if (options_.look_ahead > 0.0 && maps.floor.unseen.geometry() == nav.eta.grid().geometry())
-    unseen = std::make_shared<const Grid2D<std::uint8_t>>(maps.floor.unseen);
+    unseen = {std::shared_ptr<void>(), &maps.floor.unseen};  // not owned: maps outlive plan()
   SmoothingSettings ss;
   ss.spacing = options_.path_spacing;
   ss.lambda = options_.lambda;
@@ -399,7 +397,6 @@ void Planner::coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& rob
       if (result.trajectories[i].points.empty()) continue;
       RobotPlan way;
       way.robot = problem.robots[i].id;
-      way.detour = true;
       way.smoothing.trajectory = result.trajectories[i];
       for (const TrajectoryPoint& q : way.smoothing.trajectory.points)
         way.smoothing.path.push_back({q.x, q.y});
@@ -422,7 +419,6 @@ void Planner::coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& rob
                                       reached == 0 ? "out of a teammate's way" : "cut short"));
       plan.tasks.resize(reached);
     }
-    plan.detour = reached == 0;
     plan.smoothing.trajectory = t;
     // Waiting out the whole horizon where it stands (a teammate in its way that cannot make way)
     // is no plan: its tasks go back, so that the same wait is not planned interval after interval.

@@ -43,7 +43,6 @@ struct RobotPlan {
   std::vector<Point2> raw_route;        // the sampled grid route before smoothing
   SmoothingResult smoothing;            // smoothed path and camera trajectory (after coordination)
   std::vector<CoordinationWait> waits;  // planned waits (times from the plan's start)
-  bool detour = false;  // coordination sent it out of a teammate's way instead of to its tasks
 };
 
 /// What the coordination stage did this interval.

@@ -376,7 +376,6 @@ TEST_F(FreeFloor, TheCoordinationStageRetimesCrossingRobots) {
     for (const RobotPlan& plan : p.plans) {
       waits += plan.waits.size();
       EXPECT_EQ(plan.tasks.size(), 1u) << "waiting keeps every task";
-      EXPECT_FALSE(plan.detour);
     }
     EXPECT_GE(waits, 1u);
     // What the robots are handed keeps them apart by the reservations' margin.
