@@ -52,25 +52,33 @@ class SimTeam::TeamCollider final : public DiscCollider {
   int self_;
 };
 
+SafetyOptions safety_options(const SimTeamOptions& o) {
+  if (!(o.stop_gap >= 0.0 && std::isfinite(o.stop_gap)))
+    throw InvalidArgument("SimTeam: stop_gap must be >= 0");
+  if (!(o.moving_lead_s >= 0.0 && std::isfinite(o.moving_lead_s)))
+    throw InvalidArgument("SimTeam: moving_lead_s must be >= 0");
+  if (!(o.deadlock_s > 0.0)) throw InvalidArgument("SimTeam: deadlock_s must be > 0");
+  SafetyOptions s;
+  s.radius = o.motion.radius;
+  s.stop_gap = o.stop_gap;
+  s.moving_lead_m = o.motion.speed * o.moving_lead_s;
+  s.deadlock_s = o.deadlock_s;
+  return s;
+}
+
 SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
                  const DiscCollider& collider, const SimTeamOptions& options, const Rng& rng)
     : options_(options),
       camera_(&camera),
       last_sweep_(starts.size()),
       touching_(starts.size() * starts.size(), 0),
-      held_s_(starts.size(), 0.0),
-      wait_s_(starts.size(), 0.0) {
+      safety_(starts.size(), safety_options(options)) {
   if (!options.speeds.empty() && options.speeds.size() != starts.size()) {
     throw InvalidArgument("SimTeam: speeds must be empty or one per robot");
   }
   if (options.range_sensor.enabled) options.range_sensor.validate();
   if (options.physical && !(options.body_height > 0.0 && std::isfinite(options.body_height)))
     throw InvalidArgument("SimTeam: body_height must be > 0");
-  if (!(options.stop_gap >= 0.0 && std::isfinite(options.stop_gap)))
-    throw InvalidArgument("SimTeam: stop_gap must be >= 0");
-  if (!(options.moving_lead_s >= 0.0 && std::isfinite(options.moving_lead_s)))
-    throw InvalidArgument("SimTeam: moving_lead_s must be >= 0");
-  if (!(options.deadlock_s > 0.0)) throw InvalidArgument("SimTeam: deadlock_s must be > 0");
   for (std::size_t i = 0; i < starts.size(); ++i)
     colliders_.push_back(std::make_unique<TeamCollider>(collider, *this, static_cast<int>(i)));
   for (std::size_t i = 0; i < starts.size(); ++i) {
@@ -105,7 +113,7 @@ RobotState SimTeam::state(int i) const {
   s.idle = r.idle() || r.blocked();
   s.responsive = !stale(i);
   s.speed = speeds_[static_cast<std::size_t>(i)];
-  s.wait_s = wait_s_[static_cast<std::size_t>(i)];
+  s.wait_s = safety_.wait_s(static_cast<std::size_t>(i));
   s.radius = options_.motion.radius;
   return s;
 }
@@ -138,61 +146,27 @@ void SimTeam::sweep(TeamStep& out) {
 
 void SimTeam::hold_for_teammates(TeamStep& out) {
   const std::size_t n = robots_.size();
-  // A teammate on the move is given a second of its travel more: a robot that yields at a crossing
-  // then stops clear of the other's way, not in it.
-  const double reach_still = 2.0 * options_.motion.radius + options_.stop_gap;
-  const double reach_moving = reach_still + options_.motion.speed * options_.moving_lead_s;
-  constexpr double kPassLookahead = 1.5;  // m of its path the robot that goes first must have clear
-  std::vector<std::optional<Point2>> dir(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!stale(static_cast<int>(i))) dir[i] = robots_[i]->motion().motion_direction();
+    const Point2 at = robots_[i]->pose().position();
+    safety_.set(i, {at, stale(static_cast<int>(i)) ? std::nullopt
+                                                   : robots_[i]->motion().motion_direction()});
   }
-  // j is in i's way: within reach, and i is about to move closer to it (at close range a move
-  // well to the side still brings the discs together).
-  const auto in_way = [&](std::size_t i, std::size_t j) {
-    if (!dir[i]) return false;
-    const Point2 v = robots_[j]->pose().position() - robots_[i]->pose().position();
-    return v.norm() < (dir[j] ? reach_moving : reach_still) && dir[i]->dot(v) > 0.0;
-  };
-  std::vector<int> blocker(n, -1);  // whom each robot holds for this step, -1: it goes
+  safety_.decide_all([this](std::size_t i, Point2 p, double metres) {
+    return robots_[i]->motion().clearance_ahead(p, metres);
+  });
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n && blocker[i] < 0; ++j) {
-      if (j == i || !in_way(i, j)) continue;
-      // Each in the other's way: the lower id goes first, if its way ahead keeps clear of the
-      // other (which then holds where it is); head-on neither can, and both hold.
-      const bool mutual = in_way(j, i);
-      if (mutual && i < j &&
-          robots_[i]->motion().clearance_ahead(robots_[j]->pose().position(), kPassLookahead) >=
-              reach_still)
-        continue;
-      blocker[i] = static_cast<int>(j);
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const int b = blocker[i];
+    const int b = safety_.blocker(i);
     robots_[i]->hold(b >= 0);
-    if (b < 0) {
-      held_s_[i] = 0.0;
-      continue;
-    }
-    wait_s_[i] += options_.motion.dt;
-    // Waiting for a teammate that is on its way clears by itself; waiting for one that stands
-    // still (parked, or holding itself: head-on) does not.
-    const auto bj = static_cast<std::size_t>(b);
-    const bool stuck = !dir[bj] || blocker[bj] >= 0;
-    held_s_[i] = stuck ? held_s_[i] + options_.motion.dt : 0.0;
-    if (held_s_[i] > options_.deadlock_s) {
-      // Stop and let the loop replan.
-      robots_[i]->hold(false);
-      robots_[i]->stop();
-      held_s_[i] = 0.0;
-      const Point2 p = robots_[i]->pose().position();
-      out.events.push_back({RobotEvent::Kind::kDeadlock, static_cast<int>(i), now_, p,
-                            fmt::format("robot {} waited {:.1f} s for robot {}, which stands "
-                                        "still; stopped to replan",
-                                        i, options_.deadlock_s, b),
-                            std::nullopt, b});
-    }
+    if (!safety_.account(i, options_.motion.dt)) continue;
+    // Held too long by a teammate that stands still: stop and let the loop replan.
+    robots_[i]->hold(false);
+    robots_[i]->stop();
+    const Point2 p = robots_[i]->pose().position();
+    out.events.push_back({RobotEvent::Kind::kDeadlock, static_cast<int>(i), now_, p,
+                          fmt::format("robot {} waited {:.1f} s for robot {}, which stands "
+                                      "still; stopped to replan",
+                                      i, options_.deadlock_s, b),
+                          std::nullopt, b});
   }
 }
 

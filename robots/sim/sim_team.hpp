@@ -15,6 +15,7 @@
 #include "robots/sim/sim_robot.hpp"
 #include "robots/sim/timed_path.hpp"
 #include "scanner/loop/robot.hpp"
+#include "scanner/loop/safety_layer.hpp"
 
 namespace omtscan::sim {
 
@@ -46,6 +47,9 @@ struct SimTeamOptions {
   /// (whose reservations keep robots apart in time) 0, so that only contact close ahead stops.
   double moving_lead_s = 1.0;
 };
+
+/// The safety layer's options for a team (radius, stop gap, moving lead, deadlock time).
+SafetyOptions safety_options(const SimTeamOptions& options);
 
 /// The loop's trajectory as the simulator's timed path (task points become task-view samples).
 TimedPath to_timed_path(const TimedTrajectory& trajectory);
@@ -84,8 +88,7 @@ class SimTeam : public RobotTeam {
   std::vector<std::unique_ptr<SimRobot>> robots_;
   std::vector<double> speeds_;
   std::vector<char> touching_;  // R x R, pair (i, j) with i < j overlapping at the last step
-  std::vector<double> held_s_;  // per robot: how long it has been held without a break
-  std::vector<double> wait_s_;  // per robot: time held in all
+  SafetyLayer safety_;          // the reactive layer's state (physical teams)
   double now_ = 0.0;
 };
 

@@ -11,6 +11,7 @@ omtscan_library(turtlebot
     cloud_projection.cpp
     fake_base.cpp
     pose_filter.cpp
+    tracker_safety.cpp
     trajectory_tracker.cpp
     turtlebot_config.cpp
     turtlebot_robot.cpp

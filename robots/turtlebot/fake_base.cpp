@@ -35,6 +35,16 @@ bool FakeBase::step(double dt, double now) {
     if (fresh_hit) ++collisions_;
     return fresh_hit;
   }
+  // Into a teammate's disc (moving apart from one is always allowed).
+  for (const Point2& t : teammates_) {
+    const double d = distance(next, t);
+    if (d < 2.0 * options_.radius && d < distance(pose_.position(), t)) {
+      const bool fresh_hit = !bumper_;
+      bumper_ = true;
+      if (fresh_hit) ++robot_contacts_;
+      return fresh_hit;
+    }
+  }
   bumper_ = false;
   odometer_ += distance(next, pose_.position());
   pose_.x = next.x;

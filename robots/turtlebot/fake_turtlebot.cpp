@@ -11,12 +11,18 @@
 //
 // Private parameters: ~robot (namespace, e.g. tb0), ~index (its start among ~robots placed by
 // ~seed on ~scene, as the simulator places them; or ~start_x/~start_y/~start_yaw), ~method,
-// ~config, ~config_dir, ~publish_clock, ~clock_rate, ~clock_step, ~lockstep (the fakes the clock
-// waits for, "tb0,tb1"), ~clock_lead_s, ~physics_rate_hz,
-// ~cloud_rate_hz, ~max_range (raw camera range; omtscan_ros keeps up to sensor.max_range),
-// ~stop_pose_after_s (fault injection: no TF/odometry from this sim time on, < 0: never),
-// ~report (JSON written at exit: collisions, distance, counts).
+// ~config, ~config_dir, ~overrides (run config, as omtscan_ros's), ~publish_clock, ~clock_rate,
+// ~clock_step, ~lockstep (the fakes the clock waits for, "tb0,tb1"), ~clock_lead_s,
+// ~physics_rate_hz, ~cloud_rate_hz, ~max_range (raw camera range; omtscan_ros keeps up to
+// sensor.max_range), ~stop_pose_after_s (fault injection: no TF/odometry from this sim time on, <
+// 0: never), ~report (JSON written at exit: collisions, robot contacts, distance, counts), ~team
+// (every fake's namespace, "tb0,tb1,tb2") and ~physical (default true): the fakes are physical to
+// each other as the simulator's robots are. Each publishes where its body is on {robot}/fake/body
+// (geometry_msgs/Pose2D, every physics step, faults or not: a robot whose pose is lost is still
+// there); the others' bodies (robots.height tall) are in its depth clouds and lidar sweeps, and a
+// move into one is refused, presses the bumper and counts as a robot contact.
 #include <fmt/format.h>
+#include <geometry_msgs/Pose2D.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
@@ -48,6 +54,7 @@
 #include "robots/sim/range_sensor.hpp"
 #include "robots/turtlebot/cloud_projection.hpp"
 #include "robots/turtlebot/fake_base.hpp"
+#include "robots/turtlebot/ros_params.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
 #include "run/config_paths.hpp"
 #include "run/episode.hpp"
@@ -136,6 +143,8 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const double max_range = pnh.param("max_range", 6.0);
   const double stop_pose_after = pnh.param("stop_pose_after_s", -1.0);
   const std::string report = pnh.param<std::string>("report", "");
+  const bool physical = pnh.param("physical", true);
+  const std::vector<std::string> team = split_names(pnh.param<std::string>("team", robot));
   if (clock_rate <= 0 || clock_step <= 0 || physics_rate <= 0 || cloud_rate <= 0) {
     throw InvalidArgument(
         "clock_rate, clock_step, physics_rate_hz and cloud_rate_hz must be positive");
@@ -152,6 +161,8 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   spec.overrides = tc.run_config_overrides();
   spec.overrides.erase(
       spec.overrides.begin());  // robots.count is the team's, not this namespace list's
+  // The run config omtscan_ros is given (start spread, robot height): the same starts and bodies.
+  for (const std::string& o : list_param(pnh, "overrides")) spec.overrides.push_back(o);
   const ResolvedConfig cfg = resolve_run_config(
       spec, run_config_schema(), config_search_paths(pnh.param<std::string>("config_dir", "")));
   EpisodeWorld world = load_episode_world(cfg, scene_spec, false);
@@ -169,6 +180,17 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   bo.pan = tc.camera == CameraMount::kPan;
   FakeBase base(start, *world.collider, bo);
   std::mutex mu;
+  const double body_height = cfg.params("robots").get_double("height");
+  std::map<std::string, Point2> bodies;  // the teammates' bodies, last heard (under mu)
+  // The teammates' bodies as the sensors see them: upright cylinders on the floor.
+  const auto teammate_bodies = [&] {
+    std::vector<TeammateBody> out;
+    for (const auto& [name, c] : bodies) {
+      out.push_back({static_cast<int>(out.size()) + 1, c, tc.radius, world.scene.floor_z,
+                     world.scene.floor_z + body_height});
+    }
+    return out;
+  };
 
   const std::string map_frame = tc.frame(tc.map_frame, 0), base_frame = tc.frame(tc.base_frame, 0);
   const std::string optical_frame = tc.frame(tc.camera_frame, 0);
@@ -239,6 +261,21 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
           }()),
       transform(base_frame, range_frame, ros::Time(0), 0, 0, range_options.height, yaw_q(0.0))});
   ros::Publisher heartbeat_pub = nh.advertise<std_msgs::Float64>(robot + "/fake/heartbeat", 5);
+  ros::Publisher body_pub = nh.advertise<geometry_msgs::Pose2D>(robot + "/fake/body", 5);
+  std::vector<ros::Subscriber> body_subs;
+  for (const std::string& other : team) {
+    if (!physical || other == robot) continue;
+    body_subs.push_back(nh.subscribe<geometry_msgs::Pose2D>(
+        other + "/fake/body", 5,
+        [&, other](const geometry_msgs::Pose2D::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mu);
+          bodies[other] = {m->x, m->y};
+          std::vector<Point2> centres;
+          for (const auto& [name, c] : bodies) centres.push_back(c);
+          base.set_teammates(std::move(centres));
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+  }
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>(tc.resolve(tc.topics.odometry, 0), 5);
   ros::Publisher cloud_pub =
       nh.advertise<sensor_msgs::PointCloud2>(tc.resolve(tc.topics.cloud, 0), 1);
@@ -289,8 +326,10 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
           if (now.toSec() <= last_physics) return;
           const double dt = std::clamp(now.toSec() - last_physics, 0.0, 0.1);
           last_physics = now.toSec();
+          const int contacts = base.robot_contacts();
           if (base.step(dt, now.toSec())) {
-            ROS_WARN("fake %s: collision at (%.2f, %.2f): move refused", robot.c_str(),
+            ROS_WARN("fake %s: %s at (%.2f, %.2f): move refused", robot.c_str(),
+                     base.robot_contacts() > contacts ? "robot contact" : "collision",
                      base.pose().x, base.pose().y);
           }
           p = base.pose();
@@ -319,6 +358,11 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
           ROS_WARN("fake %s: fault injection: no more poses from t = %.1f s", robot.c_str(),
                    pose_until - t_start);
         }
+        geometry_msgs::Pose2D body;  // where the body is, whatever the pose topics say
+        body.x = p.x;
+        body.y = p.y;
+        body.theta = p.theta;
+        body_pub.publish(body);
         std_msgs::Float64 hb;  // this fake has simulated up to now (the clock's lockstep)
         hb.data = now.toSec();
         heartbeat_pub.publish(hb);
@@ -334,13 +378,17 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (cloud_pub.getNumSubscribers() == 0) return;
     Pose2 cam;
     ros::Time stamp;
+    std::vector<TeammateBody> req_bodies;
     {
       std::lock_guard<std::mutex> lock(mu);
       cam = {base.pose().x, base.pose().y, base.camera_yaw()};
       stamp = ros::Time(last_physics);  // the pose of the last TF sent
+      req_bodies = teammate_bodies();
     }
     sim::CaptureRequest req;
     req.pose = cam;
+    req.robot = 0;  // the bodies are the teammates' (ids from 1)
+    req.bodies = std::move(req_bodies);
     req.stamp_s = stamp.toSec();
     req.rng = &noise;
     const sim::DepthCapture c = camera.capture(req);
@@ -354,16 +402,18 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     sweep_timer = nh.createTimer(ros::Duration(1.0 / physics_rate), [&](const ros::TimerEvent&) {
       Pose2 at;
       ros::Time stamp;
+      std::vector<TeammateBody> sweep_bodies;
       {
         std::lock_guard<std::mutex> lock(mu);
         at = base.pose();
         stamp = ros::Time(last_physics);
+        sweep_bodies = teammate_bodies();
       }
       if (last_sweep && distance(at.position(), *last_sweep) < range_options.trigger_distance)
         return;
       if (range_pub.getNumSubscribers() == 0) return;
       const std::vector<Vec3> hits =
-          sim::range_sweep(*world.caster, world.scene.floor_z, at, range_options);
+          sim::range_sweep(*world.caster, world.scene.floor_z, at, range_options, sweep_bodies, 0);
       range_pub.publish(to_cloud(points_in_sensor_frame(hits, at, range_options.height),
                                  static_cast<std::uint32_t>(hits.size()), 1, range_frame, stamp));
       last_sweep = at.position();
@@ -379,11 +429,15 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (clock_thread.joinable()) clock_thread.join();
 
   const Pose2 end = base.pose();
-  ROS_INFO("fake %s: %d collisions, %.1f m driven, %ld clouds, poses until t = %.1f s",
-           robot.c_str(), base.collisions(), base.odometer(), clouds, pose_until - t_start);
+  ROS_INFO(
+      "fake %s: %d collisions, %d robot contacts, %.1f m driven, %ld clouds, poses until "
+      "t = %.1f s",
+      robot.c_str(), base.collisions(), base.robot_contacts(), base.odometer(), clouds,
+      pose_until - t_start);
   if (!report.empty()) {
     nlohmann::json j{{"robot", robot},
                      {"collisions", base.collisions()},
+                     {"robot_contacts", base.robot_contacts()},
                      {"odometer_m", base.odometer()},
                      {"clouds", clouds},
                      {"range_scans", range_scans},

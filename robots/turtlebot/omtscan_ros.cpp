@@ -18,11 +18,11 @@
 #include <csignal>
 #include <filesystem>
 #include <optional>
-#include <sstream>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/text.hpp"
+#include "robots/turtlebot/ros_params.hpp"
 #include "robots/turtlebot/ros_publishers.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
 #include "robots/turtlebot/turtlebot_team.hpp"
@@ -54,20 +54,6 @@ bool on_stop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   res.success = true;
   res.message = "stopping: the scan ends at the next step and writes what it has";
   return true;
-}
-
-std::vector<std::string> list_param(ros::NodeHandle& pnh, const std::string& name) {
-  std::vector<std::string> v;
-  if (pnh.getParam(name, v)) return v;
-  std::string s;
-  if (pnh.getParam(name, s)) {  // one string: entries separated by ';' or white space
-    for (char& c : s) {
-      if (c == ';') c = ' ';
-    }
-    std::istringstream in(s);
-    for (std::string w; in >> w;) v.push_back(w);
-  }
-  return v;
 }
 
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
@@ -149,17 +135,20 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       world ? fmt::format(", completeness {:.1f} %", m.completeness_pct) : std::string();
   ROS_INFO(
       "omtscan_ros: %s after %.1f s, %d intervals, %d frames, %.1f m driven, %d collisions, %d "
-      "stale events%s",
+      "robot contacts, %d stale events, %.1f robot-s held or waiting, %d teammate pixels "
+      "dropped%s",
       m.termination_reason.c_str(), m.sim_time_s, m.intervals, m.frames, m.energy_m, m.collisions,
-      m.stale_events, quality.c_str());
+      m.robot_contacts, m.stale_events, m.coordination_wait_s, m.teammate_pixels_dropped,
+      quality.c_str());
   for (int i = 0; i < team.size(); ++i) {
     const RobotCounters c = team.counters(i);
     ROS_INFO(
         "omtscan_ros: %s: poses %ld accepted %ld rejected, clouds %ld (%ld rejected), %ld frames, "
-        "range scans %ld (%ld rejected), task views %d (%d skipped)",
+        "range scans %ld (%ld rejected), task views %d (%d skipped), safety holds %ld, "
+        "deadlocks %d",
         team.name(i).c_str(), c.poses_accepted, c.poses_rejected, c.clouds_received,
         c.clouds_rejected, c.frames, c.range_scans, c.range_scans_rejected, c.task_views_done,
-        c.task_views_skipped);
+        c.task_views_skipped, c.safety_holds, c.deadlocks);
   }
   ROS_INFO("omtscan_ros: results in %s", out.c_str());
   return rep.result.termination == omtscan::Termination::kStopped ? 130 : 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace omtscan::turtlebot {
 
@@ -37,7 +38,20 @@ void TrajectoryTracker::follow(const TimedTrajectory& t, double now) {
 
 void TrajectoryTracker::stop() {
   active_ = false;
-  waiting_ = arrived_ = false;
+  waiting_ = arrived_ = held_ = false;
+}
+
+double TrajectoryTracker::clearance_ahead(Point2 base, Point2 p, double metres) const {
+  if (!active_) return std::numeric_limits<double>::infinity();
+  double best = distance(base, p);
+  // Sampled along the schedule at the nominal speed: 5 cm steps of the route ahead.
+  const double step = 0.05 / options_.speed,
+               end = std::min(tau_ + metres / options_.speed, trajectory_.duration());
+  for (double t = tau_; t <= end + 1e-9; t += step) {
+    const TrajectoryPoint q = trajectory_.at(std::min(t, end));
+    best = std::min(best, distance({q.x, q.y}, p));
+  }
+  return best;
 }
 
 int TrajectoryTracker::next_task_point(int after) const {
@@ -59,7 +73,7 @@ double TrajectoryTracker::yaw_at(double t) const {
 
 void TrajectoryTracker::advance_schedule(double dt, const Pose2& base, double camera_yaw,
                                          double now) {
-  if (!active_) return;
+  if (!active_ || held_) return;
   const double pos_tol = options_.control == ControlMode::kMoveBase
                              ? std::max(kMoveBaseTolerance, options_.position_tolerance_m)
                              : options_.position_tolerance_m;

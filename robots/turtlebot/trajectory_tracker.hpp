@@ -72,6 +72,13 @@ class TrajectoryTracker {
   /// The task view's frame was taken: the schedule moves on.
   void task_frame_taken();
 
+  /// The safety layer holds the robot: the schedule does not move on while held.
+  void hold(bool on) { held_ = on; }
+  bool held() const { return held_; }
+  /// The least distance from `p` to the robot's route over its next `metres` of schedule,
+  /// starting where the robot is (`base`); +inf when idle.
+  double clearance_ahead(Point2 base, Point2 p, double metres) const;
+
   bool idle() const { return !active_; }
   bool active() const { return active_; }
   double tau() const { return tau_; }
@@ -89,6 +96,7 @@ class TrajectoryTracker {
   bool active_ = false;
   double tau_ = 0.0;
   int pending_ = -1;      // point index of the next task view, -1 if none left
+  bool held_ = false;     // by the safety layer
   bool waiting_ = false;  // tau is at the pending task view
   bool arrived_ = false;  // ... and the robot is there, camera aligned
   double arrived_t_ = 0.0;

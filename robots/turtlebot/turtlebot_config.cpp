@@ -62,6 +62,15 @@ ConfigSchema make_schema() {
        P::real("task_view_timeout_s", 6.0, 0.5, 600.0,
                "stop waiting for a frame at a task view, s"),
        P::real("max_angular_speed_deg", 120.0, 1.0, 720.0, "base turn rate limit, deg/s")});
+  s.add_section(
+      "safety", "the reactive safety layer under the plans (teammates close ahead)",
+      {P::boolean("enabled", true,
+                  "hold while a teammate is within the stop distance ahead (robots.radius x 2 + "
+                  "the run's robots.stop_gap)"),
+       P::real("slow_gap", 0.3, 0.0, 5.0,
+               "beyond the stop distance the speed falls over this band, m (0: stop only)"),
+       P::real("deadlock_s", 3.0, 0.1, 600.0,
+               "held this long by a teammate that stands still: stopped and replanned, s")});
   s.add_section("robustness", "what is rejected and when a robot counts as gone",
                 {P::real("stale_after_s", 1.0, 0.05, 600.0,
                          "no accepted pose for this long: stopped and dropped, s"),
@@ -156,6 +165,8 @@ TurtlebotConfig turtlebot_config_from(const ResolvedConfig& r, const std::string
                 f.get_double("rotate_in_place_deg"),
                 f.get_double("task_view_timeout_s"),
                 f.get_double("max_angular_speed_deg")};
+  const ParamSet& sf = r.params("safety");
+  c.safety = {sf.get_bool("enabled"), sf.get_double("slow_gap"), sf.get_double("deadlock_s")};
   const ParamSet& rb = r.params("robustness");
   c.robustness = {rb.get_double("stale_after_s"),
                   rb.get_double("max_pose_jump_m"),

@@ -43,6 +43,12 @@ struct FollowerOptions {
   double max_angular_speed_deg = 120.0;
 };
 
+struct SafetyConfig {  // the reactive layer (scanner/loop/safety_layer.hpp)
+  bool enabled = true;
+  double slow_gap = 0.3;    // m beyond the stop distance over which the speed falls
+  double deadlock_s = 3.0;  // held by a teammate that stands still: stopped, the loop replans
+};
+
 struct RobustnessOptions {
   double stale_after_s = 1.0;       // no accepted pose for this long: stopped and dropped
   double max_pose_jump_m = 0.5;     // beyond speed * gap + this between poses: rejected
@@ -68,6 +74,7 @@ struct TurtlebotConfig {
   double mount_height = 1.1;       // m, optical centre above the floor
   double max_yaw_rate_deg = 90.0;  // camera yaw rate the planner may ask for
   FollowerOptions follower;
+  SafetyConfig safety;
   RobustnessOptions robustness;
   std::vector<std::string> run_overrides;  // extra "section.key=value" for the run config
 
@@ -79,7 +86,7 @@ struct TurtlebotConfig {
   std::vector<std::string> run_config_overrides() const;
 };
 
-/// The schema of turtlebot2.yaml (sections team, topics, robot, follower, robustness, run).
+/// The schema of turtlebot2.yaml (sections team, topics, robot, follower, safety, robustness, run).
 const ConfigSchema& turtlebot_config_schema();
 
 /// Loads and checks a deployment file. Throws ConfigError / InputError naming file, line and key.

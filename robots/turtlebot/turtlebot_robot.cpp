@@ -6,15 +6,19 @@
 #include <ros/callback_queue.h>
 #include <std_msgs/Float64.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "robots/turtlebot/cloud_projection.hpp"
+#include "robots/turtlebot/tracker_safety.hpp"
 
 namespace omtscan::turtlebot {
 
 namespace {
 
 constexpr int kMaxRecordedWarnings = 20;  // per robot, in run.json; the log keeps the rest
+// A bumper press with a teammate's disc this close (pose error, the bumper's travel) is a contact.
+constexpr double kContactSlack = 0.08;
 
 double yaw_of(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -70,7 +74,8 @@ ProjectionOptions projection_options(const TeamOptions& o) {
 }  // namespace
 
 TurtlebotRobot::TurtlebotRobot(int id, const TeamOptions& o, ros::NodeHandle& nh,
-                               tf2_ros::Buffer& tf, ros::CallbackQueue* cloud_queue, double t0)
+                               tf2_ros::Buffer& tf, ros::CallbackQueue* cloud_queue, double t0,
+                               TeamSafety* safety)
     : id_(id),
       name_(o.config.namespaces.at(static_cast<std::size_t>(id))),
       options_(o),
@@ -78,7 +83,8 @@ TurtlebotRobot::TurtlebotRobot(int id, const TeamOptions& o, ros::NodeHandle& nh
       t0_(t0),
       filter_({o.config.speed, o.config.robustness.max_pose_jump_m,
                o.config.robustness.recovery_samples, o.config.robustness.stale_after_s}),
-      tracker_(tracker_options(o.config)) {
+      tracker_(tracker_options(o.config)),
+      safety_(safety) {
   const TurtlebotConfig& c = o.config;
   map_frame_ = c.frame(c.map_frame, id);
   base_frame_ = c.frame(c.base_frame, id);
@@ -198,10 +204,15 @@ void TurtlebotRobot::on_control(const ros::TimerEvent&) {
     was_stale_ = stale;
   }
   if (stale) {  // never drive blind
+    if (filter_.has_pose()) {
+      TrackerCommand none;
+      apply_safety(none, now, false);  // teammates keep off where it was last seen
+    }
     publish_stop();
     return;
   }
-  const TrackerCommand cmd = tracker_.command(filter_.pose(), camera_yaw_);
+  TrackerCommand cmd = tracker_.command(filter_.pose(), camera_yaw_);
+  apply_safety(cmd, now, true);
   if (cmd_pub_) {
     geometry_msgs::Twist tw;
     tw.linear.x = cmd.v;
@@ -232,6 +243,26 @@ void TurtlebotRobot::on_control(const ros::TimerEvent&) {
   }
 }
 
+void TurtlebotRobot::apply_safety(TrackerCommand& cmd, double now, bool responsive) {
+  if (!safety_) return;
+  const double dt = last_control_t_ < 0.0 ? 0.0 : std::clamp(now - last_control_t_, 0.0, 1.0);
+  last_control_t_ = now;
+  const Pose2 p = filter_.pose();
+  std::lock_guard<std::mutex> lock(safety_->mu);
+  const SafetyOutcome o = turtlebot::apply_safety(safety_->layer, static_cast<std::size_t>(id_), p,
+                                                  tracker_, cmd, dt, responsive);
+  if (o.blocker >= 0) ++counters_.safety_holds;
+  if (!o.deadlock) return;
+  ++counters_.deadlocks;
+  const std::string what =
+      fmt::format("{}: waited {:.1f} s for {}, which stands still; stopped to replan", name_,
+                  safety_->layer.options().deadlock_s,
+                  options_.config.namespaces.at(static_cast<std::size_t>(o.blocker)));
+  ROS_WARN("%s", what.c_str());
+  events_.push_back(
+      {RobotEvent::Kind::kDeadlock, id_, now, p.position(), what, std::nullopt, o.blocker});
+}
+
 void TurtlebotRobot::on_odometry(const nav_msgs::Odometry::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mu_);
   std::string frame = m->header.frame_id;
@@ -251,9 +282,23 @@ void TurtlebotRobot::on_bumper(const std_msgs::Bool::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mu_);
   if (m->data && !bumper_) {
     const Point2 at = filter_.has_pose() ? filter_.pose().position() : Point2{};
-    events_.push_back({RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at,
-                       "bumper pressed", std::nullopt});
-    ROS_WARN("%s: bumper pressed at (%.2f, %.2f)", name_.c_str(), at.x, at.y);
+    // Pressed with a teammate's disc against this one's: a robot contact, not the scene.
+    int other = -1;
+    if (safety_ && filter_.has_pose()) {
+      std::lock_guard<std::mutex> safety_lock(safety_->mu);
+      other = safety_->layer.touching(static_cast<std::size_t>(id_), kContactSlack);
+    }
+    if (other >= 0) {
+      const std::string& o = options_.config.namespaces.at(static_cast<std::size_t>(other));
+      events_.push_back({RobotEvent::Kind::kRobotContact, id_, rel(ros::Time::now()), at,
+                         fmt::format("bumper pressed against {}", o), std::nullopt, other});
+      ROS_WARN("%s: bumper pressed against %s at (%.2f, %.2f)", name_.c_str(), o.c_str(), at.x,
+               at.y);
+    } else {
+      events_.push_back({RobotEvent::Kind::kCollision, id_, rel(ros::Time::now()), at,
+                         "bumper pressed", std::nullopt});
+      ROS_WARN("%s: bumper pressed at (%.2f, %.2f)", name_.c_str(), at.x, at.y);
+    }
   }
   bumper_ = m->data;
 }
@@ -379,6 +424,10 @@ RobotState TurtlebotRobot::state(double now) {
   s.responsive = !filter_.stale(now);
   s.speed = options_.config.speed;
   s.radius = options_.config.radius;
+  if (safety_) {
+    std::lock_guard<std::mutex> safety_lock(safety_->mu);
+    s.wait_s = safety_->layer.wait_s(static_cast<std::size_t>(id_));
+  }
   return s;
 }
 

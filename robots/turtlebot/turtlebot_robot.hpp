@@ -28,11 +28,20 @@
 
 namespace omtscan::turtlebot {
 
+/// The team's reactive safety layer, shared by every robot's control timer (one lock: a robot's
+/// own lock is always taken first).
+struct TeamSafety {
+  TeamSafety(std::size_t robots, const SafetyOptions& options) : layer(robots, options) {}
+  std::mutex mu;
+  SafetyLayer layer;
+};
+
 class TurtlebotRobot {
  public:
   /// `t0`: ROS time (s) that team time 0 stands for. Cloud callbacks go to `cloud_queue`.
+  /// `safety`: the team's safety layer (null: none); it must outlive the robot.
   TurtlebotRobot(int id, const TeamOptions& options, ros::NodeHandle& nh, tf2_ros::Buffer& tf,
-                 ros::CallbackQueue* cloud_queue, double t0);
+                 ros::CallbackQueue* cloud_queue, double t0, TeamSafety* safety = nullptr);
 
   const std::string& name() const { return name_; }
   RobotState state(double now);  // team time; polls TF first
@@ -59,6 +68,8 @@ class TurtlebotRobot {
                                                               const ros::Time& stamp);
   void offer_pose(double stamp, Pose2 base, std::optional<double> camera_yaw);  // holds mu_
   void publish_stop();
+  /// The safety layer on this tick's command (holds mu_): held, slowed, or stopped on deadlock.
+  void apply_safety(TrackerCommand& cmd, double now, bool responsive);
   void warn(const std::string& what);  // holds mu_: throttled log line and a recorded event
   double rel(const ros::Time& t) const { return t.toSec() - t0_; }
 
@@ -76,6 +87,8 @@ class TurtlebotRobot {
   mutable std::mutex mu_;
   PoseFilter filter_;
   TrajectoryTracker tracker_;
+  TeamSafety* safety_ = nullptr;
+  double last_control_t_ = -1.0;  // team time of the last control tick (the layer's dt)
   double camera_yaw_ = 0.0;       // camera heading at the accepted pose
   double camera_rel_ = 0.0;       // camera heading relative to the base (last seen)
   double last_tf_stamp_ = -1e18;  // stamp of the last TF pose offered (polled again and again)

@@ -28,6 +28,16 @@ TeamOptions team_options(const TurtlebotConfig& config, const ResolvedConfig& ru
   o.trigger_distance = l.get_double("trigger_distance");
   o.trigger_angle = l.get_double("trigger_angle_deg") * kPi / 180.0;
   o.range_max_range = run.params("range_sensor").get_double("max_range");
+  // The simulator's rule (run/episode.cpp): a moving teammate gets a second of its travel more
+  // unless the coordination stage keeps robots apart in time.
+  const bool coordinated = run.has("coordination") && run.section("coordination").backend != "none";
+  o.safety_enabled = config.safety.enabled && config.namespaces.size() > 1;
+  o.safety.radius = config.radius;
+  o.safety.stop_gap = run.params("robots").get_double("stop_gap");
+  o.safety.moving_lead_m = coordinated ? 0.0 : config.speed * 1.0;
+  o.safety.slow_gap = config.safety.slow_gap;
+  o.safety.deadlock_s = config.safety.deadlock_s;
+  o.safety.validate();
   return o;
 }
 
@@ -41,6 +51,7 @@ struct TurtlebotTeam::Impl {
   std::unique_ptr<tf2_ros::TransformListener> listener;
   std::unique_ptr<ros::AsyncSpinner> control_spinner, cloud_spinner;
   double t0 = 0.0;
+  std::unique_ptr<TeamSafety> safety;  // shared by the robots' control timers
   std::vector<std::unique_ptr<TurtlebotRobot>> robots;
   bool stall_warned = false;
   ros::WallTime last_progress = ros::WallTime::now();  // wall time when ROS time last moved
@@ -71,9 +82,11 @@ TurtlebotTeam::TurtlebotTeam(const TeamOptions& options, std::function<bool()> s
     ros::WallDuration(0.01).sleep();
   }
   m.t0 = ros::Time::now().toSec();
-  for (int i = 0; i < static_cast<int>(options.config.namespaces.size()); ++i) {
-    m.robots.push_back(
-        std::make_unique<TurtlebotRobot>(i, m.options, m.nh, m.tf, &m.cloud_queue, m.t0));
+  const std::size_t n = options.config.namespaces.size();
+  if (options.safety_enabled) m.safety = std::make_unique<TeamSafety>(n, options.safety);
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    m.robots.push_back(std::make_unique<TurtlebotRobot>(i, m.options, m.nh, m.tf, &m.cloud_queue,
+                                                        m.t0, m.safety.get()));
   }
   m.control_spinner = std::make_unique<ros::AsyncSpinner>(1, &m.control_queue);
   m.cloud_spinner = std::make_unique<ros::AsyncSpinner>(2, &m.cloud_queue);

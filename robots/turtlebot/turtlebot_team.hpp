@@ -13,6 +13,7 @@
 #include "core/config.hpp"
 #include "robots/turtlebot/turtlebot_config.hpp"
 #include "scanner/loop/robot.hpp"
+#include "scanner/loop/safety_layer.hpp"
 #include "scanner/mapping/camera_model.hpp"
 
 namespace omtscan::turtlebot {
@@ -25,6 +26,10 @@ struct TeamOptions {
   double trigger_distance = 0.2;   // fuse a frame after moving this far, m
   double trigger_angle = kPi / 3;  // ... or turning this far, rad (always at a task view)
   double range_max_range = 5.0;    // range-sensor points this far from the sensor are dropped, m
+  /// The reactive safety layer every robot's control loop applies (as the simulator's team
+  /// does): off for a single robot or with safety.enabled false.
+  bool safety_enabled = true;
+  SafetyOptions safety{};
 };
 
 /// The team options of a deployment and a resolved run config (sensor and loop sections).
@@ -36,6 +41,8 @@ struct RobotCounters {
   long clouds_received = 0, clouds_rejected = 0, frames = 0;
   long range_scans = 0, range_scans_rejected = 0;
   int task_views_done = 0, task_views_skipped = 0;
+  long safety_holds = 0;  // control ticks the safety layer held the robot
+  int deadlocks = 0;      // times it was stopped for a teammate that stood still
 };
 
 class TurtlebotTeam : public RobotTeam {

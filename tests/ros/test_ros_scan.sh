@@ -8,6 +8,11 @@
 #              the other two finish the scan.
 # MODE sigint: SIGINT to omtscan_ros mid-scan; it stops the robots and writes what it has
 #              (run.interrupted.json, map.bt, reconstruction.ply), never run.json.
+# MODE close:  3 robots start close together (robots.start_spread 0.4 m); the fakes are physical to
+#              each other (they see each other's bodies and refuse moves into each other): 0 robot
+#              contacts in the fakes and in run.json, discs never closer than two radii, and the
+#              teammate filter removed the teammates the fakes' clouds show.
+# Every mode: the fakes report 0 collisions and 0 robot contacts.
 # Starts its own roscore on 127.0.0.1 (port 11400 + pid % 1000) with its own ROS_HOME and
 # ROS_LOG_DIR, and stops every process it started, by PID, whatever happens.
 set -euo pipefail
@@ -59,6 +64,7 @@ case $mode in
   scan) ;;
   fault) extra=(fault_robot:=1 fault_after:=30) ;;
   sigint) robots=2 seed=2 ;;
+  close) extra=(overrides:=robots.start_spread=0.4) ;;
   *) echo "unknown mode $mode" >&2; exit 2 ;;
 esac
 
@@ -113,10 +119,12 @@ if len(fakes) != robots:
 for name, j in fakes.items():
     if j["collisions"] != 0:
         fail(f"{name} collided {j['collisions']} times")
+    if j["robot_contacts"] != 0:
+        fail(f"{name} ran into a teammate {j['robot_contacts']} times")
     if j["range_scans"] == 0:
         fail(f"{name} published no range sweep")
     print(f"{name}: {j['odometer_m']:.1f} m driven, {j['clouds']} clouds, {j['range_scans']} range sweeps, "
-          f"0 collisions")
+          f"0 collisions, 0 robot contacts")
 # omtscan_ros's closing counters: every robot's range sweeps reached the loop.
 log = re.sub(r"\x1b\[[0-9;]*m", "", open(os.path.join(work, "launch.log")).read())
 used = {n: int(k) for n, k in re.findall(r"omtscan_ros: (tb[0-9]+): .*range scans ([0-9]+) ", log)}
@@ -150,7 +158,15 @@ for t, rb, x, y, _ in rows:
 closest = min((math.dist(a, b) for ps in by_t.values() for i, a in ps.items() for k, b in ps.items() if i < k),
               default=float("inf"))
 print(f"ROS: completeness {m['completeness_pct']:.1f} %, {m['energy_m']:.1f} m, {m['frames']} frames, "
-      f"{m['intervals']} intervals, {m['sim_time_s']:.0f} s simulated, closest robots {closest:.2f} m apart")
+      f"{m['intervals']} intervals, {m['sim_time_s']:.0f} s simulated, closest robots {closest:.2f} m apart, "
+      f"{m['robot_contacts']} robot contacts, {m['coordination_wait_s']:.1f} robot-s waiting "
+      f"({m['safety_hold_s']:.1f} s held), {m['deadlocks_resolved']} deadlocks, "
+      f"{m['teammate_pixels_dropped']} teammate pixels and {m['teammate_hits_dropped']} lidar hits dropped")
+if m["robot_contacts"] != 0:
+    fail(f"{m['robot_contacts']} robot contacts in run.json")
+radius = float(re.search(r"^robots:\n(?:  .*\n)*?  radius: ([0-9.]+)", r["config"], re.M).group(1))
+if robots > 1 and closest < 2 * radius - 0.02:  # paths.csv has every robot at each step
+    fail(f"two robots {closest:.2f} m apart: their discs ({radius} m) overlapped")
 
 if mode == "scan":
     s = json.load(open(os.path.join(work, "sim", "run.json")))["metrics"]
@@ -159,6 +175,14 @@ if mode == "scan":
           f"{s['intervals']} intervals; difference {d:+.1f} points")
     if abs(d) > 5.0:
         fail(f"completeness differs by {d:+.1f} points from the simulator")
+elif mode == "close":
+    starts = [f["start"][:2] for f in fakes.values()]
+    gap = min(math.dist(a, b) for i, a in enumerate(starts) for b in starts[i + 1:])
+    print(f"starts at most {gap:.2f} m apart")
+    if gap > 1.0:
+        fail(f"the robots did not start close together ({gap:.2f} m)")
+    if m["teammate_pixels_dropped"] == 0:
+        fail("the teammate filter dropped no depth pixel: the fakes' clouds showed no teammate?")
 elif mode == "fault":
     stale = [e for e in r["events"] if e["kind"] == "stale" and e["robot"] == 1]
     if not stale:

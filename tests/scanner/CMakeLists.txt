@@ -10,5 +10,6 @@ omtscan_test(test_scanner
 omtscan_test(test_loop
   SOURCES
     test_planner.cpp
+    test_safety_layer.cpp
     test_scan_loop.cpp
   DEPS omtscan::scanner)

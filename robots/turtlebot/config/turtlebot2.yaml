@@ -37,6 +37,11 @@ follower:
   task_view_timeout_s: 6
   max_angular_speed_deg: 120
 
+safety:                  # the reactive layer under the plans, on every robot
+  enabled: true            # hold while a teammate is within 2 radii + robots.stop_gap ahead
+  slow_gap: 0.3            # m beyond that over which the speed falls (0: stop only)
+  deadlock_s: 3.0          # held this long by a teammate that stands still: stopped, replanned
+
 robustness:
   stale_after_s: 1.0       # no accepted pose for this long: the robot is stopped and left out
   max_pose_jump_m: 0.5     # a pose farther than speed * gap + this is rejected

@@ -11,8 +11,9 @@
   <arg name="out" default="/tmp/omtscan_sim"/>
   <arg name="clock_rate" default="4.0" doc="simulated seconds per wall second"/>
   <arg name="config" default="$(find omtscan_turtlebot)/config/turtlebot2.yaml"/>
-  <arg name="overrides" default="" doc="run config overrides, 'section.key=value;...'"/>
+  <arg name="overrides" default="" doc="run config overrides, 'section.key=value;...' (the fakes take them too: starts, robot height)"/>
   <arg name="config_overrides" default="" doc="deployment overrides for omtscan_ros, e.g. team.pose_source=odometry"/>
+  <arg name="physical" default="true" doc="the fakes see and stop at each other (bodies robots.height tall)"/>
   <arg name="rviz" default="false"/>
   <arg name="report_dir" default="" doc="folder for the fakes' JSON reports (collisions, distance)"/>
   <arg name="fault_robot" default="-1" doc="fault injection: this fake stops publishing its pose ..."/>
@@ -29,6 +30,8 @@
     <param name="publish_clock" value="true"/> <param name="clock_rate" value="$(arg clock_rate)"/>
     <param name="lockstep" value="$(eval 'tb0,tb1,tb2,tb3'[:4 * int(arg('robots')) - 1])"/>
     <param name="robots" value="$(arg robots)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="team" value="$(eval 'tb0,tb1,tb2,tb3'[:4 * int(arg('robots')) - 1])"/>
+    <param name="physical" value="$(arg physical)"/> <param name="overrides" value="$(arg overrides)"/>
     <param name="scene" value="$(arg scene)"/> <param name="method" value="$(arg method)"/>
     <param name="config" value="$(arg config)"/>
     <param name="stop_pose_after_s" value="$(eval float(arg('fault_after')) if int(arg('fault_robot')) == 0 else -1.0)"/>
@@ -38,6 +41,8 @@
         if="$(eval int(arg('robots')) >= 2)">
     <param name="robot" value="tb1"/> <param name="index" value="1"/>
     <param name="robots" value="$(arg robots)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="team" value="$(eval 'tb0,tb1,tb2,tb3'[:4 * int(arg('robots')) - 1])"/>
+    <param name="physical" value="$(arg physical)"/> <param name="overrides" value="$(arg overrides)"/>
     <param name="scene" value="$(arg scene)"/> <param name="method" value="$(arg method)"/>
     <param name="config" value="$(arg config)"/>
     <param name="stop_pose_after_s" value="$(eval float(arg('fault_after')) if int(arg('fault_robot')) == 1 else -1.0)"/>
@@ -47,6 +52,8 @@
         if="$(eval int(arg('robots')) >= 3)">
     <param name="robot" value="tb2"/> <param name="index" value="2"/>
     <param name="robots" value="$(arg robots)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="team" value="$(eval 'tb0,tb1,tb2,tb3'[:4 * int(arg('robots')) - 1])"/>
+    <param name="physical" value="$(arg physical)"/> <param name="overrides" value="$(arg overrides)"/>
     <param name="scene" value="$(arg scene)"/> <param name="method" value="$(arg method)"/>
     <param name="config" value="$(arg config)"/>
     <param name="stop_pose_after_s" value="$(eval float(arg('fault_after')) if int(arg('fault_robot')) == 2 else -1.0)"/>
@@ -56,6 +63,8 @@
         if="$(eval int(arg('robots')) >= 4)">
     <param name="robot" value="tb3"/> <param name="index" value="3"/>
     <param name="robots" value="$(arg robots)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="team" value="$(eval 'tb0,tb1,tb2,tb3'[:4 * int(arg('robots')) - 1])"/>
+    <param name="physical" value="$(arg physical)"/> <param name="overrides" value="$(arg overrides)"/>
     <param name="scene" value="$(arg scene)"/> <param name="method" value="$(arg method)"/>
     <param name="config" value="$(arg config)"/>
     <param name="stop_pose_after_s" value="$(eval float(arg('fault_after')) if int(arg('fault_robot')) == 3 else -1.0)"/>

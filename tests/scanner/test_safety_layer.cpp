@@ -1,0 +1,109 @@
+// The reactive safety layer's rule (scanner/loop/safety_layer.hpp), shared by the simulator's team
+// and the ROS tracker: who holds for whom, the slow band, deadlock detection, contacts.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "core/error.hpp"
+#include "scanner/loop/safety_layer.hpp"
+
+namespace omtscan {
+namespace {
+
+SafetyOptions opts() {
+  SafetyOptions o;
+  o.radius = 0.18;
+  o.stop_gap = 0.1;  // stop distance 0.46 m
+  o.slow_gap = 0.4;
+  o.deadlock_s = 1.0;
+  return o;
+}
+
+const SafetyLayer::Clearance kNoPath = [](std::size_t, Point2, double) {
+  return std::numeric_limits<double>::infinity();
+};
+
+TEST(SafetyLayer, ValidateNamesTheViolatedConstraint) {
+  SafetyOptions o = opts();
+  o.stop_gap = -0.1;
+  EXPECT_THROW(
+      {
+        try {
+          o.validate();
+        } catch (const InvalidArgument& e) {
+          EXPECT_NE(std::string(e.what()).find("stop_gap"), std::string::npos);
+          throw;
+        }
+      },
+      InvalidArgument);
+  o = opts();
+  o.min_speed_scale = 0.0;
+  EXPECT_THROW(SafetyLayer(2, o), InvalidArgument);
+}
+
+TEST(SafetyLayer, HeadOnBothHoldAndAreReportedAfterDeadlockS) {
+  SafetyLayer l(2, opts());
+  l.set(0, {{0.0, 0.0}, Point2{1.0, 0.0}});
+  l.set(1, {{0.4, 0.0}, Point2{-1.0, 0.0}});
+  // Robot 0's path runs through robot 1: it cannot go first.
+  const auto through = [](std::size_t, Point2 p, double) { return distance(p, {0.4, 0.0}); };
+  l.decide_all(through);
+  EXPECT_EQ(l.blocker(0), 1);
+  EXPECT_EQ(l.blocker(1), 0);
+  EXPECT_EQ(l.speed_scale(0), 0.0);
+  int reported = 0;
+  for (int k = 0; k < 25; ++k) reported += l.account(0, 0.05) ? 1 : 0;  // 1.25 s
+  EXPECT_EQ(reported, 1);
+  EXPECT_NEAR(l.wait_s(0), 1.25, 1e-9);
+}
+
+TEST(SafetyLayer, AtACrossingTheLowerIdGoesWhenItsWayIsClear) {
+  SafetyLayer l(2, opts());
+  l.set(0, {{-0.3, 0.0}, Point2{1.0, 0.0}});
+  l.set(1, {{0.0, -0.3}, Point2{0.0, 1.0}});
+  l.decide_all(kNoPath);  // robot 0's way keeps clear of robot 1
+  EXPECT_EQ(l.blocker(0), -1);
+  EXPECT_EQ(l.blocker(1), 0);
+  // Robot 1 waits for a robot on the move: no deadlock however long.
+  for (int k = 0; k < 100; ++k) EXPECT_FALSE(l.account(1, 0.05));
+}
+
+TEST(SafetyLayer, BehindBesideFarOrUnknownTeammatesDoNotHold) {
+  SafetyLayer l(4, opts());
+  l.set(0, {{0.0, 0.0}, Point2{1.0, 0.0}});
+  l.set(1, {{-0.3, 0.0}, std::nullopt});  // behind
+  l.set(2, {{2.0, 0.0}, std::nullopt});   // far ahead
+  // robot 3 never set: no pose yet, not seen at (0, 0)
+  EXPECT_EQ(l.decide(0, kNoPath), -1);
+  EXPECT_EQ(l.speed_scale(0), 1.0);
+  EXPECT_EQ(l.touching(0, 0.05), 1);  // 0.3 m apart (touching is about discs, not the way)
+}
+
+TEST(SafetyLayer, TheSlowBandScalesTheSpeedDownToTheStopDistance) {
+  SafetyLayer l(2, opts());
+  double last = 1.0;
+  for (double d = 1.0; d > 0.47; d -= 0.05) {
+    l.set(0, {{0.0, 0.0}, Point2{1.0, 0.0}});
+    l.set(1, {{d, 0.0}, std::nullopt});
+    ASSERT_EQ(l.decide(0, kNoPath), -1) << d;
+    const double s = l.speed_scale(0);
+    EXPECT_LE(s, last + 1e-12) << d;
+    EXPECT_GE(s, opts().min_speed_scale);
+    last = s;
+  }
+  EXPECT_LT(last, 0.3);
+  l.set(1, {{0.45, 0.0}, std::nullopt});
+  EXPECT_EQ(l.decide(0, kNoPath), 1);
+  EXPECT_EQ(l.speed_scale(0), 0.0);
+}
+
+TEST(SafetyLayer, TouchingFindsADiscWithinSlack) {
+  SafetyLayer l(2, opts());
+  l.set(0, {{0.0, 0.0}, std::nullopt});
+  l.set(1, {{0.40, 0.0}, std::nullopt});
+  EXPECT_EQ(l.touching(0, 0.05), 1);
+  EXPECT_EQ(l.touching(0, 0.01), -1);
+}
+
+}  // namespace
+}  // namespace omtscan
