@@ -153,7 +153,8 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
     }
     for (RangeScan& scan : step.scans) {
       result.teammate_hits_dropped +=
-          drop_teammate_hits(scan.hits, scan.robot, bodies_at(scan.t), options_.teammate_margin);
+          drop_teammate_hits(scan.hits, scan.origin, scan.robot, bodies_at(scan.t),
+                             options_.teammate_margin);
     }
   }
   const MapOptions& mo = maps_.options();

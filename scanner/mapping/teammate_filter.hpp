@@ -25,13 +25,22 @@ struct TeammateBody {
 /// True when p lies in `body` grown by `margin` (radius, and height at both ends).
 bool in_teammate_body(const Vec3& p, const TeammateBody& body, double margin);
 
-/// Marks kDroppedDepth every valid pixel of `frame` whose point lies in one of `bodies` grown by
-/// `margin`, except the frame's own robot's. Returns how many were dropped.
+/// True when the segment from the sensor at `origin` to the return `p` passes through `body`
+/// grown by `margin`: p is on the body or behind it, where the body hides everything. What a
+/// sensor reports there is the body, a mixed ("flying") pixel at its silhouette (a depth between
+/// the body and the background, which can float anywhere behind it, and which the edge filter no
+/// longer sees once the body's own pixels are gone) or a return grazing it within the margin.
+/// A return in front of the body is kept.
+bool behind_teammate_body(const Vec3& origin, const Vec3& p, const TeammateBody& body,
+                          double margin);
+
+/// Marks kDroppedDepth every valid pixel of `frame` on or behind one of `bodies` grown by
+/// `margin` (behind_teammate_body), except the frame's own robot's. Returns how many.
 int drop_teammate_pixels(DepthFrame& frame, std::span<const TeammateBody> bodies, double margin);
 
-/// Removes from `hits` the points in one of `bodies` (grown by `margin`) other than robot
-/// `self`'s. Returns how many were removed.
-int drop_teammate_hits(std::vector<Vec3>& hits, int self, std::span<const TeammateBody> bodies,
-                       double margin);
+/// Removes from `hits` (seen from `origin`) the points on or behind one of `bodies` (grown by
+/// `margin`) other than robot `self`'s. Returns how many were removed.
+int drop_teammate_hits(std::vector<Vec3>& hits, const Vec3& origin, int self,
+                       std::span<const TeammateBody> bodies, double margin);
 
 }  // namespace omtscan

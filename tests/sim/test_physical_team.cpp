@@ -265,11 +265,27 @@ int occupied_inside(const ScanMaps& maps, Point2 at) {
   return n;
 }
 
+// Occupied voxels in the open room between and around two robots (x 1.2 .. 4.8, y 1 .. 3, from
+// above the floor's voxel up to 1.2 m), where the box room has nothing: phantoms.
+int occupied_in_the_open(const ScanMaps& maps) {
+  int n = 0;
+  for (double x = 1.2; x <= 4.8; x += 0.05)
+    for (double y = 1.0; y <= 3.0; y += 0.05)
+      for (double z = 0.15; z <= 1.2; z += 0.05)
+        if (maps.state().occupancy().state_at({x, y, z}) == VoxelState::kOccupied) ++n;
+  return n;
+}
+
+struct FacingScan {
+  int inside = 0;  // occupied voxels inside where the robots stood
+  int open = 0;    // occupied voxels anywhere in the open room
+};
+
 // Two robots 1.6 m apart turn in place, each seeing the other for a good part of the turn.
-int scan_facing_each_other(bool filter) {
+FacingScan scan_facing_each_other(bool filter, bool noise = false) {
   const PhysicalRoom w;
   DepthCameraOptions co;
-  co.noise.enabled = false;
+  co.noise.enabled = noise;
   const DepthCamera camera(w.caster, 0.0, co);
   const MeshDiscCollider collider(w.caster, 0.0);
   SimTeamOptions o;
@@ -287,13 +303,35 @@ int scan_facing_each_other(bool filter) {
   if (filter) {
     EXPECT_GT(r.teammate_pixels_dropped, 0);
   }
-  return occupied_inside(maps, starts[0].position()) + occupied_inside(maps, starts[1].position());
+  return {occupied_inside(maps, starts[0].position()) + occupied_inside(maps, starts[1].position()),
+          occupied_in_the_open(maps)};
 }
 
 TEST(TeammateFilter, RobotsFacingEachOtherLeaveNoObstacleWhereTheOtherStood) {
-  EXPECT_EQ(scan_facing_each_other(true), 0);
+  EXPECT_EQ(scan_facing_each_other(true).inside, 0);
   // Without the filter each robot maps the other as an obstacle (the test can fail).
-  EXPECT_GT(scan_facing_each_other(false), 0);
+  EXPECT_GT(scan_facing_each_other(false).inside, 0);
+}
+
+TEST(TeammateFilter, MixedPixelsAtATeammatesSilhouetteLeaveNoPhantoms) {
+  // With the camera's noise (sub-pixel resampling mixes a teammate's depth with the wall's behind
+  // it at its silhouette) the open room stays open: a pixel whose ray passes through the body is
+  // dropped wherever its depth puts it. Dropping only the points inside the body left the mixed
+  // ones floating behind it, and a 6-robot team closed a doorway with them (mp3d1_like, seed 3).
+  const FacingScan s = scan_facing_each_other(true, true);
+  EXPECT_EQ(s.inside, 0);
+  EXPECT_EQ(s.open, 0);
+}
+
+TEST(TeammateFilter, AReturnBehindABodyIsDroppedOneInFrontIsKept) {
+  const TeammateBody b{1, {2.0, 0.0}, 0.18, 0.0, 0.5};
+  const Vec3 o{0.0, 0.0, 0.3};
+  EXPECT_TRUE(behind_teammate_body(o, {1.85, 0.0, 0.3}, b, 0.1));   // on its front
+  EXPECT_TRUE(behind_teammate_body(o, {3.0, 0.05, 0.3}, b, 0.1));   // behind it (a mixed pixel)
+  EXPECT_FALSE(behind_teammate_body(o, {1.5, 0.0, 0.3}, b, 0.1));   // in front of it
+  EXPECT_FALSE(behind_teammate_body(o, {3.0, 0.5, 0.3}, b, 0.1));   // beside it
+  EXPECT_FALSE(behind_teammate_body({0, 0, 1.1}, {3.0, 0.0, 1.0}, b, 0.1));  // over its top
+  EXPECT_TRUE(behind_teammate_body({0, 0, 1.1}, {2.0, 0.0, 0.55}, b, 0.1));  // on its top
 }
 
 }  // namespace
