@@ -47,7 +47,7 @@ void floor_and_ceiling(TriangleMesh& mesh, double x0, double y0, double x1, doub
 }  // namespace
 
 std::vector<std::string> builtin_scene_names() {
-  return {"narrow_cross", "empty_square", "suncg1_like", "mp3d1_like"};
+  return {"narrow_cross", "empty_square", "suncg1_like", "mp3d1_like", "table_pass"};
 }
 
 Scene narrow_cross_scene() {
@@ -99,11 +99,45 @@ Scene mp3d1_like_scene() {
   return s;
 }
 
+Scene table_pass_scene() {
+  Scene s;
+  s.name = "builtin:table_pass";
+  walls_around(s.mesh, {{0, 0},
+                        {3, 0},
+                        {3, 1},
+                        {7.4, 1},
+                        {7.4, 6},
+                        {8.4, 6},
+                        {8.4, 9},
+                        {5, 9},
+                        {5, 6},
+                        {6, 6},
+                        {6, 2.2},
+                        {3, 2.2},
+                        {3, 3},
+                        {0, 3}});
+  floor_and_ceiling(s.mesh, 0, 0, 3, 3);    // room A (start)
+  floor_and_ceiling(s.mesh, 3, 1, 6, 2.2);  // corridor east
+  floor_and_ceiling(s.mesh, 6, 1, 7.4, 6);  // corridor north, round the corner
+  floor_and_ceiling(s.mesh, 5, 6, 8.4, 9);  // room B
+  // A wall desk just round the corner: a top 0.70-0.74 m up reaching 0.65 m into the 1.4 m
+  // corridor, held by two thin legs against the wall. The lidar (0.35 m) sees only the legs; the
+  // camera (1.1 m) sees the top only from farther than about 0.9 m, and not from the corridor
+  // before the corner.
+  constexpr SurfaceLabel kF = SurfaceLabel::kFurniture;
+  append_box(s.mesh, {6.0, 2.7, 0.70}, {6.65, 3.9, 0.74}, kF);
+  append_box(s.mesh, {6.0, 2.7, 0.0}, {6.04, 2.74, 0.70}, kF);
+  append_box(s.mesh, {6.0, 3.86, 0.0}, {6.04, 3.9, 0.70}, kF);
+  s.start_points = {{1.5, 1.5}};
+  return s;
+}
+
 Scene builtin_scene(std::string_view name) {
   if (name == "narrow_cross") return narrow_cross_scene();
   if (name == "empty_square") return empty_square_scene();
   if (name == "suncg1_like") return suncg1_like_scene();
   if (name == "mp3d1_like") return mp3d1_like_scene();
+  if (name == "table_pass") return table_pass_scene();
   throw UnknownNameError("unknown builtin scene '" + std::string(name) +
                          "'; valid: " + join_names(builtin_scene_names()));
 }

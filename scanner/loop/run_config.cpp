@@ -77,6 +77,9 @@ ConfigSchema run_config_schema() {
        P::real("seen_min", 0.5, 0.0, 10.0,
                "a free cell counts as seen once its column is known from this height to "
                "band_max (physical teams look ahead where a path enters unseen cells), m"),
+       P::real("overhang_reach", 0.5, 0.0, 5.0,
+               "physical teams: unseen free cells this close to an overhang (a table top seen "
+               "above the lidar, nothing below seen_min) are not driven through until seen, m"),
        P::integer(
            "near_obstacle_cost", 3, 1, 255,
            "route cost factor of cells within robot radius + one cell of an obstacle (1: off)"),

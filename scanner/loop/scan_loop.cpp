@@ -152,9 +152,8 @@ void ScanLoop::fuse(TeamStep& step, EpisodeResult& result) {
           drop_teammate_pixels(f, bodies_at(f.stamp_s), options_.teammate_margin);
     }
     for (RangeScan& scan : step.scans) {
-      result.teammate_hits_dropped +=
-          drop_teammate_hits(scan.hits, scan.origin, scan.robot, bodies_at(scan.t),
-                             options_.teammate_margin);
+      result.teammate_hits_dropped += drop_teammate_hits(
+          scan.hits, scan.origin, scan.robot, bodies_at(scan.t), options_.teammate_margin);
     }
   }
   const MapOptions& mo = maps_.options();

@@ -14,6 +14,7 @@ void MapOptions::validate() const {
   require(std::isfinite(scanner_height) && scanner_height > 0.0, "scanner_height must be > 0");
   require(band_min >= 0.0 && band_max > band_min, "need 0 <= band_min < band_max");
   require(robot_radius > 0.0, "robot_radius must be > 0");
+  require(overhang_reach >= 0.0 && std::isfinite(overhang_reach), "overhang_reach must be >= 0");
   require(near_obstacle_cost >= 1 && near_obstacle_cost <= 255,
           "near_obstacle_cost must be in [1, 255]");
   if (region) {
@@ -49,6 +50,8 @@ MapOptions map_options_from_config(const ResolvedConfig& config) {
   o.band_min = maps.get_double("band_min");
   o.band_max = maps.get_double("band_max");
   o.seen_min = maps.get_double("seen_min");
+  o.overhang_reach =
+      config.params("robots").get_bool("physical") ? maps.get_double("overhang_reach") : 0.0;
   o.robot_radius = config.params("robots").get_double("radius");
   o.near_obstacle_cost = static_cast<int>(maps.get_int("near_obstacle_cost"));
   o.yaw_bins = static_cast<int>(maps.get_int("yaw_bins"));

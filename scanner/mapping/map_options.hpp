@@ -19,6 +19,11 @@ struct MapOptions {
   /// from this height to band_max is known: what the camera must have looked at (the low lidar
   /// covers below). m.
   double seen_min = 0.5;
+  /// Unseen free cells this close to an overhang (an occupied cell with nothing occupied below
+  /// seen_min and no lidar hit: a table top, a shelf, seen above the low lidar) are not
+  /// traversable until seen: the rest of the top is likely there, and from up close the camera
+  /// cannot see it. m; 0: off (robots.physical sets maps.overhang_reach, else 0).
+  double overhang_reach = 0.0;
   /// m; traversable cells are farther than this from unknown cells' centres and from every point
   /// of an occupied cell (their centres farther than nav_clearance(), radius + half a cell
   /// diagonal, from its centre: an obstacle's surface can lie anywhere inside its cell).

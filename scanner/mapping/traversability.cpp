@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "formulations/grid/distance_field.hpp"
+
 namespace omtscan {
 
 FloorLayers floor_layers(double resolution, const MapOptions& options) {
@@ -96,6 +98,39 @@ Grid2D<std::uint8_t> unseen_cells(const ScanState& state, const MapOptions& opti
   return out;
 }
 
+// Occupied cells with no occupied voxel below seen_min and no lidar or contact mark: something
+// seen only above the low lidar's reach (a table top, a shelf), whose underside is open.
+Grid2D<std::uint8_t> overhang_cells(const ScanState& state, const MapOptions& options,
+                                    const Grid2D<std::uint8_t>& floor) {
+  const GridGeometry& geo = floor.geometry();
+  Grid2D<std::uint8_t> out(geo, 0);
+  const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
+  const VoxelBox& box = s.box();
+  if (box.empty()) return out;
+  const double inv = 1.0 / state.resolution();
+  const int z_lo = std::max(voxel_coord(options.band_min + 1e-9, inv), box.lo.z);
+  const int z_seen = std::min(voxel_coord(options.seen_min + 1e-9, inv), box.hi.z);
+  const auto occ = static_cast<std::uint8_t>(VoxelState::kOccupied);
+  for (int j = 0; j < geo.height; ++j) {
+    for (int i = 0; i < geo.width; ++i) {
+      if (floor[Cell{i, j}] != static_cast<std::uint8_t>(FloorState::kOccupied)) continue;
+      const int x = box.lo.x + i, y = box.lo.y + j;
+      bool low = false;
+      for (int z = z_lo; !low && z < z_seen; ++z) low = s[s.index({x, y, z})] == occ;
+      out[Cell{i, j}] = low ? 0 : 1;
+    }
+  }
+  const auto clear = [&](const std::vector<std::pair<int, int>>& cells) {
+    for (const auto& [x, y] : cells) {
+      const Cell c{x - box.lo.x, y - box.lo.y};
+      if (geo.in_bounds(c)) out[c] = 0;
+    }
+  };
+  clear(state.obstacle_cells());
+  clear(state.contact_cells());
+  return out;
+}
+
 }  // namespace
 
 Traversability2D Traversability2D::build(const ScanState& state, const MapOptions& options) {
@@ -108,10 +143,28 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     nonfree[i] = t.floor[i] != static_cast<std::uint8_t>(FloorState::kFree);
     occupied[i] = t.floor[i] == static_cast<std::uint8_t>(FloorState::kOccupied);
   }
+  t.unseen = unseen_cells(state, options, t.floor);
+  if (options.overhang_reach > 0.0) {
+    // Unseen cells near an overhang count as not free (robots keep their radius off them), except
+    // where a robot stood or drove (free at its full height).
+    const Grid2D<std::uint8_t> over = overhang_cells(state, options, t.floor);
+    const Grid2D<double> to_over = euclidean_distance_transform(over);
+    Grid2D<std::uint8_t> driven(geo, 0);
+    const VoxelBox& box = state.occupancy().states().box();
+    for (const auto& [x, y] : state.footprint_cells()) {
+      const Cell c{x - box.lo.x, y - box.lo.y};
+      if (geo.in_bounds(c)) driven[c] = 1;
+    }
+    for (std::size_t i = 0; i < t.floor.size(); ++i) {
+      if (t.unseen[i] && !driven[i] && to_over[i] <= options.overhang_reach) {
+        nonfree[i] = 1;
+        ++t.overhang_blocked;
+      }
+    }
+  }
   t.clearance = euclidean_distance_transform(nonfree);
   t.eta = DistanceField::from_occupancy(occupied);
   t.traversable = TraversableGrid(geo, 0);
-  t.unseen = unseen_cells(state, options, t.floor);
   t.robot_radius = options.robot_radius;
   t.near_cost = static_cast<std::uint8_t>(options.near_obstacle_cost);
   const double keep = nav_clearance(options.robot_radius, geo.resolution);

@@ -40,6 +40,9 @@ struct Traversability2D {
   /// 1 on free cells whose column is not yet known from MapOptions::seen_min to band_max (a
   /// table top the camera has not looked at may be there), else 0.
   Grid2D<std::uint8_t> unseen;
+  /// Unseen cells left out of the free floor for being within MapOptions::overhang_reach of an
+  /// overhang (counted for the log; 0 with the rule off).
+  int overhang_blocked = 0;
   double robot_radius = 0.18;  // what `traversable` was built for
   std::uint8_t near_cost = 3;  // its cost near obstacles
 

@@ -295,7 +295,8 @@ std::optional<TimedTrajectory> detour(const CoordinationProblem& problem, std::s
 // (8-connected, no corner cutting, within kMakeWayReach of path) whose centre keeps two radii and
 // the margin from every point the moving robots' trajectories pass within the horizon, and from
 // every other robot and every place already chosen; the way there avoids the other robots too
-// (bar the cells beside its own start). Timed at its speed, the camera looking where it goes.
+// (beside its own start: comes no closer to any than it stands). Timed at its speed, the camera
+// looking where it goes.
 std::optional<TimedTrajectory> make_way(const CoordinationProblem& problem, std::size_t self,
                                         const std::vector<Point2>& swept,
                                         const std::vector<Point2>& others) {
@@ -310,6 +311,14 @@ std::optional<TimedTrajectory> make_way(const CoordinationProblem& problem, std:
   const auto near_any = [&](Point2 c, const std::vector<Point2>& pts, double d) {
     for (Point2 q : pts)
       if (squared_distance(c, q) < d * d) return true;
+    return false;
+  };
+  // Beside its start a robot in a crowd may pass teammates closer than `keep`, but never closer
+  // than it stands now (what keep_apart asks): it leaves the crowd, it does not push into it.
+  const auto approaches = [&](Point2 from, Point2 to, const std::vector<Point2>& pts) {
+    for (Point2 q : pts)  // the closest point of the step, not only its end
+      if (distance_to_segment(q, from, to) < std::min(keep, distance(robot.position, q) - 1e-6))
+        return true;
     return false;
   };
   std::vector<int> parent(grid.size(), -2);
@@ -349,8 +358,11 @@ std::optional<TimedTrajectory> make_way(const CoordinationProblem& problem, std:
       const double d = dist[ci] + g.resolution * (a >= 4 ? std::sqrt(2.0) : 1.0);
       if (d > kMakeWayReach) continue;
       const Point2 q = g.cell_center(n);
-      if (distance(q, robot.position) > robot.radius + g.resolution && near_any(q, others, keep))
+      if (distance(q, robot.position) > robot.radius + g.resolution) {
+        if (near_any(q, others, keep)) continue;
+      } else if (approaches(head == 0 ? robot.position : p, q, others)) {
         continue;
+      }
       parent[ni] = static_cast<int>(ci);
       dist[ni] = d;
       queue.push_back(ni);
@@ -433,6 +445,10 @@ Attempt run_order(const CoordinationProblem& problem, const std::vector<std::siz
     }
     reserved.push_back(reserve(problem, i, r.trajectories[i]));
   }
+  // What the whole schedule leaves (a way out of a crowd counts too): the order with fewer wins.
+  const int left =
+      static_cast<int>(footprint_conflicts(problem, r.trajectories, problem.time_step).size());
+  out.unresolved = std::max(out.unresolved, left);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <functional>
 #include <string>
 #include <vector>
@@ -274,6 +275,33 @@ TEST(PriorityReservations, AMovableRobotInTheDoorwayMakesWay) {
   const CoordinationResult n = coordinator_registry().create("none")->coordinate(s.problem);
   EXPECT_TRUE(n.trajectories[1].points.empty());
   EXPECT_GT(n.conflicts, 0);
+}
+
+TEST(PriorityReservations, ARobotMakingWayOutOfACrowdNeverPushesIntoIt) {
+  // A start cluster: robot 1 without work stands on robot 0's path, robot 2 (also without work)
+  // 0.41 m from it (closer than the 0.51 m reservations keep), at every bearing in 15 degree
+  // steps. Robot 1 leaves the crowd without coming closer to robot 2 (the first version stepped
+  // towards it beside its start, and the safety layer then held robot 1 there for the whole scan,
+  // every robot behind it too).
+  const auto open = [](Point2 p) { return inside(p, {-3, -3}, {3, 3}, kRadius); };
+  for (int deg = 0; deg < 360; deg += 15) {
+    const double a = deg * std::numbers::pi / 180.0;
+    Situation s{"crowd", grid_where({-3, -3}, {3, 3}, open), {}};
+    s.problem.robots = {moving(0, {{-2, 0}, {2, 0}}), still(1, {0.0, 0.0}),
+                        still(2, {0.41 * std::cos(a), 0.41 * std::sin(a)})};
+    s.problem.robots[1].movable = s.problem.robots[2].movable = true;
+    s.problem.horizon_s = 30.0;
+    s.problem.time_step = 0.1;
+    s.problem.safety_margin = 0.15;
+    s.problem.free = &s.free;
+    const CoordinationResult r = reserve(s);
+    EXPECT_EQ(r.conflicts, 0) << deg << " deg: " << r.summary.brief();
+    for (double t = 0.0; t <= s.problem.horizon_s; t += 0.02) {
+      const double d = distance(position_at(s.problem.robots[1], r.trajectories[1], t),
+                                position_at(s.problem.robots[2], r.trajectories[2], t));
+      ASSERT_GE(d, 0.41 - 1e-6) << deg << " deg, t = " << t;
+    }
+  }
 }
 
 TEST(PriorityReservations, APathOverATeammatesStartWaitsUntilItHasLeft) {

@@ -326,10 +326,10 @@ TEST(TeammateFilter, MixedPixelsAtATeammatesSilhouetteLeaveNoPhantoms) {
 TEST(TeammateFilter, AReturnBehindABodyIsDroppedOneInFrontIsKept) {
   const TeammateBody b{1, {2.0, 0.0}, 0.18, 0.0, 0.5};
   const Vec3 o{0.0, 0.0, 0.3};
-  EXPECT_TRUE(behind_teammate_body(o, {1.85, 0.0, 0.3}, b, 0.1));   // on its front
-  EXPECT_TRUE(behind_teammate_body(o, {3.0, 0.05, 0.3}, b, 0.1));   // behind it (a mixed pixel)
-  EXPECT_FALSE(behind_teammate_body(o, {1.5, 0.0, 0.3}, b, 0.1));   // in front of it
-  EXPECT_FALSE(behind_teammate_body(o, {3.0, 0.5, 0.3}, b, 0.1));   // beside it
+  EXPECT_TRUE(behind_teammate_body(o, {1.85, 0.0, 0.3}, b, 0.1));  // on its front
+  EXPECT_TRUE(behind_teammate_body(o, {3.0, 0.05, 0.3}, b, 0.1));  // behind it (a mixed pixel)
+  EXPECT_FALSE(behind_teammate_body(o, {1.5, 0.0, 0.3}, b, 0.1));  // in front of it
+  EXPECT_FALSE(behind_teammate_body(o, {3.0, 0.5, 0.3}, b, 0.1));  // beside it
   EXPECT_FALSE(behind_teammate_body({0, 0, 1.1}, {3.0, 0.0, 1.0}, b, 0.1));  // over its top
   EXPECT_TRUE(behind_teammate_body({0, 0, 1.1}, {2.0, 0.0, 0.55}, b, 0.1));  // on its top
 }

@@ -9,6 +9,7 @@
 
 #include "core/rng.hpp"
 #include "robots/sim/depth_camera.hpp"
+#include "robots/sim/mesh_builder.hpp"
 #include "robots/sim/scene_spec.hpp"
 #include "scanner/mapping/planning_maps.hpp"
 #include "scanner/mapping/traversability.hpp"
@@ -25,8 +26,9 @@ struct OneFrame {
 };
 
 // The maps after one noise-free frame at `pose` (with the robot's footprint when `footprint`).
-ScanMaps one_frame(const sim::DepthCamera& camera, Pose2 pose, bool footprint) {
-  ScanMaps maps;
+ScanMaps one_frame(const sim::DepthCamera& camera, Pose2 pose, bool footprint,
+                   MapOptions map_options = {}) {
+  ScanMaps maps({}, map_options);
   Rng rng(1);
   sim::CaptureRequest r;
   r.pose = pose;
@@ -93,6 +95,34 @@ TEST(UnseenFloor, FreeFloorTheCameraSawOnlyAtScannerHeightIsUnseen) {
   EXPECT_EQ(pm.floor.unseen.value_at({2.0, 0.0}, 0), 0);
   // Cells that are not free are never flagged.
   EXPECT_EQ(pm.floor.unseen.value_at({-1.0, 0.0}, 0), 0);
+}
+
+TEST(UnseenFloor, UnseenCellsNearATableTopAreNotDrivenThrough) {
+  // A table top 0.70-0.74 m up, 1.2-1.8 m ahead, no legs: the frame sees its front edge; the
+  // floor just in front of it is free at scanner height but unseen below, and nothing below
+  // seen_min marks the top's cells: an overhang.
+  Scene scene = load_scene("builtin:empty_square");
+  append_box(scene.mesh, {1.2, -0.3, 0.70}, {1.8, 0.3, 0.74}, SurfaceLabel::kFurniture);
+  const sim::DepthCamera camera = noise_free_camera(scene);
+  const auto traversable_at = [&](double reach, Point2 p) {
+    MapOptions mo;
+    mo.overhang_reach = reach;
+    ScanMaps maps = one_frame(camera, {0.0, 0.0, 0.0}, true, mo);
+    const PlanningMaps pm = maps.planning_maps();
+    EXPECT_EQ(pm.floor.unseen.value_at({0.8, 0.0}, 0), 1);
+    if (reach > 0.0) {
+      EXPECT_GT(pm.floor.overhang_blocked, 0);
+    } else {
+      EXPECT_EQ(pm.floor.overhang_blocked, 0);
+    }
+    return pm.floor.traversable.value_at(p, 0) != 0;
+  };
+  // 0.8 m ahead, 0.4 m before the top: drivable by the lidar's word, not with the rule.
+  EXPECT_TRUE(traversable_at(0.0, {0.8, 0.0}));
+  EXPECT_FALSE(traversable_at(0.5, {0.8, 0.0}));
+  // Far beside the top the rule changes nothing; the robot's own footprint stays open.
+  EXPECT_EQ(traversable_at(0.0, {0.8, 1.5}), traversable_at(0.5, {0.8, 1.5}));
+  EXPECT_TRUE(traversable_at(0.5, {0.0, 0.0}));
 }
 
 }  // namespace
