@@ -7,6 +7,12 @@
 
 namespace omtscan {
 
+namespace {
+// Cost factor of cells beside unseen floor near an overhang: a route takes a detour up to about
+// this many times as long to stay off them.
+constexpr std::uint8_t kOverhangCost = 40;
+}  // namespace
+
 FloorLayers floor_layers(double resolution, const MapOptions& options) {
   const double inv = 1.0 / resolution;
   FloorLayers l;
@@ -144,9 +150,9 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     occupied[i] = t.floor[i] == static_cast<std::uint8_t>(FloorState::kOccupied);
   }
   t.unseen = unseen_cells(state, options, t.floor);
+  // Unseen cells near an overhang, except where a robot stood or drove (free at its full height).
+  Grid2D<std::uint8_t> near_over(geo, 0);
   if (options.overhang_reach > 0.0) {
-    // Unseen cells near an overhang count as not free (robots keep their radius off them), except
-    // where a robot stood or drove (free at its full height).
     const Grid2D<std::uint8_t> over = overhang_cells(state, options, t.floor);
     const Grid2D<double> to_over = euclidean_distance_transform(over);
     Grid2D<std::uint8_t> driven(geo, 0);
@@ -157,7 +163,7 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     }
     for (std::size_t i = 0; i < t.floor.size(); ++i) {
       if (t.unseen[i] && !driven[i] && to_over[i] <= options.overhang_reach) {
-        nonfree[i] = 1;
+        near_over[i] = 1;
         ++t.overhang_blocked;
       }
     }
@@ -177,6 +183,18 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     if (nonfree[i] || !(t.clearance[i] > options.robot_radius) || !(t.eta.grid()[i] > keep))
       continue;
     t.traversable[i] = t.eta.grid()[i] < near ? near_cost : std::uint8_t{1};
+  }
+  t.near_overhang = Grid2D<std::uint8_t>(geo, 0);
+  if (t.overhang_blocked > 0) {
+    // A robot centre this close to such a cell would put its disc there: routes avoid it where any
+    // other way exists (not forbidden: a frontier behind a table must stay reachable, and the
+    // camera clears the cells once it sees their columns), and no task view stands there.
+    const Grid2D<double> to_near = euclidean_distance_transform(near_over);
+    for (std::size_t i = 0; i < t.floor.size(); ++i) {
+      if (!(to_near[i] <= options.robot_radius)) continue;
+      t.near_overhang[i] = 1;
+      if (t.traversable[i] != 0) t.traversable[i] = std::max(t.traversable[i], kOverhangCost);
+    }
   }
   return t;
 }

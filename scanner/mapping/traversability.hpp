@@ -40,9 +40,12 @@ struct Traversability2D {
   /// 1 on free cells whose column is not yet known from MapOptions::seen_min to band_max (a
   /// table top the camera has not looked at may be there), else 0.
   Grid2D<std::uint8_t> unseen;
-  /// Unseen cells left out of the free floor for being within MapOptions::overhang_reach of an
-  /// overhang (counted for the log; 0 with the rule off).
+  /// Unseen cells within MapOptions::overhang_reach of an overhang (a top seen above the lidar;
+  /// 0 with the rule off) ...
   int overhang_blocked = 0;
+  /// ... and the cells within the robot radius of them: 1 there. Routes avoid them (a high cost
+  /// factor in `traversable`) and no task view stands on them, until the camera has seen them.
+  Grid2D<std::uint8_t> near_overhang;
   double robot_radius = 0.18;  // what `traversable` was built for
   std::uint8_t near_cost = 3;  // its cost near obstacles
 
@@ -53,7 +56,7 @@ struct Traversability2D {
   /// Free cell whose clearance exceeds min_clearance (candidate task-view positions).
   bool clear(Cell c, double min_clearance) const {
     return floor.in_bounds(c) && floor[c] == static_cast<std::uint8_t>(FloorState::kFree) &&
-           clearance[c] > min_clearance;
+           clearance[c] > min_clearance && (near_overhang.size() == 0 || near_overhang[c] == 0);
   }
 };
 

@@ -1,25 +1,22 @@
-// The blind-spot rule (issue 18, item 4) on builtin:table_pass: a wall desk's top overhangs the
-// corridor just round a corner, above the low lidar and below the camera's view from up close.
-// A robot that drives wherever the lidar found the floor free runs into it; with physical robots
-// (unseen floor is not driven through, the camera looks ahead where the route enters it, and the
-// camera's frames re-check the route) the same scan passes beside it.
+// The blind-spot rule (issue 18, item 4): physical robots do not drive into table tops the low
+// lidar cannot see. On builtin:table_pass a wall desk's top overhangs the only corridor just round
+// a corner; on turtlebot3_house (a real Gazebo world) a counter top stands beside a doorway, and
+// with the overhang rule off (maps.overhang_reach 0) a robot that had just replanned beside it
+// drove into it (no_lloyd, 6 robots, seed 1).
 #include <gtest/gtest.h>
 
 #include "run/episode.hpp"
 #include "run/run_spec.hpp"
 #include "scanner/loop/run_config.hpp"
+#include "tests/support/shared_data.hpp"
 
 namespace omtscan {
 namespace {
 
-EpisodeReport scan_table_pass(int robots, bool physical, std::uint64_t seed) {
-  RunSpec spec{
-      "full",
-      "builtin:table_pass",
-      robots,
-      seed,
-      {"loop.max_intervals=60", physical ? "robots.physical=true" : "robots.physical=false"},
-      {}};
+EpisodeReport scan(const std::string& method, const std::string& scene, int robots,
+                   std::vector<std::string> overrides, std::uint64_t seed) {
+  overrides.push_back("loop.max_intervals=80");
+  RunSpec spec{method, scene, robots, seed, std::move(overrides), {}};
   const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), {OMTSCAN_CONFIG_DIR});
   EpisodeOptions opt;
   opt.scene = spec.scene;
@@ -30,12 +27,27 @@ EpisodeReport scan_table_pass(int robots, bool physical, std::uint64_t seed) {
 
 TEST(BlindSpot, PhysicalRobotsPassBesideTheTopAndScanTheFarRoom) {
   for (const int robots : {1, 3}) {
-    const EpisodeReport r = scan_table_pass(robots, true, 1);
+    const EpisodeReport r = scan("full", "builtin:table_pass", robots, {"robots.physical=true"}, 1);
     EXPECT_EQ(r.metrics.collisions, 0) << robots << " robots";
     EXPECT_EQ(r.metrics.robot_contacts, 0) << robots << " robots";
     EXPECT_EQ(r.result.termination, Termination::kNoTaskAboveThreshold) << robots << " robots";
     EXPECT_GT(r.metrics.completeness_pct, 60.0) << robots << " robots";
   }
+}
+
+TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
+  OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
+  const std::string house =
+      (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
+  const EpisodeReport with = scan("no_lloyd", house, 6, {"robots.physical=true"}, 1);
+  EXPECT_EQ(with.metrics.collisions, 0);
+  EXPECT_EQ(with.metrics.robot_contacts, 0);
+  EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
+  // The control: without the rule the same run collides (if a change elsewhere makes this pass
+  // without the rule, the case no longer exercises it; find another).
+  const EpisodeReport without =
+      scan("no_lloyd", house, 6, {"robots.physical=true", "maps.overhang_reach=0"}, 1);
+  EXPECT_GE(without.metrics.collisions, 1);
 }
 
 }  // namespace

@@ -79,6 +79,7 @@ TEST(BuiltinScenes, AreFixedForever) {
   EXPECT_EQ(scene_content_hash(builtin_scene("narrow_cross")), 8888331847778901869ULL);
   EXPECT_EQ(scene_content_hash(builtin_scene("suncg1_like")), 6995790185151871527ULL);
   EXPECT_EQ(scene_content_hash(builtin_scene("mp3d1_like")), 3186548823573037847ULL);
+  EXPECT_EQ(scene_content_hash(builtin_scene("table_pass")), 6952998583892761671ULL);
 }
 
 TEST(BuiltinScenes, UnknownNameListsTheValidOnes) {

@@ -97,7 +97,7 @@ TEST(UnseenFloor, FreeFloorTheCameraSawOnlyAtScannerHeightIsUnseen) {
   EXPECT_EQ(pm.floor.unseen.value_at({-1.0, 0.0}, 0), 0);
 }
 
-TEST(UnseenFloor, UnseenCellsNearATableTopAreNotDrivenThrough) {
+TEST(UnseenFloor, RoutesKeepOffUnseenCellsNearATableTop) {
   // A table top 0.70-0.74 m up, 1.2-1.8 m ahead, no legs: the frame sees its front edge; the
   // floor just in front of it is free at scanner height but unseen below, and nothing below
   // seen_min marks the top's cells: an overhang.
@@ -115,14 +115,17 @@ TEST(UnseenFloor, UnseenCellsNearATableTopAreNotDrivenThrough) {
     } else {
       EXPECT_EQ(pm.floor.overhang_blocked, 0);
     }
-    return pm.floor.traversable.value_at(p, 0) != 0;
+    return static_cast<int>(pm.floor.traversable.value_at(p, 0));
   };
-  // 0.8 m ahead, 0.4 m before the top: drivable by the lidar's word, not with the rule.
-  EXPECT_TRUE(traversable_at(0.0, {0.8, 0.0}));
-  EXPECT_FALSE(traversable_at(0.5, {0.8, 0.0}));
-  // Far beside the top the rule changes nothing; the robot's own footprint stays open.
+  // 0.8 m ahead, 0.4 m before the top: plain floor by the lidar's word; with the rule a cell
+  // routes avoid (a high cost) and no view stands on, but still open (what lies behind stays
+  // reachable).
+  const int plain = traversable_at(0.0, {0.8, 0.0});
+  EXPECT_GE(plain, 1);
+  EXPECT_GT(traversable_at(0.5, {0.8, 0.0}), 10 * plain);
+  // Far beside the top the rule changes nothing; the robot's own footprint stays cheap.
   EXPECT_EQ(traversable_at(0.0, {0.8, 1.5}), traversable_at(0.5, {0.8, 1.5}));
-  EXPECT_TRUE(traversable_at(0.5, {0.0, 0.0}));
+  EXPECT_EQ(traversable_at(0.5, {0.0, 0.0}), traversable_at(0.0, {0.0, 0.0}));
 }
 
 }  // namespace
