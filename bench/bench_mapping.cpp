@@ -1,7 +1,7 @@
 // Mapping stages on mp3d1_like mid-scan (160 x 120 frames, noise on): fusion (OctoMap + TSDF) per
 // frame, incremental validness update per frame, full validness rebuild, 2D maps, and extracting
 // 60 task views with importance. Goals (issue 5): fusion <= 5 ms, incremental validness <= 30 ms,
-// 60 views <= 30 ms.
+// 60 views <= 30 ms. The teammate filter per frame (physical teams) with 1, 9, 19 teammates.
 //
 // Times: wall ("Time") and the CPU time of all threads of the process ("CPU"); on a busy machine
 // the CPU column is the better estimate of the cost on an idle one (the work is the same, the
@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/scene_builtin.hpp"
 #include "scanner/mapping/planning_maps.hpp"
+#include "scanner/mapping/teammate_filter.hpp"
 #include "scanner/tasks/importance.hpp"
 #include "scanner/tasks/registries.hpp"
 #include "scanner/tasks/task_sources.hpp"
@@ -102,6 +104,41 @@ void BM_FusionPerFrame(benchmark::State& st) {
   st.counters["pixels"] = static_cast<double>(m.history.front().depth.size());
 }
 BENCHMARK(BM_FusionPerFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// The teammate filter on one upcoming frame (physical teams, before fusion), with N teammates on
+// a ring 1.5 m around the camera (as bench_raycast's frame_160x120_teammates): a pixel is dropped
+// when its ray passes through a grown body. Compare with BM_FusionPerFrame.
+void BM_TeammateFilterPerFrame(benchmark::State& st) {
+  const MidScan& m = mid_scan();
+  const int n = static_cast<int>(st.range(0));
+  std::vector<TeammateBody> bodies;
+  const DepthFrame& f0 = m.upcoming.front();
+  for (int k = 0; k < n; ++k) {
+    const double a = kTwoPi * k / std::max(1, n);
+    bodies.push_back({k + 1,
+                      {f0.origin.x + 1.5 * std::cos(a), f0.origin.y + 1.5 * std::sin(a)},
+                      0.18,
+                      0.0,
+                      0.5});
+  }
+  std::size_t k = 0;
+  int dropped = 0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    DepthFrame f = m.upcoming[k++ % m.upcoming.size()];
+    f.robot = 0;
+    st.ResumeTiming();
+    dropped += drop_teammate_pixels(f, bodies, 0.1);
+  }
+  st.counters["dropped_per_frame"] = static_cast<double>(dropped) / static_cast<double>(k);
+}
+BENCHMARK(BM_TeammateFilterPerFrame)
+    ->Arg(1)
+    ->Arg(9)
+    ->Arg(19)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // The two halves of fusion.
 void BM_FusionOctomapPart(benchmark::State& st) {

@@ -1,7 +1,8 @@
 // Moving bodies the sensors see besides the scene's mesh: the robots themselves, each an upright
 // cylinder (its disc footprint from the floor up to its height; the same `TeammateBody` the loop's
 // teammate filter uses). They move every step, so they are intersected analytically after the
-// mesh is cast rather than put into the mesh's BVH: exact, with no rebuild per step.
+// mesh is cast rather than put into the mesh's BVH: exact, with no rebuild per step. One body:
+// ray_body_distance (scanner/mapping/teammate_filter.hpp, which the filter shares).
 #pragma once
 
 #include <span>
@@ -10,11 +11,6 @@
 #include "scanner/mapping/teammate_filter.hpp"
 
 namespace omtscan::sim {
-
-/// The smallest t > 0 with origin + t * direction on the surface of `body` (its side or its top
-/// or bottom cap), or +inf. `direction` need not be unit (t is in multiples of its length). A ray
-/// starting inside the body sees nothing of it.
-double ray_body_distance(const Vec3& origin, const Vec3& direction, const TeammateBody& body);
 
 /// The nearest body along the ray that does not belong to robot `self`, or +inf.
 double ray_bodies_distance(const Vec3& origin, const Vec3& direction,

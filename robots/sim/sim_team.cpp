@@ -52,6 +52,8 @@ class SimTeam::TeamCollider final : public DiscCollider {
   int self_;
 };
 
+namespace {
+// The safety layer's options for a team (radius, stop gap, moving lead, deadlock time).
 SafetyOptions safety_options(const SimTeamOptions& o) {
   if (!(o.stop_gap >= 0.0 && std::isfinite(o.stop_gap)))
     throw InvalidArgument("SimTeam: stop_gap must be >= 0");
@@ -65,6 +67,7 @@ SafetyOptions safety_options(const SimTeamOptions& o) {
   s.deadlock_s = o.deadlock_s;
   return s;
 }
+}  // namespace
 
 SimTeam::SimTeam(const std::vector<Pose2>& starts, const DepthCamera& camera,
                  const DiscCollider& collider, const SimTeamOptions& options, const Rng& rng)

@@ -48,9 +48,6 @@ struct SimTeamOptions {
   double moving_lead_s = 1.0;
 };
 
-/// The safety layer's options for a team (radius, stop gap, moving lead, deadlock time).
-SafetyOptions safety_options(const SimTeamOptions& options);
-
 /// The loop's trajectory as the simulator's timed path (task points become task-view samples).
 TimedPath to_timed_path(const TimedTrajectory& trajectory);
 

@@ -46,14 +46,12 @@ class SafetyLayer {
 
   SafetyLayer(std::size_t robots, SafetyOptions options);
 
-  std::size_t size() const { return agents_.size(); }
   const SafetyOptions& options() const { return options_; }
   /// Robot i's state now. A robot never set is not seen (no pose yet).
   void set(std::size_t i, const SafetyAgent& agent) {
     agents_.at(i) = agent;
     known_[i] = 1;
   }
-  const SafetyAgent& agent(std::size_t i) const { return agents_.at(i); }
 
   /// Whom robot i holds for now (-1: it goes), from every robot's last state; remembered.
   int decide(std::size_t i, const Clearance& clearance);

@@ -25,6 +25,12 @@ struct TeammateBody {
 /// True when p lies in `body` grown by `margin` (radius, and height at both ends).
 bool in_teammate_body(const Vec3& p, const TeammateBody& body, double margin);
 
+/// The smallest t > 0 with origin + t * direction on the surface of `body` (its side or its top
+/// or bottom cap), or +inf. `direction` need not be unit (t is in multiples of its length). A ray
+/// starting inside the body sees nothing of it. (The simulator's cameras and lidars see teammates
+/// with it.)
+double ray_body_distance(const Vec3& origin, const Vec3& direction, const TeammateBody& body);
+
 /// True when the segment from the sensor at `origin` to the return `p` passes through `body`
 /// grown by `margin`: p is on the body or behind it, where the body hides everything. What a
 /// sensor reports there is the body, a mixed ("flying") pixel at its silhouette (a depth between

@@ -22,6 +22,17 @@ FloorLayers floor_layers(double resolution, const MapOptions& options) {
   return l;
 }
 
+namespace {
+// Sets `value` on the cells of `cells` (voxel x, y of the state's box) that lie in `grid`.
+void mark_cells(Grid2D<std::uint8_t>& grid, const std::vector<std::pair<int, int>>& cells,
+                const VoxelBox& box, std::uint8_t value) {
+  for (const auto& [x, y] : cells) {
+    const Cell c{x - box.lo.x, y - box.lo.y};
+    if (grid.geometry().in_bounds(c)) grid[c] = value;
+  }
+}
+}  // namespace
+
 Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& options) {
   const GridGeometry geo = state.floor_geometry();
   Grid2D<std::uint8_t> out(geo, static_cast<std::uint8_t>(FloorState::kUnknown));
@@ -47,32 +58,23 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
       out[Cell{i, j}] = static_cast<std::uint8_t>(f);
     }
   }
+  const auto occupied = static_cast<std::uint8_t>(FloorState::kOccupied);
   // A range sensor near the floor hit something here (low furniture the camera missed).
-  for (const auto& [x, y] : state.obstacle_cells()) {
-    const Cell c{x - box.lo.x, y - box.lo.y};
-    if (geo.in_bounds(c)) out[c] = static_cast<std::uint8_t>(FloorState::kOccupied);
-  }
+  mark_cells(out, state.obstacle_cells(), box, occupied);
   // Robots stood or drove here: known free whatever the camera saw (or could not see).
-  for (const auto& [x, y] : state.footprint_cells()) {
-    const Cell c{x - box.lo.x, y - box.lo.y};
-    if (geo.in_bounds(c)) out[c] = static_cast<std::uint8_t>(FloorState::kFree);
-  }
+  mark_cells(out, state.footprint_cells(), box, static_cast<std::uint8_t>(FloorState::kFree));
   // Outside the scan region: a virtual wall.
   if (options.region) {
     const auto& [x0, y0, x1, y1] = *options.region;
     for (int j = 0; j < geo.height; ++j) {
       for (int i = 0; i < geo.width; ++i) {
         const Point2 p = geo.cell_center({i, j});
-        if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1)
-          out[Cell{i, j}] = static_cast<std::uint8_t>(FloorState::kOccupied);
+        if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1) out[Cell{i, j}] = occupied;
       }
     }
   }
   // A robot bumped into something here: occupied, even if a footprint covered the cell.
-  for (const auto& [x, y] : state.contact_cells()) {
-    const Cell c{x - box.lo.x, y - box.lo.y};
-    if (geo.in_bounds(c)) out[c] = static_cast<std::uint8_t>(FloorState::kOccupied);
-  }
+  mark_cells(out, state.contact_cells(), box, occupied);
   return out;
 }
 
@@ -104,15 +106,18 @@ Grid2D<std::uint8_t> unseen_cells(const ScanState& state, const MapOptions& opti
   return out;
 }
 
-// Occupied cells with no occupied voxel below seen_min and no lidar or contact mark: something
-// seen only above the low lidar's reach (a table top, a shelf), whose underside is open.
-Grid2D<std::uint8_t> overhang_cells(const ScanState& state, const MapOptions& options,
-                                    const Grid2D<std::uint8_t>& floor) {
+// Unseen free cells within overhang_reach of an overhang: an occupied cell with no occupied voxel
+// below seen_min and no lidar or contact mark, something seen only above the low lidar's reach (a
+// table top, a shelf) whose underside is open. Not where a robot stood or drove (free at its full
+// height). All 0 when there is no overhang.
+Grid2D<std::uint8_t> unseen_near_overhangs(const ScanState& state, const MapOptions& options,
+                                           const Grid2D<std::uint8_t>& floor,
+                                           const Grid2D<std::uint8_t>& unseen) {
   const GridGeometry& geo = floor.geometry();
-  Grid2D<std::uint8_t> out(geo, 0);
+  Grid2D<std::uint8_t> over(geo, 0);
   const DenseVoxels<std::uint8_t>& s = state.occupancy().states();
   const VoxelBox& box = s.box();
-  if (box.empty()) return out;
+  if (box.empty()) return over;
   const double inv = 1.0 / state.resolution();
   const int z_lo = std::max(voxel_coord(options.band_min + 1e-9, inv), box.lo.z);
   const int z_seen = std::min(voxel_coord(options.seen_min + 1e-9, inv), box.hi.z);
@@ -123,17 +128,17 @@ Grid2D<std::uint8_t> overhang_cells(const ScanState& state, const MapOptions& op
       const int x = box.lo.x + i, y = box.lo.y + j;
       bool low = false;
       for (int z = z_lo; !low && z < z_seen; ++z) low = s[s.index({x, y, z})] == occ;
-      out[Cell{i, j}] = low ? 0 : 1;
+      over[Cell{i, j}] = low ? 0 : 1;
     }
   }
-  const auto clear = [&](const std::vector<std::pair<int, int>>& cells) {
-    for (const auto& [x, y] : cells) {
-      const Cell c{x - box.lo.x, y - box.lo.y};
-      if (geo.in_bounds(c)) out[c] = 0;
-    }
-  };
-  clear(state.obstacle_cells());
-  clear(state.contact_cells());
+  mark_cells(over, state.obstacle_cells(), box, 0);
+  mark_cells(over, state.contact_cells(), box, 0);
+  Grid2D<std::uint8_t> out(geo, 0);
+  if (std::find(over.data().begin(), over.data().end(), 1) == over.data().end()) return out;
+  const Grid2D<double> to_over = euclidean_distance_transform(over);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = unseen[i] && to_over[i] <= options.overhang_reach;
+  mark_cells(out, state.footprint_cells(), box, 0);
   return out;
 }
 
@@ -150,24 +155,6 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     occupied[i] = t.floor[i] == static_cast<std::uint8_t>(FloorState::kOccupied);
   }
   t.unseen = unseen_cells(state, options, t.floor);
-  // Unseen cells near an overhang, except where a robot stood or drove (free at its full height).
-  Grid2D<std::uint8_t> near_over(geo, 0);
-  if (options.overhang_reach > 0.0) {
-    const Grid2D<std::uint8_t> over = overhang_cells(state, options, t.floor);
-    const Grid2D<double> to_over = euclidean_distance_transform(over);
-    Grid2D<std::uint8_t> driven(geo, 0);
-    const VoxelBox& box = state.occupancy().states().box();
-    for (const auto& [x, y] : state.footprint_cells()) {
-      const Cell c{x - box.lo.x, y - box.lo.y};
-      if (geo.in_bounds(c)) driven[c] = 1;
-    }
-    for (std::size_t i = 0; i < t.floor.size(); ++i) {
-      if (t.unseen[i] && !driven[i] && to_over[i] <= options.overhang_reach) {
-        near_over[i] = 1;
-        ++t.overhang_blocked;
-      }
-    }
-  }
   t.clearance = euclidean_distance_transform(nonfree);
   t.eta = DistanceField::from_occupancy(occupied);
   t.traversable = TraversableGrid(geo, 0);
@@ -185,7 +172,10 @@ Traversability2D Traversability2D::build(const ScanState& state, const MapOption
     t.traversable[i] = t.eta.grid()[i] < near ? near_cost : std::uint8_t{1};
   }
   t.near_overhang = Grid2D<std::uint8_t>(geo, 0);
-  if (t.overhang_blocked > 0) {
+  const Grid2D<std::uint8_t> near_over =
+      options.overhang_reach > 0.0 ? unseen_near_overhangs(state, options, t.floor, t.unseen)
+                                   : Grid2D<std::uint8_t>(geo, 0);
+  if (std::find(near_over.data().begin(), near_over.data().end(), 1) != near_over.data().end()) {
     // A robot centre this close to such a cell would put its disc there: routes avoid it where any
     // other way exists (not forbidden: a frontier behind a table must stay reachable, and the
     // camera clears the cells once it sees their columns), and no task view stands there.

@@ -40,11 +40,10 @@ struct Traversability2D {
   /// 1 on free cells whose column is not yet known from MapOptions::seen_min to band_max (a
   /// table top the camera has not looked at may be there), else 0.
   Grid2D<std::uint8_t> unseen;
-  /// Unseen cells within MapOptions::overhang_reach of an overhang (a top seen above the lidar;
-  /// 0 with the rule off) ...
-  int overhang_blocked = 0;
-  /// ... and the cells within the robot radius of them: 1 there. Routes avoid them (a high cost
-  /// factor in `traversable`) and no task view stands on them, until the camera has seen them.
+  /// 1 on unseen cells within MapOptions::overhang_reach of an overhang (a top seen above the
+  /// lidar) and on the cells within the robot radius of them; all 0 with the rule off. Routes
+  /// avoid them (a high cost factor in `traversable`) and no task view stands on them, until the
+  /// camera has seen their columns.
   Grid2D<std::uint8_t> near_overhang;
   double robot_radius = 0.18;  // what `traversable` was built for
   std::uint8_t near_cost = 3;  // its cost near obstacles

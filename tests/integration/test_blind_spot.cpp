@@ -5,6 +5,8 @@
 // drove into it (no_lloyd, 6 robots, seed 1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "run/episode.hpp"
 #include "run/run_spec.hpp"
 #include "scanner/loop/run_config.hpp"
@@ -31,6 +33,10 @@ TEST(BlindSpot, PhysicalRobotsPassBesideTheTopAndScanTheFarRoom) {
     EXPECT_EQ(r.metrics.collisions, 0) << robots << " robots";
     EXPECT_EQ(r.metrics.robot_contacts, 0) << robots << " robots";
     EXPECT_EQ(r.result.termination, Termination::kNoTaskAboveThreshold) << robots << " robots";
+    // Some robot drove past the desk into room B (y > 6).
+    double farthest = 0.0;
+    for (const PathSample& p : r.result.driven) farthest = std::max(farthest, p.y);
+    EXPECT_GT(farthest, 6.5) << robots << " robots";
     EXPECT_GT(r.metrics.completeness_pct, 60.0) << robots << " robots";
   }
 }

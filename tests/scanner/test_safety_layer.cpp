@@ -69,14 +69,19 @@ TEST(SafetyLayer, AtACrossingTheLowerIdGoesWhenItsWayIsClear) {
 }
 
 TEST(SafetyLayer, BehindBesideFarOrUnknownTeammatesDoNotHold) {
-  SafetyLayer l(4, opts());
-  l.set(0, {{0.0, 0.0}, Point2{1.0, 0.0}});
-  l.set(1, {{-0.3, 0.0}, std::nullopt});  // behind
-  l.set(2, {{2.0, 0.0}, std::nullopt});   // far ahead
-  // robot 3 never set: no pose yet, not seen at (0, 0)
+  SafetyLayer l(5, opts());
+  l.set(0, {{-0.3, 0.0}, Point2{1.0, 0.0}});
+  l.set(1, {{-0.8, 0.0}, std::nullopt});   // behind
+  l.set(2, {{2.0, 0.0}, std::nullopt});    // far ahead
+  l.set(3, {{-0.3, 0.45}, std::nullopt});  // beside, 0.45 m off the heading
+  // Robot 4 was never set (no pose yet): unseen, though its default place (0, 0) is 0.3 m ahead.
   EXPECT_EQ(l.decide(0, kNoPath), -1);
   EXPECT_EQ(l.speed_scale(0), 1.0);
-  EXPECT_EQ(l.touching(0, 0.05), 1);  // 0.3 m apart (touching is about discs, not the way)
+  EXPECT_EQ(l.touching(0, 0.05), -1);
+  // Once known there, it holds robot 0 and touches it.
+  l.set(4, {{0.0, 0.0}, std::nullopt});
+  EXPECT_EQ(l.decide(0, kNoPath), 4);
+  EXPECT_EQ(l.touching(0, 0.05), 4);
 }
 
 TEST(SafetyLayer, TheSlowBandScalesTheSpeedDownToTheStopDistance) {

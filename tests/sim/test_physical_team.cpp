@@ -102,6 +102,38 @@ TEST(Bodies, TheCameraFindsEveryBodyPixelThatABruteForceFinds) {
   EXPECT_GT(body_pixels, 1000);
 }
 
+TEST(TeammateFilter, TheColumnCullDropsExactlyWhatABruteForceDrops) {
+  // drop_teammate_pixels tests a body only in the image columns it can cover; a brute force over
+  // every pixel and body must agree, with noisy frames (mixed pixels behind the bodies).
+  const PhysicalRoom w;
+  const DepthCamera camera(w.caster, 0.0, DepthCameraOptions{});
+  Rng rng(12);
+  int dropped = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    CaptureRequest req;
+    req.pose = {rng.uniform(1.0, 5.0), rng.uniform(1.0, 3.0), rng.uniform(-3.14, 3.14)};
+    req.robot = 0;
+    req.rng = &rng;
+    for (int k = 1; k <= 8; ++k)
+      req.bodies.push_back(
+          {k, {rng.uniform(0.3, 5.7), rng.uniform(0.3, 3.7)}, rng.uniform(0.1, 0.4), 0.0, 0.5});
+    DepthFrame f = camera.capture(req).frame;
+    DepthFrame brute = f;
+    for (int v = 0; v < brute.height(); ++v)
+      for (int u = 0; u < brute.width(); ++u) {
+        if (!brute.valid(u, v)) continue;
+        for (const TeammateBody& b : req.bodies)
+          if (behind_teammate_body(brute.origin, brute.point(u, v), b, 0.1)) {
+            brute.depth[static_cast<std::size_t>(v) * brute.width() + u] = kDroppedDepth;
+            break;
+          }
+      }
+    dropped += drop_teammate_pixels(f, req.bodies, 0.1);
+    ASSERT_EQ(f.depth, brute.depth) << "trial " << trial;
+  }
+  EXPECT_GT(dropped, 1000);
+}
+
 TEST(Bodies, TheLidarSeesATeammate) {
   const PhysicalRoom w;
   RangeSensorOptions o;

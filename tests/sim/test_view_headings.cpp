@@ -110,11 +110,8 @@ TEST(UnseenFloor, RoutesKeepOffUnseenCellsNearATableTop) {
     ScanMaps maps = one_frame(camera, {0.0, 0.0, 0.0}, true, mo);
     const PlanningMaps pm = maps.planning_maps();
     EXPECT_EQ(pm.floor.unseen.value_at({0.8, 0.0}, 0), 1);
-    if (reach > 0.0) {
-      EXPECT_GT(pm.floor.overhang_blocked, 0);
-    } else {
-      EXPECT_EQ(pm.floor.overhang_blocked, 0);
-    }
+    const auto& near = pm.floor.near_overhang.data();
+    EXPECT_EQ(std::count(near.begin(), near.end(), 1) > 0, reach > 0.0);
     return static_cast<int>(pm.floor.traversable.value_at(p, 0));
   };
   // 0.8 m ahead, 0.4 m before the top: plain floor by the lidar's word; with the rule a cell
