@@ -14,6 +14,7 @@ void SafetyOptions::validate() const {
   };
   check(radius > 0.0 && std::isfinite(radius), "radius must be > 0");
   check(stop_gap >= 0.0 && std::isfinite(stop_gap), "stop_gap must be >= 0");
+  check(side_gap >= 0.0 && std::isfinite(side_gap), "side_gap must be >= 0");
   check(moving_lead_m >= 0.0 && std::isfinite(moving_lead_m), "moving_lead_m must be >= 0");
   check(pass_lookahead >= 0.0 && std::isfinite(pass_lookahead), "pass_lookahead must be >= 0");
   check(slow_gap >= 0.0 && std::isfinite(slow_gap), "slow_gap must be >= 0");
@@ -31,14 +32,34 @@ SafetyLayer::SafetyLayer(std::size_t robots, SafetyOptions options)
   options_.validate();
 }
 
-// j is in i's way: within the stop distance, and i is about to move closer to it (at close range
-// a move well to the side still brings the discs together).
+namespace {
+// A teammate at offset v from a robot moving along unit direction d lies in the corridor the
+// robot's disc sweeps ahead (grown by the teammate's disc and `side`): ahead, and nearer the line
+// of the move than that half-width. Driving straight on never brings the discs closer than the
+// teammate's distance from the line, so one beside the corridor is no reason to stop.
+bool in_corridor(Point2 d, Point2 v, double half_width) {
+  return d.dot(v) > 0.0 && std::abs(d.x * v.y - d.y * v.x) < half_width;
+}
+}  // namespace
+
+// j is in i's way: within the stop distance and in the corridor of i's next move (wider by the
+// moving lead for a teammate on the move: where it will be is not where it is). Two robots that
+// already stand closer than the corridor's half-width (a start cluster) may still move apart or
+// alongside, closing in by no more than kCreep, and never nearer than kCreep beyond touching: the
+// coordination stage lets such a pair keep the distance it has (keep_apart), and the two rules
+// must agree or the pair waits for ever.
 bool SafetyLayer::in_way(std::size_t i, std::size_t j) const {
+  constexpr double kCreep = 0.005;  // m
   const SafetyAgent& a = agents_[i];
   if (!a.direction || !known_[j]) return false;
   const Point2 v = agents_[j].position - a.position;
-  return v.norm() < options_.stop_distance(agents_[j].direction.has_value()) &&
-         a.direction->dot(v) > 0.0;
+  const double d = v.norm();
+  const bool moving = agents_[j].direction.has_value();
+  if (d >= options_.stop_distance(moving)) return false;
+  const double touch = 2.0 * options_.radius;
+  const double half =
+      std::min(corridor_half_width(moving), std::max(d - kCreep, touch + 2.0 * kCreep));
+  return in_corridor(*a.direction, v, half);
 }
 
 int SafetyLayer::decide(std::size_t i, const Clearance& clearance) {
@@ -68,7 +89,8 @@ double SafetyLayer::speed_scale(std::size_t i) const {
   for (std::size_t j = 0; j < agents_.size(); ++j) {
     if (j == i || !known_[j]) continue;
     const Point2 v = agents_[j].position - a.position;
-    if (a.direction->dot(v) <= 0.0) continue;  // behind or beside
+    if (!in_corridor(*a.direction, v, corridor_half_width(agents_[j].direction.has_value())))
+      continue;  // behind or beside
     const double into =
         (v.norm() - options_.stop_distance(agents_[j].direction.has_value())) / options_.slow_gap;
     if (into < 1.0) scale = std::min(scale, std::max(options_.min_speed_scale, into));

@@ -1,6 +1,7 @@
 // The reactive safety layer under every plan, the same rule in the simulator (SimTeam, at each
 // motion step) and on real robots (the Turtlebot control loop): a robot holds while a teammate is
-// within a stop distance ahead of its next move and goes on when the way is clear; beyond the stop
+// within a stop distance ahead of its next move (in the corridor its disc sweeps along its heading,
+// grown by the teammate's disc and side_gap) and goes on when the way is clear; beyond the stop
 // distance it may slow over a band (`slow_gap`). Of two robots each in the other's way, the lower
 // id goes first when its path over the next pass_lookahead m keeps clear of the other (a
 // crossing); head-on neither can and both hold. A robot held for deadlock_s by a teammate that
@@ -18,8 +19,12 @@
 namespace omtscan {
 
 struct SafetyOptions {
-  double radius = 0.18;          // m, every robot's disc
-  double stop_gap = 0.1;         // m beyond touching (robots.stop_gap)
+  double radius = 0.18;   // m, every robot's disc
+  double stop_gap = 0.1;  // m beyond touching (robots.stop_gap)
+  /// m beyond touching that a move alongside a teammate keeps: a teammate whose centre is farther
+  /// than 2 radius + side_gap from the line of the move is beside it, not in its way (two robots
+  /// of a start cluster closer than the stop distance can still leave sideways).
+  double side_gap = 0.05;
   double moving_lead_m = 0.0;    // m added to the stop distance when the teammate is moving
   double pass_lookahead = 1.5;   // m of its path the robot that goes first must have clear
   double slow_gap = 0.0;         // m beyond the stop distance over which the speed falls to 0
@@ -71,6 +76,10 @@ class SafetyLayer {
 
  private:
   bool in_way(std::size_t i, std::size_t j) const;
+  double corridor_half_width(bool teammate_moving) const {
+    return 2.0 * options_.radius + options_.side_gap +
+           (teammate_moving ? options_.moving_lead_m : 0.0);
+  }
 
   SafetyOptions options_;
   std::vector<SafetyAgent> agents_;

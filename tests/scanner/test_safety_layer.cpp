@@ -2,6 +2,7 @@
 // and the ROS tracker: who holds for whom, the slow band, deadlock detection, contacts.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
@@ -82,6 +83,37 @@ TEST(SafetyLayer, BehindBesideFarOrUnknownTeammatesDoNotHold) {
   l.set(4, {{0.0, 0.0}, std::nullopt});
   EXPECT_EQ(l.decide(0, kNoPath), 4);
   EXPECT_EQ(l.touching(0, 0.05), 4);
+}
+
+// A robot 0.45 m from a parked teammate (inside the 0.46 m stop distance: a start cluster) is
+// held only by moves that would bring the discs together; it leaves sideways (the grd deadlock
+// loop of session 10: every move that was not straight away counted as in the way).
+TEST(SafetyLayer, ARobotInsideTheStopDistanceStillLeavesAlongsideItsTeammate) {
+  SafetyLayer l(2, opts());
+  const auto heading = [&](double deg) {
+    const double a = deg * 3.141592653589793 / 180.0;
+    l.set(0, {{0.0, 0.0}, Point2{std::cos(a), std::sin(a)}});
+    return l.decide(0, kNoPath);
+  };
+  l.set(1, {{0.0, 0.45}, std::nullopt});  // parked 0.45 m off, along +y
+  EXPECT_EQ(heading(0.0), -1);            // alongside: the discs stay 0.45 m apart
+  EXPECT_EQ(heading(5.0), -1);            // closest approach 0.448 m
+  EXPECT_EQ(heading(-60.0), -1);          // away
+  EXPECT_EQ(heading(30.0), 1);            // closest approach 0.39 m: into the corridor
+  EXPECT_EQ(heading(90.0), 1);            // straight at it
+  // Closer than the corridor's half-width (0.41 m): it may still go alongside, closing in by
+  // at most a few millimetres, but not at an angle that closes the gap.
+  l.set(1, {{0.0, 0.39}, std::nullopt});
+  EXPECT_EQ(heading(0.0), -1);
+  EXPECT_EQ(heading(15.0), 1);  // closest approach 0.377 m
+  // Almost touching: only away or exactly alongside.
+  l.set(1, {{0.0, 0.37}, std::nullopt});
+  EXPECT_EQ(heading(3.0), 1);
+  EXPECT_EQ(heading(-3.0), -1);
+  // The slow band ignores a teammate beside the corridor too.
+  l.set(1, {{0.3, 0.6}, std::nullopt});
+  EXPECT_EQ(heading(0.0), -1);
+  EXPECT_EQ(l.speed_scale(0), 1.0);
 }
 
 TEST(SafetyLayer, TheSlowBandScalesTheSpeedDownToTheStopDistance) {
