@@ -43,6 +43,17 @@ void print_metrics(const EpisodeReport& r, const std::string& out, bool physical
   fmt::print("{:<28} {:.4f} m\n", "accuracy (mean distance)", m.accuracy_m);
   fmt::print("{:<28} {:.1f} m  ({:.3f} m per m^2 of {:.1f} m^2)\n", "total energy", m.energy_m,
              m.energy_per_m2, m.area_m2);
+  const double driven = m.waste_taken_m + m.waste_abandoned_m + m.waste_revisit_m + m.waste_other_m;
+  if (driven > 0.0) {
+    const auto pct = [&](double v) { return 100.0 * v / driven; };
+    fmt::print(
+        "{:<28} {:.0f} % towards task views taken, {:.0f} % towards views abandoned, {:.0f} % "
+        "over floor driven before, {:.0f} % with no view ahead\n",
+        "  where the metres went", pct(m.waste_taken_m), pct(m.waste_abandoned_m),
+        pct(m.waste_revisit_m), pct(m.waste_other_m));
+    fmt::print("{:<28} {} handed out, {} taken, {} abandoned; {:.0f} robot-s idle\n",
+               "  task views", m.views_planned, m.views_taken, m.views_abandoned, m.idle_robot_s);
+  }
   fmt::print("{:<28} {:.3f}\n", "load balance (COV)", m.load_balance_cov);
   fmt::print("{:<28} {}\n", "frames (redundancy)", m.frames);
   fmt::print("{:<28} {}  (mean {:.1f} s each)\n", "intervals", m.intervals, m.interval_s_mean);

@@ -2,6 +2,7 @@
 set(OMTSCAN_FORMULATIONS_SOURCES)
 include(assignment/sources.cmake)
 include(coordination/sources.cmake)
+include(coverage/sources.cmake)
 include(grid/sources.cmake)
 include(routing/sources.cmake)
 include(smoothing/sources.cmake)

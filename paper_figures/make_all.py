@@ -27,6 +27,7 @@ import fig_curves  # noqa: E402
 import fig_intervals  # noqa: E402
 import fig_params  # noqa: E402
 import fig_paths  # noqa: E402
+import fig_waste  # noqa: E402
 import tables  # noqa: E402
 
 
@@ -43,7 +44,7 @@ class Context:
 # Every output, in paper order. The names are the file stems (check_outputs.py reads this list).
 ALL = (fig_intervals.FIGURES + fig_paths.FIGURES_EARLY + fig_curves.FIGURES_ABLATION + fig_params.FIGURES_12_13
        + fig_paths.FIGURES_13 + fig_curves.FIGURES_COMPARISON + fig_curves.FIGURES_15 + fig_params.FIGURES_16
-       + fig_paths.FIGURES_LATE + tables.TABLES)
+       + fig_paths.FIGURES_LATE + tables.TABLES + fig_waste.FIGURES)
 
 
 def main(argv=None):

@@ -7,11 +7,12 @@ omtscan_library(run
     episode.cpp
     episode_outputs.cpp
     metrics.cpp
+    oracle.cpp
     ply_writer.cpp
     run_spec.cpp
     topview.cpp
   PUBLIC_DEPS omtscan::io omtscan::robots_sim omtscan::scanner
-  PRIVATE_DEPS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS PkgConfig::CAIRO TBB::tbb nlohmann_json::nlohmann_json)
 # The source tree's configs/ and the installed share/omtscan/configs, searched for presets.
 include(GNUInstallDirs)
 set_property(SOURCE config_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS

@@ -89,6 +89,21 @@ std::unique_ptr<ScanMaps> build_reference(const ResolvedConfig& cfg,
   return ref;
 }
 
+OracleOptions oracle_options_from_config(const ResolvedConfig& cfg) {
+  const ParamSet& t = cfg.params("tasks");
+  const ParamSet& maps = cfg.params("maps");
+  OracleOptions o;
+  o.target_pct = t.get_double("target_pct");
+  o.spacing = t.get_double("spacing");
+  o.yaws = static_cast<int>(t.get_int("yaws"));
+  o.max_angle_deg = t.get_double("max_angle_deg");
+  o.min_gain = t.get_double("min_gain");
+  o.d_min = maps.get_double("d_min");
+  o.d_max = maps.get_double("d_max");
+  o.inlier_distance = QualityOptions{}.inlier_distance;
+  return o;
+}
+
 // The planning maps of a complete scene, owning the ScanMaps they point into.
 std::shared_ptr<const PlanningMaps> known_scene_maps(std::unique_ptr<ScanMaps> scan) {
   struct Owner {
@@ -148,36 +163,49 @@ class EpisodeObserver : public LoopObserver {
 }  // namespace
 
 json metrics_json(const EpisodeMetrics& m) {
-  return {{"completeness_pct", m.completeness_pct},
-          {"completeness_all_pct", m.completeness_all_pct},
-          {"accuracy_m", m.accuracy_m},
-          {"energy_m", m.energy_m},
-          {"energy_per_m2", m.energy_per_m2},
-          {"load_balance_cov", m.load_balance_cov},
-          {"frames", m.frames},
-          {"sim_time_s", m.sim_time_s},
-          {"wall_time_s", m.wall_time_s},
-          {"intervals", m.intervals},
-          {"collisions", m.collisions},
-          {"robot_contacts", m.robot_contacts},
-          {"coordination_wait_s", m.coordination_wait_s},
-          {"planned_wait_s", m.planned_wait_s},
-          {"safety_hold_s", m.safety_hold_s},
-          {"coordination_replans", m.coordination_replans},
-          {"planned_waits", m.planned_waits},
-          {"deadlocks_resolved", m.deadlocks_resolved},
-          {"teammate_pixels_dropped", m.teammate_pixels_dropped},
-          {"teammate_hits_dropped", m.teammate_hits_dropped},
-          {"blocked_replans", m.blocked_replans},
-          {"fallbacks", m.fallbacks},
-          {"stale_events", m.stale_events},
-          {"planning_time_ms_mean", m.planning_ms_mean},
-          {"planning_time_ms_max", m.planning_ms_max},
-          {"interval_duration_s_mean", m.interval_s_mean},
-          {"omt_objective_mean",
-           std::isfinite(m.omt_objective_mean) ? json(m.omt_objective_mean) : json(nullptr)},
-          {"omt_objective_intervals", m.omt_objective_intervals},
-          {"termination_reason", m.termination_reason}};
+  return {
+      {"completeness_pct", m.completeness_pct},
+      {"completeness_all_pct", m.completeness_all_pct},
+      {"accuracy_m", m.accuracy_m},
+      {"energy_m", m.energy_m},
+      {"energy_per_m2", m.energy_per_m2},
+      {"load_balance_cov", m.load_balance_cov},
+      {"frames", m.frames},
+      {"sim_time_s", m.sim_time_s},
+      {"wall_time_s", m.wall_time_s},
+      {"intervals", m.intervals},
+      {"collisions", m.collisions},
+      {"robot_contacts", m.robot_contacts},
+      {"coordination_wait_s", m.coordination_wait_s},
+      {"planned_wait_s", m.planned_wait_s},
+      {"safety_hold_s", m.safety_hold_s},
+      {"coordination_replans", m.coordination_replans},
+      {"planned_waits", m.planned_waits},
+      {"deadlocks_resolved", m.deadlocks_resolved},
+      {"teammate_pixels_dropped", m.teammate_pixels_dropped},
+      {"teammate_hits_dropped", m.teammate_hits_dropped},
+      {"blocked_replans", m.blocked_replans},
+      {"fallbacks", m.fallbacks},
+      {"stale_events", m.stale_events},
+      {"planning_time_ms_mean", m.planning_ms_mean},
+      {"planning_time_ms_max", m.planning_ms_max},
+      {"interval_duration_s_mean", m.interval_s_mean},
+      {"omt_objective_mean",
+       std::isfinite(m.omt_objective_mean) ? json(m.omt_objective_mean) : json(nullptr)},
+      {"omt_objective_intervals", m.omt_objective_intervals},
+      {"observable_pct", std::isfinite(m.observable_pct) ? json(m.observable_pct) : json(nullptr)},
+      {"completeness_observable_pct", std::isfinite(m.completeness_observable_pct)
+                                          ? json(m.completeness_observable_pct)
+                                          : json(nullptr)},
+      {"waste_taken_m", m.waste_taken_m},
+      {"waste_abandoned_m", m.waste_abandoned_m},
+      {"waste_revisit_m", m.waste_revisit_m},
+      {"waste_other_m", m.waste_other_m},
+      {"views_planned", m.views_planned},
+      {"views_taken", m.views_taken},
+      {"views_abandoned", m.views_abandoned},
+      {"idle_robot_s", m.idle_robot_s},
+      {"termination_reason", m.termination_reason}};
 }
 
 sim::RangeSensorOptions range_sensor_options(const ResolvedConfig& cfg) {
@@ -348,9 +376,21 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
     const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
     reference = known_scene_maps(build_reference(cfg, clean_camera, world->reach, map_options));
   }
+  std::shared_ptr<const std::vector<TaskView>> oracle_views;
+  if (cfg.section("tasks").backend == "oracle") {
+    if (!world) throw InvalidArgument("the oracle task source needs the scene's ground truth");
+    sim::DepthCameraOptions clean = world->camera;
+    clean.noise.enabled = false;
+    const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
+    reference = known_scene_maps(build_reference(cfg, clean_camera, world->reach, map_options));
+    report.oracle = oracle_cover(world->scannable, clean_camera, world->reach.centres,
+                                 oracle_options_from_config(cfg));
+    log::info("oracle: {}", report.oracle->summary.message);
+    oracle_views = std::make_shared<const std::vector<TaskView>>(report.oracle->views);
+  }
   const auto seed = static_cast<std::uint64_t>(cfg.params("run").get_int("seed"));
   Planner planner(PlannerOptions::from_config(cfg),
-                  planner_backends_from_config(cfg, seed, reference));
+                  planner_backends_from_config(cfg, seed, reference, oracle_views));
 
   std::unique_ptr<IntervalDumper> dumper;
   if (opt.dump_intervals && !opt.out_dir.empty())
@@ -377,6 +417,11 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
     m.completeness_all_pct = q.completeness_all_pct;
     m.accuracy_m = q.accuracy_m;
     m.area_m2 = world->reach.area_m2;
+    if (report.oracle) {
+      m.observable_pct = report.oracle->observable_pct;
+      m.completeness_observable_pct = observable_completeness_pct(
+          world->scannable, report.oracle->observable, pts, QualityOptions{}.inlier_distance);
+    }
   }
   const sim::GroundTruthMap floor = world ? sim::GroundTruthMap{} : scanned_floor_map(maps);
   if (!world) {
@@ -422,6 +467,21 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   }
   m.sim_time_s = r.sim_time_s;
   m.termination_reason = to_string(r.termination);
+  {
+    std::vector<std::pair<double, double>> curve;
+    for (const TimelinePoint& p : report.timeline) curve.emplace_back(p.t, p.completeness_pct);
+    if (world) curve.emplace_back(r.sim_time_s, m.completeness_pct);
+    report.waste = account_waste(r, team.size(), curve);
+    const WasteTotals& w = report.waste.total;
+    m.waste_taken_m = w.taken_m;
+    m.waste_abandoned_m = w.abandoned_m;
+    m.waste_revisit_m = w.revisit_m;
+    m.waste_other_m = w.other_m;
+    m.views_planned = w.views_planned;
+    m.views_taken = w.views_taken;
+    m.views_abandoned = w.views_abandoned;
+    m.idle_robot_s = w.idle_s;
+  }
   m.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   if (!opt.out_dir.empty()) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,9 @@
 #include "robots/sim/ground_truth.hpp"
 #include "robots/sim/range_sensor.hpp"
 #include "robots/sim/scene.hpp"
+#include "run/oracle.hpp"
 #include "scanner/loop/scan_loop.hpp"
+#include "scanner/loop/waste_accounting.hpp"
 
 namespace omtscan {
 
@@ -59,6 +62,16 @@ struct EpisodeMetrics {
   double omt_objective_mean = std::numeric_limits<double>::quiet_NaN();
   int omt_objective_intervals = 0;
   double area_m2 = 0.0;
+  // Where the metres went (scanner/loop/waste_accounting.hpp): driven towards task views taken,
+  // towards views abandoned, over floor driven before, and with no view ahead; task views handed
+  // out, taken and abandoned; robot-seconds neither driving nor turning.
+  // The observable surface (run/oracle.hpp; NaN, null in run.json, unless computed: the oracle
+  // method): its share of the scannable surface and the completeness against it, %.
+  double observable_pct = std::numeric_limits<double>::quiet_NaN();
+  double completeness_observable_pct = std::numeric_limits<double>::quiet_NaN();
+  double waste_taken_m = 0.0, waste_abandoned_m = 0.0, waste_revisit_m = 0.0, waste_other_m = 0.0;
+  int views_planned = 0, views_taken = 0, views_abandoned = 0;
+  double idle_robot_s = 0.0;
   std::string termination_reason;
 };
 
@@ -66,7 +79,9 @@ struct EpisodeReport {
   EpisodeResult result;
   EpisodeMetrics metrics;
   std::vector<TimelinePoint> timeline;
-  std::vector<double> path_lengths;  // per robot, m
+  WasteReport waste;
+  std::optional<OracleCover> oracle;  // the oracle method: its views and the observable surface
+  std::vector<double> path_lengths;   // per robot, m
   std::vector<Pose2> starts;
   std::string config_hash;
 };

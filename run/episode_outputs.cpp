@@ -48,6 +48,43 @@ json objective_json(const std::optional<ObjectiveTerms>& o) {
           {"total", o->total()}};
 }
 
+json totals_json(const WasteTotals& w) {
+  return {{"driven_m", w.driven_m},
+          {"towards_taken_m", w.taken_m},
+          {"towards_abandoned_m", w.abandoned_m},
+          {"revisit_m", w.revisit_m},
+          {"other_m", w.other_m},
+          {"planned_m", w.planned_m},
+          {"views_planned", w.views_planned},
+          {"views_taken", w.views_taken},
+          {"views_abandoned", w.views_abandoned},
+          {"idle_s", w.idle_s}};
+}
+
+// Where the metres went: per run, per robot, per interval and robot, and the completeness gained
+// per metre (pairs of team metres and share of the final completeness).
+json waste_json(const WasteReport& w) {
+  json robots = json::array();
+  for (const WasteTotals& r : w.robots) robots.push_back(totals_json(r));
+  json rows = json::array();
+  for (const IntervalWaste& i : w.intervals) {
+    rows.push_back({{"interval", i.interval},
+                    {"robot", i.robot},
+                    {"planned_m", i.planned_m},
+                    {"driven_m", i.driven_m},
+                    {"views_planned", i.views_planned},
+                    {"views_taken", i.views_taken},
+                    {"views_abandoned", i.views_abandoned},
+                    {"idle_s", i.idle_s}});
+  }
+  json curve = json::array();
+  for (const MetreCurvePoint& p : w.curve) curve.push_back({p.metres, p.share});
+  return {{"total", totals_json(w.total)},
+          {"robots", robots},
+          {"intervals", rows},
+          {"completeness_per_metre", curve}};
+}
+
 }  // namespace
 
 void draw_paths_png(const fs::path& path, const sim::GroundTruthMap& gt, const EpisodeResult& r,
@@ -250,6 +287,7 @@ void write_episode_files(const EpisodeFiles& f) {
                                           {"summary", i.coordination->summary}};
   }
   run["intervals"] = intervals;
+  run["waste"] = waste_json(rep.waste);
   json waits = json::array();
   for (const CoordinationWait& w : r.waits)
     waits.push_back(

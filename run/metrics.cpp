@@ -9,17 +9,13 @@
 
 namespace omtscan {
 
-namespace {
-
-std::uint64_t cell_key(long x, long y, long z) {
+std::uint64_t spatial_cell_key(long x, long y, long z) {
   auto u = [](long v) {
     return static_cast<std::uint64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(v))) &
            0x1FFFFF;
   };
   return (u(x) << 42) | (u(y) << 21) | u(z);
 }
-
-}  // namespace
 
 double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,
                              double distance) {
@@ -31,7 +27,7 @@ double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const
   grid.reserve(points.size());
   auto cell = [&](double v) { return static_cast<long>(std::floor(v * inv)); };
   for (std::uint32_t i = 0; i < points.size(); ++i) {
-    grid[cell_key(cell(points[i].x), cell(points[i].y), cell(points[i].z))].push_back(i);
+    grid[spatial_cell_key(cell(points[i].x), cell(points[i].y), cell(points[i].z))].push_back(i);
   }
   const double d2 = distance * distance;
   double covered = 0.0;
@@ -41,7 +37,7 @@ double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const
     for (long dx = -1; dx <= 1 && !hit; ++dx)
       for (long dy = -1; dy <= 1 && !hit; ++dy)
         for (long dz = -1; dz <= 1 && !hit; ++dz) {
-          auto it = grid.find(cell_key(cx + dx, cy + dy, cz + dz));
+          auto it = grid.find(spatial_cell_key(cx + dx, cy + dy, cz + dz));
           if (it == grid.end()) continue;
           for (std::uint32_t i : it->second) {
             if ((points[i] - s.point).squared_norm() <= d2) {

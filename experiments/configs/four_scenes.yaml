@@ -20,7 +20,7 @@ profiles:
     robots: [3, 6]
     seeds: [1]
     timeout_s: 3600
-  three_seeds:  # the 24-run sweep that results and refactors are compared on
+  three_seeds:  # the 24-run sweep that results and refactors are compared on (physical robots)
     methods: [full]
     scenes:
       - builtin:suncg1_like
@@ -54,6 +54,30 @@ profiles:
     set:
       robots.physical: true
       coordination.backend: none
+    timeout_s: 3600
+  pass_through:  # ... with robots that pass through and do not see each other (the paper's simulation)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      robots.physical: false
+    timeout_s: 3600
+  all_finished:  # ... with intervals that end when every robot is done (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      loop.interval_end: all_finished
     timeout_s: 3600
 slurm:
   cpus_per_task: 2

@@ -83,13 +83,19 @@ def fake_run(method, scene, robots, seed, labels):
         "planning_time_ms_max": float(max(e["planning_ms"]["total"] for e in intervals)),
         "omt_objective_mean": 50.0 * robots + 2.0 * float(labels.get("assignment.delta", 1.0)) + rng.normal(0, 2),
         "omt_objective_intervals": n_int, "termination_reason": "no task above threshold",
+        # Where the metres went: shares of the drive that sum to it.
+        "waste_taken_m": 0.5 * energy, "waste_abandoned_m": 0.2 * energy, "waste_revisit_m": 0.25 * energy,
+        "waste_other_m": 0.05 * energy, "views_planned": 10 * n_int, "views_taken": 7 * n_int,
+        "views_abandoned": 3 * n_int, "idle_robot_s": 5.0 * robots,
     }
     starts = [[0.3 * r, 0.0, 0.0] for r in range(robots)]
     run = {"status": "complete", "method": method, "seed": seed, "metrics": metrics, "timeline": timeline,
            "intervals": intervals, "scene": {"spec": scene, "name": scene, "area_m2": area, "triangles": 12},
            "robots": {"count": robots, "starts": starts, "path_length_m": lengths,
                       "frames": [timeline[-1]["frames"] // robots] * robots},
-           "termination": {"reason": "no task above threshold", "detail": ""}, "events": []}
+           "termination": {"reason": "no task above threshold", "detail": ""}, "events": [],
+           "waste": {"completeness_per_metre": [[0.0, 0.0]] + [
+               [energy * (i + 1) / n_int, t["completeness_pct"] / final_c] for i, t in enumerate(timeline)]}}
     # paths.csv: each robot circles the room at its own radius
     lines = ["t,robot,x,y,yaw"]
     for r in range(robots):

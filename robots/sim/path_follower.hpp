@@ -12,6 +12,7 @@
 // is given a new path.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -102,6 +103,12 @@ class PathFollower {
   const TimedPath& path() const { return path_; }
   /// Task views of the current path reached so far.
   int task_views_reached() const { return task_views_reached_; }
+  /// The path time reached, on the clock of the path as given (a lead-in not counted); 0 without
+  /// a path.
+  double path_time() const {
+    if (!has_path_) return 0.0;
+    return std::max(0.0, tau_ - (lead_ == 1 && times_.size() > 1 ? times_[1] : 0.0));
+  }
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
   std::size_t frames_triggered() const { return frames_triggered_; }
 

@@ -118,6 +118,10 @@ RobotState SimTeam::state(int i) const {
   s.speed = speeds_[static_cast<std::size_t>(i)];
   s.wait_s = safety_.wait_s(static_cast<std::size_t>(i));
   s.radius = options_.motion.radius;
+  if (!r.idle()) {
+    s.plan_time_s = r.motion().path_time();
+    s.plan_views_reached = r.motion().task_views_reached();
+  }
   return s;
 }
 

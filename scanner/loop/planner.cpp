@@ -168,8 +168,10 @@ void check_dispatch_combination(const ResolvedConfig& config) {
   }
 }
 
-PlannerBackends planner_backends_from_config(const ResolvedConfig& config, std::uint64_t seed,
-                                             std::shared_ptr<const PlanningMaps> known_scene) {
+PlannerBackends planner_backends_from_config(
+    const ResolvedConfig& config, std::uint64_t seed,
+    std::shared_ptr<const PlanningMaps> known_scene,
+    std::shared_ptr<const std::vector<TaskView>> oracle_views) {
   PlannerBackends b;
   if (!config.has("tasks")) throw ConfigError({}, "tasks.backend", "no task source chosen");
   const ResolvedSection& tasks = config.section("tasks");
@@ -179,6 +181,12 @@ PlannerBackends planner_backends_from_config(const ResolvedConfig& config, std::
       throw InvalidArgument(
           "the known_scene task source (method ub) needs the maps of the complete scene");
     b.tasks = make_known_scene_task_source(seeded(tasks, task_seed), known_scene);
+    b.navigation = std::make_unique<KnownSceneNavigation>(known_scene);
+  } else if (tasks.backend == "oracle") {
+    if (!known_scene || !oracle_views)
+      throw InvalidArgument(
+          "the oracle task source needs the maps of the complete scene and its chosen views");
+    b.tasks = make_oracle_task_source(seeded(tasks, task_seed), std::move(oracle_views));
     b.navigation = std::make_unique<KnownSceneNavigation>(known_scene);
   } else {
     b.tasks = create_seeded(task_source_registry(), tasks, task_seed);
@@ -218,8 +226,74 @@ Planner::Planner(PlannerOptions options, PlannerBackends backends)
 
 Planner::~Planner() = default;
 
+namespace {
+
+// A task view a busy teammate will take anyway (asynchronous replanning): within kCommitRadius of
+// one of its remaining views and facing the same way within kCommitAngle.
+constexpr double kCommitRadius = 1.0;   // m
+constexpr double kCommitAngle = 1.047;  // rad (60 deg)
+
+bool near_committed(const Pose2& view, const std::vector<Pose2>& committed) {
+  return std::any_of(committed.begin(), committed.end(), [&](const Pose2& c) {
+    return distance(view.position(), c.position()) < kCommitRadius &&
+           std::abs(angle_diff(view.theta, c.theta)) < kCommitAngle;
+  });
+}
+
+}  // namespace
+
+GeodesicOracle Planner::route_oracle(const PlanningMaps& maps,
+                                     const std::vector<Pose2>& robots) const {
+  // Opened around the robots as the task source's reachability is (reachable_cells), so that a
+  // robot whose cell touches what it sees only at a corner can still get there; only where the
+  // scanned floor is free and clear of obstacles (contacts included).
+  return GeodesicOracle(
+      open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor,
+                         robots, options_.radius, maps.floor.near_cost),
+      options_.snap_radius);
+}
+
 IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
                            int interval) {
+  std::vector<PlannerRobot> free;
+  std::vector<Pose2> committed_views;
+  for (const PlannerRobot& r : robots) {
+    if (!r.busy()) {
+      free.push_back(r);
+      continue;
+    }
+    for (const TrajectoryPoint& q : r.committed.points)
+      if (q.is_task()) committed_views.push_back({q.x, q.y, wrap_angle(q.yaw)});
+  }
+  if (free.size() == robots.size()) return plan_tasks(maps, robots, free, {}, interval, true);
+  // Asynchronous replanning: the robots without work get tasks that the busy ones will not take;
+  // the busy ones keep the rest of their plans, and all are coordinated together.
+  IntervalPlan out;
+  if (!free.empty()) out = plan_tasks(maps, robots, free, committed_views, interval, false);
+  for (const PlannerRobot& r : robots) {
+    if (!r.busy()) continue;
+    RobotPlan kept;
+    kept.robot = r.id;
+    kept.carried = true;
+    kept.smoothing.trajectory = r.committed;
+    for (const TrajectoryPoint& q : r.committed.points) kept.smoothing.path.push_back({q.x, q.y});
+    kept.raw_route = kept.smoothing.path;
+    out.plans.push_back(std::move(kept));
+  }
+  if (backends_.coordinator) {
+    const auto t0 = Clock::now();
+    std::vector<Pose2> poses;
+    for (const PlannerRobot& r : robots) poses.push_back(r.pose);
+    coordinate(out, robots, route_oracle(maps, poses));
+    out.times.coordinate_ms = ms_since(t0);
+  }
+  return out;
+}
+
+IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
+                                 const std::vector<PlannerRobot>& free,
+                                 const std::vector<Pose2>& committed_views, int interval,
+                                 bool coordinate_here) {
   IntervalPlan out;
   if (robots.empty()) return out;
   auto t0 = Clock::now();
@@ -234,22 +308,30 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
 
   t0 = Clock::now();
   const Traversability2D& nav = backends_.navigation->floor(maps);
-  // Opened around the robots as the task source's reachability is (reachable_cells), so that a
-  // robot whose cell touches what it sees only at a corner can still get there; only where the
-  // scanned floor is free and clear of obstacles (contacts included).
-  GeodesicOracle oracle(
-      open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor,
-                         ctx.robots, options_.radius, maps.floor.near_cost),
-      options_.snap_radius);
+  GeodesicOracle oracle = route_oracle(maps, ctx.robots);
+  // The robots the tasks are shared among: every robot, a busy one where its plan will end (its
+  // share stays unassigned for it: the free robots take only their own, as in a synchronous
+  // replan, not the whole pool).
+  std::vector<PlannerRobot> sharing = robots;
+  for (PlannerRobot& r : sharing) {
+    if (!r.busy()) continue;
+    const TrajectoryPoint& end = r.committed.points.back();
+    r.pose = {end.x, end.y, wrap_angle(end.yaw)};
+  }
   {
     // Every stage below reads fields from the robots and the tasks: compute them all at once.
     std::vector<Point2> sites;
-    for (const auto& r : robots) sites.push_back(r.pose.position());
+    for (const auto& r : sharing) sites.push_back(r.pose.position());
     for (const auto& t : out.tasks.tasks) sites.push_back(t.view.position());
     oracle.prefetch(sites);
   }
   std::vector<int> task_ids;
+  int left_to_busy = 0;
   for (std::size_t k = 0; k < n; ++k) {
+    if (near_committed(out.tasks.tasks[k].view, committed_views)) {
+      ++left_to_busy;
+      continue;
+    }
     const Point2 p = out.tasks.tasks[k].view.position();
     // A view must stand on a traversable cell itself: the oracle snaps points up to snap_radius
     // onto free space, but the path ends at the view, so a view inside space blocked since it was
@@ -261,15 +343,25 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
                            });
     if (reachable) task_ids.push_back(static_cast<int>(k));
   }
-  out.unreachable_tasks = static_cast<int>(n - task_ids.size());
+  out.unreachable_tasks = static_cast<int>(n - task_ids.size()) - left_to_busy;
+  if (left_to_busy > 0)
+    out.notes.push_back(fmt::format("{} task views left to busy teammates", left_to_busy));
   out.times.maps_ms = ms_since(t0);
   if (task_ids.empty()) return out;
 
   if (backends_.joint()) {
-    dispatch_joint(out, robots, oracle, task_ids, interval);
+    dispatch_joint(out, sharing, oracle, task_ids, interval);
   } else {
-    dispatch_two_stage(out, robots, oracle, task_ids);
+    dispatch_two_stage(out, sharing, oracle, task_ids);
   }
+  // The busy robots' shares wait for them.
+  std::erase_if(out.plans, [&](const RobotPlan& p) {
+    const bool busy = std::none_of(free.begin(), free.end(),
+                                   [&](const PlannerRobot& r) { return r.id == p.robot; });
+    if (busy)
+      for (int t : p.tasks) out.robot_of_task[static_cast<std::size_t>(t)] = -1;
+    return busy;
+  });
 
   // Smoothing and the camera trajectory, robot by robot.
   t0 = Clock::now();
@@ -344,7 +436,7 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
     smooth_all(false);
   }
   out.times.smooth_ms = ms_since(t0);
-  if (backends_.coordinator && !out.plans.empty()) {
+  if (coordinate_here && backends_.coordinator && !out.plans.empty()) {
     t0 = Clock::now();
     coordinate(out, robots, oracle);
     out.times.coordinate_ms = ms_since(t0);

@@ -35,6 +35,11 @@ struct PlannerRobot {
   int id = 0;  // team id (RobotTeam index)
   Pose2 pose{};
   double speed = 0.3;
+  /// Asynchronous replanning (loop.interval_end: each_finished): the rest of a busy robot's plan
+  /// (from its pose now, t = 0), which it keeps; the task views on it are its own. Empty: the
+  /// robot is free for new tasks.
+  TimedTrajectory committed{};
+  bool busy() const { return !committed.points.empty(); }
 };
 
 struct RobotPlan {
@@ -43,6 +48,7 @@ struct RobotPlan {
   std::vector<Point2> raw_route;        // the sampled grid route before smoothing
   SmoothingResult smoothing;            // smoothed path and camera trajectory (after coordination)
   std::vector<CoordinationWait> waits;  // planned waits (times from the plan's start)
+  bool carried = false;  // the rest of the robot's previous plan (PlannerRobot::committed)
 };
 
 /// What the coordination stage did this interval.
@@ -91,7 +97,7 @@ struct PlannerOptions {
   /// Physical teams (robots.physical): each robot's route keeps its disc off the teammates where
   /// they stand when it is planned (a task that only leads through one is dropped this interval),
   /// so that a robot stopped by a deadlock is not sent the same way again.
-  bool avoid_teammates = false;
+  bool avoid_teammates = true;
   /// How far beyond touching (two radii) routes keep off the teammates, m: more than the safety
   /// layer's stop gap, so that passing one does not make the robot hold.
   double teammate_gap = 0.2;
@@ -100,7 +106,7 @@ struct PlannerOptions {
   double coordination_margin = 0.15;
   /// Physical teams: where a path enters floor not yet seen at every height, the camera looks
   /// along it from this far before (path.look_ahead; 0: off), m.
-  double look_ahead = 0.0;
+  double look_ahead = 1.5;
   double coordination_step = 0.1;
   double coordination_horizon_s = 20.0;
 
@@ -138,11 +144,13 @@ void check_dispatch_combination(const ResolvedConfig& config);
 /// physical teams only: robots that pass through each other need none). `seed` feeds every back-end
 /// that declares a `seed` parameter (the dispatcher's a stream per interval, so runs with the
 /// same seed repeat exactly). `known_scene`: the complete scene's maps, required by (and only
-/// used for) the known_scene task source, which then also navigates on them. Throws ConfigError
-/// for a bad combination, InvalidArgument for known_scene without its maps.
+/// used for) the known_scene and oracle task sources, which then also navigate on them.
+/// `oracle_views`: the oracle's views (run/oracle.hpp), required by the oracle task source.
+/// Throws ConfigError for a bad combination, InvalidArgument for either without its inputs.
 PlannerBackends planner_backends_from_config(
     const ResolvedConfig& config, std::uint64_t seed,
-    std::shared_ptr<const PlanningMaps> known_scene = nullptr);
+    std::shared_ptr<const PlanningMaps> known_scene = nullptr,
+    std::shared_ptr<const std::vector<TaskView>> oracle_views = nullptr);
 
 /// What the scan loop asks for each interval (the Planner; stubs in tests).
 class IntervalPlanner {
@@ -166,6 +174,14 @@ class Planner final : public IntervalPlanner {
                     int interval) override;
 
  private:
+  /// One interval for `free` (the robots without work; all of `robots` unless some are busy):
+  /// tasks extracted for every robot, those near `committed_views` left out, dispatched among the
+  /// free robots and smoothed (routes keep off every robot); coordinated when coordinate_here.
+  IntervalPlan plan_tasks(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
+                          const std::vector<PlannerRobot>& free,
+                          const std::vector<Pose2>& committed_views, int interval,
+                          bool coordinate_here);
+  GeodesicOracle route_oracle(const PlanningMaps& maps, const std::vector<Pose2>& robots) const;
   void dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
                       const GeodesicOracle& oracle, const std::vector<int>& task_ids, int interval);
   void coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& robots,

@@ -23,6 +23,12 @@ struct RobotState {
   double speed = 0.3;       // m/s
   double radius = 0.18;     // m
   double wait_s = 0.0;      // time held by the reactive safety layer so far, s
+  /// How far along its current plan the robot has got, in the plan's own time (a simulated
+  /// robot lags its schedule while held); -1: the team cannot tell (the loop then takes the time
+  /// since the plan was given).
+  double plan_time_s = -1.0;
+  /// Task views of its current plan it has taken so far; -1: the team cannot tell.
+  int plan_views_reached = -1;
 };
 
 struct RobotEvent {

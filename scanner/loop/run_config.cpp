@@ -1,5 +1,6 @@
 #include "scanner/loop/run_config.hpp"
 
+#include "scanner/loop/scan_loop.hpp"
 #include "scanner/tasks/registries.hpp"
 #include "solvers/registries.hpp"
 
@@ -30,9 +31,10 @@ ConfigSchema run_config_schema() {
        P::real("radius", 0.18, 0.01, 2.0, "footprint radius in m (Turtlebot 2)"),
        P::real("height", 0.5, 0.01, 5.0,
                "body height in m: what other robots' sensors see of this one (physical teams)"),
-       P::boolean("physical", false,
+       P::boolean("physical", true,
                   "robots see each other (bodies in every camera and lidar, filtered out of "
-                  "the maps) and cannot drive through each other"),
+                  "the maps) and cannot drive through each other; false: they pass through and "
+                  "are invisible to each other (the paper's simulation, for ablation)"),
        P::real("stop_gap", 0.1, 0.0, 5.0,
                "physical teams: a robot holds while a teammate's disc is this close ahead, m "
                "(routes keep 0.1 m more off teammates standing still)"),
@@ -100,7 +102,12 @@ ConfigSchema run_config_schema() {
                "capture a frame after turning this far, deg"),
        P::real("dt", 0.05, 1e-3, 1.0, "simulation step, s"),
        P::boolean("initial_scan", true,
-                  "every robot turns 360 deg at its start before the first plan")});
+                  "every robot turns 360 deg at its start before the first plan"),
+       P::text("interval_end", "first_finished", interval_end_choices(),
+               "when an interval ends before its horizon: first_finished (the paper: as soon as "
+               "one robot has done its tasks, every robot replans), all_finished (once every "
+               "robot has), each_finished (as soon as one has, but only robots without work get "
+               "new plans; the others keep theirs)")});
   s.add_section(
       "path", "route sampling and smoothing energy",
       {P::real("spacing", 0.1, 0.01, 2.0, "distance between route samples, m"),

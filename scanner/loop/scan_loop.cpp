@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "scanner/mapping/planning_maps.hpp"
@@ -63,6 +64,26 @@ TimedTrajectory turn_in_place(Pose2 at, double yaw_rate) {
   return t;
 }
 
+namespace {
+const EnumNames<IntervalEnd>& interval_end_names() {
+  static const EnumNames<IntervalEnd> names("loop.interval_end",
+                                            {{IntervalEnd::kFirstFinished, "first_finished"},
+                                             {IntervalEnd::kAllFinished, "all_finished"},
+                                             {IntervalEnd::kEachFinished, "each_finished"}});
+  return names;
+}
+}  // namespace
+
+IntervalEnd parse_interval_end(const std::string& name) {
+  return interval_end_names().parse(name);
+}
+std::string to_string(IntervalEnd e) {
+  return interval_end_names().name(e);
+}
+std::vector<std::string> interval_end_choices() {
+  return interval_end_names().names();
+}
+
 ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
   const ParamSet& loop = config.params("loop");
   const ParamSet& robots = config.params("robots");
@@ -72,6 +93,7 @@ ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
   o.max_intervals = static_cast<int>(loop.get_int("max_intervals"));
   o.dt = loop.get_double("dt");
   o.initial_scan = loop.get_bool("initial_scan");
+  o.interval_end = parse_interval_end(loop.get_string("interval_end"));
   o.radius = robots.get_double("radius");
   o.yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
   o.teammate_filter = robots.get_bool("physical");
@@ -322,9 +344,70 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
       else
         any_busy = true;
     }
-    if (any_finished || !any_busy) break;  // replan as soon as any robot has done its tasks
+    // The paper replans as soon as any robot has done its tasks (each_finished too, but then only
+    // for the robots without work).
+    if (!any_busy || (any_finished && options_.interval_end != IntervalEnd::kAllFinished)) break;
     if (observer_ && observer_->should_stop()) break;
   }
+}
+
+TimedTrajectory ScanLoop::rest_of_plan(int i) const {
+  const auto k = static_cast<std::size_t>(i);
+  const TimedTrajectory& plan = plans_[k];
+  const RobotState s = team_.state(i);
+  if (plan.points.size() < 2 || s.idle) return {};
+  const double tau = s.plan_time_s >= 0.0 ? s.plan_time_s : team_.now() - plan_t0_[k];
+  const std::vector<TrajectoryPoint>& pts = plan.points;
+  // The first point not passed; a task view passed in time that the robot has not taken yet
+  // (its camera still turning to it) is not passed.
+  std::size_t from = static_cast<std::size_t>(
+      std::upper_bound(pts.begin(), pts.end(), tau,
+                       [](double v, const TrajectoryPoint& q) { return v < q.t; }) -
+      pts.begin());
+  if (s.plan_views_reached >= 0) {
+    int views = 0;
+    for (std::size_t j = 0; j < from; ++j) {
+      if (!pts[j].is_task()) continue;
+      if (views++ == s.plan_views_reached) {
+        from = j;
+        break;
+      }
+    }
+  }
+  if (from >= pts.size()) return {};
+  TimedTrajectory rest;
+  // It starts where the robot stands: at the pending view itself, or where the plan is at tau.
+  const bool at_view = pts[from].t <= tau;
+  TrajectoryPoint first = at_view ? pts[from] : plan.at(tau);
+  const double t0 = at_view ? pts[from].t : tau;
+  first.x = s.pose.x;
+  first.y = s.pose.y;
+  first.t = 0.0;
+  rest.points.push_back(first);
+  for (std::size_t j = at_view ? from + 1 : from; j < pts.size(); ++j) {
+    TrajectoryPoint q = pts[j];
+    q.t = std::max(q.t - t0, rest.points.back().t);
+    rest.points.push_back(q);
+  }
+  const bool views_left = std::any_of(rest.points.begin(), rest.points.end(),
+                                      [](const TrajectoryPoint& q) { return q.is_task(); });
+  if (rest.points.size() < 2 || !views_left) return {};
+  return rest;
+}
+
+PlannedRoute planned_route(int robot, const TimedTrajectory& trajectory) {
+  PlannedRoute r;
+  r.robot = robot;
+  r.duration_s = trajectory.duration();
+  for (std::size_t k = 0; k < trajectory.points.size(); ++k) {
+    const TrajectoryPoint& q = trajectory.points[k];
+    if (k > 0) {
+      const TrajectoryPoint& p = trajectory.points[k - 1];
+      r.length_m += distance(Point2{p.x, p.y}, Point2{q.x, q.y});
+    }
+    if (q.is_task()) r.views.push_back({q.x, q.y, wrap_angle(q.yaw)});
+  }
+  return r;
 }
 
 void ScanLoop::initial_scan(EpisodeResult& result) {
@@ -388,7 +471,9 @@ EpisodeResult ScanLoop::run() {
     for (int i = 0; i < team_.size(); ++i) {
       const RobotState s = team_.state(i);
       if (!s.responsive || stale_[static_cast<std::size_t>(i)]) continue;
-      robots.push_back({i, s.pose, s.speed});
+      PlannerRobot r{i, s.pose, s.speed, {}};
+      if (options_.interval_end == IntervalEnd::kEachFinished) r.committed = rest_of_plan(i);
+      robots.push_back(std::move(r));
     }
     if (robots.empty()) {
       result.termination = Termination::kNoActiveRobot;
@@ -450,6 +535,8 @@ EpisodeResult ScanLoop::run() {
     }
     for (const RobotPlan& p : plan.plans) {
       const int i = p.robot;
+      rec.routes.push_back(planned_route(i, p.smoothing.trajectory));
+      rec.routes.back().carried = p.carried;
       team_.follow(i, p.smoothing.trajectory);
       plans_[static_cast<std::size_t>(i)] = p.smoothing.trajectory;
       plan_t0_[static_cast<std::size_t>(i)] = team_.now();

@@ -27,6 +27,18 @@ enum class Termination {
 };
 std::string to_string(Termination t);
 
+/// A robot's plan for an interval as handed to it: what the waste accounting compares the drive
+/// with (scanner/loop/waste_accounting.hpp).
+struct PlannedRoute {
+  int robot = 0;
+  double length_m = 0.0;     // the planned path's length
+  double duration_s = 0.0;   // its timed length (waits included)
+  std::vector<Pose2> views;  // the task views on it, in visiting order
+  /// The rest of the robot's previous plan, kept (asynchronous replanning): its views were
+  /// handed out before and are counted there.
+  bool carried = false;
+};
+
 struct IntervalRecord {
   int index = 0;
   double t_start = 0.0;
@@ -44,6 +56,7 @@ struct IntervalRecord {
   std::vector<std::string> fallbacks;
   std::vector<std::string> notes;
   std::optional<CoordinationRecord> coordination;  // physical teams: what the stage did
+  std::vector<PlannedRoute> routes;                // every plan handed to a robot
 };
 
 struct PathSample {
@@ -103,6 +116,19 @@ class LoopObserver {
 
 class ScanMaps;
 
+/// When an interval ends before its horizon (loop.interval_end).
+enum class IntervalEnd {
+  kFirstFinished,  // the paper: as soon as one robot has done its tasks, every robot replans
+  kAllFinished,    // once every robot has done its tasks
+  /// As soon as one robot has done its tasks, but only the robots without work get new plans:
+  /// the others keep the rest of theirs (asynchronous replanning; the planner leaves their
+  /// remaining task views to them).
+  kEachFinished,
+};
+IntervalEnd parse_interval_end(const std::string& name);  // throws UnknownNameError
+std::vector<std::string> interval_end_choices();          // the valid names
+std::string to_string(IntervalEnd e);
+
 /// The loop's own settings (DESIGN defaults; the `loop` and `robots` sections of a run config).
 struct ScanLoopOptions {
   double horizon_s = 15.0;         // loop.horizon_s: execute each plan at most this long, s
@@ -110,17 +136,18 @@ struct ScanLoopOptions {
   int max_intervals = 200;         // loop.max_intervals: safety cap
   double dt = 0.05;                // loop.dt: team step, s
   bool initial_scan = true;        // loop.initial_scan: every robot turns 360 degrees first
-  double radius = 0.18;            // robots.radius, m
-  double yaw_rate = kPi / 2;       // robots.max_yaw_rate_deg, in rad/s
+  IntervalEnd interval_end = IntervalEnd::kFirstFinished;  // loop.interval_end
+  double radius = 0.18;                                    // robots.radius, m
+  double yaw_rate = kPi / 2;                               // robots.max_yaw_rate_deg, in rad/s
   /// Depth pixels and range hits on a teammate's body (its disc up to body_height, grown by
   /// teammate_margin, at its pose at the frame's stamp) are dropped before fusion. On for
   /// physical robots (robots.physical; always on real robots).
-  bool teammate_filter = false;
+  bool teammate_filter = true;
   double body_height = 0.5;  // robots.height, m
   /// Band voxels a depth frame newly finds occupied count like range hits: one on a robot's
   /// remaining path stops it and replans (a table top seen only when the camera looks ahead).
   /// On for physical robots.
-  bool camera_replan = false;
+  bool camera_replan = true;
   double teammate_margin = 0.1;  // m
 
   static ScanLoopOptions from_config(const ResolvedConfig& config);
@@ -152,6 +179,9 @@ class ScanLoop {
       1.0;                                       // m of path checked against the robot's own sweep
   static constexpr double kContactInset = 0.05;  // m from the hit towards the path, marked occupied
   std::optional<PathConflict> blocking_hit(int i) const;
+  /// The rest of robot i's plan from where it has got, starting at its pose now (t = 0), with the
+  /// task views it has not taken; empty when it is idle or nearly done.
+  TimedTrajectory rest_of_plan(int i) const;
 
   ScanLoopOptions options_;
   IntervalPlanner& planner_;
@@ -173,5 +203,7 @@ class ScanLoop {
 
 /// A turn in place through 2 pi at the yaw-rate limit (the initial scan).
 TimedTrajectory turn_in_place(Pose2 at, double yaw_rate);
+/// What robot `robot` is handed when it follows `trajectory`: its length and its task views.
+PlannedRoute planned_route(int robot, const TimedTrajectory& trajectory);
 
 }  // namespace omtscan

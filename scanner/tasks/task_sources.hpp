@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/param.hpp"
 #include "scanner/tasks/task_source.hpp"
@@ -22,5 +23,11 @@ std::unique_ptr<TaskSource> make_frontier_points_task_source(const ParamSet& par
 BackendInfo known_scene_task_source_info();
 std::unique_ptr<TaskSource> make_known_scene_task_source(
     const ParamSet& params, std::shared_ptr<const PlanningMaps> reference = nullptr);
+
+/// `oracle`: the coverage oracle's views (issue 19), chosen by the caller from the ground truth
+/// (run/oracle.hpp); without them (as the registry creates it) extract() throws InvalidArgument.
+BackendInfo oracle_task_source_info();
+std::unique_ptr<TaskSource> make_oracle_task_source(
+    const ParamSet& params, std::shared_ptr<const std::vector<TaskView>> views = nullptr);
 
 }  // namespace omtscan

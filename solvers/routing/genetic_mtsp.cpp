@@ -134,6 +134,14 @@ class GeneticMtsp final : public Dispatcher {
       const int lo = r == 0 ? 0 : best.breaks[r - 1];
       const int hi = r == robots - 1 ? n : best.breaks[r];
       for (int k = lo; k < hi; ++k) route.push_back(p.tasks[best.perm[k]]);
+      if (!o_.polish.moves.empty() && route.size() >= 3) {
+        // Shorter routes lower both objectives; the split between robots stays the GA's.
+        RoutingProblem one;
+        one.start = route.front();
+        one.tasks.assign(route.begin() + 1, route.end());
+        one.distances = p.distances;
+        polish_route(one, route, o_.polish);
+      }
     }
     measure_routes(p, result);
     const std::string msg =
@@ -154,19 +162,22 @@ class GeneticMtsp final : public Dispatcher {
 
 BackendInfo genetic_mtsp_backend_info() {
   const GeneticMtspOptions d;
-  return {"genetic_mtsp",
-          "genetic mTSP (permutation + breaks; groups of 8 with flip/swap/slide), open paths from "
-          "each robot",
-          {ParamSpec::integer("population", d.population, 8, 100000,
-                              "population size (rounded up to a multiple of 8)"),
-           ParamSpec::integer("generations", d.generations, 1, 1e8, "cap on generations"),
-           ParamSpec::integer("stall_generations", d.stall_generations, 1, 1e8,
-                              "stop after this many generations without improvement"),
-           ParamSpec::text("objective", "min_sum", multi_objective_names().names(),
-                           "what the planner asks of the joint routes: min_sum = total length, "
-                           "min_max = the longest route"),
-           ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt,
-                              "random seed")}};
+  BackendInfo info{
+      "genetic_mtsp",
+      "genetic mTSP (permutation + breaks; groups of 8 with flip/swap/slide), open paths from "
+      "each robot",
+      {ParamSpec::integer("population", d.population, 8, 100000,
+                          "population size (rounded up to a multiple of 8)"),
+       ParamSpec::integer("generations", d.generations, 1, 1e8, "cap on generations"),
+       ParamSpec::integer("stall_generations", d.stall_generations, 1, 1e8,
+                          "stop after this many generations without improvement"),
+       ParamSpec::text("objective", "min_sum", multi_objective_names().names(),
+                       "what the planner asks of the joint routes: min_sum = total length, "
+                       "min_max = the longest route"),
+       ParamSpec::integer("seed", static_cast<std::int64_t>(d.seed), 0, std::nullopt,
+                          "random seed")}};
+  for (ParamSpec& spec : polish_param_specs()) info.params.push_back(std::move(spec));
+  return info;
 }
 
 std::unique_ptr<Dispatcher> make_genetic_mtsp_dispatcher(const GeneticMtspOptions& options) {
@@ -179,6 +190,7 @@ std::unique_ptr<Dispatcher> make_genetic_mtsp_dispatcher(const ParamSet& params)
   o.generations = static_cast<int>(params.get_int("generations"));
   o.stall_generations = static_cast<int>(params.get_int("stall_generations"));
   o.seed = static_cast<std::uint64_t>(params.get_int("seed"));
+  o.polish = polish_options_from(params);
   return make_genetic_mtsp_dispatcher(o);
 }
 

@@ -12,6 +12,7 @@
 
 #include "core/param.hpp"
 #include "solvers/routing/dispatcher.hpp"
+#include "solvers/routing/route_polish.hpp"
 
 namespace omtscan {
 
@@ -20,6 +21,8 @@ struct GeneticMtspOptions {
   int generations = 5000;       // cap
   int stall_generations = 500;  // stop after this many generations without a better best
   std::uint64_t seed = 0;
+  /// Each robot's route polished afterwards (2-opt / Or-opt; none by default, the paper's mTSP).
+  PolishOptions polish{};
 };
 
 BackendInfo genetic_mtsp_backend_info();

@@ -11,3 +11,10 @@ omtscan_test(test_blind_spot
   DEPS omtscan::run
   LABELS integration)
 target_compile_definitions(test_blind_spot PRIVATE OMTSCAN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+omtscan_test(test_oracle
+  SOURCES
+    test_oracle.cpp
+  DEPS omtscan::run
+  LABELS integration)
+target_compile_definitions(test_oracle PRIVATE OMTSCAN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

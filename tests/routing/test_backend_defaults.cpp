@@ -50,7 +50,11 @@ TEST(DispatcherDefaults, EveryDeclaredDefaultIsTheOptionsDefault) {
         {"seed", static_cast<std::int64_t>(am.seed)}}},
   };
   // The objective belongs to the problem the planner poses (MultiRoutingProblem{}.objective).
-  test::ExpectDefaultsMatchOptions(dispatcher_registry().info(), options, {"objective"});
+  // The polish parameters fill GeneticMtspOptions::polish (PolishOptions, checked with the
+  // sequencers').
+  test::ExpectDefaultsMatchOptions(dispatcher_registry().info(), options,
+                                   {"objective", "polish", "polish_neighbors"});
+  EXPECT_TRUE(ga.polish.moves.empty());
   for (const char* name : {"genetic_mtsp", "amtsp"}) {
     EXPECT_EQ(
         format_value(dispatcher_registry().info().find(name)->find("objective")->default_value),

@@ -12,4 +12,5 @@ omtscan_test(test_loop
     test_planner.cpp
     test_safety_layer.cpp
     test_scan_loop.cpp
+    test_waste_accounting.cpp
   DEPS omtscan::scanner)

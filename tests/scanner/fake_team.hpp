@@ -3,6 +3,7 @@
 // its pose or what a step reports (range sweeps, events).
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -24,8 +25,16 @@ class FakeTeam final : public RobotTeam {
 
   int size() const override { return static_cast<int>(robots_.size()); }
   RobotState state(int i) const override {
-    RobotState s = robots_.at(static_cast<std::size_t>(i)).state;
+    const Robot& r = robots_.at(static_cast<std::size_t>(i));
+    RobotState s = r.state;
     if (unresponsive && unresponsive(i, now_)) s.responsive = false;
+    if (!s.idle && !r.plan.points.empty()) {
+      // It glides exactly on schedule.
+      s.plan_time_s = std::min(now_ - r.t0, r.plan.duration());
+      s.plan_views_reached = 0;
+      for (const TrajectoryPoint& q : r.plan.points)
+        if (q.is_task() && q.t <= s.plan_time_s + 1e-9) ++s.plan_views_reached;
+    }
     return s;
   }
   double now() const override { return now_; }

@@ -411,6 +411,7 @@ TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   EXPECT_EQ(a.snap_radius, b.snap_radius);
   EXPECT_EQ(a.dispatch_objective, b.dispatch_objective);
   EXPECT_EQ(a.avoid_teammates, b.avoid_teammates);
+  EXPECT_EQ(a.look_ahead, b.look_ahead);
   EXPECT_EQ(a.teammate_gap, b.teammate_gap);
   EXPECT_DOUBLE_EQ(a.coordination_margin, b.coordination_margin);
   EXPECT_DOUBLE_EQ(a.coordination_horizon_s, b.coordination_horizon_s);

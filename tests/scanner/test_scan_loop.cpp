@@ -106,6 +106,77 @@ TEST(ScanLoop, EndsWhenThePlannerHasNoTaskLeft) {
   EXPECT_EQ(r.dispatched.size(), 4u);
 }
 
+// loop.interval_end: the paper's loop replans for everyone as soon as one robot is done
+// (robot 0 drives 0.5 m, robot 1 2 m: the first interval ends after about 1.7 s); all_finished
+// waits for the last (about 6.7 s), and every plan handed out is recorded as a route.
+TEST(ScanLoop, AnIntervalEndsWhenTheFirstOrTheLastRobotIsDone) {
+  for (const IntervalEnd end : {IntervalEnd::kFirstFinished, IntervalEnd::kAllFinished}) {
+    SCOPED_TRACE(to_string(end));
+    FakeTeam team(row(2));
+    StubPlanner planner;
+    planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+      IntervalPlan p = drive_each(robots, 1.0);
+      if (interval > 0) return IntervalPlan{};
+      for (RobotPlan& rp : p.plans) {
+        const PlannerRobot& r = robots[static_cast<std::size_t>(rp.robot)];
+        const Point2 to = r.pose.position() + Point2{rp.robot == 0 ? 0.5 : 2.0, 0.0};
+        rp.smoothing.trajectory = straight(r.pose.position(), to, r.speed);
+      }
+      return p;
+    };
+    ScanLoopOptions o = quick_options();
+    o.horizon_s = 20.0;
+    o.interval_end = end;
+    ScanMaps maps;
+    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    ASSERT_GE(r.intervals.size(), 2u);
+    const double first = r.intervals[0].t_end - r.intervals[0].t_start;
+    if (end == IntervalEnd::kFirstFinished)
+      EXPECT_NEAR(first, 0.5 / 0.3, 0.1);
+    else
+      EXPECT_NEAR(first, 2.0 / 0.3, 0.1);
+    ASSERT_EQ(r.intervals[0].routes.size(), 2u);
+    EXPECT_NEAR(r.intervals[0].routes[1].length_m, 2.0, 1e-9);
+  }
+  EXPECT_EQ(parse_interval_end("all_finished"), IntervalEnd::kAllFinished);
+  EXPECT_THROW(parse_interval_end("whenever"), UnknownNameError);
+}
+
+// loop.interval_end each_finished: when robot 0 is done, robot 1 (halfway along its 2 m) is
+// handed to the planner as busy, with the rest of its plan from where it stands to its task view.
+TEST(ScanLoop, EachFinishedHandsTheBusyRobotsRestOfPlanToThePlanner) {
+  FakeTeam team(row(2));
+  StubPlanner planner;
+  std::vector<std::vector<PlannerRobot>> asked;
+  planner.script = [&](const std::vector<PlannerRobot>& robots, int interval) {
+    asked.push_back(robots);
+    if (interval > 0) return IntervalPlan{};
+    IntervalPlan p = drive_each(robots, 1.0);
+    for (RobotPlan& rp : p.plans) {
+      const PlannerRobot& r = robots[static_cast<std::size_t>(rp.robot)];
+      const Point2 to = r.pose.position() + Point2{rp.robot == 0 ? 0.5 : 2.0, 0.0};
+      rp.smoothing.trajectory = straight(r.pose.position(), to, r.speed);
+      rp.smoothing.trajectory.points.back().task = 0;
+    }
+    return p;
+  };
+  ScanLoopOptions o = quick_options();
+  o.horizon_s = 20.0;
+  o.interval_end = IntervalEnd::kEachFinished;
+  ScanMaps maps;
+  ScanLoop(o, planner, team, maps).run();
+  ASSERT_GE(asked.size(), 2u);
+  ASSERT_EQ(asked[1].size(), 2u);
+  EXPECT_FALSE(asked[1][0].busy());  // done: free for new tasks
+  ASSERT_TRUE(asked[1][1].busy());
+  const TimedTrajectory& rest = asked[1][1].committed;
+  EXPECT_NEAR(rest.points.front().x, asked[1][1].pose.x, 1e-9);
+  EXPECT_NEAR(rest.points.front().t, 0.0, 1e-12);
+  EXPECT_NEAR(rest.points.back().x, 2.0, 1e-9);
+  EXPECT_TRUE(rest.points.back().is_task());
+  EXPECT_NEAR(rest.duration(), (2.0 - asked[1][1].pose.x) / 0.3, 0.06);
+}
+
 TEST(ScanLoop, TheIntervalCapEndsARunThatNeverFinishes) {
   FakeTeam team(row(1));
   StubPlanner planner;
@@ -327,7 +398,9 @@ TEST(ScanLoopOptions, FromConfigGivesTheDefaults) {
   EXPECT_EQ(a.max_intervals, b.max_intervals);
   EXPECT_EQ(a.dt, b.dt);
   EXPECT_EQ(a.initial_scan, b.initial_scan);
+  EXPECT_EQ(a.interval_end, b.interval_end);
   EXPECT_EQ(a.teammate_filter, b.teammate_filter);
+  EXPECT_EQ(a.camera_replan, b.camera_replan);
   EXPECT_EQ(a.body_height, b.body_height);
   EXPECT_EQ(a.radius, b.radius);
   EXPECT_DOUBLE_EQ(a.yaw_rate, b.yaw_rate);

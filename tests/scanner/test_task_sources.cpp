@@ -120,6 +120,16 @@ std::unique_ptr<TaskSource> make_source(const std::string& name,
   if (name == "known_scene")
     return make_known_scene_task_source(resolve_params(known_scene_task_source_info(), {}),
                                         std::move(reference));
+  if (name == "oracle") {
+    // The oracle's views come from the ground truth (run/oracle.hpp); here: every view the
+    // known-scene search finds on the complete scan.
+    TaskContext all;
+    all.robots = {{1.0, 1.0, 0.0}};
+    all.threshold = -1.0;
+    auto views = std::make_shared<std::vector<TaskView>>(
+        make_source("known_scene", reference)->extract(*reference, all).tasks);
+    return make_oracle_task_source(resolve_params(oracle_task_source_info(), {}), std::move(views));
+  }
   return task_source_registry().create(name);
 }
 
@@ -171,7 +181,9 @@ TEST_P(TaskSourceContract, TasksAreReachableWorthItAndDeterministic) {
   EXPECT_EQ(a.summary.usable(), !a.tasks.empty()) << a.summary.brief();
   EXPECT_EQ(a.summary.backend, GetParam());
   ASSERT_FALSE(a.tasks.empty()) << a.summary.brief();
-  const Traversability2D& floor = GetParam() == "known_scene" ? ref.floor : maps.floor;
+  // The sources that know the scene navigate on it.
+  const bool known = GetParam() == "known_scene" || GetParam() == "oracle";
+  const Traversability2D& floor = known ? ref.floor : maps.floor;
   const Grid2D<std::uint8_t> reach = reachable_cells(floor, c.robots);
   ASSERT_EQ(a.tasks.size(), b.tasks.size());
   for (std::size_t i = 0; i < a.tasks.size(); ++i) {

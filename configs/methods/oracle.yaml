@@ -1,0 +1,18 @@
+description: "Oracle: the known scene's views by greedy set cover over the ground-truth surface, routed once from the starts by the genetic mTSP for the least total length, each route polished, driven without replanning (the energy reference, issue 19)"
+base: full.yaml
+tasks:
+  backend: oracle
+  target_pct: 80
+assignment:
+  backend: null
+routing:
+  backend: null
+dispatch:
+  backend: genetic_mtsp
+  objective: min_sum  # min_max: the shortest makespan instead
+  polish: [two_opt, or_opt]
+loop:
+  # One plan, driven to its end by every robot (a replan comes only when a sensor finds an
+  # obstacle on a path); the scan ends when no oracle view is left above the threshold.
+  interval_end: all_finished
+  horizon_s: 3600

@@ -1,0 +1,2 @@
+list(APPEND OMTSCAN_FORMULATIONS_SOURCES
+  coverage/set_cover.cpp)
