@@ -12,7 +12,9 @@
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "io/assignment_io.hpp"
+#include "io/output_path.hpp"
 #include "run/topview.hpp"
 #include "solvers/assignment/assigner.hpp"
 #include "solvers/registries.hpp"
@@ -103,6 +105,25 @@ void draw_panels(const std::string& png, const SavedAssignmentProblem& saved,
   view.write_png(png);
 }
 
+// A robot or task on a blocked or outside cell is snapped to free space by the geodesics, so the
+// back-ends "succeed" on a problem that is not the one the file describes: say so.
+int warn_off_free_space(const SavedAssignmentProblem& saved, const std::string& file) {
+  int off = 0;
+  const auto check = [&](const char* what, std::size_t i, Point2 p) {
+    const Cell c = saved.grid.geometry().world_to_cell(p);
+    const bool inside = saved.grid.in_bounds(c);
+    if (inside && saved.grid[c] != 0) return;
+    ++off;
+    log::warn("{}: {} {} at ({:g}, {:g}) is {}; the back-ends see it snapped to free space", file,
+              what, i, p.x, p.y, inside ? "inside an obstacle" : "outside the grid");
+  };
+  for (std::size_t i = 0; i < saved.robots.size(); ++i)
+    check("robot", i, saved.robots[i].pose.position());
+  for (std::size_t i = 0; i < saved.tasks.size(); ++i)
+    check("task", i, saved.tasks[i].view.position());
+  return off;
+}
+
 }  // namespace
 
 void add_assign_command(CLI::App& app) {
@@ -115,7 +136,9 @@ void add_assign_command(CLI::App& app) {
   cmd->add_option("--backend", *backends,
                   "back-end to run (repeatable; default: every registered one)");
   cmd->callback([file, png, backends] {
+    if (!png->empty()) check_output_file(*png, "--png", {".png"}, {*file});
     const SavedAssignmentProblem saved = read_assignment_problem(*file);
+    warn_off_free_space(saved, *file);
     const GeodesicOracle oracle(saved.grid, saved.snap_radius);
     const AssignmentProblem problem = saved.problem(oracle);
     std::vector<std::string> names = backends->empty() ? assigner_registry().names() : *backends;

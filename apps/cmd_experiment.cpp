@@ -10,6 +10,7 @@
 #include "core/log.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/slurm.hpp"
+#include "io/output_path.hpp"
 #include "run/config_paths.hpp"
 #include "scanner/loop/run_config.hpp"
 
@@ -34,6 +35,7 @@ int run_sweep(const RunArgs& a) {
     throw UnknownNameError("unknown backend '" + a.backend + "'; valid: local, slurm");
   }
   const fs::path out(a.out);
+  prepare_output_dir(out, "--out");
   if (fs::exists(out / "sweep.json") && !a.resume) {
     throw Error(out.string() +
                 " already holds a sweep; pass --resume to finish it, or choose another --out");

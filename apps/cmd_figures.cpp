@@ -15,6 +15,7 @@
 #include "apps/commands.hpp"
 #include "core/error.hpp"
 #include "core/param.hpp"
+#include "io/output_path.hpp"
 
 extern char** environ;
 
@@ -79,13 +80,15 @@ void add_figures_command(CLI::App& app) {
                   "results folder: one sub-folder per sweep (scripts/run-quick-sweeps)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--out", a->out, "output folder (default DIR/figures)");
+  auto* out_opt = cmd->add_option("--out", a->out, "output folder (default DIR/figures)");
   cmd->add_option("--only", a->only, "comma-separated outputs or prefixes (fig11,table1,...)");
   cmd->add_option(
       "--python", a->python,
       "interpreter with matplotlib, numpy, pandas (default $OMTSCAN_PYTHON or /usr/bin/python3)");
   cmd->add_option("--scripts", a->scripts, "folder holding make_all.py (default: found)");
-  cmd->callback([a] {
+  cmd->callback([a, out_opt] {
+    prepare_output_dir(out_opt->count() ? fs::path(a->out) : fs::path(a->results) / "figures",
+                       "--out");
     std::string python = a->python;
     if (python.empty()) {
       const char* env = std::getenv("OMTSCAN_PYTHON");

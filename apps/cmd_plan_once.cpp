@@ -16,10 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "core/rng.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_path.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/scene_plan.hpp"
 #include "robots/sim/scene_spec.hpp"
@@ -46,7 +49,7 @@ struct PlanOnceArgs {
   std::string tasks = "views";
   int robots = 3;
   bool no_noise = false;
-  std::uint64_t seed = 0;
+  std::int64_t seed = 0;
   double slice_yaw_deg = 0.0;
   double threshold = 1.5;
   double ppm = 60.0;
@@ -257,13 +260,14 @@ void write_tasks(const fs::path& path, const Traversability2D& t, const ScanStat
 void run(const PlanOnceArgs& a) {
   if (a.poses.empty() == a.poses_file.empty())
     throw InvalidArgument("plan-once: give exactly one of --poses and --poses-file");
+  if (a.tasks == "known_scene")
+    throw InvalidArgument(
+        "plan-once: known_scene needs a ground-truth reference map; use views or frontier_points");
+  auto source = task_source_registry().create(a.tasks);  // an unknown name fails before any work
+  prepare_output_dir(a.out, "--out");
   std::vector<Pose2> poses;
   if (!a.poses_file.empty()) {
-    std::ifstream in(a.poses_file);
-    if (!in) throw InputError({a.poses_file, 0, 0}, "cannot read the poses file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    poses = parse_poses(ss.str(), a.poses_file, a.degrees);
+    poses = parse_poses(read_file_text(a.poses_file, "poses file"), a.poses_file, a.degrees);
   } else {
     poses = parse_poses(a.poses, "--poses", a.degrees);
   }
@@ -278,10 +282,24 @@ void run(const PlanOnceArgs& a) {
   }
   const ScenePlan plan = rasterize_plan(scene);
   g_plan = &plan;
+  // A camera inside a wall or off the floor sees nothing useful: say so rather than draw it.
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const Cell c = plan.occupied.geometry().world_to_cell(poses[k].position());
+    const bool inside = plan.occupied.in_bounds(c);
+    if (!inside || !plan.is_free_floor(c)) {
+      throw InputError(
+          {a.poses_file.empty() ? std::string("--poses") : a.poses_file},
+          fmt::format("pose {} at ({:g}, {:g}) is {} of scene {}", k + 1, poses[k].x, poses[k].y,
+                      !inside               ? "outside the plan"
+                      : plan.is_occupied(c) ? "inside an obstacle"
+                                            : "not on the floor",
+                      scene.name));
+    }
+  }
   sim::DepthCameraOptions co;
   co.noise.enabled = !a.no_noise;
   const sim::DepthCamera camera(scene, co);
-  Rng rng = Rng(a.seed).split("plan-once-noise");
+  Rng rng = Rng(static_cast<std::uint64_t>(a.seed)).split("plan-once-noise");
   ScanMaps maps;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     sim::CaptureRequest r;
@@ -296,15 +314,10 @@ void run(const PlanOnceArgs& a) {
   TaskContext ctx;
   ctx.robots.assign(static_cast<std::size_t>(a.robots), poses.back());
   ctx.threshold = a.threshold;
-  auto source = task_source_registry().create(a.tasks);
-  if (a.tasks == "known_scene")
-    throw InvalidArgument(
-        "plan-once: known_scene needs a ground-truth reference map; use views or frontier_points");
   const TaskSet tasks = source->extract(pm, ctx);
   const TerminationCheck term = termination_test(tasks.tasks, pm.floor, ctx.robots, a.threshold);
 
   const fs::path out(a.out);
-  fs::create_directories(out);
   const int bin = maps.validness().bin_of(a.slice_yaw_deg * kPi / 180.0);
   write_uncertainty(out / "uncertainty_max.png", maps.state(), maps.options(), true, poses, a.ppm);
   write_uncertainty(out / "uncertainty_mean.png", maps.state(), maps.options(), false, poses,
@@ -368,10 +381,13 @@ void add_plan_once_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("--no-noise", a->no_noise, "noise-free depth");
-  cmd->add_option("--seed", a->seed, "seed of the depth noise")->capture_default_str();
+  add_seed_option(cmd, a->seed, "seed of the depth noise, in [0, 2^63)");
   cmd->add_option("--slice-yaw", a->slice_yaw_deg, "yaw of the validness slice, degrees")
+      ->check(finite_number())
       ->capture_default_str();
-  cmd->add_option("--threshold", a->threshold, "importance threshold, m^2")->capture_default_str();
+  cmd->add_option("--threshold", a->threshold, "importance threshold, m^2")
+      ->check(finite_number() & CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--ppm", a->ppm, "pixels per metre of the pictures")
       ->check(CLI::Range(5.0, 400.0))
       ->capture_default_str();

@@ -5,10 +5,14 @@
 #include <csignal>
 #include <filesystem>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
+#include "core/error.hpp"
 #include "core/log.hpp"
+#include "io/output_path.hpp"
 #include "run/config_paths.hpp"
 #include "run/episode.hpp"
+#include "run/episode_outputs.hpp"
 #include "run/run_spec.hpp"
 #include "scanner/loop/run_config.hpp"
 
@@ -16,9 +20,9 @@ namespace omtscan::app {
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) {
-  g_interrupted = true;
+std::atomic<int> g_signal{0};  // the signal that asked the scan to stop (0: none)
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
 }
 
 struct ScanArgs {
@@ -26,7 +30,7 @@ struct ScanArgs {
   std::string method = "full";
   std::string config;
   int robots = 0;
-  std::uint64_t seed = 0;
+  std::int64_t seed = 0;
   std::string out = "out/scan";
   std::vector<std::string> overrides;
   bool dump_intervals = false;
@@ -36,6 +40,7 @@ struct ScanArgs {
 };
 
 void print_metrics(const EpisodeReport& r, const std::string& out, bool physical) {
+  const std::string run_file = run_file_name(r.result.termination);
   const EpisodeMetrics& m = r.metrics;
   fmt::print("\n{:<28} {}\n", "termination", m.termination_reason);
   fmt::print("{:<28} {:.1f} %  (with floor/ceiling {:.1f} %)\n", "completeness", m.completeness_pct,
@@ -69,9 +74,9 @@ void print_metrics(const EpisodeReport& r, const std::string& out, bool physical
   }
   if (!out.empty())
     fmt::print(
-        "\nresults in {}/ (run.json, paths.csv, map.bt, reconstruction.ply)\npaths picture: "
+        "\nresults in {}/ ({}, paths.csv, map.bt, reconstruction.ply)\npaths picture: "
         "{}/paths.png\n",
-        out, out);
+        out, run_file, out);
 }
 
 }  // namespace
@@ -89,7 +94,7 @@ void add_scan_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--robots", a->robots, "number of robots (default: the config's robots.count)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", a->seed, "seed of every random stream")->capture_default_str();
+  add_seed_option(cmd, a->seed, "seed of every random stream, in [0, 2^63)");
   cmd->add_option("--out", a->out, "result folder")->capture_default_str();
   cmd->add_option("--set", a->overrides, "override section.key=value (repeatable)");
   cmd->add_flag("--dump-intervals", a->dump_intervals,
@@ -97,17 +102,32 @@ void add_scan_command(CLI::App& app) {
   cmd->add_option("--stale-robot", a->stale_robot,
                   "fault injection: this robot's pose stops updating")
       ->group("");
-  cmd->add_option("--stale-after", a->stale_after, "... from this simulated time on, s")->group("");
-  cmd->add_option("--speeds", a->speeds, "per-robot speeds, m/s (heterogeneous team)")
-      ->delimiter(',');
+  cmd->add_option("--stale-after", a->stale_after, "... from this simulated time on, s")
+      ->check(finite_number())
+      ->group("");
+  cmd->add_option("--speeds", a->speeds,
+                  "per-robot speeds, m/s (heterogeneous team; sets robots.speeds)")
+      ->delimiter(',')
+      ->check(finite_number());
   cmd->callback([a] {
     RunSpec spec;
     spec.method = a->config.empty() ? a->method : a->config;
     spec.scene = a->scene;
     spec.robots = a->robots;
-    spec.seed = a->seed;
+    spec.seed = static_cast<std::uint64_t>(a->seed);
     spec.overrides = a->overrides;
+    if (!a->speeds.empty()) {
+      // In the resolved config (and so in run.json and the config hash) like any other setting.
+      std::string list;
+      for (double v : a->speeds) list += (list.empty() ? "" : ",") + fmt::format("{}", v);
+      spec.overrides.push_back("robots.speeds=[" + list + "]");
+    }
     const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), config_search_paths());
+    const int count = static_cast<int>(cfg.params("robots").get_int("count"));
+    if (a->stale_robot >= count)
+      throw InvalidArgument(
+          fmt::format("--stale-robot {}: the team has robots 0..{}", a->stale_robot, count - 1));
+    prepare_output_dir(a->out, "--out");  // before any work: results must have somewhere to go
     EpisodeOptions opt;
     opt.scene = a->scene;
     opt.method = a->config.empty() ? a->method : std::filesystem::path(a->config).stem().string();
@@ -115,15 +135,22 @@ void add_scan_command(CLI::App& app) {
     opt.dump_intervals = a->dump_intervals;
     opt.stale_robot = a->stale_robot;
     opt.stale_after_s = a->stale_after;
-    opt.speeds = a->speeds;
-    opt.should_stop = [] { return g_interrupted.load(); };
-    std::signal(SIGINT, on_sigint);
-    std::signal(SIGTERM, on_sigint);
+    opt.should_stop = [] { return g_signal.load() != 0; };
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
     log::info("scan: {} on {} with {} robots, seed {} (config {})", opt.method, a->scene,
               cfg.params("robots").get_int("count"), a->seed, cfg.hash());
     const EpisodeReport r = run_episode(cfg, opt);
     print_metrics(r, a->out, cfg.params("robots").get_bool("physical"));
-    if (g_interrupted) throw CLI::RuntimeError(130);
+    if (const int sig = g_signal.load(); sig != 0) {
+      log::warn("scan stopped by signal {}: {}/{} holds what it had", sig, a->out,
+                run_file_name(r.result.termination));
+      throw CLI::RuntimeError(128 +
+                              sig);  // the shell's convention: 130 for SIGINT, 143 for SIGTERM
+    }
+    if (r.metrics.frames == 0)
+      throw Error(fmt::format("the scan fused no depth frame ({}): nothing was scanned",
+                              r.metrics.termination_reason));
   });
 }
 

@@ -9,14 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "core/text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_path.hpp"
 #include "robots/sim/mesh_builder.hpp"
 #include "robots/sim/scene_mesh_loader.hpp"
 #include "robots/sim/scene_plan.hpp"
 #include "robots/sim/scene_spec.hpp"
+#include "robots/sim/scene_world_loader.hpp"
 #include "run/topview.hpp"
 
 namespace omtscan::app {
@@ -42,14 +46,30 @@ void add_load_options(CLI::App* cmd, SceneCliOptions& o) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--up", o.up, "mesh files: up axis (auto: y for glTF, z otherwise)")
       ->check(CLI::IsMember({"auto", "y", "z"}));
-  cmd->add_option("--floor-z", o.floor_z, "floor height (default: detected)");
+  cmd->add_option("--floor-z", o.floor_z, "floor height (default: detected)")
+      ->check(finite_number());
   cmd->add_option("--model-path", o.model_paths, "worlds: extra folders searched for model://NAME");
   cmd->add_flag("--collision", o.collision, "worlds: use collision instead of visual geometry");
   cmd->add_option("--robot-radius", o.robot_radius, "robot radius for the free-floor check")
       ->check(CLI::Range(0.01, 1.0));
 }
 
+// Options that only one kind of scene reads are worth a warning elsewhere: they change nothing.
+void warn_ignored(const SceneCliOptions& o) {
+  const bool generated = o.spec.starts_with("builtin:") || o.spec.starts_with("apartment:");
+  const bool world = !generated && is_world_file(o.spec);
+  const bool mesh = !generated && !world && is_mesh_file(o.spec);
+  const auto warn = [&](const char* option, const char* kind) {
+    log::warn("{} applies to {} only; {} ignores it", option, kind, o.spec);
+  };
+  if (!mesh && o.scale != 1.0) warn("--scale", "mesh files");
+  if (!mesh && o.up != "auto") warn("--up", "mesh files");
+  if (!world && !o.model_paths.empty()) warn("--model-path", "world files");
+  if (!world && o.collision) warn("--collision", "world files");
+}
+
 Scene load(const SceneCliOptions& o) {
+  warn_ignored(o);
   SceneSpecOptions so;
   so.mesh.scale = o.scale;
   so.mesh.up = parse_up_axis(o.up);
@@ -92,16 +112,18 @@ void info(const SceneCliOptions& o) {
 }
 
 void export_mesh(const SceneCliOptions& o) {
-  const Scene s = load(o);
   const std::filesystem::path out(o.out);
   const std::string ext = to_lower(out.extension().string());
   if (ext != ".ply" && ext != ".obj")
     throw InvalidArgument("scene export: output must end in .ply or .obj");
+  check_output_file(out, "output", {".ply", ".obj"}, {o.spec});
+  const Scene s = load(o);
   write_file_atomic(out, mesh_file_bytes(s.mesh, ext.substr(1)));
   fmt::print("wrote {} ({} triangles)\n", out.string(), s.mesh.triangle_count());
 }
 
 void png(const SceneCliOptions& o) {
+  check_output_file(o.out, "output", {".png"}, {o.spec});
   const Scene s = load(o);
   PlanOptions po;
   po.robot_radius = o.robot_radius;

@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "formulations/smoothing/path_metrics.hpp"
 #include "formulations/smoothing/smoothing_scenes.hpp"
+#include "io/output_path.hpp"
 #include "run/topview.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/smoothing/smoother.hpp"
@@ -29,6 +30,7 @@ struct SmoothDemoOptions {
 };
 
 void run_smooth_demo(const SmoothDemoOptions& o) {
+  check_output_file(o.png, "png", {".png"});
   const auto smoother = smoother_registry().create(o.backend);  // unknown: lists the valid names
   const std::vector<SmoothingScene> scenes{corridor_turn_scene({0.0, 0.0}),
                                            two_boxes_scene({7.5, 0.0})};

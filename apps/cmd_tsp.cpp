@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_path.hpp"
 #include "io/tsplib.hpp"
 #include "run/topview.hpp"
 #include "solvers/registries.hpp"
@@ -97,6 +98,10 @@ void draw_tour(const TsplibInstance& inst, const std::vector<int>& order, const 
 
 void run_tsp(const TspOptions& o) {
   using Clock = std::chrono::steady_clock;
+  // Where the results go is checked before the work that makes them.
+  if (!o.tour_out.empty())
+    check_output_file(o.tour_out, "--tour-out", {".tour"}, {o.file, o.optima});
+  if (!o.png.empty()) check_output_file(o.png, "--png", {".png"}, {o.file, o.optima});
   const auto t0 = Clock::now();
   const TsplibInstance inst = read_tsplib(o.file);
   const std::string name = inst.name.empty() ? fs::path(o.file).stem().string() : inst.name;
@@ -127,8 +132,10 @@ void run_tsp(const TspOptions& o) {
              solve_ms);
   if (const auto opt = lookup_optimum(o, inst, name)) {
     fmt::print("optimum: {} ({})\n", opt->value, opt->source);
-    fmt::print("gap: {:.2f}%\n",
-               opt->value > 0 ? 100.0 * (result.length - opt->value) / opt->value : 0.0);
+    if (opt->value > 0)
+      fmt::print("gap: {:.2f}%\n", 100.0 * (result.length - opt->value) / opt->value);
+    else
+      fmt::print("gap: undefined (the optimum is 0)\n");
   } else {
     fmt::print("gap: unknown (no optimum found)\n");
   }

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
@@ -42,6 +43,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const omtscan::Error& e) {
     std::fprintf(stderr, "omtscan: error: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "omtscan: error: out of memory: the input needs more memory than this machine "
+                 "gives\n");
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "omtscan: internal error: %s\n", e.what());

@@ -2,6 +2,7 @@ omtscan_library(core
   SOURCES
     config.cpp
     error.cpp
+    file_text.cpp
     geometry.cpp
     log.cpp
     param.cpp

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "core/rng.hpp"
 
 namespace omtscan {
@@ -46,6 +48,12 @@ ConfigSchema& ConfigSchema::add_family(std::string name, std::string description
   return *this;
 }
 
+ConfigSchema& ConfigSchema::add_constraint(
+    std::vector<std::string> keys, std::function<std::string(const ResolvedConfig&)> check) {
+  constraints_.push_back({std::move(keys), std::move(check)});
+  return *this;
+}
+
 const SectionSchema* ConfigSchema::find(const std::string& name) const {
   for (const auto& s : sections_)
     if (s.name == name) return &s;
@@ -77,6 +85,10 @@ void emit_value(YAML::Emitter& out, const ParamValue& v) {
   } else if (const auto* l = std::get_if<std::vector<std::string>>(&v)) {
     out << YAML::Flow << YAML::BeginSeq;
     for (const auto& s : *l) out << s;
+    out << YAML::EndSeq;
+  } else if (const auto* d = std::get_if<std::vector<double>>(&v)) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (double x : *d) out << format_value(x);
     out << YAML::EndSeq;
   } else if (std::holds_alternative<double>(v)) {
     out << format_value(v);
@@ -157,6 +169,39 @@ std::string describe(const YAML::Node& n) {
   return "nothing";
 }
 
+// Deeper than any config needs; a deeper document is a mistake or an attack on the parser.
+constexpr int kMaxDepth = 32;
+
+int depth_of(const YAML::Node& n, int limit) {
+  if (limit <= 0 || !(n.IsMap() || n.IsSequence())) return 0;
+  int deepest = 0;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const YAML::Node child = n.IsMap() ? it->second : *it;
+    deepest = std::max(deepest, depth_of(child, limit - 1));
+    if (n.IsMap()) deepest = std::max(deepest, depth_of(it->first, limit - 1));
+  }
+  return deepest + 1;
+}
+
+// One document, not too deep: a second document would be silently ignored otherwise.
+YAML::Node load_document(const std::string& text, const std::string& name) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+  }
+  if (docs.size() > 1) {
+    throw InputError(
+        loc_of(name, docs[1]),
+        fmt::format("holds {} YAML documents ('---'); a config is one document", docs.size()));
+  }
+  if (docs.empty()) return YAML::Node();
+  if (depth_of(docs[0], kMaxDepth + 1) > kMaxDepth)
+    throw InputError({name}, fmt::format("YAML nested deeper than {} levels", kMaxDepth));
+  return docs[0];
+}
+
 void merge_into(RawConfig& base, RawConfig overlay) {
   for (auto& [name, sec] : overlay) {
     auto it = base.find(name);
@@ -192,20 +237,14 @@ RawConfig load_file_layer(const fs::path& file, const ConfigLoadOptions& options
   for (const auto& s : stack) {
     if (s == canon) throw ConfigError(included_from, "base", "circular base: " + file.string());
   }
-  std::ifstream in(file);
-  if (!in) {
-    if (included_from.file.empty()) throw InputError({file.string()}, "cannot open config file");
-    throw ConfigError(included_from, "base", "cannot open " + file.string());
-  }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  YAML::Node root;
+  std::string text;
   try {
-    root = YAML::Load(buf.str());
-  } catch (const YAML::Exception& e) {
-    throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1},
-                     "YAML syntax error: " + e.msg);
+    text = read_file_text(file, "config file");
+  } catch (const InputError& e) {
+    if (included_from.file.empty()) throw;
+    throw ConfigError(included_from, "base", e.what());
   }
+  const YAML::Node root = load_document(text, file.string());
   stack.push_back(canon);
   RawConfig raw = parse_layer(root, file.string(), file.parent_path(), options, stack, sources);
   stack.pop_back();
@@ -409,6 +448,24 @@ ParamValue convert(const RawValue& raw, const ParamSpec& spec, const std::string
       }
       return out;
     }
+    case ParamType::kRealList: {
+      std::vector<double> out;
+      const auto number = [&](const YAML::Node& e) {
+        if (e.IsScalar()) {
+          if (auto v = parse_number<double>(e.Scalar())) return *v;
+        }
+        throw ConfigError(loc_of(raw.value_loc.file, e), key,
+                          "expected a list of numbers, got " + describe(e));
+      };
+      if (n.IsScalar()) {
+        out.push_back(number(n));
+      } else if (n.IsSequence()) {
+        for (const auto& e : n) out.push_back(number(e));
+      } else if (!n.IsNull()) {
+        throw bad("expected a list of numbers");
+      }
+      return out;
+    }
   }
   throw bad("unsupported parameter type");
 }
@@ -438,6 +495,40 @@ ParamSet convert_section(const RawSection& raw, const std::vector<ParamSpec>& sp
   for (const auto& s : specs)
     if (!out.has(s.name)) out.set(s.name, s.default_value);
   return out;
+}
+
+// Where a broken rule is reported: the value given last among those it reads (a `--set` wins over
+// the files), else the config file itself.
+const RawValue* given(const RawConfig& raw, const std::string& full_key) {
+  const auto dot = full_key.find('.');
+  auto sec = raw.find(full_key.substr(0, dot));
+  if (sec == raw.end() || dot == std::string::npos) return nullptr;
+  const std::string key = full_key.substr(dot + 1);
+  if (key == "backend") return sec->second.backend ? &*sec->second.backend : nullptr;
+  auto it = sec->second.keys.find(key);
+  return it == sec->second.keys.end() ? nullptr : &it->second;
+}
+
+void check_constraints(const RawConfig& raw, const ConfigSchema& schema,
+                       const ResolvedConfig& cfg) {
+  for (const auto& c : schema.constraints()) {
+    const std::string why = c.check(cfg);
+    if (why.empty()) continue;
+    const RawValue* at = nullptr;
+    std::string key = c.keys.empty() ? std::string() : c.keys.front();
+    for (const auto& k : c.keys) {
+      const RawValue* v = given(raw, k);
+      if (!v) continue;
+      const bool command_line = v->value_loc.file.starts_with("<command line");
+      if (!at || command_line || !at->value_loc.file.starts_with("<command line")) {
+        at = v;
+        key = k;
+      }
+    }
+    SourceLocation where =
+        at ? at->value_loc : SourceLocation{cfg.sources.empty() ? "" : cfg.sources.back()};
+    throw ConfigError(where, key, why);
+  }
 }
 
 ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema,
@@ -494,6 +585,7 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema,
     }
     cfg.mutable_sections()[s.name] = std::move(out);
   }
+  check_constraints(raw, schema, cfg);
   return cfg;
 }
 
@@ -502,12 +594,7 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema,
 ResolvedConfig load_config_text(const std::string& text, const std::string& name,
                                 const ConfigSchema& schema, const ConfigLoadOptions& options,
                                 const fs::path& dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = load_document(text, name);
   std::vector<fs::path> stack;
   std::vector<std::string> sources;
   RawConfig raw = parse_layer(root, name, dir, options, stack, sources);

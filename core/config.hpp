@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -23,18 +24,33 @@ struct SectionSchema {
   std::vector<ParamSpec> params;  // for fixed sections
 };
 
+class ResolvedConfig;
+
+/// A rule between parameters that their ranges cannot say (min < max, one back-end or another),
+/// checked once every value is resolved, so that every program refuses the same configs at load
+/// time. `keys` ("section.key") are the values it reads; an error points at the one given last (a
+/// `--set` before a file), or at the config file when none was given.
+struct ConfigConstraint {
+  std::vector<std::string> keys;
+  std::function<std::string(const ResolvedConfig&)> check;  // "" = holds, else what is wrong
+};
+
 class ConfigSchema {
  public:
   ConfigSchema& add_section(std::string name, std::string description,
                             std::vector<ParamSpec> params);
   ConfigSchema& add_family(std::string name, std::string description, FamilyInfo family,
                            std::string default_backend);
+  ConfigSchema& add_constraint(std::vector<std::string> keys,
+                               std::function<std::string(const ResolvedConfig&)> check);
   const SectionSchema* find(const std::string& name) const;
   std::vector<std::string> section_names() const;
   const std::vector<SectionSchema>& sections() const { return sections_; }
+  const std::vector<ConfigConstraint>& constraints() const { return constraints_; }
 
  private:
   std::vector<SectionSchema> sections_;
+  std::vector<ConfigConstraint> constraints_;
 };
 
 struct ResolvedSection {

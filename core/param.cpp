@@ -21,6 +21,8 @@ std::string to_string(ParamType t) {
       return "string";
     case ParamType::kStringList:
       return "string list";
+    case ParamType::kRealList:
+      return "list of numbers";
   }
   return "?";
 }
@@ -60,6 +62,11 @@ std::string format_value(const ParamValue& v) {
     std::string operator()(const std::vector<std::string>& l) const {
       return "[" + join_names(l) + "]";
     }
+    std::string operator()(const std::vector<double>& l) const {
+      std::vector<std::string> parts;
+      for (double d : l) parts.push_back(format_double(d));
+      return "[" + join_names(parts) + "]";
+    }
   };
   return std::visit(Visitor{}, v);
 }
@@ -81,6 +88,11 @@ ParamSpec ParamSpec::text(std::string name, std::string def, std::vector<std::st
   return {std::move(name), ParamType::kString, std::move(def),        std::nullopt,
           std::nullopt,    std::move(choices), std::move(description)};
 }
+ParamSpec ParamSpec::real_list(std::string name, std::vector<double> def, std::optional<double> min,
+                               std::optional<double> max, std::string description) {
+  return {std::move(name),       ParamType::kRealList, std::move(def), min, max, {},
+          std::move(description)};
+}
 ParamSpec ParamSpec::text_list(std::string name, std::vector<std::string> def,
                                std::vector<std::string> choices, std::string description) {
   return {std::move(name), ParamType::kStringList, std::move(def),        std::nullopt,
@@ -88,10 +100,12 @@ ParamSpec ParamSpec::text_list(std::string name, std::vector<std::string> def,
 }
 
 std::string ParamSpec::check(const ParamValue& v) const {
-  auto range_error = [&](double x) -> std::string {
+  // A list names the element at fault, a number itself.
+  auto range_error = [&](double x, bool element = false) -> std::string {
     if ((min && x < *min) || (max && x > *max) || std::isnan(x)) {
-      return fmt::format("must be in [{}, {}], got {}", format_bound(min, true),
-                         format_bound(max, false), format_value(v));
+      return fmt::format("{} in [{}, {}], got {}", element ? "each must be" : "must be",
+                         format_bound(min, true), format_bound(max, false),
+                         element ? format_double(x) : format_value(v));
     }
     return {};
   };
@@ -119,13 +133,19 @@ std::string ParamSpec::check(const ParamValue& v) const {
         if (auto e = choice_error(s); !e.empty()) return e;
       }
       return {};
+    case ParamType::kRealList:
+      if (!std::holds_alternative<std::vector<double>>(v)) return "expected a list of numbers";
+      for (double x : std::get<std::vector<double>>(v)) {
+        if (auto e = range_error(x, true); !e.empty()) return e;
+      }
+      return {};
   }
   return "unknown parameter type";
 }
 
 std::string ParamSpec::summary() const {
   std::string s = to_string(type);
-  if (type == ParamType::kInt || type == ParamType::kDouble) {
+  if (type == ParamType::kInt || type == ParamType::kDouble || type == ParamType::kRealList) {
     if (min || max)
       s += fmt::format(" in [{}, {}]", format_bound(min, true), format_bound(max, false));
   }
@@ -163,6 +183,9 @@ const std::string& ParamSet::get_string(const std::string& name) const {
 }
 const std::vector<std::string>& ParamSet::get_list(const std::string& name) const {
   return typed<std::vector<std::string>>(*this, name, "string list");
+}
+const std::vector<double>& ParamSet::get_reals(const std::string& name) const {
+  return typed<std::vector<double>>(*this, name, "list of numbers");
 }
 
 const ParamSpec* BackendInfo::find(const std::string& param) const {

@@ -11,10 +11,11 @@
 
 namespace omtscan {
 
-enum class ParamType { kBool, kInt, kDouble, kString, kStringList };
+enum class ParamType { kBool, kInt, kDouble, kString, kStringList, kRealList };
 std::string to_string(ParamType t);
 
-using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>>;
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>,
+                                std::vector<double>>;
 
 /// Canonical text of a value (doubles in shortest round-trip form, always with '.', 'e' or 'inf').
 std::string format_value(const ParamValue& v);
@@ -23,8 +24,8 @@ struct ParamSpec {
   std::string name;
   ParamType type = ParamType::kDouble;
   ParamValue default_value = 0.0;
-  std::optional<double> min;         // inclusive, numeric types only
-  std::optional<double> max;         // inclusive, numeric types only
+  std::optional<double> min;         // inclusive, numeric types only (each element of a list)
+  std::optional<double> max;         // inclusive, numeric types only (each element of a list)
   std::vector<std::string> choices;  // for strings and string lists: the allowed words
   std::string description;
 
@@ -37,6 +38,8 @@ struct ParamSpec {
                         std::string description);
   static ParamSpec text_list(std::string name, std::vector<std::string> def,
                              std::vector<std::string> choices, std::string description);
+  static ParamSpec real_list(std::string name, std::vector<double> def, std::optional<double> min,
+                             std::optional<double> max, std::string description);
 
   /// Empty when v is acceptable for this spec, else why not (e.g. "must be in [0, 10], got 12").
   std::string check(const ParamValue& v) const;
@@ -59,6 +62,7 @@ class ParamSet {
   double get_double(const std::string& name) const;  // an int value is accepted
   const std::string& get_string(const std::string& name) const;
   const std::vector<std::string>& get_list(const std::string& name) const;
+  const std::vector<double>& get_reals(const std::string& name) const;
 
   const std::map<std::string, ParamValue>& values() const { return values_; }
   bool operator==(const ParamSet&) const = default;

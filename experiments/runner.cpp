@@ -100,16 +100,16 @@ fs::path run_dir(const fs::path& out_dir, const std::string& key) {
   return out_dir / "runs" / key;
 }
 
-SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile,
-                            const fs::path& out_dir, const ConfigSchema& schema,
-                            const std::vector<fs::path>& search_paths) {
+SweepManifest plan_sweep(const SweepConfig& sweep, const std::string& profile,
+                         const ConfigSchema& schema, const std::vector<fs::path>& search_paths) {
   SweepManifest m;
   m.sweep = sweep.name;
   m.profile = profile;
+  std::vector<RunSpec> specs = expand_sweep(sweep, profile);  // names the profiles if unknown
   m.timeout_s = sweep.profiles.at(profile).timeout_s;
   m.keep_paths = sweep.keep_paths;
   std::set<std::string> seen;
-  for (RunSpec& spec : expand_sweep(sweep, profile)) {
+  for (RunSpec& spec : specs) {
     const ResolvedConfig cfg =
         resolve_run_config(spec, schema, search_paths);  // errors surface before any run
     RunRecord r;
@@ -118,6 +118,35 @@ SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile
     if (!seen.insert(r.key).second) continue;  // two grid points that resolve alike run once
     m.runs.push_back(std::move(r));
   }
+  return m;
+}
+
+std::string manifest_difference(const SweepManifest& before, const SweepManifest& now) {
+  std::vector<std::string> d;
+  if (before.sweep != now.sweep)
+    d.push_back(fmt::format("sweep '{}' there, '{}' now", before.sweep, now.sweep));
+  if (before.profile != now.profile)
+    d.push_back(fmt::format("profile '{}' there, '{}' now", before.profile, now.profile));
+  std::set<std::string> a, b;
+  for (const auto& r : before.runs) a.insert(r.key);
+  for (const auto& r : now.runs) b.insert(r.key);
+  int only_before = 0, only_now = 0;
+  for (const auto& k : a) only_before += b.count(k) ? 0 : 1;
+  for (const auto& k : b) only_now += a.count(k) ? 0 : 1;
+  if (only_before || only_now)
+    d.push_back(
+        fmt::format("{} of its {} runs are not in this sweep, {} of this sweep's {} are new",
+                    only_before, a.size(), only_now, b.size()));
+  if (before.timeout_s != now.timeout_s)
+    d.push_back(fmt::format("timeout_s {} there, {} now", before.timeout_s, now.timeout_s));
+  if (before.keep_paths != now.keep_paths)
+    d.push_back(fmt::format("keep_paths {} there, {} now", before.keep_paths, now.keep_paths));
+  std::string out;
+  for (const auto& s : d) out += (out.empty() ? "" : "; ") + s;
+  return out;
+}
+
+void write_manifest(const SweepManifest& m, const fs::path& out_dir) {
   json j{{"sweep", m.sweep},
          {"profile", m.profile},
          {"timeout_s", m.timeout_s},
@@ -125,6 +154,22 @@ SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile
          {"runs", json::array()}};
   for (const auto& r : m.runs) j["runs"].push_back({{"key", r.key}, {"spec", spec_json(r.spec)}});
   write_file_atomic(out_dir / "sweep.json", j.dump(2) + "\n");
+}
+
+SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile,
+                            const fs::path& out_dir, const ConfigSchema& schema,
+                            const std::vector<fs::path>& search_paths) {
+  SweepManifest m = plan_sweep(sweep, profile, schema, search_paths);
+  if (fs::exists(out_dir / "sweep.json")) {
+    // Resuming: the folder's runs must be this sweep's, or results of two sweeps would mix.
+    const std::string diff = manifest_difference(read_manifest(out_dir), m);
+    if (!diff.empty())
+      throw InputError({(out_dir / "sweep.json").string()},
+                       "made by a different sweep (" + diff +
+                           "); resume it with the sweep and profile that made it, or choose "
+                           "another --out");
+  }
+  write_manifest(m, out_dir);
   return m;
 }
 
@@ -149,9 +194,33 @@ SweepManifest read_manifest(const fs::path& out_dir) {
   return m;
 }
 
+namespace {
+
+std::string run_result_problem(const fs::path& file) {
+  if (!fs::is_regular_file(file)) return "missing";
+  try {
+    const json j = read_json(file);
+    if (!j.is_object()) return "not a run result: expected a JSON object";
+    if (!j.contains("metrics") || !j["metrics"].is_object())
+      return "not a run result: expected key 'metrics' holding an object";
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
 RunState read_run_state(const fs::path& out_dir, const std::string& key, std::string* reason) {
   const fs::path dir = run_dir(out_dir, key);
-  const bool has_result = fs::is_regular_file(dir / "run.json");
+  // A run.json that does not read as a result (truncated, another shape) is a run to redo,
+  // whatever status.json says.
+  const std::string problem = run_result_problem(dir / "run.json");
+  const bool has_result = problem.empty();
+  if (!has_result && problem != "missing") {
+    if (reason) *reason = (dir / "run.json").string() + ": " + problem;
+    return RunState::kPending;
+  }
   if (fs::is_regular_file(dir / "status.json")) {
     try {
       const json s = read_json(dir / "status.json");
@@ -211,9 +280,9 @@ RunRecord execute_run(const RunRecord& run, const fs::path& out_dir, const Sweep
     r.state = RunState::kFailed;
     const std::string last = tail_of(dir / "stderr.log", 2000);
     if (r.reason.empty()) r.reason = status.describe() + (last.empty() ? "" : ": " + last);
-  } else if (!fs::is_regular_file(dir / "run.json")) {
+  } else if (const std::string bad = run_result_problem(dir / "run.json"); !bad.empty()) {
     r.state = RunState::kFailed;
-    r.reason = "exited 0 but wrote no run.json";
+    r.reason = bad == "missing" ? "exited 0 but wrote no run.json" : "run.json: " + bad;
   } else {
     r.state = RunState::kOk;
     if (!manifest.keep_paths) {
@@ -336,6 +405,7 @@ fs::path collect_results(const fs::path& out_dir) {
     const RunRecord& r = m.runs[i];
     for (const auto& [k, v] : r.spec.labels) label_keys.insert(k);
     states[i] = read_run_state(out_dir, r.key, &reasons[i]);
+    if (states[i] != RunState::kOk && !reasons[i].empty()) log::warn("{}: {}", r.key, reasons[i]);
     if (states[i] == RunState::kOk) {
       const json run = read_json(run_dir(out_dir, r.key) / "run.json");
       if (run.contains("metrics")) flatten(run["metrics"], "", metrics[i]);

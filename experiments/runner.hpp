@@ -47,7 +47,15 @@ struct SweepSummary {
   std::string brief() const;  // "40 runs: 37 ok (12 skipped), 3 failed, 4m12s"
 };
 
-/// Resolves every run of the profile (config hash keys), and writes DIR/sweep.json atomically.
+/// Resolves every run of the profile (config hash keys); writes nothing. Throws UnknownNameError
+/// for a profile the sweep does not have, ConfigError for a run's config.
+SweepManifest plan_sweep(const SweepConfig& sweep, const std::string& profile,
+                         const ConfigSchema& schema,
+                         const std::vector<std::filesystem::path>& search_paths);
+/// What differs between two manifests (sweep, profile, runs, timeout, keep_paths); "" when alike.
+std::string manifest_difference(const SweepManifest& before, const SweepManifest& now);
+/// plan_sweep, then writes DIR/sweep.json atomically. When DIR already holds a sweep.json (a
+/// resume), it must describe the same sweep: else InputError saying what differs.
 SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile,
                             const std::filesystem::path& out_dir, const ConfigSchema& schema,
                             const std::vector<std::filesystem::path>& search_paths);
@@ -55,7 +63,8 @@ SweepManifest prepare_sweep(const SweepConfig& sweep, const std::string& profile
 SweepManifest read_manifest(const std::filesystem::path& out_dir);
 
 std::filesystem::path run_dir(const std::filesystem::path& out_dir, const std::string& key);
-/// The recorded state of a run (ok needs both status.json and run.json).
+/// The recorded state of a run (ok needs a run.json that reads as a result: a JSON object with
+/// 'metrics'; a truncated or malformed one makes the run pending, with the reason).
 RunState read_run_state(const std::filesystem::path& out_dir, const std::string& key,
                         std::string* reason = nullptr);
 

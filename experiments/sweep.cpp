@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "core/param.hpp"
 
 namespace omtscan {
@@ -77,19 +78,24 @@ void for_each_key(const YAML::Node& map, const std::string& file, const std::str
 }
 
 std::string read_text(const fs::path& file, const char* what) {
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, std::string("cannot open ") + what);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+  return read_file_text(file, what);
 }
 
+// One document: a second one ('---') would be silently ignored otherwise.
 YAML::Node load_yaml(const std::string& text, const std::string& name) {
+  std::vector<YAML::Node> docs;
   try {
-    return YAML::Load(text);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw InputError(
+        {name, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1},
+        fmt::format("holds {} YAML documents ('---'); a sweep is one document", docs.size()));
+  }
+  return docs.empty() ? YAML::Node() : docs[0];
 }
 
 // What the scene specs of one sweep file are resolved against.

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "io/atomic_file.hpp"
 
 namespace omtscan {
@@ -218,11 +219,7 @@ SavedAssignmentProblem read_assignment_problem(const std::filesystem::path& file
   if (ext != ".yaml" && ext != ".yml" && ext != ".json") {
     throw InputError({file.string()}, "expected a .yaml, .yml or .json file");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string()}, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_assignment_problem(ss.str(), file.string());
+  return parse_assignment_problem(read_file_text(file, "assignment problem"), file.string());
 }
 
 std::string format_assignment_problem_yaml(const SavedAssignmentProblem& p) {

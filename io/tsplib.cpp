@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "core/text.hpp"
 
 namespace omtscan {
@@ -304,11 +305,7 @@ void geo_radians(Point2 p, double& lat, double& lon) {
 }
 
 std::string read_whole_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string(), 0, 0}, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_file_text(file, "text file");
 }
 
 }  // namespace
@@ -574,8 +571,9 @@ std::map<std::string, double> parse_optima(std::string_view text, const std::str
     if (t.size() != 2)
       ps.fail(line.number, fmt::format("expected 'name value', got {} fields", t.size()));
     const auto v = parse_real(t[1]);
-    if (!v || !std::isfinite(*v) || *v < 0) {
-      ps.fail(line.number, fmt::format("optimum '{}' of {} is not a non-negative number",
+    // A tour length of 0 would make every gap 0 %: an optimum is a positive length.
+    if (!v || !std::isfinite(*v) || *v <= 0) {
+      ps.fail(line.number, fmt::format("optimum '{}' of {} is not a positive number",
                                        printable(t[1]), printable(t[0])));
     }
     out[std::string(t[0])] = *v;

@@ -251,10 +251,7 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   const ParamSet& robots = cfg.params("robots");
   const ParamSet& loop = cfg.params("loop");
   check_dispatch_combination(cfg);
-  const int count = static_cast<int>(robots.get_int("count"));
-  if (!opt.speeds.empty() && static_cast<int>(opt.speeds.size()) != count) {
-    throw InvalidArgument(fmt::format("{} speeds given for {} robots", opt.speeds.size(), count));
-  }
+  if (!opt.out_dir.empty()) prepare_episode_out(opt.out_dir);  // before the world is loaded
   const EpisodeWorld world = load_episode_world(cfg, opt.scene);
   const sim::DepthCamera camera(world.caster, world.scene.floor_z, world.camera);
   sim::SimTeamOptions to;
@@ -272,7 +269,7 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   // stops only for contact close ahead.
   if (to.physical && cfg.has("coordination") && cfg.section("coordination").backend != "none")
     to.moving_lead_s = 0.0;
-  to.speeds = opt.speeds;
+  to.speeds = robots.get_reals("speeds");  // one per robot (the schema checks the count)
   to.stale_robot = opt.stale_robot;
   to.stale_after_s = opt.stale_after_s;
   const Rng rng(static_cast<std::uint64_t>(cfg.params("run").get_int("seed")));
@@ -332,6 +329,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
                                     RobotTeam& team, const EpisodeWorld* world) {
   const auto wall0 = Clock::now();
   check_dispatch_combination(cfg);
+  if (!opt.out_dir.empty()) prepare_episode_out(opt.out_dir);
   EpisodeReport report;
   for (int i = 0; i < team.size(); ++i) report.starts.push_back(team.state(i).pose);
   report.config_hash = cfg.hash();

@@ -28,7 +28,6 @@ struct EpisodeOptions {
   bool progress = true;               // one line per interval on stderr
   int stale_robot = -1;               // fault injection (tests): a robot whose pose stops ...
   double stale_after_s = 0.0;         // ... updating from this simulated time on
-  std::vector<double> speeds;         // heterogeneous teams: one speed per robot
   std::function<bool()> should_stop;  // polled between steps (SIGINT)
   LoopObserver* observer = nullptr;   // also told of every plan and interval (ROS markers)
 };

@@ -6,8 +6,11 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
+#include "core/log.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_path.hpp"
 #include "run/episode.hpp"
 #include "run/ply_writer.hpp"
 #include "run/topview.hpp"
@@ -271,7 +274,29 @@ void write_episode_files(const EpisodeFiles& f) {
   // An interrupted run keeps what it has, but never under the name that means "completed".
   const bool complete = r.termination != Termination::kStopped;
   run["status"] = complete ? "complete" : "interrupted";
-  write_file_atomic(out / (complete ? "run.json" : "run.interrupted.json"), run.dump(2) + "\n");
+  write_file_atomic(out / run_file_name(r.termination), run.dump(2) + "\n");
+}
+
+const char* run_file_name(Termination t) {
+  return t == Termination::kStopped ? "run.interrupted.json" : "run.json";
+}
+
+int prepare_episode_out(const fs::path& out) {
+  prepare_output_dir(out, "--out");
+  int removed = 0;
+  for (const char* name : {"run.json", "run.interrupted.json", "paths.csv", "paths.png", "map.bt",
+                           "reconstruction.ply", "intervals"}) {
+    std::error_code ec;
+    const fs::path p = out / name;
+    if (!fs::exists(fs::symlink_status(p, ec))) continue;
+    const auto n = fs::remove_all(p, ec);
+    if (ec)
+      throw InputError({p.string()}, "cannot remove an earlier run's result: " + ec.message());
+    removed += n > 0 ? 1 : 0;
+  }
+  if (removed > 0)
+    log::info("{}: removed {} result file(s) of an earlier run", out.string(), removed);
+  return removed;
 }
 
 }  // namespace omtscan

@@ -27,6 +27,15 @@ struct EpisodeFiles {
 /// run completed). Every file is written atomically.
 void write_episode_files(const EpisodeFiles& f);
 
+/// The name run.json is written under: run.interrupted.json for a run stopped by a signal.
+const char* run_file_name(Termination t);
+
+/// Before a run: makes `out` a writable folder (io/output_path.hpp) and removes an earlier run's
+/// results from it (run.json, run.interrupted.json, paths, map, reconstruction, intervals/), so
+/// that a new run, even one interrupted, never sits beside an older one's that looks complete.
+/// Returns how many it removed.
+int prepare_episode_out(const std::filesystem::path& out);
+
 /// The top view of a run: the ground-truth plan, each robot's driven path in its colour, start
 /// circles, end dots, task views as arrows (paper Figs. 17/18 style).
 void draw_paths_png(const std::filesystem::path& path, const sim::GroundTruthMap& gt_map,

@@ -201,6 +201,8 @@ TriangleMesh import_mesh_file(const std::filesystem::path& path, const MeshImpor
   const std::string ext = extension_of(path);
   check_extension(ext, name);
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({name}, "is a directory, not a mesh file");
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError({name}, "mesh file not found");
   check_scale(options);
   if (own_reader(ext)) {

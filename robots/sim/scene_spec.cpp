@@ -37,6 +37,10 @@ double parse_area(std::string_view s, std::string_view spec) {
 
 Scene load_file(const std::filesystem::path& path, const SceneSpecOptions& o,
                 WorldLoadReport* report) {
+  std::error_code dir_ec;
+  if (std::filesystem::is_directory(path, dir_ec))
+    throw InputError({path.string()},
+                     "is a directory, not a scene file; valid forms: " + scene_spec_forms());
   if (is_world_file(path)) {
     WorldLoadOptions wo = o.world;
     if (o.floor_z) wo.floor_z = o.floor_z;
@@ -87,6 +91,8 @@ void finalize_scene(Scene& scene, const PlanOptions& plan_options) {
 
 Scene load_scene(std::string_view spec, const SceneSpecOptions& options, WorldLoadReport* report) {
   if (spec.empty()) throw InvalidArgument("empty scene spec; valid forms: " + scene_spec_forms());
+  if (options.floor_z && !std::isfinite(*options.floor_z))
+    throw InvalidArgument(fmt::format("scene '{}': floor_z must be finite", spec));
   Scene scene;
   if (spec.starts_with("builtin:")) {
     scene = builtin_scene(spec.substr(8));

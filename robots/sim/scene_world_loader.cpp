@@ -31,6 +31,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "core/log.hpp"
 #include "core/text.hpp"
 #include "robots/sim/mesh_builder.hpp"
@@ -471,6 +472,41 @@ std::mutex& sdf_mutex() {
   return m;
 }
 
+// What is wrong with a text that cannot be an SDF document, before libsdformat sees it: it says
+// "Unable to read file" of an empty or truncated file and hands a non-SDF root to its URDF parser,
+// which prints to stderr. "" when the text may be SDF.
+std::string sdf_text_problem(std::string_view t) {
+  if (t.starts_with("\xEF\xBB\xBF")) t.remove_prefix(3);
+  const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  const auto skip_ws = [&] {
+    while (!t.empty() && ws(t.front())) t.remove_prefix(1);
+  };
+  skip_ws();
+  if (t.empty()) return "empty: no SDF document";
+  if (t.front() != '<') return "not XML: the text does not start with '<'";
+  // Prolog: declarations, comments, a doctype.
+  while (t.starts_with("<?") || t.starts_with("<!")) {
+    const std::string_view end = t.starts_with("<?") ? "?>" : t.starts_with("<!--") ? "-->" : ">";
+    const auto e = t.find(end);
+    if (e == std::string_view::npos) return "truncated XML: the prolog does not end";
+    t.remove_prefix(e + end.size());
+    skip_ws();
+  }
+  if (t.empty()) return "no root element: not an SDF document";
+  if (t.front() != '<') return "not XML: text before the root element";
+  std::size_t n = 1;
+  while (n < t.size() && !ws(t[n]) && t[n] != '>' && t[n] != '/') ++n;
+  const std::string_view root = t.substr(1, n - 1);
+  if (root != "sdf")
+    return fmt::format("not an SDF document: the root element is <{}>, expected <sdf>",
+                       root.substr(0, 40));
+  while (!t.empty() && ws(t.back())) t.remove_suffix(1);
+  const bool self_closed = t.ends_with("/>") && t.find('>') == t.size() - 1;
+  if (!self_closed && (!t.ends_with(">") || t.rfind("</sdf") == std::string_view::npos))
+    return "truncated or not well-formed XML: no closing </sdf>";
+  return {};
+}
+
 Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserConfig&)>& load,
                 const fs::path& base_dir, const std::string& name, const WorldLoadOptions& options,
                 WorldLoadReport* report_out) {
@@ -590,8 +626,10 @@ bool is_world_file(const fs::path& path) {
 
 Scene load_world_scene(const fs::path& path, const WorldLoadOptions& options,
                        WorldLoadReport* report) {
+  const std::string text = read_file_text(path, "world file");
+  if (const std::string why = sdf_text_problem(text); !why.empty())
+    throw InputError({path.string()}, "cannot read SDF: " + why);
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError({path.string()}, "world file not found");
   const fs::path abs = fs::absolute(path, ec);
   return load_impl(
       [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.Load(abs.string(), c); },
@@ -602,6 +640,8 @@ Scene load_world_string(std::string_view sdf, const fs::path& base_dir,
                         const WorldLoadOptions& options, WorldLoadReport* report,
                         std::string_view name) {
   const std::string text(sdf);
+  if (const std::string why = sdf_text_problem(text); !why.empty())
+    throw InputError({std::string(name)}, "cannot read SDF: " + why);
   return load_impl(
       [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.LoadSdfString(text, c); }, base_dir,
       std::string(name), options, report);

@@ -1,5 +1,13 @@
 #include "scanner/loop/run_config.hpp"
 
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "core/error.hpp"
+#include "scanner/loop/planner.hpp"
+#include "scanner/loop/scan_loop.hpp"
+#include "scanner/mapping/map_options.hpp"
 #include "scanner/tasks/registries.hpp"
 #include "solvers/registries.hpp"
 
@@ -9,6 +17,49 @@ namespace {
 
 std::string default_if_registered(const FamilyInfo& f, const std::string& name) {
   return f.find(name) ? name : std::string();
+}
+
+// "section.key" of a resolved config, or nothing when this config has no such value (a family
+// switched off, a back-end without that parameter).
+std::optional<double> number(const ResolvedConfig& c, const std::string& key) {
+  const auto dot = key.find('.');
+  const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
+  if (!c.has(section) || !c.params(section).has(name)) return std::nullopt;
+  return c.params(section).get_double(name);
+}
+
+// a < b (strict) or a <= b between two parameters.
+ConfigConstraint ordered(std::string a, std::string b, bool strict) {
+  return {{a, b}, [a, b, strict](const ResolvedConfig& c) -> std::string {
+            const auto x = number(c, a), y = number(c, b);
+            if (!x || !y || (strict ? *x < *y : *x <= *y)) return {};
+            return fmt::format("{} ({}) must be {} {} ({})", a, format_value(*x),
+                               strict ? "<" : "<=", b, format_value(*y));
+          }};
+}
+
+// What the typed options and the back-ends' own checks refuse, so that a config the schema passes
+// is one that the planner, the loop and the maps accept (rules not stated above land here).
+std::string options_refuse(const ResolvedConfig& c) {
+  try {
+    (void)map_options_from_config(c);
+    (void)scan_state_options_from_config(c);
+    (void)PlannerOptions::from_config(c);
+    (void)ScanLoopOptions::from_config(c);
+    for (const char* family : {"assignment", "routing", "dispatch", "smoothing", "coordination"}) {
+      if (!c.has(family)) continue;
+      const ResolvedSection& s = c.section(family);
+      const std::string f = family;
+      if (f == "assignment") (void)assigner_registry().create(s.backend, s.params);
+      if (f == "routing") (void)sequencer_registry().create(s.backend, s.params);
+      if (f == "dispatch") (void)dispatcher_registry().create(s.backend, s.params);
+      if (f == "smoothing") (void)smoother_registry().create(s.backend, s.params);
+      if (f == "coordination") (void)coordinator_registry().create(s.backend, s.params);
+    }
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return {};
 }
 
 }  // namespace
@@ -27,6 +78,9 @@ ConfigSchema run_config_schema() {
       "robots", "the team",
       {P::integer("count", 3, 1, 1000, "number of robots R"),
        P::real("speed", 0.3, 1e-3, 10.0, "linear speed in m/s (all robots)"),
+       P::real_list("speeds", {}, 1e-3, 10.0,
+                    "per-robot speeds in m/s, one per robot (a heterogeneous team; empty: speed "
+                    "for all)"),
        P::real("radius", 0.18, 0.01, 2.0, "footprint radius in m (Turtlebot 2)"),
        P::real("height", 0.5, 0.01, 5.0,
                "body height in m: what other robots' sensors see of this one (physical teams)"),
@@ -124,6 +178,55 @@ ConfigSchema run_config_schema() {
   s.add_family("coordination",
                "the team's timed paths made safe to execute together (physical teams only)",
                coordinate, default_if_registered(coordinate, "priority_reservations"));
+
+  // Rules between values. Each is checked when a config loads, so that `config check`, `scan`,
+  // sweeps and omtscan_ros refuse the same configs with the same message.
+  for (const ConfigConstraint& c :
+       {ordered("sensor.min_range", "sensor.max_range", true),
+        ordered("maps.band_min", "maps.band_max", true), ordered("maps.d_min", "maps.d_max", false),
+        ordered("maps.d_max", "maps.d_inf", true),
+        ordered("maps.tsdf_voxel", "maps.tsdf_truncation", false),
+        ordered("tasks.z_min", "tasks.z_max", true), ordered("loop.dt", "loop.horizon_s", false)})
+    s.add_constraint(c.keys, c.check);
+  s.add_constraint({"maps.d_min"}, [](const ResolvedConfig& c) -> std::string {
+    const auto d = number(c, "maps.d_min");
+    return d && !(*d > 0.0) ? "maps.d_min must be > 0" : "";
+  });
+  s.add_constraint({"robots.count", "robots.speeds"}, [](const ResolvedConfig& c) -> std::string {
+    const auto& speeds = c.params("robots").get_reals("speeds");
+    const auto count = c.params("robots").get_int("count");
+    if (speeds.empty() || static_cast<std::int64_t>(speeds.size()) == count) return {};
+    return fmt::format("{} speeds given for {} robots (robots.count); give one per robot",
+                       speeds.size(), count);
+  });
+  s.add_constraint({"assignment.backend", "routing.backend", "dispatch.backend"},
+                   [](const ResolvedConfig& c) -> std::string {
+                     const bool joint = c.has("dispatch");
+                     if (joint && (c.has("assignment") || c.has("routing")))
+                       return fmt::format(
+                           "dispatch '{}' assigns and routes jointly: it cannot be combined with "
+                           "an assignment or routing back-end (set their backend: null)",
+                           c.section("dispatch").backend);
+                     if (!joint && (!c.has("assignment") || !c.has("routing")))
+                       return "no planner back-ends: choose assignment and routing back-ends, or "
+                              "one dispatch back-end";
+                     return {};
+                   });
+  s.add_constraint({"tasks.backend", "smoothing.backend"},
+                   [](const ResolvedConfig& c) -> std::string {
+                     if (!c.has("tasks")) return "no task source chosen (tasks.backend)";
+                     if (!c.has("smoothing")) return "no smoother chosen (smoothing.backend)";
+                     return {};
+                   });
+  // Without the first turn the robots have seen nothing when the first plan is made: no floor, no
+  // task, a run of 0 frames that looked like a success.
+  s.add_constraint({"loop.initial_scan"}, [](const ResolvedConfig& c) -> std::string {
+    return c.params("loop").get_bool("initial_scan")
+               ? ""
+               : "false is not supported: the loop plans on what the first 360-degree turn saw "
+                 "(without it there is no known floor and nothing is scanned)";
+  });
+  s.add_constraint({}, options_refuse);
   return s;
 }
 

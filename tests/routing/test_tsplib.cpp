@@ -288,7 +288,7 @@ TEST(TsplibBadFiles, ReadingNamesThePath) {
            "1\nEOF\n";
   }
   ExpectInputError([&] { read_tsplib(file); }, 7, "2 of DIMENSION 3", file.string());
-  ExpectInputError([&] { read_tsplib(dir / "missing.tsp"); }, 0, "cannot open",
+  ExpectInputError([&] { read_tsplib(dir / "missing.tsp"); }, 0, "not found",
                    (dir / "missing.tsp").string());
   fs::remove_all(dir);
 }

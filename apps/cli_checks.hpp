@@ -1,0 +1,31 @@
+// Checks shared by the subcommands' options, so that every command refuses the same numbers alike.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace omtscan::app {
+
+/// A number option must be finite: CLI11 reads "nan" and "inf" as doubles.
+inline CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(s, v)) return "expected a number, got '" + s + "'";
+        if (!std::isfinite(v)) return "must be a finite number, got '" + s + "'";
+        return {};
+      },
+      "FINITE");
+}
+
+/// Seeds are recorded as signed 64-bit integers (run.json, run.seed): [0, 2^63).
+inline CLI::Option* add_seed_option(CLI::App* cmd, std::int64_t& seed, const std::string& help) {
+  return cmd->add_option("--seed", seed, help)
+      ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()))
+      ->capture_default_str();
+}
+
+}  // namespace omtscan::app
