@@ -48,9 +48,10 @@ ConfigSchema& ConfigSchema::add_family(std::string name, std::string description
   return *this;
 }
 
-ConfigSchema& ConfigSchema::add_constraint(
-    std::vector<std::string> keys, std::function<std::string(const ResolvedConfig&)> check) {
-  constraints_.push_back({std::move(keys), std::move(check)});
+ConfigSchema& ConfigSchema::add_constraint(std::vector<std::string> keys,
+                                           std::function<std::string(const ResolvedConfig&)> check,
+                                           bool runnable_only) {
+  constraints_.push_back({std::move(keys), std::move(check), runnable_only});
   return *this;
 }
 
@@ -509,9 +510,10 @@ const RawValue* given(const RawConfig& raw, const std::string& full_key) {
   return it == sec->second.keys.end() ? nullptr : &it->second;
 }
 
-void check_constraints(const RawConfig& raw, const ConfigSchema& schema,
-                       const ResolvedConfig& cfg) {
+void check_constraints(const RawConfig& raw, const ConfigSchema& schema, const ResolvedConfig& cfg,
+                       bool defaults) {
   for (const auto& c : schema.constraints()) {
+    if (defaults && c.runnable_only) continue;
     const std::string why = c.check(cfg);
     if (why.empty()) continue;
     const RawValue* at = nullptr;
@@ -532,7 +534,7 @@ void check_constraints(const RawConfig& raw, const ConfigSchema& schema,
 }
 
 ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema,
-                       std::vector<std::string> sources) {
+                       std::vector<std::string> sources, bool defaults = false) {
   ResolvedConfig cfg;
   cfg.sources = std::move(sources);
   for (const auto& [name, sec] : raw) {
@@ -585,7 +587,7 @@ ResolvedConfig resolve(const RawConfig& raw, const ConfigSchema& schema,
     }
     cfg.mutable_sections()[s.name] = std::move(out);
   }
-  check_constraints(raw, schema, cfg);
+  check_constraints(raw, schema, cfg, defaults);
   return cfg;
 }
 
@@ -613,7 +615,7 @@ ResolvedConfig load_config(const fs::path& file, const ConfigSchema& schema,
 
 ResolvedConfig default_config(const ConfigSchema& schema, const ConfigLoadOptions& options) {
   RawConfig raw = parse_overrides(options.overrides);
-  return resolve(raw, schema, {});
+  return resolve(raw, schema, {}, true);
 }
 
 }  // namespace omtscan

@@ -33,6 +33,9 @@ class ResolvedConfig;
 struct ConfigConstraint {
   std::vector<std::string> keys;
   std::function<std::string(const ResolvedConfig&)> check;  // "" = holds, else what is wrong
+  // A rule of a runnable config (back-ends chosen) that default_config(), the schema's defaults
+  // and not a run, need not meet.
+  bool runnable_only = false;
 };
 
 class ConfigSchema {
@@ -42,7 +45,8 @@ class ConfigSchema {
   ConfigSchema& add_family(std::string name, std::string description, FamilyInfo family,
                            std::string default_backend);
   ConfigSchema& add_constraint(std::vector<std::string> keys,
-                               std::function<std::string(const ResolvedConfig&)> check);
+                               std::function<std::string(const ResolvedConfig&)> check,
+                               bool runnable_only = false);
   const SectionSchema* find(const std::string& name) const;
   std::vector<std::string> section_names() const;
   const std::vector<SectionSchema>& sections() const { return sections_; }
@@ -103,7 +107,7 @@ ResolvedConfig load_config(const std::filesystem::path& file, const ConfigSchema
 ResolvedConfig load_config_text(const std::string& text, const std::string& name,
                                 const ConfigSchema& schema, const ConfigLoadOptions& options = {},
                                 const std::filesystem::path& dir = {});
-/// Only defaults (and overrides).
+/// Only defaults (and overrides); the constraints marked runnable_only are not checked.
 ResolvedConfig default_config(const ConfigSchema& schema, const ConfigLoadOptions& options = {});
 
 }  // namespace omtscan

@@ -57,14 +57,37 @@ json spec_json(const RunSpec& s) {
           {"seed", s.seed},     {"overrides", s.overrides}, {"labels", s.labels}};
 }
 
-RunSpec spec_from_json(const json& j) {
+// A value of the manifest of the expected type, or InputError naming the file, the key and what
+// was expected (never a raw json.exception).
+template <class T>
+T field(const json& j, const std::string& parent, const std::string& key, const char* expected,
+        const std::string& file) {
+  const std::string path = parent.empty() ? key : parent + "." + key;
+  if (!j.is_object())
+    throw InputError({file},
+                     fmt::format("not a sweep manifest: {} must be an object, got {}",
+                                 parent.empty() ? "the file" : "'" + parent + "'", j.type_name()));
+  const auto it = j.find(key);
+  if (it == j.end())
+    throw InputError({file},
+                     fmt::format("not a sweep manifest: key '{}' is missing ({})", path, expected));
+  try {
+    return it->get<T>();
+  } catch (const json::exception&) {
+    throw InputError({file}, fmt::format("not a sweep manifest: key '{}' must be {}, got {}", path,
+                                         expected, it->type_name()));
+  }
+}
+
+RunSpec spec_from_json(const json& j, const std::string& at, const std::string& file) {
   RunSpec s;
-  s.method = j.at("method").get<std::string>();
-  s.scene = j.at("scene").get<std::string>();
-  s.robots = j.at("robots").get<int>();
-  s.seed = j.at("seed").get<std::uint64_t>();
-  s.overrides = j.at("overrides").get<std::vector<std::string>>();
-  s.labels = j.at("labels").get<std::map<std::string, std::string>>();
+  s.method = field<std::string>(j, at, "method", "a string", file);
+  s.scene = field<std::string>(j, at, "scene", "a string", file);
+  s.robots = field<int>(j, at, "robots", "an integer", file);
+  s.seed = field<std::uint64_t>(j, at, "seed", "a non-negative integer", file);
+  s.overrides = field<std::vector<std::string>>(j, at, "overrides", "a list of strings", file);
+  s.labels =
+      field<std::map<std::string, std::string>>(j, at, "labels", "an object of strings", file);
   return s;
 }
 
@@ -177,19 +200,23 @@ SweepManifest read_manifest(const fs::path& out_dir) {
   const fs::path p = out_dir / "sweep.json";
   const json j = read_json(p);
   SweepManifest m;
-  try {
-    m.sweep = j.at("sweep").get<std::string>();
-    m.profile = j.at("profile").get<std::string>();
-    m.timeout_s = j.at("timeout_s").get<double>();
-    m.keep_paths = j.value("keep_paths", true);
-    for (const auto& r : j.at("runs")) {
-      RunRecord rec;
-      rec.key = r.at("key").get<std::string>();
-      rec.spec = spec_from_json(r.at("spec"));
-      m.runs.push_back(std::move(rec));
-    }
-  } catch (const json::exception& e) {
-    throw InputError({p.string()}, std::string("not a sweep manifest: ") + e.what());
+  const std::string f = p.string();
+  m.sweep = field<std::string>(j, "", "sweep", "a string", f);
+  m.profile = field<std::string>(j, "", "profile", "a string", f);
+  m.timeout_s = field<double>(j, "", "timeout_s", "a number", f);
+  m.keep_paths =
+      j.contains("keep_paths") ? field<bool>(j, "", "keep_paths", "true or false", f) : true;
+  const json runs = field<json>(j, "", "runs", "a list of runs", f);
+  if (!runs.is_array())
+    throw InputError({f}, fmt::format("not a sweep manifest: key 'runs' must be a list of runs, "
+                                      "got {}",
+                                      runs.type_name()));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string at = fmt::format("runs[{}]", i);
+    RunRecord rec;
+    rec.key = field<std::string>(runs[i], at, "key", "a string", f);
+    rec.spec = spec_from_json(field<json>(runs[i], at, "spec", "an object", f), at + ".spec", f);
+    m.runs.push_back(std::move(rec));
   }
   return m;
 }

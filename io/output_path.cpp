@@ -72,7 +72,11 @@ void check_output_file(const fs::path& file, const std::string& option,
                                           " file; refusing to write over it (" + option + ")");
   }
   const fs::path parent = file.parent_path();
-  if (!parent.empty()) prepare_output_dir(parent, option + " folder");
+  if (parent.empty()) return;
+  if (fs::exists(parent, ec) && !fs::is_directory(parent, ec))
+    throw InputError({file.string()},
+                     option + " lies under " + parent.string() + ", a regular file");
+  prepare_output_dir(parent, option + " folder");
 }
 
 }  // namespace omtscan

@@ -201,17 +201,22 @@ ConfigSchema run_config_schema() {
   });
   s.add_constraint({"assignment.backend", "routing.backend", "dispatch.backend"},
                    [](const ResolvedConfig& c) -> std::string {
-                     const bool joint = c.has("dispatch");
-                     if (joint && (c.has("assignment") || c.has("routing")))
+                     if (c.has("dispatch") && (c.has("assignment") || c.has("routing")))
                        return fmt::format(
                            "dispatch '{}' assigns and routes jointly: it cannot be combined with "
                            "an assignment or routing back-end (set their backend: null)",
                            c.section("dispatch").backend);
-                     if (!joint && (!c.has("assignment") || !c.has("routing")))
-                       return "no planner back-ends: choose assignment and routing back-ends, or "
-                              "one dispatch back-end";
                      return {};
                    });
+  s.add_constraint(
+      {"assignment.backend", "routing.backend", "dispatch.backend"},
+      [](const ResolvedConfig& c) -> std::string {
+        if (!c.has("dispatch") && (!c.has("assignment") || !c.has("routing")))
+          return "no planner back-ends: choose assignment and routing back-ends, or one dispatch "
+                 "back-end";
+        return {};
+      },
+      /*runnable_only=*/true);
   s.add_constraint({"tasks.backend", "smoothing.backend"},
                    [](const ResolvedConfig& c) -> std::string {
                      if (!c.has("tasks")) return "no task source chosen (tasks.backend)";

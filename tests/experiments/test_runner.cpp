@@ -31,8 +31,10 @@ class RunnerTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "methods");
-    std::ofstream(dir_ / "methods" / "plain.yaml") << "robots:\n  speed: 0.3\n";
-    std::ofstream(dir_ / "methods" / "fast.yaml") << "robots:\n  speed: 0.6\n";
+    // Runnable configs (a config without planner back-ends is refused at load time).
+    const std::string backends = "assignment:\n  backend: greedy\nrouting:\n  backend: nearest\n";
+    std::ofstream(dir_ / "methods" / "plain.yaml") << "robots:\n  speed: 0.3\n" << backends;
+    std::ofstream(dir_ / "methods" / "fast.yaml") << "robots:\n  speed: 0.6\n" << backends;
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -300,8 +300,11 @@ TEST(TsplibOptima, ParsesAndRejects) {
   EXPECT_EQ(table.at("att48"), 10628.0);
   ExpectInputError([&] { parse_optima("a 1\nb\n", "optima.txt"); }, 2, "expected 'name value'",
                    "optima.txt");
-  ExpectInputError([&] { parse_optima("a x\n", "optima.txt"); }, 1, "not a non-negative number",
+  ExpectInputError([&] { parse_optima("a x\n", "optima.txt"); }, 1, "not a positive number",
                    "optima.txt");
+  // A zero optimum would make every gap 0 % (issue 20).
+  ExpectInputError([&] { parse_optima("a 1\nberlin52 0\n", "optima.txt"); }, 2,
+                   "optimum '0' of berlin52 is not a positive number", "optima.txt");
 }
 
 TEST(TsplibTourOut, RoundTrips) {
