@@ -83,7 +83,7 @@ void finalize_scene(Scene& scene, const PlanOptions& plan_options) {
     throw InputError(
         {scene.name},
         fmt::format("no free floor: nowhere a robot of radius {} m can stand between {:.2f} and "
-                    "{:.2f} m above the floor (z = {:.3f}); {:.1f} m^2 of floor, {:.1f} m^2 free",
+                    "{:.2f} m above the floor (z = {:g}); {:.1f} m^2 of floor, {:.1f} m^2 free",
                     plan_options.robot_radius, plan_options.band_low, plan_options.band_high,
                     scene.floor_z, area.floor_m2, area.free_m2));
   }

@@ -24,10 +24,12 @@
 #include <sdf/ParserConfig.hh>
 #include <sdf/Plane.hh>
 #include <sdf/Root.hh>
+#include <sdf/SDFImpl.hh>
 #include <sdf/SemanticPose.hh>
 #include <sdf/Sphere.hh>
 #include <sdf/Visual.hh>
 #include <sdf/World.hh>
+#include <sdf/parser.hh>
 #include <set>
 
 #include "core/error.hpp"
@@ -507,6 +509,35 @@ std::string sdf_text_problem(std::string_view t) {
   return {};
 }
 
+// libsdformat builds its description of the format (the embedded spec, about 40 ms of XML parsing)
+// for every document it reads; it is the same every time, so it is built once and copied. Called
+// under sdf_mutex().
+sdf::SDFPtr fresh_document() {
+  static const sdf::SDFPtr spec = [] {
+    auto s = std::make_shared<sdf::SDF>();
+    sdf::init(s);
+    return s;
+  }();
+  auto doc = std::make_shared<sdf::SDF>();
+  doc->Root(spec->Root()->Clone());
+  return doc;
+}
+
+// What Root::Load(file) and Root::LoadSdfString do, on a copy of the cached description.
+sdf::Errors read_document(sdf::Root& root, const sdf::ParserConfig& config,
+                          const std::function<bool(sdf::SDFPtr, sdf::Errors&)>& read,
+                          const std::string& what) {
+  sdf::Errors errors;
+  const sdf::SDFPtr doc = fresh_document();
+  if (!read(doc, errors)) {
+    errors.push_back({sdf::ErrorCode::FILE_READ, "Unable to read " + what});
+    return errors;
+  }
+  const sdf::Errors more = root.Load(doc, config);
+  errors.insert(errors.end(), more.begin(), more.end());
+  return errors;
+}
+
 Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserConfig&)>& load,
                 const fs::path& base_dir, const std::string& name, const WorldLoadOptions& options,
                 WorldLoadReport* report_out) {
@@ -632,7 +663,12 @@ Scene load_world_scene(const fs::path& path, const WorldLoadOptions& options,
   std::error_code ec;
   const fs::path abs = fs::absolute(path, ec);
   return load_impl(
-      [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.Load(abs.string(), c); },
+      [&](sdf::Root& r, const sdf::ParserConfig& c) {
+        return read_document(
+            r, c,
+            [&](sdf::SDFPtr doc, sdf::Errors& e) { return sdf::readFile(abs.string(), c, doc, e); },
+            "file " + abs.string());
+      },
       abs.parent_path(), path.string(), options, report);
 }
 
@@ -643,8 +679,12 @@ Scene load_world_string(std::string_view sdf, const fs::path& base_dir,
   if (const std::string why = sdf_text_problem(text); !why.empty())
     throw InputError({std::string(name)}, "cannot read SDF: " + why);
   return load_impl(
-      [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.LoadSdfString(text, c); }, base_dir,
-      std::string(name), options, report);
+      [&](sdf::Root& r, const sdf::ParserConfig& c) {
+        return read_document(
+            r, c, [&](sdf::SDFPtr doc, sdf::Errors& e) { return sdf::readString(text, c, doc, e); },
+            "SDF string");
+      },
+      base_dir, std::string(name), options, report);
 }
 
 }  // namespace omtscan

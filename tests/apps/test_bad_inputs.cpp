@@ -398,6 +398,10 @@ const std::vector<Case>& cases() {
        {"scene", "info", "builtin:empty_square", "--model-path", "{dir}"},
        0,
        R"(--model-path applies to world files only)"},
+      {"SceneFloorZHuge",
+       {"scene", "info", "builtin:empty_square", "--floor-z", "1e300"},
+       1,
+       R"(no free floor: .*\(z = 1e\+300\))"},
       {"SceneUnknownBuiltin", {"scene", "info", "builtin:nope"}, 1, R"('nope')"},
       {"SmoothDemoPngUnderAFile",
        {"smooth-demo", "{dir}/afile/x.png"},
@@ -590,6 +594,15 @@ TEST_P(BadInputs, OneClearMessageAndTheExpectedExitCode) {
   // Every failure is one of ours, never a raw exception from a library.
   for (const char* raw : {"internal error", "terminate called", "json.exception", "what():"})
     EXPECT_EQ(out.text.find(raw), std::string::npos) << out.text;
+  // One line says what is wrong.
+  if (c.exit_code == 1) {
+    int lines = 0;
+    for (std::size_t at = 0; (at = out.text.find("omtscan: error: ", at)) != std::string::npos;
+         ++at)
+      ++lines;
+    EXPECT_EQ(lines, 1) << out.text;
+    EXPECT_LT(out.text.size(), 2000u) << "no page of digits or dumps: " << out.text;
+  }
   // A refused scan or plan did no work: no results where it was told to write them.
   if (c.exit_code != 0) {
     EXPECT_FALSE(fs::exists(dir_ / "scan_out" / "run.json")) << c.name;
