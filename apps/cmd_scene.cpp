@@ -66,6 +66,7 @@ void warn_ignored(const SceneCliOptions& o) {
   if (!mesh && o.up != "auto") warn("--up", "mesh files");
   if (!world && !o.model_paths.empty()) warn("--model-path", "world files");
   if (!world && o.collision) warn("--collision", "world files");
+  if (generated && o.floor_z) warn("--floor-z", "mesh and world files");
 }
 
 Scene load(const SceneCliOptions& o) {
@@ -89,17 +90,18 @@ void info(const SceneCliOptions& o) {
   const Bounds3 b = mesh_bounds(s.mesh);
   fmt::print("scene      {}\n", s.name);
   fmt::print("triangles  {}  (vertices {})\n", s.mesh.triangle_count(), s.mesh.vertices.size());
-  fmt::print("bounds     x [{:.2f}, {:.2f}]  y [{:.2f}, {:.2f}]  z [{:.2f}, {:.2f}]\n", b.lo.x,
-             b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z);
-  fmt::print("size       {:.2f} x {:.2f} x {:.2f} m\n", b.hi.x - b.lo.x, b.hi.y - b.lo.y,
-             b.hi.z - b.lo.z);
+  const auto f2 = [](double v) { return fixed(v, 2); };  // a 1e300 scale must not print pages
+  fmt::print("bounds     x [{}, {}]  y [{}, {}]  z [{}, {}]\n", f2(b.lo.x), f2(b.hi.x), f2(b.lo.y),
+             f2(b.hi.y), f2(b.lo.z), f2(b.hi.z));
+  fmt::print("size       {} x {} x {} m\n", f2(b.hi.x - b.lo.x), f2(b.hi.y - b.lo.y),
+             f2(b.hi.z - b.lo.z));
   fmt::print(
-      "floor      z = {:.3f}; floor {:.1f} m^2{}, free {:.1f} m^2, reachable {:.1f} m^2 "
+      "floor      z = {}; floor {:.1f} m^2{}, free {:.1f} m^2, reachable {:.1f} m^2 "
       "(robot radius {} m, {} piece{} of free space)\n",
-      s.floor_z, a.floor_m2,
+      fixed(s.floor_z, 3), a.floor_m2,
       plan.floor_inferred ? " (inside the walls: too little floor geometry)" : "", a.free_m2,
       a.reachable_m2, o.robot_radius, a.components, a.components == 1 ? "" : "s");
-  fmt::print("surface    {:.1f} m^2\n", total_area(s.mesh));
+  fmt::print("surface    {} m^2\n", fixed(total_area(s.mesh), 1));
   const auto areas = area_by_label(s.mesh);
   std::array<std::size_t, 6> counts{};
   for (SurfaceLabel l : s.mesh.labels) ++counts[static_cast<std::size_t>(l)];
@@ -108,7 +110,7 @@ void info(const SceneCliOptions& o) {
     fmt::print("label      {:<10} {:>8} triangles {:>9.1f} m^2\n",
                label_name(static_cast<SurfaceLabel>(l)), counts[l], areas[l]);
   }
-  for (const Point2& p : s.start_points) fmt::print("start      ({:.2f}, {:.2f})\n", p.x, p.y);
+  for (const Point2& p : s.start_points) fmt::print("start      ({}, {})\n", f2(p.x), f2(p.y));
 }
 
 void export_mesh(const SceneCliOptions& o) {

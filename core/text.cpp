@@ -1,6 +1,9 @@
 #include "core/text.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
+#include <cmath>
 
 namespace omtscan {
 
@@ -55,6 +58,11 @@ std::vector<std::string> split_names(std::string_view s) {
   }
   if (!cur.empty()) out.push_back(cur);
   return out;
+}
+
+std::string fixed(double v, int decimals) {
+  if (std::isfinite(v) && std::abs(v) < 1e9) return fmt::format("{:.{}f}", v, decimals);
+  return fmt::format("{:g}", v);
 }
 
 }  // namespace omtscan

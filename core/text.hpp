@@ -23,4 +23,8 @@ bool starts_with_ci(std::string_view s, std::string_view prefix_lower);
 /// The names in a list separated by commas and/or spaces ("tb0,tb1 tb2"), empty ones dropped.
 std::vector<std::string> split_names(std::string_view s);
 
+/// `v` with `decimals` digits after the point, or in %g form where fixed point would print dozens
+/// of digits (|v| >= 1e9; a user's 1e300 is printed as 1e+300).
+std::string fixed(double v, int decimals);
+
 }  // namespace omtscan

@@ -1,5 +1,7 @@
 #include "robots/sim/scene_plan.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -81,9 +83,9 @@ GridGeometry plan_geometry(const Bounds3& b, const PlanOptions& o) {
   const double w = std::ceil((b.hi.x + o.margin_m - x0) / r);
   const double h = std::ceil((b.hi.y + o.margin_m - y0) / r);
   if (!(w * h <= kMaxPlanCells) || !std::isfinite(w * h)) {
-    throw InvalidArgument("scene plan: extent " + std::to_string(b.hi.x - b.lo.x) + " x " +
-                          std::to_string(b.hi.y - b.lo.y) + " m is too large for a " +
-                          std::to_string(r) + " m plan");
+    throw InvalidArgument(
+        fmt::format("scene plan: extent {:g} x {:g} m is too large for a {:g} m plan",
+                    b.hi.x - b.lo.x, b.hi.y - b.lo.y, r));
   }
   return GridGeometry{
       {x0, y0}, r, std::max(1, static_cast<int>(w)), std::max(1, static_cast<int>(h))};

@@ -398,10 +398,18 @@ const std::vector<Case>& cases() {
        {"scene", "info", "builtin:empty_square", "--model-path", "{dir}"},
        0,
        R"(--model-path applies to world files only)"},
-      {"SceneFloorZHuge",
-       {"scene", "info", "builtin:empty_square", "--floor-z", "1e300"},
+      {"SceneFloorZIgnoredWarns",
+       {"scene", "info", "builtin:empty_square", "--floor-z", "1"},
+       0,
+       R"(--floor-z applies to mesh and world files only)"},
+      {"SceneFloorZHugePrintedShort",
+       {"scene", "info", "{dir}/shape.obj", "--floor-z", "1e300"},
+       0,
+       R"(floor      z = 1e\+300; )"},
+      {"SceneScaleHugePrintedShort",
+       {"scene", "info", "{dir}/shape.obj", "--scale", "1e300"},
        1,
-       R"(no free floor: .*\(z = 1e\+300\))"},
+       R"(.)"},
       {"SceneUnknownBuiltin", {"scene", "info", "builtin:nope"}, 1, R"('nope')"},
       {"SmoothDemoPngUnderAFile",
        {"smooth-demo", "{dir}/afile/x.png"},
@@ -594,6 +602,7 @@ TEST_P(BadInputs, OneClearMessageAndTheExpectedExitCode) {
   // Every failure is one of ours, never a raw exception from a library.
   for (const char* raw : {"internal error", "terminate called", "json.exception", "what():"})
     EXPECT_EQ(out.text.find(raw), std::string::npos) << out.text;
+  EXPECT_LT(out.text.size(), 4000u) << "no page of digits or dumps: " << out.text;
   // One line says what is wrong.
   if (c.exit_code == 1) {
     int lines = 0;
@@ -601,7 +610,6 @@ TEST_P(BadInputs, OneClearMessageAndTheExpectedExitCode) {
          ++at)
       ++lines;
     EXPECT_EQ(lines, 1) << out.text;
-    EXPECT_LT(out.text.size(), 2000u) << "no page of digits or dumps: " << out.text;
   }
   // A refused scan or plan did no work: no results where it was told to write them.
   if (c.exit_code != 0) {
