@@ -34,7 +34,30 @@ struct TspOptions {
   std::string tour_out;
   std::string optima;
   std::string png;
+  double max_memory_gb = 2.0;
 };
+
+// The routing problem is a dense n x n matrix of doubles, and the sequencers hold about three of
+// them at once (measured with /usr/bin/time at 4000 EUC_2D nodes: christofides 410 MB = 3.2
+// matrices, nearest 273 MB = 2.1). Above the limit the command refuses at once instead of running
+// into bad_alloc or swap (issue 20: 20,000 nodes passed 8.5 GB).
+constexpr double kMatricesHeld = 3.5;
+
+double dense_memory_gb(int n) {
+  return kMatricesHeld * 8.0 * static_cast<double>(n) * static_cast<double>(n) / 1e9;
+}
+
+void check_memory(int n, const TspOptions& o) {
+  const double need = dense_memory_gb(n);
+  if (need <= o.max_memory_gb) return;
+  int largest = 0;
+  while (dense_memory_gb(largest + 100) <= o.max_memory_gb) largest += 100;
+  throw InputError({o.file},
+                   fmt::format("{} nodes need a dense {} x {} distance matrix: about {:.1f} GB "
+                               "for {} (above --max-memory-gb {:g}); up to about {} nodes "
+                               "fit",
+                               n, n, n, need, o.solver, o.max_memory_gb, largest));
+}
 
 struct KnownOptimum {
   double value = 0.0;
@@ -104,6 +127,7 @@ void run_tsp(const TspOptions& o) {
   if (!o.png.empty()) check_output_file(o.png, "--png", {".png"}, {o.file, o.optima});
   const auto t0 = Clock::now();
   const TsplibInstance inst = read_tsplib(o.file);
+  check_memory(inst.dimension, o);
   const std::string name = inst.name.empty() ? fs::path(o.file).stem().string() : inst.name;
   RoutingProblem problem;
   problem.start = 0;
@@ -170,6 +194,10 @@ void add_tsp_command(CLI::App& app) {
   cmd->add_option("--tour-out", opts->tour_out, "write the tour in TSPLIB .tour format");
   cmd->add_option("--optima", opts->optima, "file of 'name optimum' lines");
   cmd->add_option("--png", opts->png, "draw the tour over the coordinates (PNG)");
+  cmd->add_option("--max-memory-gb", opts->max_memory_gb,
+                  "refuse an instance whose dense distance matrices would need more, GB")
+      ->check(CLI::Range(0.01, 1024.0))
+      ->capture_default_str();
   cmd->callback([opts] { run_tsp(*opts); });
 }
 

@@ -54,6 +54,19 @@ const std::string kSweep =
     "name: t\nprofiles:\n  quick:\n    methods: [full]\n    scenes: [builtin:empty_square]\n"
     "    robots: [1]\n    seeds: [1]\n    timeout_s: 30\n";
 
+// A random EUC_2D instance of n nodes (class 9: refused at once when too large).
+std::string big_instance(int n) {
+  std::string s = "NAME: big\nTYPE: TSP\nDIMENSION: " + std::to_string(n) +
+                  "\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n";
+  std::uint64_t x = 88172645463325252ull;
+  for (int i = 1; i <= n; ++i) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    s += std::to_string(i) + " " + std::to_string(x % 100000) + " " +
+         std::to_string((x >> 20) % 100000) + "\n";
+  }
+  return s + "EOF\n";
+}
+
 std::vector<Fixture> fixtures() {
   const std::string full = "base: methods/full.yaml\n";
   return {
@@ -349,6 +362,16 @@ const std::vector<Case>& cases() {
        {"tsp", "{dir}/tiny.tsp", "--tour-out", "{dir}/afile/t.tour"},
        1,
        R"(lies under .*afile, a regular file)"},
+      {"TspTooLargeRefusedAtOnce",
+       {"tsp", "{dir}/big.tsp", "--solver", "christofides"},
+       1,
+       R"(big\.tsp: 20000 nodes need a dense 20000 x 20000 distance matrix: about 11\.2 GB for christofides \(above --max-memory-gb 2\); up to about \d+ nodes fit)",
+       {},
+       {{"{dir}/big.tsp", big_instance(20000)}}},
+      {"TspMemoryLimitOption",
+       {"tsp", "{dir}/tiny.tsp", "--max-memory-gb", "0"},
+       kCli,
+       R"(--max-memory-gb)"},
       {"TspUnknownSolver", {"tsp", "{dir}/tiny.tsp", "--solver", "nope"}, 1, R"('nope')"},
 
       // scene (class 3, 7, 8).
