@@ -10,6 +10,7 @@ omtscan_library(core
     rng.cpp
     solve_status.cpp
     text.cpp
+    yaml_documents.cpp
   PUBLIC_DEPS fmt::fmt spdlog::spdlog
   PRIVATE_DEPS yaml-cpp)
 

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/file_text.hpp"
 #include "core/rng.hpp"
+#include "core/yaml_documents.hpp"
 
 namespace omtscan {
 namespace fs = std::filesystem;
@@ -186,21 +187,19 @@ int depth_of(const YAML::Node& n, int limit) {
 
 // One document, not too deep: a second document would be silently ignored otherwise.
 YAML::Node load_document(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
-  if (docs.size() > 1) {
-    throw InputError(
-        loc_of(name, docs[1]),
-        fmt::format("holds {} YAML documents ('---'); a config is one document", docs.size()));
+  if (const auto second = second_yaml_document(text)) {
+    throw InputError({name, second->line, second->column},
+                     "holds more than one YAML document ('---'); a config is one document");
   }
-  if (docs.empty()) return YAML::Node();
-  if (depth_of(docs[0], kMaxDepth + 1) > kMaxDepth)
+  if (depth_of(root, kMaxDepth + 1) > kMaxDepth)
     throw InputError({name}, fmt::format("YAML nested deeper than {} levels", kMaxDepth));
-  return docs[0];
+  return root;
 }
 
 void merge_into(RawConfig& base, RawConfig overlay) {

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/file_text.hpp"
 #include "core/param.hpp"
+#include "core/yaml_documents.hpp"
 
 namespace omtscan {
 namespace fs = std::filesystem;
@@ -83,19 +84,17 @@ std::string read_text(const fs::path& file, const char* what) {
 
 // One document: a second one ('---') would be silently ignored otherwise.
 YAML::Node load_yaml(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw InputError(
-        {name, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1},
-        fmt::format("holds {} YAML documents ('---'); a sweep is one document", docs.size()));
+  if (const auto second = second_yaml_document(text)) {
+    throw InputError({name, second->line, second->column},
+                     "holds more than one YAML document ('---'); a sweep is one document");
   }
-  return docs.empty() ? YAML::Node() : docs[0];
+  return root;
 }
 
 // What the scene specs of one sweep file are resolved against.

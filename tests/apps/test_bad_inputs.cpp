@@ -208,7 +208,7 @@ const std::vector<Case>& cases() {
        R"(speeds_text\.yaml:3:\d+: 'robots\.speeds': expected a list of numbers, got 'fast')"},
       // Class 8: what the YAML reader says.
       {"ConfigMultiDocument", check("{dir}/multi.yaml"), 1,
-       R"(multi\.yaml:\d+:\d+: holds 2 YAML documents)"},
+       R"(multi\.yaml:4:1: holds more than one YAML document)"},
       {"ConfigNestedTooDeep", check("{dir}/deep.yaml"), 1, R"(deep\.yaml: YAML nested deeper)"},
       {"ConfigIsADirectory", check("{dir}"), 1, R"(: is a directory, not a config file)"},
       {"ConfigMissing", check("{dir}/absent.yaml"), 1, R"(absent\.yaml: config file not found)"},
@@ -459,7 +459,7 @@ const std::vector<Case>& cases() {
       {"SweepMultiDocument",
        {"experiment", "run", "{dir}/sweep_multi.yaml", "--out", "{dir}/e_m"},
        1,
-       R"(sweep_multi\.yaml:\d+:\d+: holds 2 YAML documents)"},
+       R"(sweep_multi\.yaml:\d+:\d+: holds more than one YAML document)"},
       {"SweepUnknownMethod",
        {"experiment", "run", "{dir}/sweep_bad_method.yaml", "--out", "{dir}/e_meth"},
        1,

@@ -109,6 +109,66 @@ TEST(ConfigErrors, SyntaxErrorHasLine) {
   }
 }
 
+// Issue 20: a second document was silently ignored; yaml-cpp's LoadAll never returns on ",\n\0"
+// (fuzz_config), so the documents are counted without it.
+TEST(ConfigErrors, OneDocumentOnly) {
+  try {
+    load_config_text("robots:\n  count: 2\n---\nrobots:\n  count: 5\n", "two.yaml", test_schema());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_THAT(e.what(), HasSubstr("more than one YAML document"));
+  }
+  EXPECT_THROW(load_config_text(std::string(",\n\0", 3), "nul.yaml", test_schema()), Error);
+  EXPECT_EQ(load_config_text("robots:\n  count: 2\n...\n", "end.yaml", test_schema())
+                .params("robots")
+                .get_int("count"),
+            2);
+}
+
+TEST(ConfigErrors, NestingDeeperThanAConfigNeedsIsAnError) {
+  const std::string deep = "robots: " + std::string(100, '[') + std::string(100, ']') + "\n";
+  try {
+    load_config_text(deep, "deep.yaml", test_schema());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("nested deeper than"));
+  }
+}
+
+// Rules between values: checked at load time, reported at the value given last (a --set first).
+TEST(ConfigErrors, ConstraintNamesTheValueGivenLast) {
+  ConfigSchema s = test_schema();
+  s.add_constraint({"robots.count", "robots.speed"}, [](const ResolvedConfig& c) -> std::string {
+    return c.params("robots").get_int("count") * c.params("robots").get_double("speed") > 3.0
+               ? "count x speed must be <= 3"
+               : "";
+  });
+  try {
+    load_config_text("robots:\n  count: 10\n  speed: 0.5\n", "c.yaml", s);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "robots.speed");
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_THAT(e.what(), HasSubstr("count x speed must be <= 3"));
+  }
+  ConfigLoadOptions o;
+  o.overrides = {"robots.count=20"};
+  try {
+    load_config_text("robots:\n  speed: 0.5\n", "c.yaml", s, o);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "robots.count");
+    EXPECT_THAT(e.where().file, HasSubstr("<command line: robots.count=20>"));
+  }
+  // Only defaults: the rule holds for them, and a rule marked runnable_only is skipped.
+  s.add_constraint(
+      {}, [](const ResolvedConfig&) { return std::string("not runnable"); },
+      /*runnable_only=*/true);
+  EXPECT_NO_THROW(default_config(s));
+  EXPECT_THROW(load_config_text("", "e.yaml", s), ConfigError);
+}
+
 TEST(ConfigErrors, SectionMustBeAMapping) {
   const ConfigError e = load_error("robots: 3\n");
   EXPECT_EQ(e.where().line, 1);

@@ -1,0 +1,5 @@
+robots:
+  count: 2
+---
+robots:
+  count: 3
