@@ -15,12 +15,14 @@
 #include <sdf/Collision.hh>
 #include <sdf/Console.hh>
 #include <sdf/Cylinder.hh>
+#include <sdf/Element.hh>
 #include <sdf/Ellipsoid.hh>
 #include <sdf/Error.hh>
 #include <sdf/Geometry.hh>
 #include <sdf/Link.hh>
 #include <sdf/Mesh.hh>
 #include <sdf/Model.hh>
+#include <sdf/Param.hh>
 #include <sdf/ParserConfig.hh>
 #include <sdf/Plane.hh>
 #include <sdf/Root.hh>
@@ -510,16 +512,27 @@ std::string sdf_text_problem(std::string_view t) {
 }
 
 // libsdformat builds its description of the format (the embedded spec, about 40 ms of XML parsing)
-// for every document it reads; it is the same every time, so it is built once and copied. Called
-// under sdf_mutex().
+// for every document it reads. It is the same every time: it is built once, and each document gets
+// a root element that shares its element descriptions (reading clones a description only where
+// the document uses it, and never changes one). Called under sdf_mutex().
 sdf::SDFPtr fresh_document() {
   static const sdf::SDFPtr spec = [] {
     auto s = std::make_shared<sdf::SDF>();
     sdf::init(s);
     return s;
   }();
+  const sdf::ElementPtr& proto = spec->Root();
+  auto root = std::make_shared<sdf::Element>();
+  root->SetName(proto->GetName());
+  root->SetRequired(proto->GetRequired());
+  root->SetCopyChildren(proto->GetCopyChildren());
+  for (const sdf::ParamPtr& a : proto->GetAttributes())
+    root->AddAttribute(a->GetKey(), a->GetTypeName(), a->GetDefaultAsString(), a->GetRequired(),
+                       a->GetDescription());
+  for (std::size_t i = 0; i < proto->GetElementDescriptionCount(); ++i)
+    root->AddElementDescription(proto->GetElementDescription(static_cast<unsigned>(i)));
   auto doc = std::make_shared<sdf::SDF>();
-  doc->Root(spec->Root()->Clone());
+  doc->Root(root);
   return doc;
 }
 

@@ -276,6 +276,10 @@ const std::vector<Case>& cases() {
        R"(must be a finite number, got 'nan')"},
       {"ScanStaleRobotOutOfTeam", scan({"--stale-robot", "3"}), 1,
        R"(--stale-robot 3: the team has robots 0\.\.0)"},
+      // Class 6: a scan that fused no frame is not a success (its only robot is stale at once).
+      {"ScanFusesNoFrame",
+       scan({"--stale-robot", "0", "--stale-after", "0", "--out", "{dir}/s_stale"}), 1,
+       R"(the scan fused no depth frame \(no active robot\): nothing was scanned)"},
       {"ScanBadOverride", scan({"--set", "robots.count"}), 1,
        R"(an override must read section\.key=value)"},
       {"ScanUnknownSection", scan({"--set", "robot.count=2"}), 1, R"('robot': unknown section)"},
