@@ -231,6 +231,13 @@ const std::vector<Case>& cases() {
        R"(<command line: tasks\.z_min=1\.6>: 'tasks\.z_min': tasks\.z_min \(1\.6\) must be < tasks\.z_max)"},
       {"ScanSensorRange", scan({"--set", "sensor.min_range=5"}), 1,
        R"('sensor\.min_range': sensor\.min_range \(5\.0\) must be < sensor\.max_range)"},
+      // A range the simulator's options refuse is the schema's range (was refused mid-run).
+      {"ScanTriggerDistanceZero", scan({"--set", "loop.trigger_distance=0"}), 1,
+       R"('loop\.trigger_distance': must be in \[0\.001, 100\], got 0\.0)"},
+      {"ScanTriggerAngleZero", scan({"--set", "loop.trigger_angle_deg=0"}), 1,
+       R"('loop\.trigger_angle_deg': must be in \[0\.01, 360\])"},
+      {"ScanStartSpreadZero", scan({"--set", "robots.start_spread=0"}), 1,
+       R"('robots\.start_spread': must be in \[0\.001, 100\])"},
       {"ScanInitialScanOff", scan({"--set", "loop.initial_scan=false"}), 1,
        R"('loop\.initial_scan': false is not supported)"},
       {"ScanUnknownMethod", scan({"--method", "nope"}), 1, R"(unknown method 'nope'; valid: )"},
