@@ -35,12 +35,13 @@ int run_sweep(const RunArgs& a) {
     throw UnknownNameError("unknown backend '" + a.backend + "'; valid: local, slurm");
   }
   const fs::path out(a.out);
-  prepare_output_dir(out, "--out");
+  if (out.empty()) throw InputError({"--out"}, "an empty path; name a folder for the results");
   if (fs::exists(out / "sweep.json") && !a.resume) {
     throw Error(out.string() +
                 " already holds a sweep; pass --resume to finish it, or choose another --out");
   }
   const SweepConfig sweep = load_sweep(a.config);
+  prepare_output_dir(out, "--out");  // before the runs are resolved and started
   SweepManifest m =
       prepare_sweep(sweep, a.profile, out, run_config_schema(), config_search_paths());
   log::info("sweep '{}' profile '{}': {} runs into {} ({} backend)", sweep.name, a.profile,

@@ -264,13 +264,13 @@ void run(const PlanOnceArgs& a) {
     throw InvalidArgument(
         "plan-once: known_scene needs a ground-truth reference map; use views or frontier_points");
   auto source = task_source_registry().create(a.tasks);  // an unknown name fails before any work
-  prepare_output_dir(a.out, "--out");
   std::vector<Pose2> poses;
   if (!a.poses_file.empty()) {
     poses = parse_poses(read_file_text(a.poses_file, "poses file"), a.poses_file, a.degrees);
   } else {
     poses = parse_poses(a.poses, "--poses", a.degrees);
   }
+  prepare_output_dir(a.out, "--out");  // before the scene is loaded and the frames fused
   const Scene scene = load_scene(a.scene);
   {
     Point2 lo{1e18, 1e18}, hi{-1e18, -1e18};
