@@ -100,7 +100,8 @@ void add_scan_command(CLI::App& app) {
   cmd->add_flag("--dump-intervals", a->dump_intervals,
                 "write per-interval maps, tasks and paths for the figures");
   cmd->add_option("--stale-robot", a->stale_robot,
-                  "fault injection: this robot's pose stops updating")
+                  "fault injection: this robot's pose stops updating (sets faults.stale_robot)")
+      ->check(CLI::Range(0, 999))
       ->group("");
   cmd->add_option("--stale-after", a->stale_after, "... from this simulated time on, s")
       ->check(finite_number())
@@ -116,6 +117,11 @@ void add_scan_command(CLI::App& app) {
     spec.robots = a->robots;
     spec.seed = static_cast<std::uint64_t>(a->seed);
     spec.overrides = a->overrides;
+    // Fault injection lands in the config too (faults.*): a run with it is another run.
+    if (a->stale_robot >= 0) {
+      spec.overrides.push_back(fmt::format("faults.stale_robot={}", a->stale_robot));
+      spec.overrides.push_back(fmt::format("faults.stale_after_s={}", a->stale_after));
+    }
     if (!a->speeds.empty()) {
       // In the resolved config (and so in run.json and the config hash) like any other setting.
       std::string list;
@@ -123,18 +129,12 @@ void add_scan_command(CLI::App& app) {
       spec.overrides.push_back("robots.speeds=[" + list + "]");
     }
     const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), config_search_paths());
-    const int count = static_cast<int>(cfg.params("robots").get_int("count"));
-    if (a->stale_robot >= count)
-      throw InvalidArgument(
-          fmt::format("--stale-robot {}: the team has robots 0..{}", a->stale_robot, count - 1));
     prepare_output_dir(a->out, "--out");  // before any work: results must have somewhere to go
     EpisodeOptions opt;
     opt.scene = a->scene;
     opt.method = a->config.empty() ? a->method : std::filesystem::path(a->config).stem().string();
     opt.out_dir = a->out;
     opt.dump_intervals = a->dump_intervals;
-    opt.stale_robot = a->stale_robot;
-    opt.stale_after_s = a->stale_after;
     opt.should_stop = [] { return g_signal.load() != 0; };
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);

@@ -270,8 +270,8 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   if (to.physical && cfg.has("coordination") && cfg.section("coordination").backend != "none")
     to.moving_lead_s = 0.0;
   to.speeds = robots.get_reals("speeds");  // one per robot (the schema checks the count)
-  to.stale_robot = opt.stale_robot;
-  to.stale_after_s = opt.stale_after_s;
+  to.stale_robot = static_cast<int>(cfg.params("faults").get_int("stale_robot"));
+  to.stale_after_s = cfg.params("faults").get_double("stale_after_s");
   const Rng rng(static_cast<std::uint64_t>(cfg.params("run").get_int("seed")));
   sim::SimTeam team(world.starts, camera, *world.collider, to, rng.split("team"));
   return run_episode_with_team(cfg, opt, team, &world);

@@ -26,8 +26,6 @@ struct EpisodeOptions {
   std::filesystem::path out_dir;      // empty: write nothing
   bool dump_intervals = false;        // per-interval data files for the figure scripts
   bool progress = true;               // one line per interval on stderr
-  int stale_robot = -1;               // fault injection (tests): a robot whose pose stops ...
-  double stale_after_s = 0.0;         // ... updating from this simulated time on
   std::function<bool()> should_stop;  // polled between steps (SIGINT)
   LoopObserver* observer = nullptr;   // also told of every plan and interval (ROS markers)
 };

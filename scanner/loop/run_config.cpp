@@ -156,6 +156,12 @@ ConfigSchema run_config_schema() {
        P::boolean("initial_scan", true,
                   "every robot turns 360 deg at its start before the first plan")});
   s.add_section(
+      "faults",
+      "fault injection for tests (omtscan scan --stale-robot/--stale-after): recorded "
+      "and hashed like every other setting",
+      {P::integer("stale_robot", -1, -1, 999, "this robot's pose stops updating (-1: none)"),
+       P::real("stale_after_s", 0.0, 0.0, 1e7, "... from this simulated time on, s")});
+  s.add_section(
       "path", "route sampling and smoothing energy",
       {P::real("spacing", 0.1, 0.01, 2.0, "distance between route samples, m"),
        P::real("lambda", 10.0, 0.0, 1e6, "weight of the task anchors in the smoothing energy"),
@@ -222,6 +228,16 @@ ConfigSchema run_config_schema() {
                      if (!c.has("tasks")) return "no task source chosen (tasks.backend)";
                      if (!c.has("smoothing")) return "no smoother chosen (smoothing.backend)";
                      return {};
+                   });
+  s.add_constraint({"robots.count", "faults.stale_robot"},
+                   [](const ResolvedConfig& c) -> std::string {
+                     const auto robot = c.params("faults").get_int("stale_robot");
+                     const auto count = c.params("robots").get_int("count");
+                     if (robot < count) return {};
+                     return fmt::format(
+                         "faults.stale_robot ({}) must be < robots.count ({}): the "
+                         "team has robots 0..{}",
+                         robot, count, count - 1);
                    });
   // Without the first turn the robots have seen nothing when the first plan is made: no floor, no
   // task, a run of 0 frames that looked like a success.

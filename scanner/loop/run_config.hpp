@@ -1,6 +1,6 @@
 // The schema of a run configuration: fixed sections (run, robots, sensor, range_sensor, maps, loop,
-// path) with their DESIGN defaults, and one family section per solver family whose keys are the
-// chosen back-end's declared parameters.
+// faults, path) with their DESIGN defaults, one family section per solver family whose keys are
+// the chosen back-end's declared parameters, and the rules between values.
 #pragma once
 
 #include <vector>

@@ -282,7 +282,9 @@ const std::vector<Case>& cases() {
       {"ScanStaleAfterNan", scan({"--stale-robot", "0", "--stale-after", "nan"}), kCli,
        R"(must be a finite number, got 'nan')"},
       {"ScanStaleRobotOutOfTeam", scan({"--stale-robot", "3"}), 1,
-       R"(--stale-robot 3: the team has robots 0\.\.0)"},
+       R"('faults\.stale_robot': faults\.stale_robot \(3\) must be < robots\.count \(1\))"},
+      {"ScanStaleRobotNegative", scan({"--stale-robot", "-2"}), kCli,
+       R"(Value -2 not in range 0 to 999)"},
       // Class 6: a scan that fused no frame is not a success (its only robot is stale at once).
       {"ScanFusesNoFrame",
        scan({"--stale-robot", "0", "--stale-after", "0", "--out", "{dir}/s_stale"}), 1,

@@ -188,13 +188,16 @@ TEST(IntervalDumps, EveryIntervalHoldsItsMapsTasksAndRobots) {
 }
 
 TEST(ScanFaults, StaleRobotIsDroppedAndTheOthersFinish) {
-  RunSpec spec{"full", "builtin:empty_square", 3, 2, {"loop.max_intervals=60"}, {}};
+  RunSpec spec{"full",
+               "builtin:empty_square",
+               3,
+               2,
+               {"loop.max_intervals=60", "faults.stale_robot=1", "faults.stale_after_s=20"},
+               {}};
   const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
   EpisodeOptions opt;
   opt.scene = spec.scene;
   opt.progress = false;
-  opt.stale_robot = 1;
-  opt.stale_after_s = 20.0;
   const EpisodeReport r = run_episode(cfg, opt);
   EXPECT_EQ(r.metrics.stale_events, 1);
   EXPECT_EQ(r.metrics.termination_reason, "no task above threshold");
@@ -226,12 +229,18 @@ TEST(ScanConfig, DispatchObjectiveReachesTheJointDispatcher) {
   EXPECT_THROW(resolve_run_config(bad, run_config_schema(), presets()), ConfigError);
 }
 
+// Refused when the config loads (issue 20: the schema's rule), at the --set that caused it.
 TEST(ScanConfig, JointDispatcherPlusAssignerIsRejected) {
   RunSpec spec{"full", "builtin:empty_square", 2, 1, {"dispatch.backend=genetic_mtsp"}, {}};
-  const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(), presets());
-  EpisodeOptions opt;
-  opt.scene = spec.scene;
-  EXPECT_THROW(run_episode(cfg, opt), ConfigError);
+  try {
+    resolve_run_config(spec, run_config_schema(), presets());
+    FAIL() << "a dispatcher with an assigner loaded";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "dispatch.backend");
+    EXPECT_NE(std::string(e.what()).find("<command line: dispatch.backend=genetic_mtsp>"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
