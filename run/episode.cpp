@@ -247,11 +247,23 @@ EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& sc
   return w;
 }
 
+namespace {
+
+// What a run reads from files: its results must not be written over them.
+std::vector<fs::path> episode_inputs(const ResolvedConfig& cfg, const EpisodeOptions& opt) {
+  std::vector<fs::path> in(cfg.sources.begin(), cfg.sources.end());
+  if (!opt.scene.empty()) in.emplace_back(opt.scene);
+  return in;
+}
+
+}  // namespace
+
 EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) {
   const ParamSet& robots = cfg.params("robots");
   const ParamSet& loop = cfg.params("loop");
   check_dispatch_combination(cfg);
-  if (!opt.out_dir.empty()) prepare_episode_out(opt.out_dir);  // before the world is loaded
+  if (!opt.out_dir.empty())  // before the world is loaded
+    prepare_episode_out(opt.out_dir, episode_inputs(cfg, opt));
   const EpisodeWorld world = load_episode_world(cfg, opt.scene);
   const sim::DepthCamera camera(world.caster, world.scene.floor_z, world.camera);
   sim::SimTeamOptions to;
@@ -329,7 +341,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
                                     RobotTeam& team, const EpisodeWorld* world) {
   const auto wall0 = Clock::now();
   check_dispatch_combination(cfg);
-  if (!opt.out_dir.empty()) prepare_episode_out(opt.out_dir);
+  if (!opt.out_dir.empty()) prepare_episode_out(opt.out_dir, episode_inputs(cfg, opt));
   EpisodeReport report;
   for (int i = 0; i < team.size(); ++i) report.starts.push_back(team.state(i).pose);
   report.config_hash = cfg.hash();

@@ -281,7 +281,7 @@ const char* run_file_name(Termination t) {
   return t == Termination::kStopped ? "run.interrupted.json" : "run.json";
 }
 
-int prepare_episode_out(const fs::path& out) {
+int prepare_episode_out(const fs::path& out, const std::vector<fs::path>& inputs) {
   prepare_output_dir(out, "--out");
   int removed = 0;
   for (const char* name : {"run.json", "run.interrupted.json", "paths.csv", "paths.png", "map.bt",
@@ -289,6 +289,12 @@ int prepare_episode_out(const fs::path& out) {
     std::error_code ec;
     const fs::path p = out / name;
     if (!fs::exists(fs::symlink_status(p, ec))) continue;
+    for (const fs::path& in : inputs) {
+      std::error_code eq;
+      if (fs::equivalent(p, in, eq))
+        throw InputError({in.string()}, "is an input of this run and a result file name in --out " +
+                                            out.string() + "; it would be overwritten");
+    }
     const auto n = fs::remove_all(p, ec);
     if (ec)
       throw InputError({p.string()}, "cannot remove an earlier run's result: " + ec.message());

@@ -33,8 +33,10 @@ const char* run_file_name(Termination t);
 /// Before a run: makes `out` a writable folder (io/output_path.hpp) and removes an earlier run's
 /// results from it (run.json, run.interrupted.json, paths, map, reconstruction, intervals/), so
 /// that a new run, even one interrupted, never sits beside an older one's that looks complete.
-/// Returns how many it removed.
-int prepare_episode_out(const std::filesystem::path& out);
+/// Refuses (InputError) when one of those files is one of the run's `inputs` (a config, a scene
+/// file). Returns how many it removed.
+int prepare_episode_out(const std::filesystem::path& out,
+                        const std::vector<std::filesystem::path>& inputs = {});
 
 /// The top view of a run: the ground-truth plan, each robot's driven path in its colour, start
 /// circles, end dots, task views as arrows (paper Figs. 17/18 style).

@@ -264,6 +264,13 @@ const std::vector<Case>& cases() {
       {"ScanOutIsAFile", scan({"--out", "{dir}/afile"}), 1, R"(afile: --out names a file)"},
       {"ScanOutUnwritable", scan({"--out", "/proc/omtscan_issue20/x"}), 1,
        R"(cannot create the --out folder)"},
+      {"ScanConfigIsAResultName",
+       {"scan", "--config", "{dir}/in/run.json", "--scene", "builtin:empty_square", "--out",
+        "{dir}/in"},
+       1,
+       R"(in/run\.json: is an input of this run and a result file name in --out)",
+       {},
+       {{"{dir}/in/run.json", "base: methods/full.yaml\n"}}},
       // Class 5 and 7: numbers from the command line.
       {"ScanSeedNegative", scan({"--seed", "-1"}), kCli,
        R"(--seed: must be an integer in \[0, 2\^63 - 1 = 9223372036854775807\], got '-1')"},
