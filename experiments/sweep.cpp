@@ -4,6 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -158,10 +160,14 @@ SweepProfile parse_profile(const YAML::Node& node, const std::string& file,
           }
         } else if (k == "seeds") {
           for (const auto& s : scalars(v, file, full)) {
-            if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) {
-              throw ConfigError(where(file, v), full, "seeds must be integers >= 0");
+            // run.seed is a signed 64-bit integer: [0, 2^63).
+            std::int64_t seed = -1;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), seed);
+            if (s.empty() || ec != std::errc() || end != s.data() + s.size() || seed < 0) {
+              throw ConfigError(where(file, v), full,
+                                "seeds must be integers in [0, 2^63 - 1], got '" + s + "'");
             }
-            p.seeds.push_back(std::stoull(s));
+            p.seeds.push_back(static_cast<std::uint64_t>(seed));
           }
         } else if (k == "grid") {
           for_each_key(v, file, full,
