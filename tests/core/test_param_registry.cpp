@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/config.hpp"
 #include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/registry.hpp"
@@ -42,6 +43,23 @@ Registry<Widget> make_registry() {
   r.add({"constant", "always one", {}},
         [](const ParamSet&) { return std::make_unique<Constant>(); });
   return r;
+}
+
+// robots.speeds (issue 20): each element range-checked, printed canonically, read from YAML.
+TEST(ParamSpec, RealListChecksEachElementAndRoundTrips) {
+  const ParamSpec s = ParamSpec::real_list("speeds", {}, 0.001, 10.0, "");
+  EXPECT_EQ(s.check(std::vector<double>{0.3, 0.5}), "");
+  EXPECT_THAT(s.check(std::vector<double>{0.3, 20.0}),
+              HasSubstr("each must be in [0.001, 10], got 20.0"));
+  EXPECT_EQ(s.check(std::string("fast")), "expected a list of numbers");
+  EXPECT_EQ(format_value(std::vector<double>{0.3, 1.0}), "[0.3, 1.0]");
+  ConfigSchema schema;
+  schema.add_section("robots", "", {s});
+  const ResolvedConfig c = load_config_text("robots:\n  speeds: [0.25, 1]\n", "a.yaml", schema);
+  EXPECT_EQ(c.params("robots").get_reals("speeds"), (std::vector<double>{0.25, 1.0}));
+  EXPECT_EQ(load_config_text(c.to_yaml(), "b.yaml", schema), c);
+  EXPECT_THAT(c.to_yaml(), HasSubstr("speeds: [0.25, 1.0]"));
+  EXPECT_THROW(load_config_text("robots:\n  speeds: [0.3, x]\n", "c.yaml", schema), ConfigError);
 }
 
 TEST(Registry, CreatesWithDefaults) {
