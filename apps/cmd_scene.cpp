@@ -9,14 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "core/text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_path.hpp"
 #include "robots/sim/mesh_builder.hpp"
 #include "robots/sim/scene_mesh_loader.hpp"
 #include "robots/sim/scene_plan.hpp"
 #include "robots/sim/scene_spec.hpp"
+#include "robots/sim/scene_world_loader.hpp"
 #include "run/topview.hpp"
 
 namespace omtscan::app {
@@ -42,14 +46,31 @@ void add_load_options(CLI::App* cmd, SceneCliOptions& o) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--up", o.up, "mesh files: up axis (auto: y for glTF, z otherwise)")
       ->check(CLI::IsMember({"auto", "y", "z"}));
-  cmd->add_option("--floor-z", o.floor_z, "floor height (default: detected)");
+  cmd->add_option("--floor-z", o.floor_z, "floor height (default: detected)")
+      ->check(finite_number());
   cmd->add_option("--model-path", o.model_paths, "worlds: extra folders searched for model://NAME");
   cmd->add_flag("--collision", o.collision, "worlds: use collision instead of visual geometry");
   cmd->add_option("--robot-radius", o.robot_radius, "robot radius for the free-floor check")
       ->check(CLI::Range(0.01, 1.0));
 }
 
+// Options that only one kind of scene reads are worth a warning elsewhere: they change nothing.
+void warn_ignored(const SceneCliOptions& o) {
+  const bool generated = o.spec.starts_with("builtin:") || o.spec.starts_with("apartment:");
+  const bool world = !generated && is_world_file(o.spec);
+  const bool mesh = !generated && !world && is_mesh_file(o.spec);
+  const auto warn = [&](const char* option, const char* kind) {
+    log::warn("{} applies to {} only; {} ignores it", option, kind, o.spec);
+  };
+  if (!mesh && o.scale != 1.0) warn("--scale", "mesh files");
+  if (!mesh && o.up != "auto") warn("--up", "mesh files");
+  if (!world && !o.model_paths.empty()) warn("--model-path", "world files");
+  if (!world && o.collision) warn("--collision", "world files");
+  if (generated && o.floor_z) warn("--floor-z", "mesh and world files");
+}
+
 Scene load(const SceneCliOptions& o) {
+  warn_ignored(o);
   SceneSpecOptions so;
   so.mesh.scale = o.scale;
   so.mesh.up = parse_up_axis(o.up);
@@ -69,17 +90,18 @@ void info(const SceneCliOptions& o) {
   const Bounds3 b = mesh_bounds(s.mesh);
   fmt::print("scene      {}\n", s.name);
   fmt::print("triangles  {}  (vertices {})\n", s.mesh.triangle_count(), s.mesh.vertices.size());
-  fmt::print("bounds     x [{:.2f}, {:.2f}]  y [{:.2f}, {:.2f}]  z [{:.2f}, {:.2f}]\n", b.lo.x,
-             b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z);
-  fmt::print("size       {:.2f} x {:.2f} x {:.2f} m\n", b.hi.x - b.lo.x, b.hi.y - b.lo.y,
-             b.hi.z - b.lo.z);
+  const auto f2 = [](double v) { return fixed(v, 2); };  // a 1e300 scale must not print pages
+  fmt::print("bounds     x [{}, {}]  y [{}, {}]  z [{}, {}]\n", f2(b.lo.x), f2(b.hi.x), f2(b.lo.y),
+             f2(b.hi.y), f2(b.lo.z), f2(b.hi.z));
+  fmt::print("size       {} x {} x {} m\n", f2(b.hi.x - b.lo.x), f2(b.hi.y - b.lo.y),
+             f2(b.hi.z - b.lo.z));
   fmt::print(
-      "floor      z = {:.3f}; floor {:.1f} m^2{}, free {:.1f} m^2, reachable {:.1f} m^2 "
+      "floor      z = {}; floor {:.1f} m^2{}, free {:.1f} m^2, reachable {:.1f} m^2 "
       "(robot radius {} m, {} piece{} of free space)\n",
-      s.floor_z, a.floor_m2,
+      fixed(s.floor_z, 3), a.floor_m2,
       plan.floor_inferred ? " (inside the walls: too little floor geometry)" : "", a.free_m2,
       a.reachable_m2, o.robot_radius, a.components, a.components == 1 ? "" : "s");
-  fmt::print("surface    {:.1f} m^2\n", total_area(s.mesh));
+  fmt::print("surface    {} m^2\n", fixed(total_area(s.mesh), 1));
   const auto areas = area_by_label(s.mesh);
   std::array<std::size_t, 6> counts{};
   for (SurfaceLabel l : s.mesh.labels) ++counts[static_cast<std::size_t>(l)];
@@ -88,20 +110,22 @@ void info(const SceneCliOptions& o) {
     fmt::print("label      {:<10} {:>8} triangles {:>9.1f} m^2\n",
                label_name(static_cast<SurfaceLabel>(l)), counts[l], areas[l]);
   }
-  for (const Point2& p : s.start_points) fmt::print("start      ({:.2f}, {:.2f})\n", p.x, p.y);
+  for (const Point2& p : s.start_points) fmt::print("start      ({}, {})\n", f2(p.x), f2(p.y));
 }
 
 void export_mesh(const SceneCliOptions& o) {
-  const Scene s = load(o);
   const std::filesystem::path out(o.out);
   const std::string ext = to_lower(out.extension().string());
   if (ext != ".ply" && ext != ".obj")
     throw InvalidArgument("scene export: output must end in .ply or .obj");
+  check_output_file(out, "output", {".ply", ".obj"}, {o.spec});
+  const Scene s = load(o);
   write_file_atomic(out, mesh_file_bytes(s.mesh, ext.substr(1)));
   fmt::print("wrote {} ({} triangles)\n", out.string(), s.mesh.triangle_count());
 }
 
 void png(const SceneCliOptions& o) {
+  check_output_file(o.out, "output", {".png"}, {o.spec});
   const Scene s = load(o);
   PlanOptions po;
   po.robot_radius = o.robot_radius;

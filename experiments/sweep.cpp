@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -11,7 +12,9 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "core/param.hpp"
+#include "core/yaml_documents.hpp"
 
 namespace omtscan {
 namespace fs = std::filesystem;
@@ -77,19 +80,22 @@ void for_each_key(const YAML::Node& map, const std::string& file, const std::str
 }
 
 std::string read_text(const fs::path& file, const char* what) {
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, std::string("cannot open ") + what);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+  return read_file_text(file, what);
 }
 
+// One document: a second one ('---') would be silently ignored otherwise.
 YAML::Node load_yaml(const std::string& text, const std::string& name) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
+  if (const auto second = second_yaml_document(text)) {
+    throw InputError({name, second->line, second->column},
+                     "holds more than one YAML document ('---'); a sweep is one document");
+  }
+  return root;
 }
 
 // What the scene specs of one sweep file are resolved against.
@@ -153,10 +159,14 @@ SweepProfile parse_profile(const YAML::Node& node, const std::string& file,
           }
         } else if (k == "seeds") {
           for (const auto& s : scalars(v, file, full)) {
-            if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) {
-              throw ConfigError(where(file, v), full, "seeds must be integers >= 0");
+            // run.seed is a signed 64-bit integer: [0, 2^63).
+            std::int64_t seed = -1;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), seed);
+            if (s.empty() || ec != std::errc() || end != s.data() + s.size() || seed < 0) {
+              throw ConfigError(where(file, v), full,
+                                "seeds must be integers in [0, 2^63 - 1], got '" + s + "'");
             }
-            p.seeds.push_back(std::stoull(s));
+            p.seeds.push_back(static_cast<std::uint64_t>(seed));
           }
         } else if (k == "grid") {
           for_each_key(v, file, full,

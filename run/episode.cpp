@@ -275,14 +275,23 @@ EpisodeWorld load_episode_world(const ResolvedConfig& cfg, const std::string& sc
   return w;
 }
 
+namespace {
+
+// What a run reads from files: its results must not be written over them.
+std::vector<fs::path> episode_inputs(const ResolvedConfig& cfg, const EpisodeOptions& opt) {
+  std::vector<fs::path> in(cfg.sources.begin(), cfg.sources.end());
+  if (!opt.scene.empty()) in.emplace_back(opt.scene);
+  return in;
+}
+
+}  // namespace
+
 EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) {
   const ParamSet& robots = cfg.params("robots");
   const ParamSet& loop = cfg.params("loop");
   check_dispatch_combination(cfg);
-  const int count = static_cast<int>(robots.get_int("count"));
-  if (!opt.speeds.empty() && static_cast<int>(opt.speeds.size()) != count) {
-    throw InvalidArgument(fmt::format("{} speeds given for {} robots", opt.speeds.size(), count));
-  }
+  if (!opt.out_dir.empty())  // before the world is loaded
+    prepare_episode_out(opt.out_dir, episode_inputs(cfg, opt));
   const EpisodeWorld world = load_episode_world(cfg, opt.scene);
   const sim::DepthCamera camera(world.caster, world.scene.floor_z, world.camera);
   sim::SimTeamOptions to;
@@ -300,9 +309,9 @@ EpisodeReport run_episode(const ResolvedConfig& cfg, const EpisodeOptions& opt) 
   // stops only for contact close ahead.
   if (to.physical && cfg.has("coordination") && cfg.section("coordination").backend != "none")
     to.moving_lead_s = 0.0;
-  to.speeds = opt.speeds;
-  to.stale_robot = opt.stale_robot;
-  to.stale_after_s = opt.stale_after_s;
+  to.speeds = robots.get_reals("speeds");  // one per robot (the schema checks the count)
+  to.stale_robot = static_cast<int>(cfg.params("faults").get_int("stale_robot"));
+  to.stale_after_s = cfg.params("faults").get_double("stale_after_s");
   const Rng rng(static_cast<std::uint64_t>(cfg.params("run").get_int("seed")));
   sim::SimTeam team(world.starts, camera, *world.collider, to, rng.split("team"));
   return run_episode_with_team(cfg, opt, team, &world);
@@ -360,6 +369,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
                                     RobotTeam& team, const EpisodeWorld* world) {
   const auto wall0 = Clock::now();
   check_dispatch_combination(cfg);
+  if (!opt.out_dir.empty()) prepare_episode_out(opt.out_dir, episode_inputs(cfg, opt));
   EpisodeReport report;
   for (int i = 0; i < team.size(); ++i) report.starts.push_back(team.state(i).pose);
   report.config_hash = cfg.hash();

@@ -15,22 +15,27 @@
 #include <sdf/Collision.hh>
 #include <sdf/Console.hh>
 #include <sdf/Cylinder.hh>
+#include <sdf/Element.hh>
 #include <sdf/Ellipsoid.hh>
 #include <sdf/Error.hh>
 #include <sdf/Geometry.hh>
 #include <sdf/Link.hh>
 #include <sdf/Mesh.hh>
 #include <sdf/Model.hh>
+#include <sdf/Param.hh>
 #include <sdf/ParserConfig.hh>
 #include <sdf/Plane.hh>
 #include <sdf/Root.hh>
+#include <sdf/SDFImpl.hh>
 #include <sdf/SemanticPose.hh>
 #include <sdf/Sphere.hh>
 #include <sdf/Visual.hh>
 #include <sdf/World.hh>
+#include <sdf/parser.hh>
 #include <set>
 
 #include "core/error.hpp"
+#include "core/file_text.hpp"
 #include "core/log.hpp"
 #include "core/text.hpp"
 #include "robots/sim/mesh_builder.hpp"
@@ -471,6 +476,81 @@ std::mutex& sdf_mutex() {
   return m;
 }
 
+// What is wrong with a text that cannot be an SDF document, before libsdformat sees it: it says
+// "Unable to read file" of an empty or truncated file and hands a non-SDF root to its URDF parser,
+// which prints to stderr. "" when the text may be SDF.
+std::string sdf_text_problem(std::string_view t) {
+  if (t.starts_with("\xEF\xBB\xBF")) t.remove_prefix(3);
+  const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  const auto skip_ws = [&] {
+    while (!t.empty() && ws(t.front())) t.remove_prefix(1);
+  };
+  skip_ws();
+  if (t.empty()) return "empty: no SDF document";
+  if (t.front() != '<') return "not XML: the text does not start with '<'";
+  // Prolog: declarations, comments, a doctype.
+  while (t.starts_with("<?") || t.starts_with("<!")) {
+    const std::string_view end = t.starts_with("<?") ? "?>" : t.starts_with("<!--") ? "-->" : ">";
+    const auto e = t.find(end);
+    if (e == std::string_view::npos) return "truncated XML: the prolog does not end";
+    t.remove_prefix(e + end.size());
+    skip_ws();
+  }
+  if (t.empty()) return "no root element: not an SDF document";
+  if (t.front() != '<') return "not XML: text before the root element";
+  std::size_t n = 1;
+  while (n < t.size() && !ws(t[n]) && t[n] != '>' && t[n] != '/') ++n;
+  const std::string_view root = t.substr(1, n - 1);
+  if (root != "sdf")
+    return fmt::format("not an SDF document: the root element is <{}>, expected <sdf>",
+                       root.substr(0, 40));
+  while (!t.empty() && ws(t.back())) t.remove_suffix(1);
+  const bool self_closed = t.ends_with("/>") && t.find('>') == t.size() - 1;
+  if (!self_closed && (!t.ends_with(">") || t.rfind("</sdf") == std::string_view::npos))
+    return "truncated or not well-formed XML: no closing </sdf>";
+  return {};
+}
+
+// libsdformat builds its description of the format (the embedded spec, about 40 ms of XML parsing)
+// for every document it reads. It is the same every time: it is built once, and each document gets
+// a root element that shares its element descriptions (reading clones a description only where
+// the document uses it, and never changes one). Called under sdf_mutex().
+sdf::SDFPtr fresh_document() {
+  static const sdf::SDFPtr spec = [] {
+    auto s = std::make_shared<sdf::SDF>();
+    sdf::init(s);
+    return s;
+  }();
+  const sdf::ElementPtr& proto = spec->Root();
+  auto root = std::make_shared<sdf::Element>();
+  root->SetName(proto->GetName());
+  root->SetRequired(proto->GetRequired());
+  root->SetCopyChildren(proto->GetCopyChildren());
+  for (const sdf::ParamPtr& a : proto->GetAttributes())
+    root->AddAttribute(a->GetKey(), a->GetTypeName(), a->GetDefaultAsString(), a->GetRequired(),
+                       a->GetDescription());
+  for (std::size_t i = 0; i < proto->GetElementDescriptionCount(); ++i)
+    root->AddElementDescription(proto->GetElementDescription(static_cast<unsigned>(i)));
+  auto doc = std::make_shared<sdf::SDF>();
+  doc->Root(root);
+  return doc;
+}
+
+// What Root::Load(file) and Root::LoadSdfString do, on a copy of the cached description.
+sdf::Errors read_document(sdf::Root& root, const sdf::ParserConfig& config,
+                          const std::function<bool(sdf::SDFPtr, sdf::Errors&)>& read,
+                          const std::string& what) {
+  sdf::Errors errors;
+  const sdf::SDFPtr doc = fresh_document();
+  if (!read(doc, errors)) {
+    errors.push_back({sdf::ErrorCode::FILE_READ, "Unable to read " + what});
+    return errors;
+  }
+  const sdf::Errors more = root.Load(doc, config);
+  errors.insert(errors.end(), more.begin(), more.end());
+  return errors;
+}
+
 Scene load_impl(const std::function<sdf::Errors(sdf::Root&, const sdf::ParserConfig&)>& load,
                 const fs::path& base_dir, const std::string& name, const WorldLoadOptions& options,
                 WorldLoadReport* report_out) {
@@ -590,11 +670,18 @@ bool is_world_file(const fs::path& path) {
 
 Scene load_world_scene(const fs::path& path, const WorldLoadOptions& options,
                        WorldLoadReport* report) {
+  const std::string text = read_file_text(path, "world file");
+  if (const std::string why = sdf_text_problem(text); !why.empty())
+    throw InputError({path.string()}, "cannot read SDF: " + why);
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError({path.string()}, "world file not found");
   const fs::path abs = fs::absolute(path, ec);
   return load_impl(
-      [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.Load(abs.string(), c); },
+      [&](sdf::Root& r, const sdf::ParserConfig& c) {
+        return read_document(
+            r, c,
+            [&](sdf::SDFPtr doc, sdf::Errors& e) { return sdf::readFile(abs.string(), c, doc, e); },
+            "file " + abs.string());
+      },
       abs.parent_path(), path.string(), options, report);
 }
 
@@ -602,9 +689,15 @@ Scene load_world_string(std::string_view sdf, const fs::path& base_dir,
                         const WorldLoadOptions& options, WorldLoadReport* report,
                         std::string_view name) {
   const std::string text(sdf);
+  if (const std::string why = sdf_text_problem(text); !why.empty())
+    throw InputError({std::string(name)}, "cannot read SDF: " + why);
   return load_impl(
-      [&](sdf::Root& r, const sdf::ParserConfig& c) { return r.LoadSdfString(text, c); }, base_dir,
-      std::string(name), options, report);
+      [&](sdf::Root& r, const sdf::ParserConfig& c) {
+        return read_document(
+            r, c, [&](sdf::SDFPtr doc, sdf::Errors& e) { return sdf::readString(text, c, doc, e); },
+            "SDF string");
+      },
+      base_dir, std::string(name), options, report);
 }
 
 }  // namespace omtscan
