@@ -12,7 +12,9 @@ dispatch:
   objective: min_sum  # min_max: the shortest makespan instead
   polish: [two_opt, or_opt]
 loop:
-  # One plan, driven to its end by every robot (a replan comes only when a sensor finds an
-  # obstacle on a path); the scan ends when no oracle view is left above the threshold.
+  # One plan, driven to its end by every robot (a replan comes when a sensor finds an obstacle on
+  # a path, or after 120 s: the coordination stage plans waits over the horizon, and a robot
+  # waiting for a teammate that cannot make way must not hold the team for an hour); the scan
+  # ends when no oracle view is left above the threshold.
   interval_end: all_finished
-  horizon_s: 3600
+  horizon_s: 120
