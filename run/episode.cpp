@@ -376,27 +376,25 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
 
   const MapOptions map_options = episode_map_options(cfg, world ? &world->scene : nullptr);
   ScanMaps maps(scan_state_options_from_config(cfg), map_options);
+  // The sources that know the scene (UB's known_scene, the oracle) navigate on the maps of the
+  // complete scene, made from noise-free frames; the oracle also chooses its views from it.
   std::shared_ptr<const PlanningMaps> reference;
-  if (cfg.section("tasks").backend == "known_scene") {
-    if (!world)
-      throw InvalidArgument(
-          "the known_scene task source (method ub) needs the scene's ground truth");
-    sim::DepthCameraOptions clean = world->camera;
-    clean.noise.enabled = false;
-    const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
-    reference = known_scene_maps(build_reference(cfg, clean_camera, world->reach, map_options));
-  }
   std::shared_ptr<const std::vector<TaskView>> oracle_views;
-  if (cfg.section("tasks").backend == "oracle") {
-    if (!world) throw InvalidArgument("the oracle task source needs the scene's ground truth");
+  const std::string tasks = cfg.section("tasks").backend;
+  if (tasks == "known_scene" || tasks == "oracle") {
+    if (!world)
+      throw InvalidArgument(fmt::format("the {} task source needs the scene's ground truth",
+                                        tasks == "oracle" ? "oracle" : "known_scene (method ub)"));
     sim::DepthCameraOptions clean = world->camera;
     clean.noise.enabled = false;
     const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
     reference = known_scene_maps(build_reference(cfg, clean_camera, world->reach, map_options));
-    report.oracle = oracle_cover(world->scannable, clean_camera, world->reach.centres,
-                                 oracle_options_from_config(cfg));
-    log::info("oracle: {}", report.oracle->summary.message);
-    oracle_views = std::make_shared<const std::vector<TaskView>>(report.oracle->views);
+    if (tasks == "oracle") {
+      report.oracle = oracle_cover(world->scannable, clean_camera, world->reach.centres,
+                                   oracle_options_from_config(cfg));
+      log::info("oracle: {}", report.oracle->summary.message);
+      oracle_views = std::make_shared<const std::vector<TaskView>>(report.oracle->views);
+    }
   }
   const auto seed = static_cast<std::uint64_t>(cfg.params("run").get_int("seed"));
   Planner planner(PlannerOptions::from_config(cfg),

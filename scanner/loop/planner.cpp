@@ -242,12 +242,12 @@ bool near_committed(const Pose2& view, const std::vector<Pose2>& committed) {
 
 }  // namespace
 
-GeodesicOracle Planner::route_oracle(const PlanningMaps& maps,
-                                     const std::vector<Pose2>& robots) const {
+std::unique_ptr<GeodesicOracle> Planner::route_oracle(const PlanningMaps& maps,
+                                                      const std::vector<Pose2>& robots) const {
   // Opened around the robots as the task source's reachability is (reachable_cells), so that a
   // robot whose cell touches what it sees only at a corner can still get there; only where the
   // scanned floor is free and clear of obstacles (contacts included).
-  return GeodesicOracle(
+  return std::make_unique<GeodesicOracle>(
       open_around_robots(backends_.navigation->free_cells(maps, options_.radius), maps.floor,
                          robots, options_.radius, maps.floor.near_cost),
       options_.snap_radius);
@@ -265,11 +265,13 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
     for (const TrajectoryPoint& q : r.committed.points)
       if (q.is_task()) committed_views.push_back({q.x, q.y, wrap_angle(q.yaw)});
   }
-  if (free.size() == robots.size()) return plan_tasks(maps, robots, free, {}, interval, true);
+  std::unique_ptr<GeodesicOracle> oracle;  // made by plan_tasks once it has tasks, else here
+  if (free.size() == robots.size())
+    return plan_tasks(maps, robots, free, {}, interval, true, oracle);
   // Asynchronous replanning: the robots without work get tasks that the busy ones will not take;
   // the busy ones keep the rest of their plans, and all are coordinated together.
   IntervalPlan out;
-  if (!free.empty()) out = plan_tasks(maps, robots, free, committed_views, interval, false);
+  if (!free.empty()) out = plan_tasks(maps, robots, free, committed_views, interval, false, oracle);
   for (const PlannerRobot& r : robots) {
     if (!r.busy()) continue;
     RobotPlan kept;
@@ -282,9 +284,12 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
   }
   if (backends_.coordinator) {
     const auto t0 = Clock::now();
-    std::vector<Pose2> poses;
-    for (const PlannerRobot& r : robots) poses.push_back(r.pose);
-    coordinate(out, robots, route_oracle(maps, poses));
+    if (!oracle) {
+      std::vector<Pose2> poses;
+      for (const PlannerRobot& r : robots) poses.push_back(r.pose);
+      oracle = route_oracle(maps, poses);
+    }
+    coordinate(out, robots, *oracle);
     out.times.coordinate_ms = ms_since(t0);
   }
   return out;
@@ -293,7 +298,7 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
 IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
                                  const std::vector<PlannerRobot>& free,
                                  const std::vector<Pose2>& committed_views, int interval,
-                                 bool coordinate_here) {
+                                 bool coordinate_here, std::unique_ptr<GeodesicOracle>& made) {
   IntervalPlan out;
   if (robots.empty()) return out;
   auto t0 = Clock::now();
@@ -308,7 +313,8 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
 
   t0 = Clock::now();
   const Traversability2D& nav = backends_.navigation->floor(maps);
-  GeodesicOracle oracle = route_oracle(maps, ctx.robots);
+  made = route_oracle(maps, ctx.robots);
+  GeodesicOracle& oracle = *made;
   // The robots the tasks are shared among: every robot, a busy one where its plan will end (its
   // share stays unassigned for it: the free robots take only their own, as in a synchronous
   // replan, not the whole pool).

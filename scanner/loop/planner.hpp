@@ -177,11 +177,13 @@ class Planner final : public IntervalPlanner {
   /// One interval for `free` (the robots without work; all of `robots` unless some are busy):
   /// tasks extracted for every robot, those near `committed_views` left out, dispatched among the
   /// free robots and smoothed (routes keep off every robot); coordinated when coordinate_here.
+  /// The route oracle it makes (once there are tasks) is left in `made` for the caller.
   IntervalPlan plan_tasks(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
                           const std::vector<PlannerRobot>& free,
                           const std::vector<Pose2>& committed_views, int interval,
-                          bool coordinate_here);
-  GeodesicOracle route_oracle(const PlanningMaps& maps, const std::vector<Pose2>& robots) const;
+                          bool coordinate_here, std::unique_ptr<GeodesicOracle>& made);
+  std::unique_ptr<GeodesicOracle> route_oracle(const PlanningMaps& maps,
+                                               const std::vector<Pose2>& robots) const;
   void dispatch_joint(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
                       const GeodesicOracle& oracle, const std::vector<int>& task_ids, int interval);
   void coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& robots,

@@ -398,7 +398,6 @@ TimedTrajectory ScanLoop::rest_of_plan(int i) const {
 PlannedRoute planned_route(int robot, const TimedTrajectory& trajectory) {
   PlannedRoute r;
   r.robot = robot;
-  r.duration_s = trajectory.duration();
   for (std::size_t k = 0; k < trajectory.points.size(); ++k) {
     const TrajectoryPoint& q = trajectory.points[k];
     if (k > 0) {

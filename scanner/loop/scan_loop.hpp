@@ -32,7 +32,6 @@ std::string to_string(Termination t);
 struct PlannedRoute {
   int robot = 0;
   double length_m = 0.0;     // the planned path's length
-  double duration_s = 0.0;   // its timed length (waits included)
   std::vector<Pose2> views;  // the task views on it, in visiting order
   /// The rest of the robot's previous plan, kept (asynchronous replanning): its views were
   /// handed out before and are counted there.

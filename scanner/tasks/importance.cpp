@@ -246,4 +246,18 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
   return out;
 }
 
+void keep_views_worth_it(const std::vector<TaskView>& views, const ScanState& state,
+                         const MapOptions& maps, double threshold, const ImportanceOptions& options,
+                         TaskSet& out) {
+  for (TaskView tv : views) {
+    ++out.heads_examined;
+    tv.importance = view_importance(state, maps, tv.view, options).importance;
+    if (!(tv.importance > threshold)) {
+      ++out.dropped_low_importance;
+      continue;
+    }
+    out.tasks.push_back(tv);
+  }
+}
+
 }  // namespace omtscan

@@ -12,10 +12,13 @@
 // asked to scan, and counting unknown air there would keep every episode from terminating.
 #pragma once
 
+#include <vector>
+
 #include "core/geometry.hpp"
 #include "scanner/mapping/map_options.hpp"
 #include "scanner/mapping/scan_state.hpp"
 #include "scanner/mapping/uncertainty_map.hpp"
+#include "scanner/tasks/task_source.hpp"
 
 namespace omtscan {
 
@@ -35,5 +38,12 @@ struct ImportanceResult {
 
 ImportanceResult view_importance(const ScanState& state, const MapOptions& maps, const Pose2& view,
                                  const ImportanceOptions& options = {});
+
+/// `views` re-scored on the scan so far (the sources with a fixed list: known_scene, oracle): each
+/// still above `threshold` is added to out.tasks with its new importance; every view counts in
+/// out.heads_examined, the others in out.dropped_low_importance.
+void keep_views_worth_it(const std::vector<TaskView>& views, const ScanState& state,
+                         const MapOptions& maps, double threshold, const ImportanceOptions& options,
+                         TaskSet& out);
 
 }  // namespace omtscan

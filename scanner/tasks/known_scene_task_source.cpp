@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "scanner/mapping/planning_maps.hpp"
+#include "scanner/tasks/importance.hpp"
 #include "scanner/tasks/task_sources.hpp"
 #include "scanner/tasks/view_search.hpp"
 
@@ -52,15 +53,7 @@ class KnownSceneTaskSource final : public TaskSource {
       cached_for_ = ref.state;
     }
     TaskSet out;
-    for (TaskView tv : cached_) {
-      ++out.heads_examined;
-      tv.importance = view_importance(*maps.state, maps.options, tv.view, imp_).importance;
-      if (!(tv.importance > context.threshold)) {
-        ++out.dropped_low_importance;
-        continue;
-      }
-      out.tasks.push_back(tv);
-    }
+    keep_views_worth_it(cached_, *maps.state, maps.options, context.threshold, imp_, out);
     out.unreachable = seeds_without_view_;
     const std::string msg =
         fmt::format("{} of {} known-scene views left ({} surface seeds had no view)",

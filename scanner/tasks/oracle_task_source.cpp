@@ -33,15 +33,7 @@ class OracleTaskSource final : public TaskSource {
           "make_oracle_task_source)");
     }
     TaskSet out;
-    for (TaskView tv : *views_) {
-      ++out.heads_examined;
-      tv.importance = view_importance(*maps.state, maps.options, tv.view, imp_).importance;
-      if (!(tv.importance > context.threshold)) {
-        ++out.dropped_low_importance;
-        continue;
-      }
-      out.tasks.push_back(tv);
-    }
+    keep_views_worth_it(*views_, *maps.state, maps.options, context.threshold, imp_, out);
     const std::string msg =
         fmt::format("{} of the oracle's {} views left", out.tasks.size(), views_->size());
     out.summary = out.tasks.empty() ? SolveSummary::failure(name(), SolveStatus::kNoSolution, msg)

@@ -33,14 +33,14 @@ EpisodeResult scripted() {
   a.t_end = 10.0;
   a.robots = {{0, {0.0, 0.0, 0.0}, kSpeed}, {1, {0.0, 0.1, 0.0}, kSpeed}};
   // Robot 0 is sent to (1, 0) and (3, 0); the interval ends at (2, 0): one taken, one abandoned.
-  a.routes.push_back({0, 3.0, 15.0, {{1.0, 0.0, 0.0}, {3.0, 0.0, 0.0}}});
+  a.routes.push_back({0, 3.0, {{1.0, 0.0, 0.0}, {3.0, 0.0, 0.0}}});
   IntervalRecord b;
   b.index = 1;
   b.t_start = 10.0;
   b.t_end = 20.0;
   b.robots = {{0, {2.0, 0.0, 0.0}, kSpeed}, {1, {0.0, 0.1, 0.0}, kSpeed}};
-  b.routes.push_back({0, 1.0, 5.0, {}});                  // out of the way: no view
-  b.routes.push_back({1, 2.0, 10.0, {{2.0, 0.1, 0.0}}});  // over robot 0's floor of 10 s before
+  b.routes.push_back({0, 1.0, {}});                 // out of the way: no view
+  b.routes.push_back({1, 2.0, {{2.0, 0.1, 0.0}}});  // over robot 0's floor of 10 s before
   r.intervals = {a, b};
   // Interleaved in time, as the loop records them.
   EpisodeResult r0 = r, r1 = r;
@@ -127,12 +127,12 @@ TEST(WasteAccounting, AViewTakenAfterItsRouteWasCarriedOverIsTakenOnce) {
   a.t_start = 0.0;
   a.t_end = 10.0;
   a.robots = {{0, {0.0, 0.0, 0.0}, kSpeed}};
-  a.routes.push_back({0, 3.0, 15.0, {{1.0, 0.0, 0.0}, {3.0, 0.0, 0.0}}});
+  a.routes.push_back({0, 3.0, {{1.0, 0.0, 0.0}, {3.0, 0.0, 0.0}}});
   IntervalRecord b = a;
   b.index = 1;
   b.t_start = 10.0;
   b.t_end = 15.0;
-  b.routes = {{0, 1.0, 5.0, {{3.0, 0.0, 0.0}}, true}};
+  b.routes = {{0, 1.0, {{3.0, 0.0, 0.0}}, true}};
   r.intervals = {a, b};
   const WasteReport w = account_waste(r, 1, {}, waste_opts());
   EXPECT_EQ(w.total.views_planned, 2);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "robots/sim/bodies.hpp"
@@ -62,6 +63,20 @@ TEST(Bodies, TheDepthCameraSeesATeammateButNotItself) {
   EXPECT_EQ(empty.frame.depth[static_cast<std::size_t>(v) * f.width() + u], 0.0f);
 }
 
+// Robot 0 somewhere in the room among 8 teammates' bodies of random radius (and height, unless
+// given), for the brute-force cross-checks.
+CaptureRequest random_crowd(Rng& rng, std::optional<double> height) {
+  CaptureRequest req;
+  req.pose = {rng.uniform(1.0, 5.0), rng.uniform(1.0, 3.0), rng.uniform(-3.14, 3.14)};
+  req.robot = 0;
+  for (int k = 1; k <= 8; ++k) {
+    const Point2 at{rng.uniform(0.3, 5.7), rng.uniform(0.3, 3.7)};
+    const double radius = rng.uniform(0.1, 0.4);
+    req.bodies.push_back({k, at, radius, 0.0, height ? *height : rng.uniform(0.3, 1.5)});
+  }
+  return req;
+}
+
 // The camera only tests the image columns a body can cover: the same image as testing every
 // pixel against every body.
 TEST(Bodies, TheCameraFindsEveryBodyPixelThatABruteForceFinds) {
@@ -72,16 +87,7 @@ TEST(Bodies, TheCameraFindsEveryBodyPixelThatABruteForceFinds) {
   Rng rng(11);
   int body_pixels = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    CaptureRequest req;
-    req.pose = {rng.uniform(1.0, 5.0), rng.uniform(1.0, 3.0), rng.uniform(-3.14, 3.14)};
-    req.robot = 0;
-    for (int k = 1; k <= 8; ++k) {
-      req.bodies.push_back({k,
-                            {rng.uniform(0.3, 5.7), rng.uniform(0.3, 3.7)},
-                            rng.uniform(0.1, 0.4),
-                            0.0,
-                            rng.uniform(0.3, 1.5)});
-    }
+    const CaptureRequest req = random_crowd(rng, std::nullopt);
     const DepthCapture c = camera.capture(req);
     const std::vector<float> mesh = camera.clean_depth(req.pose);
     const DepthFrame& f = c.frame;
@@ -110,13 +116,8 @@ TEST(TeammateFilter, TheColumnCullDropsExactlyWhatABruteForceDrops) {
   Rng rng(12);
   int dropped = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    CaptureRequest req;
-    req.pose = {rng.uniform(1.0, 5.0), rng.uniform(1.0, 3.0), rng.uniform(-3.14, 3.14)};
-    req.robot = 0;
+    CaptureRequest req = random_crowd(rng, 0.5);
     req.rng = &rng;
-    for (int k = 1; k <= 8; ++k)
-      req.bodies.push_back(
-          {k, {rng.uniform(0.3, 5.7), rng.uniform(0.3, 3.7)}, rng.uniform(0.1, 0.4), 0.0, 0.5});
     DepthFrame f = camera.capture(req).frame;
     DepthFrame brute = f;
     for (int v = 0; v < brute.height(); ++v)
