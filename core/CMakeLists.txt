@@ -5,6 +5,7 @@ omtscan_library(core
     file_text.cpp
     geometry.cpp
     log.cpp
+    near_points.cpp
     param.cpp
     registry.cpp
     rng.cpp

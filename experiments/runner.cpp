@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -439,6 +440,30 @@ fs::path collect_results(const fs::path& out_dir) {
       if (run.contains("scene") && run["scene"].is_object())
         flatten(run["scene"], "scene", metrics[i]);
       for (const auto& [k, v] : metrics[i]) metric_keys.insert(k);
+    }
+  }
+  // energy_vs_oracle (issue 19): a run's energy over that of the `oracle` run of the same sweep
+  // with the same scene, robots, seed and grid labels, where there is one.
+  {
+    const auto group = [&](const RunRecord& r) {
+      std::string g = fmt::format("{}|{}|{}", r.spec.scene, r.spec.robots, r.spec.seed);
+      for (const auto& [k, v] : r.spec.labels) g += "|" + k + "=" + v;
+      return g;
+    };
+    std::map<std::string, double> oracle_energy;
+    for (std::size_t i = 0; i < m.runs.size(); ++i) {
+      const auto it = metrics[i].find("energy_m");
+      if (m.runs[i].spec.method != "oracle" || it == metrics[i].end()) continue;
+      const double e = std::strtod(it->second.c_str(), nullptr);
+      if (e > 0.0) oracle_energy[group(m.runs[i])] = e;
+    }
+    for (std::size_t i = 0; i < m.runs.size(); ++i) {
+      const auto o = oracle_energy.find(group(m.runs[i]));
+      const auto it = metrics[i].find("energy_m");
+      if (o == oracle_energy.end() || it == metrics[i].end()) continue;
+      metrics[i]["energy_vs_oracle"] =
+          fmt::format("{}", std::strtod(it->second.c_str(), nullptr) / o->second);
+      metric_keys.insert("energy_vs_oracle");
     }
   }
   std::string csv = "key,method,scene,robots,seed";

@@ -30,14 +30,25 @@ def method_table(ctx, out, sweep_name, number, stem, what):
     runs = s.require(1)
     r_star = int(runs["robots"].max())
     at = runs[runs["robots"] == r_star]
+    # Energy over full's (ratio of the mean energies per m²) beside the paper's ratio, and over the
+    # oracle's (energy_vs_oracle, issue 19) when the sweep ran the oracle.
+    with_oracle = "energy_vs_oracle" in at.columns and at["energy_vs_oracle"].notna().any()
     headers = ["Method", "Completeness (%)", "Error (mm)", "Energy (m/m²)", "COV", "Frames", "#I", "Time (s)",
+               "Energy / full", "Paper energy / full"] + (["Energy / oracle"] if with_oracle else []) + [
                "Paper completeness (%)", "Paper energy (m/m²)", "Paper COV"]
+    full_energy = float(pd.to_numeric(at[at["method"] == "full"]["energy_per_m2"], errors="coerce").mean()) \
+        if (at["method"] == "full").any() else float("nan")
     rows = []
     for m in sorted(at["method"].unique(), key=C.method_sort_key):
         g = at[at["method"] == m]
+        ratio = float(pd.to_numeric(g["energy_per_m2"], errors="coerce").mean()) / full_energy
+        paper_ratio = PAPER_ENERGY_PER_M2.get(m)
         rows.append([C.label(m)] + quality_cells(g) + [
                      C.mean_std(g["frames"], 0), C.mean_std(g["intervals"], 1), C.mean_std(g["sim_time_s"], 0),
-                     paper(PAPER_COMPLETENESS, m, 1), paper(PAPER_ENERGY_PER_M2, m, 3), paper(PAPER_COV, m, 3)])
+                     C.fmt_value(ratio, 2),
+                     "-" if paper_ratio is None else f"{paper_ratio / PAPER_ENERGY_PER_M2['full']:.2f}"] +
+                    ([C.mean_std(pd.to_numeric(g["energy_vs_oracle"], errors="coerce"), 2)] if with_oracle else []) +
+                    [paper(PAPER_COMPLETENESS, m, 1), paper(PAPER_ENERGY_PER_M2, m, 3), paper(PAPER_COV, m, 3)])
     scenes = sorted(at["scene"].unique())
     caption = (f"Table {number}: {what}, {r_star} robots, mean ± std over {len(at) // max(1, at['method'].nunique())} "
                f"runs per method ({len(scenes)} scene{'s' if len(scenes) > 1 else ''}; {s.profile} profile). "

@@ -185,6 +185,7 @@ json metrics_json(const EpisodeMetrics& m) {
       {"teammate_pixels_dropped", m.teammate_pixels_dropped},
       {"teammate_hits_dropped", m.teammate_hits_dropped},
       {"blocked_replans", m.blocked_replans},
+      {"covered_view_stops", m.covered_view_stops},
       {"fallbacks", m.fallbacks},
       {"stale_events", m.stale_events},
       {"planning_time_ms_mean", m.planning_ms_mean},
@@ -380,6 +381,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   // complete scene, made from noise-free frames; the oracle also chooses its views from it.
   std::shared_ptr<const PlanningMaps> reference;
   std::shared_ptr<const std::vector<TaskView>> oracle_views;
+  std::shared_ptr<const OracleTruth> oracle_truth;
   const std::string tasks = cfg.section("tasks").backend;
   if (tasks == "known_scene" || tasks == "oracle") {
     if (!world)
@@ -390,15 +392,24 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
     const sim::DepthCamera clean_camera(world->caster, world->scene.floor_z, clean);
     reference = known_scene_maps(build_reference(cfg, clean_camera, world->reach, map_options));
     if (tasks == "oracle") {
-      report.oracle = oracle_cover(world->scannable, clean_camera, world->reach.centres,
-                                   oracle_options_from_config(cfg));
+      const OracleOptions oo = oracle_options_from_config(cfg);
+      report.oracle = oracle_cover(world->scannable, clean_camera, world->reach.centres, oo);
       log::info("oracle: {}", report.oracle->summary.message);
       oracle_views = std::make_shared<const std::vector<TaskView>>(report.oracle->views);
+      auto truth = std::make_shared<OracleTruth>();
+      for (const sim::SurfaceSample& s : world->scannable.samples) {
+        truth->samples.push_back(s.point);
+        truth->areas.push_back(s.area);
+      }
+      truth->target_area = oo.target_pct / 100.0 * world->scannable.total_area;
+      truth->inlier_distance = oo.inlier_distance;
+      truth->view_samples = report.oracle->view_samples;
+      oracle_truth = std::move(truth);
     }
   }
   const auto seed = static_cast<std::uint64_t>(cfg.params("run").get_int("seed"));
   Planner planner(PlannerOptions::from_config(cfg),
-                  planner_backends_from_config(cfg, seed, reference, oracle_views));
+                  planner_backends_from_config(cfg, seed, reference, oracle_views, oracle_truth));
 
   std::unique_ptr<IntervalDumper> dumper;
   if (opt.dump_intervals && !opt.out_dir.empty())
@@ -456,6 +467,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.coordination_replans = r.coordination_replans;
   m.planned_waits = static_cast<int>(r.waits.size());
   m.blocked_replans = r.blocked_replans();
+  m.covered_view_stops = r.covered_view_stops;
   m.stale_events = r.count(RobotEvent::Kind::kStale);
   double objective_sum = 0.0;
   for (const auto& rec : r.intervals) {

@@ -51,6 +51,7 @@ struct EpisodeMetrics {
   // stopped to replan, and teammate returns the filter kept out of the maps.
   double coordination_wait_s = 0.0, planned_wait_s = 0.0, safety_hold_s = 0.0;
   int coordination_replans = 0, planned_waits = 0;
+  int covered_view_stops = 0;  // loop.recheck_views_s
   int deadlocks_resolved = 0, teammate_pixels_dropped = 0, teammate_hits_dropped = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
   double planning_ms_mean = 0.0, planning_ms_max = 0.0, interval_s_mean = 0.0;

@@ -5,49 +5,21 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "core/near_points.hpp"
 #include "robots/sim/ground_truth.hpp"
 
 namespace omtscan {
 
-std::uint64_t spatial_cell_key(long x, long y, long z) {
-  auto u = [](long v) {
-    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(v))) &
-           0x1FFFFF;
-  };
-  return (u(x) << 42) | (u(y) << 21) | u(z);
-}
-
 double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,
                              double distance) {
   if (samples.samples.empty() || !(samples.total_area > 0)) return 0.0;
-  // Uniform grid with cells of `distance`: a neighbour within `distance` lies in the 27 cells
-  // around.
-  const double inv = 1.0 / distance;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  grid.reserve(points.size());
-  auto cell = [&](double v) { return static_cast<long>(std::floor(v * inv)); };
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
-    grid[spatial_cell_key(cell(points[i].x), cell(points[i].y), cell(points[i].z))].push_back(i);
-  }
-  const double d2 = distance * distance;
+  std::vector<Vec3> at;
+  at.reserve(samples.samples.size());
+  for (const auto& s : samples.samples) at.push_back(s.point);
+  const std::vector<char> hit = has_point_within(at, points, distance);
   double covered = 0.0;
-  for (const auto& s : samples.samples) {
-    const long cx = cell(s.point.x), cy = cell(s.point.y), cz = cell(s.point.z);
-    bool hit = false;
-    for (long dx = -1; dx <= 1 && !hit; ++dx)
-      for (long dy = -1; dy <= 1 && !hit; ++dy)
-        for (long dz = -1; dz <= 1 && !hit; ++dz) {
-          auto it = grid.find(spatial_cell_key(cx + dx, cy + dy, cz + dz));
-          if (it == grid.end()) continue;
-          for (std::uint32_t i : it->second) {
-            if ((points[i] - s.point).squared_norm() <= d2) {
-              hit = true;
-              break;
-            }
-          }
-        }
-    if (hit) covered += s.area;
-  }
+  for (std::size_t i = 0; i < hit.size(); ++i)
+    if (hit[i]) covered += samples.samples[i].area;
   return covered / samples.total_area;
 }
 

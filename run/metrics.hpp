@@ -37,9 +37,6 @@ ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scann
                                              const sim::RayCaster& caster,
                                              const QualityOptions& options = {});
 
-/// The key of cell (x, y, z) of a uniform hash grid (21 bits per axis, wrapping).
-std::uint64_t spatial_cell_key(long x, long y, long z);
-
 /// Share (0..1) of area-weighted samples with a point within `distance` (uniform hash grid).
 double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,
                              double distance);

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "core/near_points.hpp"
 #include "run/metrics.hpp"
 
 namespace omtscan {
@@ -137,6 +138,7 @@ OracleCover oracle_cover(const sim::SurfaceSamples& scannable, const sim::DepthC
   std::vector<char> seen(scannable.samples.size(), 0);
   double seen_area = 0.0;
   std::vector<TaskView> chosen;
+  std::vector<std::vector<std::uint32_t>> chosen_samples;
   const auto take = [&](int v) {
     TaskView tv;
     tv.view = views[static_cast<std::size_t>(v)];
@@ -147,6 +149,7 @@ OracleCover oracle_cover(const sim::SurfaceSamples& scannable, const sim::DepthC
     }
     seen_area += tv.importance;
     chosen.push_back(tv);
+    chosen_samples.push_back(c.seen[static_cast<std::size_t>(v)]);
     return seen_area >= goal;
   };
   // By valid scans first; then, when they cannot get there, by what the metric counts.
@@ -159,6 +162,7 @@ OracleCover oracle_cover(const sim::SurfaceSamples& scannable, const sim::DepthC
 
   OracleCover out;
   out.views = std::move(chosen);
+  out.view_samples = std::move(chosen_samples);
   out.candidates = static_cast<int>(views.size());
   out.observable.assign(scannable.samples.size(), 0);
   for (const auto& set : valid.sets)

@@ -44,6 +44,9 @@ struct OracleCover {
   double covered_pct = 0.0;      // of the scannable area, by the chosen views
   double observable_pct = 0.0;   // of the scannable area, by all candidates
   std::vector<char> observable;  // per scannable sample: some candidate scans it
+  /// Per chosen view: the scannable samples its frame covers as the completeness metric counts
+  /// it (the oracle task source's ground-truth re-scoring).
+  std::vector<std::vector<std::uint32_t>> view_samples;
   SolveSummary summary;
 };
 

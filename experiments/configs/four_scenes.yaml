@@ -79,6 +79,78 @@ profiles:
     set:
       loop.interval_end: all_finished
     timeout_s: 3600
+  threshold_3:  # ... with the termination threshold at 3 m^2 (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      loop.termination_threshold: 3.0
+    timeout_s: 3600
+  view_distance_2_5:  # ... with task views chosen 2.5 m from their targets where equally valid (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      tasks.preferred_distance: 2.5
+    timeout_s: 3600
+  kappa_3:  # ... with 3 task views per robot and interval (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      tasks.kappa: 3
+    timeout_s: 3600
+  keep_margin_0_25:  # ... with robots that keep the rest of their plans unless a new one is 25 % better per metre (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      loop.keep_margin: 0.25
+    timeout_s: 3600
+  recheck_views_1:  # ... with each robot's next view re-scored every second and dropped when covered on the way (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      loop.recheck_views_s: 1.0
+    timeout_s: 3600
+  kappa_12:  # ... with 12 task views per robot and interval (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      tasks.kappa: 12
+    timeout_s: 3600
 slurm:
   cpus_per_task: 2
   mem: 4G

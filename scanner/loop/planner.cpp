@@ -14,6 +14,7 @@
 #include "formulations/routing/multi_routing_problem.hpp"
 #include "formulations/routing/routing_problem.hpp"
 #include "formulations/smoothing/smoothing_problem.hpp"
+#include "scanner/tasks/importance.hpp"
 #include "scanner/tasks/registries.hpp"
 #include "scanner/tasks/task_sources.hpp"
 #include "solvers/assignment/assigner.hpp"
@@ -108,6 +109,7 @@ PlannerOptions PlannerOptions::from_config(const ResolvedConfig& config) {
   o.coordination_margin = robots.get_double("stop_gap") + 0.05;
   o.coordination_horizon_s = loop.get_double("horizon_s") + 5.0;
   o.look_ahead = robots.get_bool("physical") ? path.get_double("look_ahead") : 0.0;
+  o.keep_margin = loop.get_double("keep_margin");
   if (config.has("dispatch")) {
     const ParamSet& dp = config.params("dispatch");
     if (dp.has("objective"))
@@ -139,7 +141,18 @@ std::string PlannerOptions::validate() const {
     return fmt::format("coordination_step must be > 0 (is {})", coordination_step);
   if (!positive(coordination_horizon_s))
     return fmt::format("coordination_horizon_s must be > 0 (is {})", coordination_horizon_s);
+  if (!std::isfinite(keep_margin))
+    return fmt::format("keep_margin must be finite (is {})", keep_margin);
   return {};
+}
+
+double PlanWorth::per_metre() const {
+  return gain / std::max(length, kWorthLengthFloor);
+}
+
+bool keep_previous_plan(const PlanWorth& previous, const PlanWorth& fresh, double margin) {
+  if (margin < 0.0 || !(previous.gain > 0.0)) return false;
+  return fresh.per_metre() <= (1.0 + margin) * previous.per_metre();
 }
 
 std::string PlannerBackends::validate() const {
@@ -171,7 +184,8 @@ void check_dispatch_combination(const ResolvedConfig& config) {
 PlannerBackends planner_backends_from_config(
     const ResolvedConfig& config, std::uint64_t seed,
     std::shared_ptr<const PlanningMaps> known_scene,
-    std::shared_ptr<const std::vector<TaskView>> oracle_views) {
+    std::shared_ptr<const std::vector<TaskView>> oracle_views,
+    std::shared_ptr<const OracleTruth> oracle_truth) {
   PlannerBackends b;
   if (!config.has("tasks")) throw ConfigError({}, "tasks.backend", "no task source chosen");
   const ResolvedSection& tasks = config.section("tasks");
@@ -186,7 +200,12 @@ PlannerBackends planner_backends_from_config(
     if (!known_scene || !oracle_views)
       throw InvalidArgument(
           "the oracle task source needs the maps of the complete scene and its chosen views");
-    b.tasks = make_oracle_task_source(seeded(tasks, task_seed), std::move(oracle_views));
+    if (tasks.params.get_string("rescore") == "ground_truth" && !oracle_truth)
+      throw InvalidArgument(
+          "the oracle task source with rescore ground_truth needs what it knows of the ground "
+          "truth (OracleTruth)");
+    b.tasks = make_oracle_task_source(seeded(tasks, task_seed), std::move(oracle_views),
+                                      std::move(oracle_truth));
     b.navigation = std::make_unique<KnownSceneNavigation>(known_scene);
   } else {
     b.tasks = create_seeded(task_source_registry(), tasks, task_seed);
@@ -240,6 +259,21 @@ bool near_committed(const Pose2& view, const std::vector<Pose2>& committed) {
   });
 }
 
+// A trajectory's task views re-scored on the scan so far (those above the threshold count) and
+// its length.
+PlanWorth plan_worth(const PlanningMaps& maps, const TimedTrajectory& t, double threshold) {
+  PlanWorth w;
+  for (std::size_t k = 0; k < t.points.size(); ++k) {
+    const TrajectoryPoint& q = t.points[k];
+    if (k > 0) w.length += distance(Point2{t.points[k - 1].x, t.points[k - 1].y}, Point2{q.x, q.y});
+    if (!q.is_task() || !maps.state) continue;
+    const double g =
+        view_importance(*maps.state, maps.options, {q.x, q.y, wrap_angle(q.yaw)}).importance;
+    if (g > threshold) w.gain += g;
+  }
+  return w;
+}
+
 }  // namespace
 
 std::unique_ptr<GeodesicOracle> Planner::route_oracle(const PlanningMaps& maps,
@@ -255,6 +289,12 @@ std::unique_ptr<GeodesicOracle> Planner::route_oracle(const PlanningMaps& maps,
 
 IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
                            int interval) {
+  const bool offered =
+      options_.keep_margin >= 0.0 &&
+      std::none_of(robots.begin(), robots.end(), [](const PlannerRobot& r) { return r.busy(); }) &&
+      std::any_of(robots.begin(), robots.end(),
+                  [](const PlannerRobot& r) { return r.previous.points.size() >= 2; });
+  if (offered) return plan_keeping(maps, robots, interval);
   std::vector<PlannerRobot> free;
   std::vector<Pose2> committed_views;
   for (const PlannerRobot& r : robots) {
@@ -292,6 +332,47 @@ IntervalPlan Planner::plan(const PlanningMaps& maps, const std::vector<PlannerRo
     coordinate(out, robots, *oracle);
     out.times.coordinate_ms = ms_since(t0);
   }
+  return out;
+}
+
+IntervalPlan Planner::plan_keeping(const PlanningMaps& maps,
+                                   const std::vector<PlannerRobot>& robots, int interval) {
+  std::vector<PlannerRobot> next = robots;
+  for (PlannerRobot& r : next) r.previous = {};
+  std::unique_ptr<GeodesicOracle> oracle;
+  IntervalPlan fresh = plan_tasks(maps, next, next, {}, interval, true, oracle);
+  if (fresh.plans.empty()) return fresh;  // nothing worth scanning that a robot can reach
+  const auto t0 = Clock::now();
+  std::vector<int> kept;
+  std::string why;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const PlannerRobot& r = robots[i];
+    if (r.previous.points.size() < 2) continue;
+    const PlanWorth old = plan_worth(maps, r.previous, options_.threshold);
+    PlanWorth now;
+    for (const RobotPlan& p : fresh.plans)
+      if (p.robot == r.id) now = plan_worth(maps, p.smoothing.trajectory, options_.threshold);
+    if (!keep_previous_plan(old, now, options_.keep_margin)) continue;
+    next[i].committed = r.previous;
+    kept.push_back(r.id);
+    why += fmt::format("{}robot {} ({:.2f} against {:.2f} m^2/m)", why.empty() ? "" : ", ", r.id,
+                       old.per_metre(), now.per_metre());
+  }
+  const double keep_ms = ms_since(t0);
+  if (kept.empty()) {
+    fresh.times.tasks_ms += keep_ms;
+    return fresh;
+  }
+  // The kept plans are busy ones: the others get new tasks that the kept views do not cover.
+  IntervalPlan out = plan(maps, next, interval);
+  out.times.maps_ms += fresh.times.maps_ms;
+  out.times.tasks_ms += fresh.times.tasks_ms + keep_ms;
+  out.times.assign_ms += fresh.times.assign_ms;
+  out.times.route_ms += fresh.times.route_ms;
+  out.times.smooth_ms += fresh.times.smooth_ms;
+  out.times.coordinate_ms += fresh.times.coordinate_ms;
+  out.notes.push_back(fmt::format("kept the rest of the previous plan: {} (loop.keep_margin {})",
+                                  why, options_.keep_margin));
   return out;
 }
 

@@ -23,6 +23,7 @@
 #include "scanner/mapping/navigation.hpp"
 #include "scanner/mapping/planning_maps.hpp"
 #include "scanner/tasks/task_source.hpp"
+#include "scanner/tasks/task_sources.hpp"
 #include "solvers/assignment/assigner.hpp"
 #include "solvers/coordination/coordinator.hpp"
 #include "solvers/routing/dispatcher.hpp"
@@ -40,7 +41,27 @@ struct PlannerRobot {
   /// robot is free for new tasks.
   TimedTrajectory committed{};
   bool busy() const { return !committed.points.empty(); }
+  /// The paper's loop with loop.keep_margin >= 0: the rest of the robot's plan when the interval
+  /// ended (same form as `committed`), which it keeps unless its new plan is better by the margin
+  /// (keep_previous_plan). Empty: nothing to keep.
+  TimedTrajectory previous{};
 };
+
+/// What a robot's plan would bring per metre: the importance of its task views (re-estimated on
+/// the scan so far, m^2) and the length of its path (m).
+struct PlanWorth {
+  double gain = 0.0;    // m^2
+  double length = 0.0;  // m
+  /// m^2 per m; the length has a floor of kWorthLengthFloor so that a view next to the robot
+  /// (a turn in place) does not count as infinitely worth it.
+  double per_metre() const;
+};
+inline constexpr double kWorthLengthFloor = 0.5;  // m
+
+/// The transition rule between intervals (loop.keep_margin): a robot keeps the rest of its
+/// previous plan unless the new one brings more than (1 + margin) times as much per metre. A
+/// previous plan with nothing left worth scanning is never kept, nor any when margin < 0.
+bool keep_previous_plan(const PlanWorth& previous, const PlanWorth& fresh, double margin);
 
 struct RobotPlan {
   int robot = 0;                        // team id
@@ -109,6 +130,9 @@ struct PlannerOptions {
   double look_ahead = 1.5;
   double coordination_step = 0.1;
   double coordination_horizon_s = 20.0;
+  /// loop.keep_margin: robots that offer PlannerRobot::previous keep it unless their new plan is
+  /// better by this share (keep_previous_plan); < 0: every robot takes its new plan (the paper).
+  double keep_margin = -1.0;
 
   static PlannerOptions from_config(const ResolvedConfig& config);
   /// "" when valid, else the first violated constraint, naming the field.
@@ -145,12 +169,14 @@ void check_dispatch_combination(const ResolvedConfig& config);
 /// that declares a `seed` parameter (the dispatcher's a stream per interval, so runs with the
 /// same seed repeat exactly). `known_scene`: the complete scene's maps, required by (and only
 /// used for) the known_scene and oracle task sources, which then also navigate on them.
-/// `oracle_views`: the oracle's views (run/oracle.hpp), required by the oracle task source.
+/// `oracle_views`: the oracle's views (run/oracle.hpp), required by the oracle task source;
+/// `oracle_truth`: what it knows of the ground truth, required with its `rescore: ground_truth`.
 /// Throws ConfigError for a bad combination, InvalidArgument for either without its inputs.
 PlannerBackends planner_backends_from_config(
     const ResolvedConfig& config, std::uint64_t seed,
     std::shared_ptr<const PlanningMaps> known_scene = nullptr,
-    std::shared_ptr<const std::vector<TaskView>> oracle_views = nullptr);
+    std::shared_ptr<const std::vector<TaskView>> oracle_views = nullptr,
+    std::shared_ptr<const OracleTruth> oracle_truth = nullptr);
 
 /// What the scan loop asks for each interval (the Planner; stubs in tests).
 class IntervalPlanner {
@@ -188,6 +214,10 @@ class Planner final : public IntervalPlanner {
                       const GeodesicOracle& oracle, const std::vector<int>& task_ids, int interval);
   void coordinate(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
                   const GeodesicOracle& oracle);
+  /// The paper's loop with loop.keep_margin: plans everyone afresh, then replans with the robots
+  /// whose previous plans are worth keeping as busy ones.
+  IntervalPlan plan_keeping(const PlanningMaps& maps, const std::vector<PlannerRobot>& robots,
+                            int interval);
   void dispatch_two_stage(IntervalPlan& out, const std::vector<PlannerRobot>& robots,
                           const GeodesicOracle& oracle, const std::vector<int>& task_ids);
 

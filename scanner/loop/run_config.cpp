@@ -160,7 +160,15 @@ ConfigSchema run_config_schema() {
                "when an interval ends before its horizon: first_finished (the paper: as soon as "
                "one robot has done its tasks, every robot replans), all_finished (once every "
                "robot has), each_finished (as soon as one has, but only robots without work get "
-               "new plans; the others keep theirs)")});
+               "new plans; the others keep theirs)"),
+       P::real("keep_margin", -1.0, -1.0, 100.0,
+               "first_finished: a robot keeps the rest of its plan at a replan unless the new "
+               "one brings more than (1 + margin) times the importance per metre (< 0: off, the "
+               "paper)"),
+       P::real("recheck_views_s", 0.0, 0.0, 3600.0,
+               "this often each driving robot's next task view is re-scored on the scan so far; "
+               "one no longer above the termination threshold ends the robot's plan there (0: "
+               "off, the paper)")});
   s.add_section(
       "faults",
       "fault injection for tests (omtscan scan --stale-robot/--stale-after): recorded "

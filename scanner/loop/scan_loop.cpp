@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "scanner/mapping/planning_maps.hpp"
+#include "scanner/tasks/importance.hpp"
 
 namespace omtscan {
 
@@ -94,6 +95,9 @@ ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
   o.dt = loop.get_double("dt");
   o.initial_scan = loop.get_bool("initial_scan");
   o.interval_end = parse_interval_end(loop.get_string("interval_end"));
+  o.keep_margin = loop.get_double("keep_margin");
+  o.recheck_views_s = loop.get_double("recheck_views_s");
+  o.view_threshold = loop.get_double("termination_threshold");
   o.radius = robots.get_double("radius");
   o.yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
   o.teammate_filter = robots.get_bool("physical");
@@ -116,6 +120,12 @@ std::string ScanLoopOptions::validate() const {
   if (!positive(radius)) return fmt::format("radius must be > 0 (is {})", radius);
   if (!positive(yaw_rate)) return fmt::format("yaw_rate must be > 0 (is {})", yaw_rate);
   if (!positive(body_height)) return fmt::format("body_height must be > 0 (is {})", body_height);
+  if (!std::isfinite(keep_margin))
+    return fmt::format("keep_margin must be finite (is {})", keep_margin);
+  if (!(std::isfinite(recheck_views_s) && recheck_views_s >= 0.0))
+    return fmt::format("recheck_views_s must be >= 0 (is {})", recheck_views_s);
+  if (!(std::isfinite(view_threshold) && view_threshold >= 0.0))
+    return fmt::format("view_threshold must be >= 0 (is {})", view_threshold);
   if (!(std::isfinite(teammate_margin) && teammate_margin >= 0.0))
     return fmt::format("teammate_margin must be >= 0 (is {})", teammate_margin);
   return {};
@@ -280,6 +290,7 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
 
 void ScanLoop::execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result) {
   const double t0 = team_.now();
+  double next_recheck = t0 + options_.recheck_views_s;
   fresh_hits_.clear();  // the plan knew those
   fresh_voxels_.clear();
   for (auto& hits : sweep_hits_) hits.clear();
@@ -319,6 +330,23 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
     fresh_voxels_.clear();
     for (auto& hits : sweep_hits_) hits.clear();
     if (blocked) break;
+    // A view covered on the way (loop.recheck_views_s): the robot stops there, done.
+    if (options_.recheck_views_s > 0.0 && team_.now() + 1e-9 >= next_recheck) {
+      next_recheck += options_.recheck_views_s;
+      for (int i = 0; i < team_.size(); ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (!planned[k] || stale_[k] || team_.state(i).idle) continue;
+        const std::optional<Pose2> v = next_view(i);
+        if (!v) continue;
+        if (view_importance(maps_.state(), maps_.options(), *v).importance >
+            options_.view_threshold)
+          continue;
+        team_.stop(i);
+        ++result.covered_view_stops;
+        log::debug("robot {}: its next view ({:.2f}, {:.2f}) was covered on the way, t = {:.1f} s",
+                   i, v->x, v->y, team_.now());
+      }
+    }
     bool any_finished = false, any_busy = false;
     for (int i = 0; i < team_.size(); ++i) {
       const RobotState s = team_.state(i);
@@ -393,6 +421,13 @@ TimedTrajectory ScanLoop::rest_of_plan(int i) const {
                                       [](const TrajectoryPoint& q) { return q.is_task(); });
   if (rest.points.size() < 2 || !views_left) return {};
   return rest;
+}
+
+std::optional<Pose2> ScanLoop::next_view(int i) const {
+  const TimedTrajectory rest = rest_of_plan(i);
+  for (const TrajectoryPoint& q : rest.points)
+    if (q.is_task()) return Pose2{q.x, q.y, wrap_angle(q.yaw)};
+  return std::nullopt;
 }
 
 PlannedRoute planned_route(int robot, const TimedTrajectory& trajectory) {
@@ -472,6 +507,8 @@ EpisodeResult ScanLoop::run() {
       if (!s.responsive || stale_[static_cast<std::size_t>(i)]) continue;
       PlannerRobot r{i, s.pose, s.speed, {}};
       if (options_.interval_end == IntervalEnd::kEachFinished) r.committed = rest_of_plan(i);
+      if (options_.interval_end == IntervalEnd::kFirstFinished && options_.keep_margin >= 0.0)
+        r.previous = rest_of_plan(i);
       robots.push_back(std::move(r));
     }
     if (robots.empty()) {

@@ -85,6 +85,9 @@ struct EpisodeResult {
   std::vector<CoordinationWait> waits;
   double planned_wait_s = 0.0;
   int coordination_replans = 0;
+  /// loop.recheck_views_s: robots stopped because the next view on their plan had nothing left
+  /// worth scanning (teammates' or their own frames on the way covered it).
+  int covered_view_stops = 0;
   double sim_time_s = 0.0;
   double planning_time_ms = 0.0;           // summed over intervals
   IntervalPlan last_plan;                  // the last non-empty plan (for pictures)
@@ -136,8 +139,16 @@ struct ScanLoopOptions {
   double dt = 0.05;                // loop.dt: team step, s
   bool initial_scan = true;        // loop.initial_scan: every robot turns 360 degrees first
   IntervalEnd interval_end = IntervalEnd::kFirstFinished;  // loop.interval_end
-  double radius = 0.18;                                    // robots.radius, m
-  double yaw_rate = kPi / 2;                               // robots.max_yaw_rate_deg, in rad/s
+  /// loop.keep_margin >= 0 (first_finished): at a replan every robot offers the rest of its plan
+  /// (PlannerRobot::previous) for the planner to keep unless a new one is better by the margin.
+  double keep_margin = -1.0;
+  /// loop.recheck_views_s > 0: this often, each driving robot's next task view is re-scored on the
+  /// scan so far; one with no more importance than `view_threshold` (loop.termination_threshold)
+  /// ends the robot's plan there, so the interval ends as if it had finished. 0: off (the paper).
+  double recheck_views_s = 0.0;
+  double view_threshold = 1.5;
+  double radius = 0.18;       // robots.radius, m
+  double yaw_rate = kPi / 2;  // robots.max_yaw_rate_deg, in rad/s
   /// Depth pixels and range hits on a teammate's body (its disc up to body_height, grown by
   /// teammate_margin, at its pose at the frame's stamp) are dropped before fusion. On for
   /// physical robots (robots.physical; always on real robots).
@@ -181,6 +192,8 @@ class ScanLoop {
   /// The rest of robot i's plan from where it has got, starting at its pose now (t = 0), with the
   /// task views it has not taken; empty when it is idle or nearly done.
   TimedTrajectory rest_of_plan(int i) const;
+  /// The next task view on robot i's plan that it has not reached, if any.
+  std::optional<Pose2> next_view(int i) const;
 
   ScanLoopOptions options_;
   IntervalPlanner& planner_;

@@ -1,6 +1,7 @@
 // A stand-in for `omtscan scan` that honours its command-line contract and its output rule
 // (run.json written atomically, last), so that the runner's bookkeeping can be tested quickly and
-// with failures on demand: seed % 10 == 7 aborts, seed % 10 == 8 hangs, others succeed.
+// with failures on demand: seed % 10 == 7 aborts, seed % 10 == 8 hangs, others succeed. Energy:
+// 10 m per robot (half for the method `oracle`) plus the seed in metres.
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   {
     std::ofstream f(tmp);
     f << "{\"metrics\": {\"completeness_pct\": " << 50.0 + seed
-      << ", \"energy_m\": " << 10.0 * robots
+      << ", \"energy_m\": " << 10.0 * robots * (method == "oracle" ? 0.5 : 1.0) + seed
       << ", \"termination_reason\": \"fake\"}, \"scene\": {\"area_m2\": 42.5}, \"method\": \""
       << method << "\"}\n";
   }

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +81,41 @@ TEST_F(RunnerTest, SweepCompletesAndCsvMatchesRunFiles) {
     EXPECT_THAT(line, HasSubstr(",ok,"));
   }
   EXPECT_EQ(rows, 6);
+}
+
+// energy_vs_oracle: every run's energy over that of the oracle run with the same scene, robots
+// and seed (fake energies: 10 m per robot plus the seed, half the robots' share for the oracle).
+TEST_F(RunnerTest, EachRunsEnergyIsDividedByTheOraclesOfTheSameSceneRobotsAndSeed) {
+  std::ofstream(dir_ / "methods" / "oracle.yaml")
+      << "robots:\n  speed: 0.4\nassignment:\n  backend: greedy\nrouting:\n  backend: nearest\n";
+  const fs::path out = dir_ / "out";
+  SweepManifest m = prepare_sweep(
+      load_sweep_text("name: t\nprofiles:\n  quick:\n    methods: [plain, oracle]\n    scenes: "
+                      "[builtin:a]\n    robots: [2, 3]\n    seeds: [1, 2]\n    timeout_s: 3\n",
+                      "t.yaml"),
+      "quick", out, run_config_schema(), {dir_});
+  ASSERT_EQ(m.runs.size(), 8u);
+  ASSERT_EQ(run_local(m, out, options()).ok, 8);
+  std::ifstream in(collect_results(out));
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> cols;
+  for (std::stringstream h(header); std::getline(h, line, ',');) cols.push_back(line);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  ASSERT_LT(col("energy_vs_oracle"), cols.size());
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    for (std::stringstream l(line); std::getline(l, header, ',');) f.push_back(header);
+    const double robots = std::stod(f[col("robots")]), seed = std::stod(f[col("seed")]);
+    const double expect =
+        f[col("method")] == "oracle" ? 1.0 : (10 * robots + seed) / (5 * robots + seed);
+    EXPECT_NEAR(std::stod(f[col("energy_vs_oracle")]), expect, 1e-9) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 8);
 }
 
 TEST_F(RunnerTest, KeepPathsFalseLeavesOnlyTheResultAndLogs) {

@@ -9,10 +9,12 @@
 #include "core/error.hpp"
 #include "scanner/loop/planner.hpp"
 #include "scanner/loop/run_config.hpp"
+#include "scanner/loop/scan_loop.hpp"
 #include "solvers/assignment/assigner.hpp"
 #include "solvers/registries.hpp"
 #include "solvers/routing/dispatcher.hpp"
 #include "solvers/routing/sequencer.hpp"
+#include "tests/scanner/fake_team.hpp"
 
 namespace omtscan {
 namespace {
@@ -400,6 +402,103 @@ TEST_F(FreeFloor, ATaskViewWhereTheRobotStandsIsKeptUnderCoordination) {
   EXPECT_EQ(p.robot_of_task[0], 0);
 }
 
+// loop.keep_margin, the transition rule between intervals.
+TEST(KeepPreviousPlan, TheNewPlanMustBeBetterPerMetreByTheMargin) {
+  const PlanWorth previous{4.0, 2.0};                               // 2 m^2 per m
+  EXPECT_TRUE(keep_previous_plan(previous, {4.4, 2.0}, 0.25));      // 2.2 <= 2.5
+  EXPECT_TRUE(keep_previous_plan(previous, {5.0, 2.0}, 0.25));      // 2.5: not better by more
+  EXPECT_FALSE(keep_previous_plan(previous, {5.2, 2.0}, 0.25));     // 2.6
+  EXPECT_FALSE(keep_previous_plan(previous, {4.4, 2.0}, 0.0));      // any gain replaces it
+  EXPECT_FALSE(keep_previous_plan(previous, {0.0, 0.0}, -1.0));     // off
+  EXPECT_FALSE(keep_previous_plan({0.0, 2.0}, {0.1, 9.0}, 100.0));  // nothing left worth it
+  // A view next to the robot (turning on the spot) is worth its gain per half metre.
+  EXPECT_DOUBLE_EQ((PlanWorth{1.0, 0.0}).per_metre(), 1.0 / kWorthLengthFloor);
+}
+
+// Robot 0 had been sent to view A (3, 1) and is still on its way; robot 2 stands next to view B.
+// Replanned, robot 0 would get A again from where it stands: no better per metre, so it keeps
+// the rest of its plan and A is left to it; B goes to robot 2. A plan that reaches A by a 7.9 m
+// detour is replaced, and with keep_margin < 0 (the paper) nothing is kept.
+TEST_F(FreeFloor, ARobotKeepsItsPlanUnlessTheNewOneIsBetterByTheMargin) {
+  const Pose2 a{3.0, 1.0, 0.0}, b{1.0, 2.0, kPi};
+  auto plan_with = [&](double margin, const std::vector<Point2>& previous_route) {
+    PlannerBackends backends = two_stage();
+    backends.tasks = std::make_unique<FixedTasks>(std::vector<Pose2>{a, b});
+    PlannerOptions o;
+    o.keep_margin = margin;
+    Planner planner(o, std::move(backends));
+    std::vector<PlannerRobot> team{{0, {0.5, 1.0, 0.0}, 0.3}, {2, {1.0, 2.5, 0.0}, 0.3}};
+    double t = 0.0;
+    for (std::size_t k = 0; k < previous_route.size(); ++k) {
+      if (k > 0) t += distance(previous_route[k - 1], previous_route[k]) / 0.3;
+      team[0].previous.points.push_back({t, previous_route[k].x, previous_route[k].y, 0.0,
+                                         k + 1 == previous_route.size() ? 0 : -1});
+    }
+    return planner.plan(floor_, team, 3);
+  };
+  const auto plan_of = [](const IntervalPlan& p, int robot) {
+    const auto it = std::find_if(p.plans.begin(), p.plans.end(),
+                                 [&](const RobotPlan& rp) { return rp.robot == robot; });
+    return it == p.plans.end() ? nullptr : &*it;
+  };
+  const std::vector<Point2> direct{{0.5, 1.0}, {3.0, 1.0}};
+  const std::vector<Point2> detour{{0.5, 1.0}, {0.5, 2.8}, {3.9, 2.8}, {3.9, 1.0}, {3.0, 1.0}};
+
+  const IntervalPlan kept = plan_with(0.25, direct);
+  const RobotPlan* r0 = plan_of(kept, 0);
+  ASSERT_NE(r0, nullptr);
+  EXPECT_TRUE(r0->carried);
+  ASSERT_EQ(r0->smoothing.trajectory.points.size(), 2u);
+  EXPECT_NEAR(r0->smoothing.trajectory.points.back().x, 3.0, 1e-12);
+  ASSERT_EQ(kept.robot_of_task.size(), 2u);
+  EXPECT_EQ(kept.robot_of_task[0], -1);  // A: left to robot 0's kept plan
+  EXPECT_EQ(kept.robot_of_task[1], 2);   // B
+  EXPECT_TRUE(std::any_of(kept.notes.begin(), kept.notes.end(), [](const std::string& n) {
+    return n.find("kept the rest of the previous plan: robot 0") != std::string::npos;
+  }));
+
+  for (const auto& [margin, route] : {std::pair{0.25, detour}, std::pair{-1.0, direct}}) {
+    SCOPED_TRACE(margin);
+    const IntervalPlan fresh = plan_with(margin, route);
+    ASSERT_NE(plan_of(fresh, 0), nullptr);
+    EXPECT_FALSE(plan_of(fresh, 0)->carried);
+    EXPECT_EQ(fresh.robot_of_task[0], 0);
+    EXPECT_EQ(fresh.robot_of_task[1], 2);
+  }
+}
+
+// The same rule in the loop, on a scripted team: robot 0's view is 0.5 m away, robot 1's 2.5 m.
+// When robot 0 is done, robot 1 offers the rest of its plan (1.8 m to its view); its new plan
+// would be that view again from where it stands, no better per metre, so it is kept.
+TEST_F(FreeFloor, InTheLoopTheRestOfAPlanSurvivesAReplanThatIsNotBetterByTheMargin) {
+  for (const double margin : {0.2, -1.0}) {
+    SCOPED_TRACE(margin);
+    test::FakeTeam team({{0.5, 0.5, 0.0}, {0.5, 2.5, 0.0}});
+    PlannerBackends backends = two_stage();
+    backends.tasks =
+        std::make_unique<FixedTasks>(std::vector<Pose2>{{1.0, 0.5, 0.0}, {3.0, 2.5, 0.0}});
+    PlannerOptions po;
+    po.keep_margin = margin;
+    Planner planner(po, std::move(backends));
+    ScanLoopOptions lo;
+    lo.initial_scan = false;
+    lo.horizon_s = 20.0;
+    lo.max_intervals = 2;
+    lo.keep_margin = margin;
+    const EpisodeResult r = ScanLoop(lo, planner, team, maps_).run();
+    ASSERT_EQ(r.intervals.size(), 2u);
+    EXPECT_LT(r.intervals[0].t_end - r.intervals[0].t_start, 2.5);  // robot 1 needs 8.3 s
+    const auto& routes = r.intervals[1].routes;
+    const auto it = std::find_if(routes.begin(), routes.end(),
+                                 [](const PlannedRoute& p) { return p.robot == 1; });
+    ASSERT_NE(it, routes.end());
+    EXPECT_EQ(it->carried, margin >= 0.0);
+    ASSERT_EQ(it->views.size(), 1u);
+    EXPECT_NEAR(it->views[0].x, 3.0, 1e-9);
+    EXPECT_NEAR(it->length_m, 3.0 - r.intervals[1].robots[1].pose.x, 0.1);
+  }
+}
+
 TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   const PlannerOptions a = PlannerOptions::from_config(default_config(run_config_schema()));
   const PlannerOptions b;
@@ -415,6 +514,7 @@ TEST(PlannerOptions, FromConfigGivesTheDefaults) {
   EXPECT_EQ(a.teammate_gap, b.teammate_gap);
   EXPECT_DOUBLE_EQ(a.coordination_margin, b.coordination_margin);
   EXPECT_DOUBLE_EQ(a.coordination_horizon_s, b.coordination_horizon_s);
+  EXPECT_EQ(a.keep_margin, b.keep_margin);
   EXPECT_EQ(b.validate(), "");
 }
 

@@ -177,6 +177,38 @@ TEST(ScanLoop, EachFinishedHandsTheBusyRobotsRestOfPlanToThePlanner) {
   EXPECT_NEAR(rest.duration(), (2.0 - asked[1][1].pose.x) / 0.3, 0.06);
 }
 
+// loop.recheck_views_s: a robot whose next view has nothing left worth scanning (here: every
+// view, with the threshold above anything a view can bring) stops at the next check, and the
+// interval ends; with a threshold of 0 the view on unscanned space is worth it and the robot
+// drives its 2 m.
+TEST(ScanLoop, ARobotWhoseNextViewWasCoveredOnTheWayStopsThere) {
+  for (const double threshold : {1e6, 0.0}) {
+    SCOPED_TRACE(threshold);
+    FakeTeam team(row(1));
+    StubPlanner planner;
+    planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+      if (interval > 0) return IntervalPlan{};
+      IntervalPlan p = drive_each(robots, 1.0);
+      p.plans[0].smoothing.trajectory = straight(robots[0].pose.position(), {2.0, 0.0}, 0.3);
+      return p;
+    };
+    ScanLoopOptions o = quick_options();
+    o.horizon_s = 20.0;
+    o.recheck_views_s = 0.5;
+    o.view_threshold = threshold;
+    ScanMaps maps;
+    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    if (threshold > 0.0) {
+      EXPECT_EQ(r.covered_view_stops, 1);
+      EXPECT_NEAR(team.state(0).odometer_m, 0.5 * 0.3, 0.02);
+      EXPECT_NEAR(r.intervals[0].t_end - r.intervals[0].t_start, 0.5, 0.06);
+    } else {
+      EXPECT_EQ(r.covered_view_stops, 0);
+      EXPECT_NEAR(team.state(0).odometer_m, 2.0, 1e-9);
+    }
+  }
+}
+
 TEST(ScanLoop, TheIntervalCapEndsARunThatNeverFinishes) {
   FakeTeam team(row(1));
   StubPlanner planner;
@@ -399,6 +431,9 @@ TEST(ScanLoopOptions, FromConfigGivesTheDefaults) {
   EXPECT_EQ(a.dt, b.dt);
   EXPECT_EQ(a.initial_scan, b.initial_scan);
   EXPECT_EQ(a.interval_end, b.interval_end);
+  EXPECT_EQ(a.keep_margin, b.keep_margin);
+  EXPECT_EQ(a.recheck_views_s, b.recheck_views_s);
+  EXPECT_EQ(a.view_threshold, b.view_threshold);
   EXPECT_EQ(a.teammate_filter, b.teammate_filter);
   EXPECT_EQ(a.camera_replan, b.camera_replan);
   EXPECT_EQ(a.body_height, b.body_height);
