@@ -8,6 +8,8 @@
 #include <memory>
 #include <tuple>
 
+#include "core/error.hpp"
+#include "core/near_points.hpp"
 #include "robots/sim/depth_camera.hpp"
 #include "robots/sim/scene_builtin.hpp"
 #include "scanner/mapping/planning_maps.hpp"
@@ -166,6 +168,45 @@ TEST_F(TwoRooms, KnownSceneViewsCoverTheReferenceSurfaces) {
   EXPECT_LT(done.tasks.size(), first.tasks.size());
   // As the registry makes it, without the complete scene, it refuses to guess.
   EXPECT_THROW(task_source_registry().create("known_scene")->extract(now, c), InvalidArgument);
+}
+
+// rescore: ground_truth. The ground truth here: the complete scan's surface points, 0.01 m^2
+// each. View 0 was chosen for room A's points, which the scan of room A covers (nothing left to
+// add: dropped); view 1 for room B's, which it does not (kept, with their area as importance).
+// Once the target area is covered, nothing is left and the scan ends.
+TEST_F(TwoRooms, TheGroundTruthOracleDropsCoveredViewsAndStopsAtItsTarget) {
+  std::vector<Vec3> done;
+  for (const SurfacePoint& p : room_a->state().tsdf().surface_points()) done.push_back(p.position);
+  auto truth = std::make_shared<OracleTruth>();
+  truth->view_samples.resize(2);
+  for (const SurfacePoint& p : both->state().tsdf().surface_points()) {
+    truth->samples.push_back(p.position);
+    truth->areas.push_back(0.01);
+  }
+  const std::vector<char> in_a = has_point_within(truth->samples, done, truth->inlier_distance);
+  for (std::uint32_t i = 0; i < in_a.size(); ++i) truth->view_samples[in_a[i] ? 0 : 1].push_back(i);
+  ASSERT_GT(truth->view_samples[0].size(), 200u);
+  ASSERT_GT(truth->view_samples[1].size(), 200u);
+  const double room_b_area = 0.01 * static_cast<double>(truth->view_samples[1].size());
+  auto views = std::make_shared<const std::vector<TaskView>>(
+      std::vector<TaskView>{{{2.5, 2.5, 0.0}, 0.0}, {{7.5, 2.5, kPi}, 0.0}});
+  ParamSet params = resolve_params(oracle_task_source_info(), {});
+  params.set("rescore", std::string("ground_truth"));
+  const PlanningMaps now = room_a->planning_maps();
+
+  truth->target_area = 0.01 * static_cast<double>(truth->samples.size());
+  const TaskSet left = make_oracle_task_source(params, views, truth)->extract(now, context());
+  ASSERT_EQ(left.tasks.size(), 1u);
+  EXPECT_EQ(left.tasks[0].view.x, 7.5);
+  EXPECT_NEAR(left.tasks[0].importance, room_b_area, 1e-9);
+  EXPECT_EQ(left.dropped_low_importance, 1);
+
+  truth->target_area = 0.5 * 0.01 * static_cast<double>(truth->view_samples[0].size());
+  const TaskSet reached = make_oracle_task_source(params, views, truth)->extract(now, context());
+  EXPECT_TRUE(reached.tasks.empty());
+  EXPECT_EQ(reached.summary.status, SolveStatus::kNoSolution);
+
+  EXPECT_THROW(make_oracle_task_source(params, views)->extract(now, context()), InvalidArgument);
 }
 
 // The contract every registered task source keeps.
