@@ -98,6 +98,7 @@ OracleOptions oracle_options_from_config(const ResolvedConfig& cfg) {
   o.yaws = static_cast<int>(t.get_int("yaws"));
   o.max_angle_deg = t.get_double("max_angle_deg");
   o.min_gain = t.get_double("min_gain");
+  o.cover_by_metric = t.get_string("cover_by") == "metric";
   o.d_min = maps.get_double("d_min");
   o.d_max = maps.get_double("d_max");
   o.inlier_distance = QualityOptions{}.inlier_distance;

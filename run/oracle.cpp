@@ -152,8 +152,9 @@ OracleCover oracle_cover(const sim::SurfaceSamples& scannable, const sim::DepthC
     chosen_samples.push_back(c.seen[static_cast<std::size_t>(v)]);
     return seen_area >= goal;
   };
-  // By valid scans first; then, when they cannot get there, by what the metric counts.
-  const SetCoverResult first = greedy_set_cover(valid, options.min_gain, take);
+  // By valid scans first; then, when they cannot get there, by what the metric counts (or by
+  // that alone: cover_by_metric).
+  if (!options.cover_by_metric) greedy_set_cover(valid, options.min_gain, take);
   SetCoverResult second;
   if (seen_area < goal) {
     const SetCoverProblem by_metric{valid.weights, c.seen, goal};
@@ -168,7 +169,10 @@ OracleCover oracle_cover(const sim::SurfaceSamples& scannable, const sim::DepthC
   for (const auto& set : valid.sets)
     for (std::uint32_t i : set) out.observable[i] = 1;
   const double total = scannable.total_area > 0.0 ? scannable.total_area : 1.0;
-  out.observable_pct = 100.0 * first.coverable / total;
+  double observable_area = 0.0;
+  for (std::size_t i = 0; i < out.observable.size(); ++i)
+    if (out.observable[i]) observable_area += valid.weights[i];
+  out.observable_pct = 100.0 * observable_area / total;
   out.covered_pct = 100.0 * seen_area / total;
   const bool reached = seen_area + 1e-9 * total >= goal;
   const std::string msg = fmt::format(

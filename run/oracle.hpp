@@ -28,7 +28,10 @@ struct OracleOptions {
   int yaws = 12;                // camera yaws per position
   double max_angle_deg = 60.0;  // incidence limit
   double min_gain = 0.05;       // m^2: views that add less are not taken
-  double d_min = 0.5;           // valid range, m (maps.d_min, maps.d_max)
+  /// Views are chosen by what they validly scan first (false), or straight by what the
+  /// completeness metric counts (true: fewer views for the same completeness).
+  bool cover_by_metric = false;
+  double d_min = 0.5;  // valid range, m (maps.d_min, maps.d_max)
   double d_max = 3.0;
   double inlier_distance = 0.15;  // m, as the completeness metric (QualityOptions)
   /// Candidate frames are cast this many times coarser than the camera's simulation size (4:

@@ -151,6 +151,30 @@ profiles:
     set:
       tasks.kappa: 12
     timeout_s: 3600
+  delta_2:  # ... with the refinement distance delta at 2.0 m (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      assignment.delta: 2.0
+    timeout_s: 3600
+  delta_0_5:  # ... with the refinement distance delta at 0.5 m (issue 19 A/B)
+    methods: [full]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [3, 6]
+    seeds: [1, 2, 3]
+    set:
+      assignment.delta: 0.5
+    timeout_s: 3600
 slurm:
   cpus_per_task: 2
   mem: 4G

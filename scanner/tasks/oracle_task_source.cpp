@@ -111,6 +111,9 @@ BackendInfo oracle_task_source_info() {
                            "a surface sample counts as scanned up to this incidence angle, deg"));
   params.push_back(P::real("min_gain", 0.05, 0.0, 1e6,
                            "stop adding views that cover less new surface than this, m^2"));
+  params.push_back(P::text("cover_by", "valid_scans", {"valid_scans", "metric"},
+                           "choose views by what they validly scan first (range, angle), or "
+                           "straight by what the completeness metric counts"));
   params.push_back(P::text("rescore", "importance", {"importance", "ground_truth"},
                            "each interval, keep the views whose importance is above the "
                            "threshold (importance), or those that would add uncovered "
