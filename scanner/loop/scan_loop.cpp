@@ -347,7 +347,7 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
                    i, v->x, v->y, team_.now());
       }
     }
-    bool any_finished = false, any_busy = false;
+    bool any_finished = false, any_busy = false, any_moving = false;
     for (int i = 0; i < team_.size(); ++i) {
       const RobotState s = team_.state(i);
       if (!s.responsive && !stale_[static_cast<std::size_t>(i)]) {
@@ -367,14 +367,17 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
       // stands: teammates may hide what it is for) is done at once; replanning for it alone would
       // give the same plan again, step after step.
       const bool instant = plans_[static_cast<std::size_t>(i)].duration() <= options_.dt;
-      if (s.idle && !instant)
+      if (s.idle && !instant) {
         any_finished = true;
-      else
+      } else {
         any_busy = true;
+        any_moving = any_moving || !s.idle;
+      }
     }
     // The paper replans as soon as any robot has done its tasks (each_finished too, but then only
-    // for the robots without work).
-    if (!any_busy || (any_finished && options_.interval_end != IntervalEnd::kAllFinished)) break;
+    // for the robots without work); all_finished once every robot that had to move is done.
+    const bool all_end = options_.interval_end == IntervalEnd::kAllFinished;
+    if (!any_busy || (any_finished && !all_end) || (all_end && !any_moving)) break;
     if (observer_ && observer_->should_stop()) break;
   }
 }
@@ -486,6 +489,7 @@ EpisodeResult ScanLoop::run() {
   }
   if (options_.initial_scan) initial_scan(result);
 
+  bool last_all_instant = false;
   for (int interval = 0;; ++interval) {
     if (observer_ && observer_->should_stop()) {
       result.termination = Termination::kStopped;
@@ -569,6 +573,22 @@ EpisodeResult ScanLoop::run() {
       if (observer_) observer_->on_interval(rec);
       break;
     }
+    // Plans with nothing to drive or turn, twice in a row: the robots stand at their views and
+    // what those views are for stays hidden (behind a teammate, say); nothing will change.
+    const bool all_instant = std::all_of(
+        plan.plans.begin(), plan.plans.end(),
+        [&](const RobotPlan& p) { return p.smoothing.trajectory.duration() <= options_.dt; });
+    if (all_instant && last_all_instant) {
+      result.termination = Termination::kNoTaskAboveThreshold;
+      result.termination_detail =
+          "only task views where the robots stand are left, twice in a row (nothing to drive)";
+      rec.t_end = team_.now();
+      rec.frames_total = result.frames;
+      result.intervals.push_back(rec);
+      if (observer_) observer_->on_interval(rec);
+      break;
+    }
+    last_all_instant = all_instant;
     for (const RobotPlan& p : plan.plans) {
       const int i = p.robot;
       rec.routes.push_back(planned_route(i, p.smoothing.trajectory));

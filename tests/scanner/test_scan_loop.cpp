@@ -209,6 +209,36 @@ TEST(ScanLoop, ARobotWhoseNextViewWasCoveredOnTheWayStopsThere) {
   }
 }
 
+// A planner that keeps handing out task views where the robots stand (hidden behind a teammate,
+// say): nothing will change, so the second such interval ends the run instead of a cap. With
+// all_finished the robot that has to move ends the interval when it is done, not the horizon.
+TEST(ScanLoop, PlansThatNeverMoveARobotEndTheRun) {
+  for (const IntervalEnd end : {IntervalEnd::kFirstFinished, IntervalEnd::kAllFinished}) {
+    SCOPED_TRACE(to_string(end));
+    FakeTeam team(row(2));
+    StubPlanner planner;
+    planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+      IntervalPlan p = drive_each(robots, 1.0);
+      for (RobotPlan& rp : p.plans) {
+        const PlannerRobot& r = robots[static_cast<std::size_t>(rp.robot)];
+        const bool moves = interval == 0 && rp.robot == 1;
+        rp.smoothing.trajectory =
+            straight(r.pose.position(), r.pose.position() + Point2{moves ? 1.5 : 0.0, 0.0});
+      }
+      return p;
+    };
+    ScanLoopOptions o = quick_options();
+    o.horizon_s = 120.0;
+    o.interval_end = end;
+    ScanMaps maps;
+    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    EXPECT_EQ(r.termination, Termination::kNoTaskAboveThreshold);
+    ASSERT_EQ(r.intervals.size(), 3u);
+    EXPECT_NEAR(r.intervals[0].t_end - r.intervals[0].t_start, 1.5 / 0.3, 0.1);
+    EXPECT_NEAR(team.state(1).odometer_m, 1.5, 1e-9);
+  }
+}
+
 TEST(ScanLoop, TheIntervalCapEndsARunThatNeverFinishes) {
   FakeTeam team(row(1));
   StubPlanner planner;
