@@ -11,7 +11,6 @@
 #include "core/log.hpp"
 #include "core/rng.hpp"
 #include "formulations/assignment/assignment_problem.hpp"
-#include "formulations/grid/distance_field.hpp"
 #include "formulations/routing/multi_routing_problem.hpp"
 #include "formulations/routing/routing_problem.hpp"
 #include "formulations/smoothing/smoothing_problem.hpp"
@@ -260,14 +259,6 @@ bool near_committed(const Pose2& view, const std::vector<Pose2>& committed) {
   });
 }
 
-// The cells whose centres lie within `reach` of a set cell's centre of `g`.
-Grid2D<std::uint8_t> within_reach(const Grid2D<std::uint8_t>& g, double reach) {
-  const Grid2D<double> d = euclidean_distance_transform(g);
-  Grid2D<std::uint8_t> out(g.geometry(), 0);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = d[i] <= reach + 1e-9 ? 1 : 0;
-  return out;
-}
-
 // A trajectory's task views re-scored on the scan so far (those above the threshold count) and
 // its length.
 PlanWorth plan_worth(const PlanningMaps& maps, const TimedTrajectory& t, double threshold) {
@@ -465,12 +456,9 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
   for (const PlannerRobot& r : robots) by_id[r.id] = &r;
   const auto eta = std::make_shared<const DistanceField>(nav.eta);
   // The scanned floor's unseen cells (UB navigates on the reference, but sees what it scanned).
-  // The disc enters unseen floor, not just its centre: a table top seen by neither the low lidar
-  // nor the camera can reach the edge of a disc whose centre line was seen at every height.
   std::shared_ptr<const Grid2D<std::uint8_t>> unseen;
   if (options_.look_ahead > 0.0 && maps.floor.unseen.geometry() == nav.eta.grid().geometry())
-    unseen = std::make_shared<const Grid2D<std::uint8_t>>(within_reach(
-        maps.floor.unseen, options_.radius + 0.5 * maps.floor.unseen.geometry().resolution));
+    unseen = {std::shared_ptr<void>(), &maps.floor.unseen};  // not owned: maps outlive plan()
   SmoothingSettings ss;
   ss.spacing = options_.path_spacing;
   ss.lambda = options_.lambda;
