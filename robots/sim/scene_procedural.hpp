@@ -63,7 +63,7 @@ struct ApartmentLayout {
 };
 
 /// The full layout (rooms, doors, furniture footprints) and its scene. Throws InvalidArgument for
-/// an area outside [35, 300] m^2 or options out of range.
+/// an area outside [35, 2000] m^2 or options out of range.
 ApartmentLayout generate_apartment(std::uint64_t seed, double target_area_m2,
                                    const ApartmentOptions& options = {});
 
@@ -71,6 +71,6 @@ ApartmentLayout generate_apartment(std::uint64_t seed, double target_area_m2,
 Scene apartment(std::uint64_t seed, double target_area_m2, const ApartmentOptions& options = {});
 
 inline constexpr double kApartmentMinArea = 35.0;
-inline constexpr double kApartmentMaxArea = 300.0;
+inline constexpr double kApartmentMaxArea = 2000.0;  // a 1000 m^2 office floor (issue 22)
 
 }  // namespace omtscan

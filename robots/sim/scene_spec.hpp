@@ -1,6 +1,6 @@
 // One entry point for every way to get a scene, from a spec string:
 //   builtin:NAME          narrow_cross, empty_square, suncg1_like, mp3d1_like
-//   apartment:SEED:AREA   procedural apartment, AREA in [35, 300] m^2
+//   apartment:SEED:AREA   procedural apartment, AREA in [35, 2000] m^2
 //   PATH.world | PATH.sdf Gazebo world or model (libsdformat)
 //   PATH.obj|ply|dae|glb|gltf|stl  mesh file (assimp), any case
 // Every scene that comes out has start points and free floor a robot can reach from them;

@@ -85,6 +85,19 @@ TEST(Apartment, EveryRoomConnectedAtRobotClearance) {
   }
 }
 
+// Floors of offices and warehouses (issue 22's 1000 m^2 benchmark): the same guarantees at scale.
+TEST(Apartment, LargeFloorsKeepTheirAreaAndEveryRoomReachable) {
+  for (const auto& [seed, area] :
+       {std::pair<std::uint64_t, double>{0, 600.0}, {1, 1000.0}, {2, 2000.0}}) {
+    const std::string what = "seed " + std::to_string(seed) + " area " + std::to_string(area);
+    const ApartmentLayout l = generate_apartment(seed, area);
+    EXPECT_NEAR(l.floor_area_m2, area, 0.1 * area) << what;
+    const FloorArea plan = measure_floor_area(l.scene, rasterize_plan(l.scene));
+    EXPECT_GT(plan.reachable_m2, 0.45 * area) << what;
+    ExpectEveryRoomReachable(l, 0.18, what);
+  }
+}
+
 TEST(Apartment, ConnectivitySurvivesExportWithFloatCoordinates) {
   // The guarantee is kept with slack, so another rasterisation of the same scene (float PLY
   // coordinates shift walls across cell boundaries) still finds one connected free space.
@@ -136,7 +149,7 @@ TEST(Apartment, StructureMatchesTheSpecification) {
 
 TEST(Apartment, RejectsAreasOutsideTheRange) {
   EXPECT_THROW(apartment(1, 34.9), InvalidArgument);
-  EXPECT_THROW(apartment(1, 300.1), InvalidArgument);
+  EXPECT_THROW(apartment(1, 2000.1), InvalidArgument);
   EXPECT_THROW(apartment(1, std::nan("")), InvalidArgument);
   ApartmentOptions o;
   o.door_width = 0.3;

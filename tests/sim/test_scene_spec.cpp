@@ -55,7 +55,7 @@ TEST(SceneSpec, MalformedApartmentSpecs) {
   EXPECT_NE(error_of<InvalidArgument>([] { load_scene("apartment:3:big"); }).find("area 'big'"),
             std::string::npos);
   EXPECT_NE(
-      error_of<InvalidArgument>([] { load_scene("apartment:3:20"); }).find("outside [35, 300]"),
+      error_of<InvalidArgument>([] { load_scene("apartment:3:20"); }).find("outside [35, 2000]"),
       std::string::npos);
   EXPECT_THROW(load_scene(""), InvalidArgument);
 }
