@@ -397,15 +397,18 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
       report.oracle = oracle_cover(world->scannable, clean_camera, world->reach.centres, oo);
       log::info("oracle: {}", report.oracle->summary.message);
       oracle_views = std::make_shared<const std::vector<TaskView>>(report.oracle->views);
-      auto truth = std::make_shared<OracleTruth>();
-      for (const sim::SurfaceSample& s : world->scannable.samples) {
-        truth->samples.push_back(s.point);
-        truth->areas.push_back(s.area);
+      // The ground truth is copied for the re-scoring that reads it only.
+      if (cfg.params("tasks").get_string("rescore") == "ground_truth") {
+        auto truth = std::make_shared<OracleTruth>();
+        for (const sim::SurfaceSample& s : world->scannable.samples) {
+          truth->samples.push_back(s.point);
+          truth->areas.push_back(s.area);
+        }
+        truth->target_area = oo.target_pct / 100.0 * world->scannable.total_area;
+        truth->inlier_distance = oo.inlier_distance;
+        truth->view_samples = report.oracle->view_samples;
+        oracle_truth = std::move(truth);
       }
-      truth->target_area = oo.target_pct / 100.0 * world->scannable.total_area;
-      truth->inlier_distance = oo.inlier_distance;
-      truth->view_samples = report.oracle->view_samples;
-      oracle_truth = std::move(truth);
     }
   }
   const auto seed = static_cast<std::uint64_t>(cfg.params("run").get_int("seed"));

@@ -14,6 +14,7 @@
 #include "formulations/routing/multi_routing_problem.hpp"
 #include "formulations/routing/routing_problem.hpp"
 #include "formulations/smoothing/smoothing_problem.hpp"
+#include "scanner/loop/scan_loop.hpp"  // planned_route
 #include "scanner/tasks/importance.hpp"
 #include "scanner/tasks/registries.hpp"
 #include "scanner/tasks/task_sources.hpp"
@@ -262,13 +263,12 @@ bool near_committed(const Pose2& view, const std::vector<Pose2>& committed) {
 // A trajectory's task views re-scored on the scan so far (those above the threshold count) and
 // its length.
 PlanWorth plan_worth(const PlanningMaps& maps, const TimedTrajectory& t, double threshold) {
+  const PlannedRoute route = planned_route(-1, t);
   PlanWorth w;
-  for (std::size_t k = 0; k < t.points.size(); ++k) {
-    const TrajectoryPoint& q = t.points[k];
-    if (k > 0) w.length += distance(Point2{t.points[k - 1].x, t.points[k - 1].y}, Point2{q.x, q.y});
-    if (!q.is_task() || !maps.state) continue;
-    const double g =
-        view_importance(*maps.state, maps.options, {q.x, q.y, wrap_angle(q.yaw)}).importance;
+  w.length = route.length_m;
+  if (!maps.state) return w;
+  for (const Pose2& v : route.views) {
+    const double g = view_importance(*maps.state, maps.options, v).importance;
     if (g > threshold) w.gain += g;
   }
   return w;
@@ -365,12 +365,8 @@ IntervalPlan Planner::plan_keeping(const PlanningMaps& maps,
   }
   // The kept plans are busy ones: the others get new tasks that the kept views do not cover.
   IntervalPlan out = plan(maps, next, interval);
-  out.times.maps_ms += fresh.times.maps_ms;
-  out.times.tasks_ms += fresh.times.tasks_ms + keep_ms;
-  out.times.assign_ms += fresh.times.assign_ms;
-  out.times.route_ms += fresh.times.route_ms;
-  out.times.smooth_ms += fresh.times.smooth_ms;
-  out.times.coordinate_ms += fresh.times.coordinate_ms;
+  out.times += fresh.times;  // the fresh plan was work of this interval too
+  out.times.tasks_ms += keep_ms;
   out.notes.push_back(fmt::format("kept the rest of the previous plan: {} (loop.keep_margin {})",
                                   why, options_.keep_margin));
   return out;

@@ -88,6 +88,15 @@ struct StageTimes {
   double total_ms() const {
     return maps_ms + tasks_ms + assign_ms + route_ms + smooth_ms + coordinate_ms;
   }
+  StageTimes& operator+=(const StageTimes& o) {
+    maps_ms += o.maps_ms;
+    tasks_ms += o.tasks_ms;
+    assign_ms += o.assign_ms;
+    route_ms += o.route_ms;
+    smooth_ms += o.smooth_ms;
+    coordinate_ms += o.coordinate_ms;
+    return *this;
+  }
 };
 
 struct IntervalPlan {

@@ -5,9 +5,7 @@
 //   threshold: after the one drive through all of them nothing is left, and the scan ends;
 // - rescore: ground_truth - by the ground-truth surface they would add that the reconstruction does
 //   not cover yet (what the completeness metric counts), kept above the threshold (m^2 of
-//   surface, as importance is); the scan ends as
-//   soon as the target area is covered. An oracle that knows the scene stops at its target and
-//   skips what the frames on the way have covered.
+//   surface, as importance is); the scan ends as soon as the target area is covered.
 #include <fmt/format.h>
 
 #include <memory>

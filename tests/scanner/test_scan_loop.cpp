@@ -19,12 +19,13 @@ namespace {
 using test::FakeTeam;
 using test::straight;
 
-// Every robot drives `metres` along +x to one task view (team ids throughout).
-IntervalPlan drive_each(const std::vector<PlannerRobot>& robots, double metres) {
+// Every robot drives metres(its team id) along +x to one task view (team ids throughout).
+IntervalPlan drive_each(const std::vector<PlannerRobot>& robots,
+                        const std::function<double(int)>& metres) {
   IntervalPlan p;
   for (const PlannerRobot& r : robots) {
     TaskView t;
-    t.view = {r.pose.x + metres, r.pose.y, 0.0};
+    t.view = {r.pose.x + metres(r.id), r.pose.y, 0.0};
     t.importance = 2.0;
     p.tasks.tasks.push_back(t);
     p.robot_of_task.push_back(r.id);
@@ -35,6 +36,9 @@ IntervalPlan drive_each(const std::vector<PlannerRobot>& robots, double metres) 
     p.plans.push_back(rp);
   }
   return p;
+}
+IntervalPlan drive_each(const std::vector<PlannerRobot>& robots, double metres) {
+  return drive_each(robots, [metres](int) { return metres; });
 }
 
 class StubPlanner final : public IntervalPlanner {
@@ -115,14 +119,8 @@ TEST(ScanLoop, AnIntervalEndsWhenTheFirstOrTheLastRobotIsDone) {
     FakeTeam team(row(2));
     StubPlanner planner;
     planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
-      IntervalPlan p = drive_each(robots, 1.0);
       if (interval > 0) return IntervalPlan{};
-      for (RobotPlan& rp : p.plans) {
-        const PlannerRobot& r = robots[static_cast<std::size_t>(rp.robot)];
-        const Point2 to = r.pose.position() + Point2{rp.robot == 0 ? 0.5 : 2.0, 0.0};
-        rp.smoothing.trajectory = straight(r.pose.position(), to, r.speed);
-      }
-      return p;
+      return drive_each(robots, [](int id) { return id == 0 ? 0.5 : 2.0; });
     };
     ScanLoopOptions o = quick_options();
     o.horizon_s = 20.0;
@@ -151,14 +149,7 @@ TEST(ScanLoop, EachFinishedHandsTheBusyRobotsRestOfPlanToThePlanner) {
   planner.script = [&](const std::vector<PlannerRobot>& robots, int interval) {
     asked.push_back(robots);
     if (interval > 0) return IntervalPlan{};
-    IntervalPlan p = drive_each(robots, 1.0);
-    for (RobotPlan& rp : p.plans) {
-      const PlannerRobot& r = robots[static_cast<std::size_t>(rp.robot)];
-      const Point2 to = r.pose.position() + Point2{rp.robot == 0 ? 0.5 : 2.0, 0.0};
-      rp.smoothing.trajectory = straight(r.pose.position(), to, r.speed);
-      rp.smoothing.trajectory.points.back().task = 0;
-    }
-    return p;
+    return drive_each(robots, [](int id) { return id == 0 ? 0.5 : 2.0; });
   };
   ScanLoopOptions o = quick_options();
   o.horizon_s = 20.0;
@@ -187,10 +178,7 @@ TEST(ScanLoop, ARobotWhoseNextViewWasCoveredOnTheWayStopsThere) {
     FakeTeam team(row(1));
     StubPlanner planner;
     planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
-      if (interval > 0) return IntervalPlan{};
-      IntervalPlan p = drive_each(robots, 1.0);
-      p.plans[0].smoothing.trajectory = straight(robots[0].pose.position(), {2.0, 0.0}, 0.3);
-      return p;
+      return interval > 0 ? IntervalPlan{} : drive_each(robots, 2.0);
     };
     ScanLoopOptions o = quick_options();
     o.horizon_s = 20.0;
@@ -218,14 +206,8 @@ TEST(ScanLoop, PlansThatNeverMoveARobotEndTheRun) {
     FakeTeam team(row(2));
     StubPlanner planner;
     planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
-      IntervalPlan p = drive_each(robots, 1.0);
-      for (RobotPlan& rp : p.plans) {
-        const PlannerRobot& r = robots[static_cast<std::size_t>(rp.robot)];
-        const bool moves = interval == 0 && rp.robot == 1;
-        rp.smoothing.trajectory =
-            straight(r.pose.position(), r.pose.position() + Point2{moves ? 1.5 : 0.0, 0.0});
-      }
-      return p;
+      return drive_each(robots,
+                        [interval](int id) { return interval == 0 && id == 1 ? 1.5 : 0.0; });
     };
     ScanLoopOptions o = quick_options();
     o.horizon_s = 120.0;
