@@ -1,9 +1,24 @@
 #include "core/near_points.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <utility>
 
 namespace omtscan {
+
+namespace {
+
+constexpr std::uint32_t kEmpty = ~0u;
+
+std::uint64_t mix(std::uint64_t k) {  // splitmix64's finaliser: neighbouring keys spread out
+  k ^= k >> 30;
+  k *= 0xbf58476d1ce4e5b9ULL;
+  k ^= k >> 27;
+  k *= 0x94d049bb133111ebULL;
+  return k ^ (k >> 31);
+}
+
+}  // namespace
 
 std::uint64_t spatial_cell_key(long x, long y, long z) {
   auto u = [](long v) {
@@ -13,35 +28,69 @@ std::uint64_t spatial_cell_key(long x, long y, long z) {
   return (u(x) << 42) | (u(y) << 21) | u(z);
 }
 
+long NearPointIndex::cell(double v) const {
+  return static_cast<long>(std::floor(v * inv_));
+}
+
+NearPointIndex::NearPointIndex(std::span<const Vec3> cloud, double distance)
+    : inv_(1.0 / distance), d2_(distance * distance) {
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(cloud.size());
+  for (std::uint32_t i = 0; i < cloud.size(); ++i)
+    keyed[i] = {spatial_cell_key(cell(cloud[i].x), cell(cloud[i].y), cell(cloud[i].z)), i};
+  std::sort(keyed.begin(), keyed.end());
+  points_.reserve(cloud.size());
+  std::vector<std::uint64_t> keys;
+  for (std::size_t k = 0; k < keyed.size(); ++k) {
+    if (k == 0 || keyed[k].first != keyed[k - 1].first) {
+      keys.push_back(keyed[k].first);
+      starts_.push_back(static_cast<std::uint32_t>(points_.size()));
+    }
+    points_.push_back(cloud[keyed[k].second]);
+  }
+  starts_.push_back(static_cast<std::uint32_t>(points_.size()));
+  std::size_t cap = 16;
+  while (cap < 2 * keys.size()) cap *= 2;
+  mask_ = cap - 1;
+  table_keys_.assign(cap, 0);
+  table_cells_.assign(cap, kEmpty);
+  for (std::uint32_t c = 0; c < keys.size(); ++c) {
+    std::uint64_t slot = mix(keys[c]) & mask_;
+    while (table_cells_[slot] != kEmpty) slot = (slot + 1) & mask_;
+    table_keys_[slot] = keys[c];
+    table_cells_[slot] = c;
+  }
+}
+
+std::int64_t NearPointIndex::find(std::uint64_t key) const {
+  for (std::uint64_t slot = mix(key) & mask_;; slot = (slot + 1) & mask_) {
+    const std::uint32_t c = table_cells_[slot];
+    if (c == kEmpty) return -1;
+    if (table_keys_[slot] == key) return c;
+  }
+}
+
+bool NearPointIndex::any_within(const Vec3& q) const {
+  if (points_.empty()) return false;
+  const long cx = cell(q.x), cy = cell(q.y), cz = cell(q.z);
+  static constexpr long kOrder[3] = {0, -1, 1};  // the query's own cell first: most hits are there
+  for (long dx : kOrder)
+    for (long dy : kOrder)
+      for (long dz : kOrder) {
+        const std::int64_t c = find(spatial_cell_key(cx + dx, cy + dy, cz + dz));
+        if (c < 0) continue;
+        for (std::uint32_t i = starts_[c]; i < starts_[c + 1]; ++i) {
+          if ((points_[i] - q).squared_norm() <= d2_) return true;
+        }
+      }
+  return false;
+}
+
 std::vector<char> has_point_within(std::span<const Vec3> queries, std::span<const Vec3> cloud,
                                    double distance) {
   std::vector<char> out(queries.size(), 0);
   if (queries.empty() || cloud.empty()) return out;
-  const double inv = 1.0 / distance;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  grid.reserve(cloud.size());
-  auto cell = [&](double v) { return static_cast<long>(std::floor(v * inv)); };
-  for (std::uint32_t i = 0; i < cloud.size(); ++i)
-    grid[spatial_cell_key(cell(cloud[i].x), cell(cloud[i].y), cell(cloud[i].z))].push_back(i);
-  const double d2 = distance * distance;
-  for (std::size_t q = 0; q < queries.size(); ++q) {
-    const Vec3& s = queries[q];
-    const long cx = cell(s.x), cy = cell(s.y), cz = cell(s.z);
-    bool hit = false;
-    for (long dx = -1; dx <= 1 && !hit; ++dx)
-      for (long dy = -1; dy <= 1 && !hit; ++dy)
-        for (long dz = -1; dz <= 1 && !hit; ++dz) {
-          auto it = grid.find(spatial_cell_key(cx + dx, cy + dy, cz + dz));
-          if (it == grid.end()) continue;
-          for (std::uint32_t i : it->second) {
-            if ((cloud[i] - s).squared_norm() <= d2) {
-              hit = true;
-              break;
-            }
-          }
-        }
-    out[q] = hit ? 1 : 0;
-  }
+  const NearPointIndex index(cloud, distance);
+  for (std::size_t q = 0; q < queries.size(); ++q) out[q] = index.any_within(queries[q]) ? 1 : 0;
   return out;
 }
 

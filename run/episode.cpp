@@ -30,9 +30,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::vector<Vec3> surface_positions(const ScanMaps& maps) {
-  std::vector<Vec3> pts;
-  for (const SurfacePoint& p : maps.state().tsdf().surface_points()) pts.push_back(p.position);
-  return pts;
+  return maps.state().tsdf().surface_positions();
 }
 
 // The scan region of a simulated scene: the xy bounds of everything that rises above the band's

@@ -3,24 +3,38 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "core/near_points.hpp"
 #include "robots/sim/ground_truth.hpp"
 
 namespace omtscan {
 
-double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,
-                             double distance) {
-  if (samples.samples.empty() || !(samples.total_area > 0)) return 0.0;
-  std::vector<Vec3> at;
-  at.reserve(samples.samples.size());
-  for (const auto& s : samples.samples) at.push_back(s.point);
-  const std::vector<char> hit = has_point_within(at, points, distance);
+namespace {
+
+// The samples are tested on both cores; the areas are summed in sample order (the same sum
+// whatever the thread count).
+double covered_fraction(const sim::SurfaceSamples& samples, const NearPointIndex& index) {
+  if (samples.samples.empty() || !(samples.total_area > 0) || index.size() == 0) return 0.0;
+  std::vector<char> hit(samples.samples.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, hit.size(), 1024), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+      hit[i] = index.any_within(samples.samples[i].point) ? 1 : 0;
+  });
   double covered = 0.0;
   for (std::size_t i = 0; i < hit.size(); ++i)
     if (hit[i]) covered += samples.samples[i].area;
   return covered / samples.total_area;
+}
+
+}  // namespace
+
+double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,
+                             double distance) {
+  if (samples.samples.empty() || !(samples.total_area > 0) || points.empty()) return 0.0;
+  return covered_fraction(samples, NearPointIndex(points, distance));
 }
 
 ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable,
@@ -30,10 +44,9 @@ ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scann
                                              const QualityOptions& options) {
   ReconstructionQuality q;
   q.reconstructed_points = reconstructed.size();
-  q.completeness_pct =
-      100.0 * covered_area_fraction(gt_scannable, reconstructed, options.inlier_distance);
-  q.completeness_all_pct =
-      100.0 * covered_area_fraction(gt_all, reconstructed, options.inlier_distance);
+  const NearPointIndex index(reconstructed, options.inlier_distance);
+  q.completeness_pct = 100.0 * covered_fraction(gt_scannable, index);
+  q.completeness_all_pct = 100.0 * covered_fraction(gt_all, index);
   if (!reconstructed.empty()) {
     // TSDF zero crossings sit on a regular voxel lattice, so each point stands for about the same
     // surface area: the plain mean is the area-weighted one.

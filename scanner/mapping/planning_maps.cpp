@@ -23,8 +23,9 @@ ScanMaps::ScanMaps(ScanStateOptions state_options, MapOptions map_options)
 MapChange ScanMaps::integrate(const DepthFrame& frame) {
   MapChange change = state_.integrate(frame);
   pending_.merge(change);
-  last_stats_ = validness_.update(state_, pending_);
-  pending_ = MapChange{};
+  // The validness map is brought up to date at sync(), once for every frame since the last: the
+  // same voxels change in frame after frame, and each changed voxel costs a walk over every bin.
+  if (pending_.occupancy.size() + pending_.tsdf_blocks.size() > kCompactAt) pending_.compact();
   return change;
 }
 

@@ -2,6 +2,7 @@
 // now), the validness map (kept up to date incrementally by whoever owns it), and their options.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -24,8 +25,9 @@ struct PlanningMaps {
                             const MapOptions& options);
 };
 
-/// A ScanState with its validness map kept in sync: frames update it incrementally, footprints
-/// are applied at the next frame or sync(). The usual owner of the maps in a scanning loop.
+/// A ScanState with its validness map kept in sync: frames and footprints are collected and
+/// applied incrementally, all at once, at sync() (which planning_maps() calls). The usual owner of
+/// the maps in a scanning loop.
 class ScanMaps {
  public:
   explicit ScanMaps(ScanStateOptions state_options = {}, MapOptions map_options = {});
@@ -36,10 +38,11 @@ class ScanMaps {
   void mark_contact(Point2 at);
   /// A range-sensor hit (ScanState::mark_obstacle); returns whether its cell is newly marked.
   bool mark_obstacle(Point2 at);
-  /// Applies pending footprint changes to the validness map.
+  /// Applies every change since the last sync() to the validness map.
   void sync();
 
   const ScanState& state() const { return state_; }
+  /// The validness map as of the last sync().
   const ValidnessMap& validness() const { return validness_; }
   const MapOptions& options() const { return options_; }
   const ValidnessStats& last_validness_stats() const { return last_stats_; }
@@ -50,6 +53,7 @@ class ScanMaps {
   ScanState state_;
   MapOptions options_;
   ValidnessMap validness_;
+  static constexpr std::size_t kCompactAt = 1u << 20;  // pending entries before deduplicating
   MapChange pending_;
   ValidnessStats last_stats_;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "scanner/mapping/depth_edge_filter.hpp"
@@ -21,6 +22,19 @@ void MapChange::merge(const MapChange& other) {
   occupancy.insert(occupancy.end(), other.occupancy.begin(), other.occupancy.end());
   tsdf_blocks.insert(tsdf_blocks.end(), other.tsdf_blocks.begin(), other.tsdf_blocks.end());
   footprints = footprints || other.footprints;
+}
+
+void MapChange::compact() {
+  auto dedupe = [](std::vector<VoxelIndex>& v) {
+    auto key = [](const VoxelIndex& a) { return std::tuple{a.x, a.y, a.z}; };
+    std::sort(v.begin(), v.end(),
+              [&](const VoxelIndex& a, const VoxelIndex& b) { return key(a) < key(b); });
+    v.erase(std::unique(v.begin(), v.end(),
+                        [&](const VoxelIndex& a, const VoxelIndex& b) { return key(a) == key(b); }),
+            v.end());
+  };
+  dedupe(occupancy);
+  dedupe(tsdf_blocks);
 }
 
 ScanState::ScanState(ScanStateOptions options)

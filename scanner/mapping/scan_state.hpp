@@ -34,6 +34,8 @@ struct MapChange {
   std::vector<VoxelIndex> tsdf_blocks;  // TSDF blocks with updated voxels
   bool footprints = false;              // floor cells were marked known free
   void merge(const MapChange& other);
+  /// Sorts and deduplicates both lists (what they mean is unchanged).
+  void compact();
   bool empty() const { return occupancy.empty() && tsdf_blocks.empty() && !footprints; }
 };
 

@@ -306,36 +306,74 @@ Vec3 TsdfVolume::surface_normal(const Vec3& p, const VoxelIndex& a, const VoxelI
   return g.norm() > 1e-9 ? g.normalized() : fallback;
 }
 
-std::vector<SurfacePoint> TsdfVolume::surface_points(float min_weight) const {
-  std::vector<SurfacePoint> out;
-  const float wmin = std::max(min_weight, 1e-6f);
-  for (const VoxelIndex& bi : blocks()) {
-    const Block& block = *find_block(bi);
-    const VoxelIndex base{bi.x * kTsdfBlock, bi.y * kTsdfBlock, bi.z * kTsdfBlock};
-    for (int li = 0; li < kBlockVoxels; ++li) {
-      const TsdfVoxel& a = block.voxels[li];
-      if (a.weight < wmin) continue;
-      const VoxelIndex v{base.x + li % kTsdfBlock, base.y + (li / kTsdfBlock) % kTsdfBlock,
-                         base.z + li / (kTsdfBlock * kTsdfBlock)};
-      const VoxelIndex step[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-      for (int axis = 0; axis < 3; ++axis) {
-        const VoxelIndex n = v + step[axis];
-        const TsdfVoxel b = voxel(n);
-        if (b.weight < wmin || !genuine_crossing(a.distance, b.distance)) continue;
-        const double f = a.distance / (a.distance - b.distance);
-        const Vec3 pa = center_of(v), pb = center_of(n);
-        SurfacePoint sp;
-        sp.position = pa + (pb - pa) * f;
-        sp.weight = std::min(a.weight, b.weight);
-        Vec3 dir{static_cast<double>(step[axis].x), static_cast<double>(step[axis].y),
-                 static_cast<double>(step[axis].z)};
-        if (a.distance >= 0.0f) dir = dir * -1.0;  // towards the positive (free) neighbour
-        sp.normal = surface_normal(sp.position, v, n, dir);
-        out.push_back(sp);
-      }
+// Calls emit(v, n, axis, a, b) for every genuine zero crossing between voxel v of `block` and its
+// +axis neighbour n (both observed with weight >= wmin), in the block's voxel order.
+template <class Emit>
+void TsdfVolume::for_each_crossing(const Block& block, float wmin, Emit&& emit) const {
+  const VoxelIndex& bi = block.index;
+  const VoxelIndex base{bi.x * kTsdfBlock, bi.y * kTsdfBlock, bi.z * kTsdfBlock};
+  constexpr int kStride[3] = {1, kTsdfBlock, kTsdfBlock * kTsdfBlock};
+  for (int li = 0; li < kBlockVoxels; ++li) {
+    const TsdfVoxel& a = block.voxels[li];
+    if (a.weight < wmin) continue;
+    const int local[3] = {li % kTsdfBlock, (li / kTsdfBlock) % kTsdfBlock,
+                          li / (kTsdfBlock * kTsdfBlock)};
+    const VoxelIndex v{base.x + local[0], base.y + local[1], base.z + local[2]};
+    for (int axis = 0; axis < 3; ++axis) {
+      const VoxelIndex n{v.x + (axis == 0), v.y + (axis == 1), v.z + (axis == 2)};
+      // Inside the block the neighbour is one stride on; only the last layer needs a lookup.
+      const TsdfVoxel b =
+          local[axis] + 1 < kTsdfBlock ? block.voxels[li + kStride[axis]] : voxel(n);
+      if (b.weight < wmin || !genuine_crossing(a.distance, b.distance)) continue;
+      emit(v, n, axis, a, b);
     }
   }
+}
+
+// Runs per_block(block, out) over every block in sorted order, two threads at a time, and
+// concatenates the blocks' outputs in that order (the result does not depend on the threads).
+template <class T, class PerBlock>
+std::vector<T> TsdfVolume::collect_over_blocks(PerBlock&& per_block) const {
+  const std::vector<VoxelIndex> order = blocks();
+  std::vector<std::vector<T>> parts(order.size());
+  tbb::parallel_for(std::size_t{0}, order.size(),
+                    [&](std::size_t k) { per_block(*find_block(order[k]), parts[k]); });
+  std::size_t n = 0;
+  for (const auto& p : parts) n += p.size();
+  std::vector<T> out;
+  out.reserve(n);
+  for (auto& p : parts) out.insert(out.end(), p.begin(), p.end());
   return out;
+}
+
+std::vector<SurfacePoint> TsdfVolume::surface_points(float min_weight) const {
+  const float wmin = std::max(min_weight, 1e-6f);
+  return collect_over_blocks<SurfacePoint>([&](const Block& block, std::vector<SurfacePoint>& out) {
+    for_each_crossing(block, wmin, [&](const VoxelIndex& v, const VoxelIndex& n, int axis,
+                                       const TsdfVoxel& a, const TsdfVoxel& b) {
+      const double f = a.distance / (a.distance - b.distance);
+      const Vec3 pa = center_of(v), pb = center_of(n);
+      SurfacePoint sp;
+      sp.position = pa + (pb - pa) * f;
+      sp.weight = std::min(a.weight, b.weight);
+      Vec3 dir{double(axis == 0), double(axis == 1), double(axis == 2)};
+      if (a.distance >= 0.0f) dir = dir * -1.0;  // towards the positive (free) neighbour
+      sp.normal = surface_normal(sp.position, v, n, dir);
+      out.push_back(sp);
+    });
+  });
+}
+
+std::vector<Vec3> TsdfVolume::surface_positions(float min_weight) const {
+  const float wmin = std::max(min_weight, 1e-6f);
+  return collect_over_blocks<Vec3>([&](const Block& block, std::vector<Vec3>& out) {
+    for_each_crossing(block, wmin, [&](const VoxelIndex& v, const VoxelIndex& n, int,
+                                       const TsdfVoxel& a, const TsdfVoxel& b) {
+      const double f = a.distance / (a.distance - b.distance);
+      const Vec3 pa = center_of(v), pb = center_of(n);
+      out.push_back(pa + (pb - pa) * f);
+    });
+  });
 }
 
 SurfaceMesh TsdfVolume::mesh(float min_weight) const {

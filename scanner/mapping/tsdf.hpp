@@ -89,6 +89,8 @@ class TsdfVolume {
   /// Zero crossings between observed neighbours (x, y, z edges), interpolated linearly; crossings
   /// between voxels both at the truncation limit (depth discontinuities) are skipped.
   std::vector<SurfacePoint> surface_points(float min_weight = 0.0f) const;
+  /// The positions of surface_points(), in the same order, without the normals (cheaper).
+  std::vector<Vec3> surface_positions(float min_weight = 0.0f) const;
   /// Marching cubes over cubes of 8 observed voxels.
   SurfaceMesh mesh(float min_weight = 0.0f) const;
 
@@ -101,6 +103,10 @@ class TsdfVolume {
   Block* find_block(const VoxelIndex& b) const;
   Block& get_block(const VoxelIndex& b);
   bool genuine_crossing(float a, float b) const;
+  template <class Emit>
+  void for_each_crossing(const Block& block, float wmin, Emit&& emit) const;
+  template <class T, class PerBlock>
+  std::vector<T> collect_over_blocks(PerBlock&& per_block) const;
   Vec3 voxel_gradient(const VoxelIndex& v) const;  // finite differences over observed neighbours
   Vec3 surface_normal(const Vec3& p, const VoxelIndex& a, const VoxelIndex& b,
                       const Vec3& fallback) const;

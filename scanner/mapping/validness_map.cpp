@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "scanner/mapping/traversability.hpp"
 
@@ -85,7 +86,6 @@ void ValidnessMap::relayout(const GridGeometry& g) {
   value_ = std::move(value);
   hit_ = std::move(hit);
   dirty_.assign(n * nb, 0);
-  dirty_cell_flag_.assign(n, 0);
   dirty_cells_.clear();
 }
 
@@ -229,16 +229,16 @@ ValidnessStats ValidnessMap::rebuild(const ScanState& state) {
   return stats;
 }
 
-// Marks every (cell, bin) whose ray reaches layer voxel (vi, vj) before or where it stopped. For
-// each bin the candidate cells lie in a strip behind the voxel; walk it column by column along the
-// bin's dominant axis, then confirm with an exact slab test (with a small tolerance: marking too
-// much only costs a ray).
-void ValidnessMap::mark_through(int vi, int vj) {
+// Marks every cell whose ray along `b` reaches layer voxel (vi, vj) before or where it stopped.
+// The candidate cells lie in a strip behind the voxel; walk it column by column along the bin's
+// dominant axis, then confirm with an exact slab test (with a small tolerance: marking too much
+// only costs a ray). Writes only the slots of bin b.
+void ValidnessMap::mark_through(int vi, int vj, int b) {
   const int w = geom_.width, h = geom_.height;
   const double max_t = options_.d_inf / geom_.resolution;
   const double res = geom_.resolution;
   constexpr double kEps = 1e-7;
-  for (int b = 0; b < bins(); ++b) {
+  {
     const double dx = dx_[b], dy = dy_[b];
     const bool xmain = std::fabs(dx) >= std::fabs(dy);
     const double dm = xmain ? dx : dy, dn = xmain ? dy : dx;
@@ -279,10 +279,6 @@ void ValidnessMap::mark_through(int vi, int vj) {
         if (t_out < 0.0 || t_in > t_out + 1e-6) continue;
         if (t_in * res > hit_[s] + 1e-4) continue;
         dirty_[s] = 1;
-        if (!dirty_cell_flag_[c]) {
-          dirty_cell_flag_[c] = 1;
-          dirty_cells_.push_back(c);
-        }
       }
     }
   }
@@ -335,12 +331,26 @@ ValidnessStats ValidnessMap::update(const ScanState& state, const MapChange& cha
   std::vector<std::uint8_t> free_now(geom_.size(), 0);
   for (std::size_t c = 0; c < free_now.size(); ++c)
     free_now[c] = floor[c] == static_cast<std::uint8_t>(FloorState::kFree);
-  dirty_cells_.clear();
+  std::vector<std::pair<int, int>> changed_voxels;
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
-      if (!changed[static_cast<std::size_t>(j) * w + i]) continue;
-      ++stats.changed_voxels;
-      mark_through(i, j);
+      if (changed[static_cast<std::size_t>(j) * w + i]) changed_voxels.emplace_back(i, j);
+    }
+  }
+  stats.changed_voxels = changed_voxels.size();
+  // Bins are independent (each writes only its own slots): mark them on both cores.
+  tbb::parallel_for(0, bins(), [&](int b) {
+    for (const auto& [i, j] : changed_voxels) mark_through(i, j, b);
+  });
+  dirty_cells_.clear();
+  if (!changed_voxels.empty()) {
+    const std::size_t nb = static_cast<std::size_t>(bins());
+    for (std::size_t c = 0; c < free_.size(); ++c) {
+      if (!free_[c]) continue;
+      const auto first = dirty_.begin() + static_cast<std::ptrdiff_t>(c * nb);
+      if (std::find(first, first + static_cast<std::ptrdiff_t>(nb), std::uint8_t{1}) !=
+          first + static_cast<std::ptrdiff_t>(nb))
+        dirty_cells_.push_back(c);
     }
   }
   std::vector<std::size_t> partial, fresh;
@@ -367,7 +377,6 @@ ValidnessStats ValidnessMap::update(const ScanState& state, const MapChange& cha
     }
   }
   for (std::size_t c : dirty_cells_) {
-    dirty_cell_flag_[c] = 0;
     std::fill_n(dirty_.begin() + static_cast<std::ptrdiff_t>(c * bins()), bins(), std::uint8_t{0});
   }
   dirty_cells_.clear();

@@ -76,7 +76,7 @@ class ValidnessMap {
   void compute_normal(const ScanState& state, int i, int j);
   void trace(const ScanState& state, std::size_t cell, int bin);
   void trace_cells(const ScanState& state, const std::vector<std::size_t>& cells, bool all_bins);
-  void mark_through(int vi, int vj);
+  void mark_through(int vi, int vj, int bin);
 
   MapOptions options_;
   std::vector<double> dx_, dy_;  // bin directions
@@ -88,8 +88,7 @@ class ValidnessMap {
   std::vector<std::array<float, 3>> normal_;  // per cell: normal of its layer voxel if occupied
   std::vector<std::uint8_t> has_normal_;
   std::vector<std::uint8_t> dirty_;  // per slot, during update
-  std::vector<std::size_t> dirty_cells_;
-  std::vector<std::uint8_t> dirty_cell_flag_;
+  std::vector<std::size_t> dirty_cells_;  // free cells with a dirty slot, during update
 };
 
 }  // namespace omtscan

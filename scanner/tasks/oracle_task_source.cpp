@@ -57,9 +57,7 @@ class OracleTaskSource final : public TaskSource {
           "oracle: rescore ground_truth needs the ground truth and one sample list per view "
           "(make_oracle_task_source)");
     }
-    std::vector<Vec3> reconstruction;
-    for (const SurfacePoint& p : maps.state->tsdf().surface_points())
-      reconstruction.push_back(p.position);
+    const std::vector<Vec3> reconstruction = maps.state->tsdf().surface_positions();
     const std::vector<char> covered =
         has_point_within(truth_->samples, reconstruction, truth_->inlier_distance);
     double covered_area = 0.0;

@@ -219,6 +219,14 @@ void expect_plane_surface(double yaw) {
     EXPECT_GT(sp.normal.dot(n), 0.95);
   }
   EXPECT_LT(worst, 0.01) << "yaw " << yaw;
+  // The positions-only variant gives the same points in the same order.
+  const std::vector<Vec3> positions = state.tsdf().surface_positions(1.0f);
+  ASSERT_EQ(positions.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ASSERT_EQ(positions[i].x, pts[i].position.x) << i;
+    ASSERT_EQ(positions[i].y, pts[i].position.y) << i;
+    ASSERT_EQ(positions[i].z, pts[i].position.z) << i;
+  }
   const SurfaceMesh mesh = state.tsdf().mesh(1.0f);
   ASSERT_GT(mesh.triangles.size(), 1000u);
   for (const Vec3& v : mesh.vertices) EXPECT_LT(std::fabs(plane_distance(v)), 0.01);

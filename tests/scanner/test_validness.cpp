@@ -115,13 +115,32 @@ TEST(ValidnessIncremental, AgreesExactlyWithFullRebuildsOnABoxWorld) {
     path.push_back(p.position());
     maps.mark_path(path, 0.18);
     maps.integrate(world.render(p));
+    if (k % 3 == 1) continue;  // some updates merge two frames' changes
+    maps.sync();
     ValidnessMap full(maps.options());
     full.rebuild(maps.state());
     expect_same(maps.validness(), full, k);
     if (k > 0 && maps.last_validness_stats().rays_traced < full.values().size() / 2)
       ++partial_frames;
   }
-  EXPECT_GE(partial_frames, 5u);  // the update really is incremental
+  EXPECT_GE(partial_frames, 4u);  // the update really is incremental
+}
+
+TEST(ValidnessIncremental, ManyFramesMergedIntoOneUpdateAgreeWithARebuild) {
+  BoxWorld world;
+  world.add_room(-0.05, -0.05, 6.05, 4.05);
+  world.boxes.push_back({{2.0, 1.0, 0.0}, {2.6, 1.8, 1.7}});
+  ScanMaps maps;
+  maps.integrate(world.render({1.0, 1.0, 0.0}));
+  maps.sync();
+  const std::vector<float> first = maps.validness().values();
+  for (int k = 1; k < 9; ++k) maps.integrate(world.render({1.0 + 0.4 * k, 1.5, 0.7 * k}));
+  EXPECT_EQ(maps.validness().values(), first);  // nothing applied before sync()
+  maps.sync();
+  ValidnessMap full(maps.options());
+  full.rebuild(maps.state());
+  expect_same(maps.validness(), full, 9);
+  EXPECT_LT(maps.last_validness_stats().rays_traced, full.values().size());
 }
 
 TEST(ValidnessIncremental, AgreesExactlyWithFullRebuildsOnSuncg1LikeWithNoise) {
@@ -137,6 +156,7 @@ TEST(ValidnessIncremental, AgreesExactlyWithFullRebuildsOnSuncg1LikeWithNoise) {
     req.rng = &rng;
     maps.mark_footprint(req.pose.position(), 0.18);
     maps.integrate(camera.capture(req).frame);
+    maps.sync();
     ValidnessMap full(maps.options());
     full.rebuild(maps.state());
     expect_same(maps.validness(), full, k);
@@ -148,6 +168,7 @@ TEST(ValidnessIncremental, FootprintsOnlyAddCells) {
   world.add_room(-0.05, -0.05, 4.05, 4.05);
   ScanMaps maps;
   maps.integrate(world.render({2.0, 2.0, 0.0}));
+  maps.sync();
   const std::size_t before = static_cast<std::size_t>(
       std::count(maps.validness().free_mask().begin(), maps.validness().free_mask().end(), 1));
   maps.mark_footprint({1.0, 1.0}, 0.18);
