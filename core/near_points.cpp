@@ -32,8 +32,10 @@ long NearPointIndex::cell(double v) const {
   return static_cast<long>(std::floor(v * inv_));
 }
 
+// Cells are twice the distance wide: the cube of side 2 * distance around a query then overlaps
+// at most 2 x 2 x 2 cells (8 lookups rather than 27 with cells one distance wide).
 NearPointIndex::NearPointIndex(std::span<const Vec3> cloud, double distance)
-    : inv_(1.0 / distance), d2_(distance * distance) {
+    : inv_(0.5 / distance), d_(distance), d2_(distance * distance) {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(cloud.size());
   for (std::uint32_t i = 0; i < cloud.size(); ++i)
     keyed[i] = {spatial_cell_key(cell(cloud[i].x), cell(cloud[i].y), cell(cloud[i].z)), i};
@@ -71,14 +73,16 @@ std::int64_t NearPointIndex::find(std::uint64_t key) const {
 
 bool NearPointIndex::any_within(const Vec3& q) const {
   if (points_.empty()) return false;
-  const long cx = cell(q.x), cy = cell(q.y), cz = cell(q.z);
-  static constexpr long kOrder[3] = {0, -1, 1};  // the query's own cell first: most hits are there
-  for (long dx : kOrder)
-    for (long dy : kOrder)
-      for (long dz : kOrder) {
-        const std::int64_t c = find(spatial_cell_key(cx + dx, cy + dy, cz + dz));
-        if (c < 0) continue;
-        for (std::uint32_t i = starts_[c]; i < starts_[c + 1]; ++i) {
+  // A point within d has each coordinate within d of the query's, so its cell lies between the
+  // cells of q - d and q + d on every axis (floor is monotonic): at most two per axis.
+  const long x0 = cell(q.x - d_), x1 = cell(q.x + d_), y0 = cell(q.y - d_), y1 = cell(q.y + d_),
+             z0 = cell(q.z - d_), z1 = cell(q.z + d_);
+  for (long x = x0; x <= x1; ++x)
+    for (long y = y0; y <= y1; ++y)
+      for (long z = z0; z <= z1; ++z) {
+        const std::int64_t k = find(spatial_cell_key(x, y, z));
+        if (k < 0) continue;
+        for (std::uint32_t i = starts_[k]; i < starts_[k + 1]; ++i) {
           if ((points_[i] - q).squared_norm() <= d2_) return true;
         }
       }

@@ -1,5 +1,6 @@
-// Which query points have a point of a cloud near them: a uniform grid with cells `distance`
-// wide over the cloud, so that a neighbour within `distance` lies in the 27 cells around a query.
+// Which query points have a point of a cloud near them: a uniform grid with cells 2 * `distance`
+// wide over the cloud, so that a neighbour within `distance` lies in the at most 8 cells that the
+// cube of side 2 * distance around a query overlaps.
 // The cells are a flat sorted array with an open-addressing table from cell key to its points (no
 // per-cell allocation). Used by the completeness metric (run/metrics.hpp) and by the oracle's
 // ground-truth re-scoring.
@@ -30,7 +31,7 @@ class NearPointIndex {
   std::int64_t find(std::uint64_t key) const;
   long cell(double v) const;
 
-  double inv_ = 1.0, d2_ = 0.0;
+  double inv_ = 1.0, d_ = 0.0, d2_ = 0.0;
   std::vector<Vec3> points_;           // sorted by cell
   std::vector<std::uint32_t> starts_;  // per cell, its first point; one past the end last
   std::vector<std::uint64_t> table_keys_;

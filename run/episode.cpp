@@ -120,14 +120,15 @@ class EpisodeObserver : public LoopObserver {
   EpisodeObserver(const EpisodeOptions& opt, const ScanMaps& maps,
                   const sim::SurfaceSamples& scannable, const sim::SurfaceSamples& all,
                   const sim::RayCaster& caster, std::vector<TimelinePoint>& timeline,
-                  IntervalDumper* dumper)
+                  IntervalDumper* dumper, SurfaceDistanceCache& distances)
       : opt_(opt),
         maps_(maps),
         scannable_(scannable),
         all_(all),
         caster_(caster),
         timeline_(timeline),
-        dumper_(dumper) {}
+        dumper_(dumper),
+        distances_(distances) {}
 
   void on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
                const PlanningMaps& maps) override {
@@ -136,7 +137,8 @@ class EpisodeObserver : public LoopObserver {
 
   void on_interval(const IntervalRecord& rec) override {
     const std::vector<Vec3> pts = surface_positions(maps_);
-    const ReconstructionQuality q = reconstruction_quality(scannable_, all_, pts, caster_);
+    const ReconstructionQuality q =
+        reconstruction_quality(scannable_, all_, pts, caster_, QualityOptions{}, &distances_);
     timeline_.push_back({rec.index, rec.t_end, rec.frames_total, q.completeness_pct, q.accuracy_m});
     if (opt_.progress) {
       log::info(
@@ -157,6 +159,7 @@ class EpisodeObserver : public LoopObserver {
   const sim::RayCaster& caster_;
   std::vector<TimelinePoint>& timeline_;
   IntervalDumper* dumper_;
+  SurfaceDistanceCache& distances_;
 };
 
 }  // namespace
@@ -417,9 +420,11 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   if (opt.dump_intervals && !opt.out_dir.empty())
     dumper = std::make_unique<IntervalDumper>(opt.out_dir / "intervals");
   std::unique_ptr<LoopObserver> own;
+  // Each interval's accuracy asks only for the points that changed since the last.
+  SurfaceDistanceCache distances;
   if (world) {
     own = std::make_unique<EpisodeObserver>(opt, maps, world->scannable, world->all, *world->caster,
-                                            report.timeline, dumper.get());
+                                            report.timeline, dumper.get(), distances);
   } else {
     own = std::make_unique<ProgressObserver>(opt);
   }
@@ -432,8 +437,8 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   EpisodeMetrics& m = report.metrics;
   if (world) {
     const std::vector<Vec3> pts = surface_positions(maps);
-    const ReconstructionQuality q =
-        reconstruction_quality(world->scannable, world->all, pts, *world->caster);
+    const ReconstructionQuality q = reconstruction_quality(
+        world->scannable, world->all, pts, *world->caster, QualityOptions{}, &distances);
     m.completeness_pct = q.completeness_pct;
     m.completeness_all_pct = q.completeness_all_pct;
     m.accuracy_m = q.accuracy_m;

@@ -1,11 +1,12 @@
 #include "run/metrics.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 
 #include "core/near_points.hpp"
 #include "robots/sim/ground_truth.hpp"
@@ -37,11 +38,74 @@ double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const
   return covered_fraction(samples, NearPointIndex(points, distance));
 }
 
+namespace {
+
+std::uint64_t point_hash(const Vec3& p) {
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  std::uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ULL;
+  h = (h ^ (h >> 29) ^ bits(p.y)) * 0xbf58476d1ce4e5b9ULL;
+  h = (h ^ (h >> 31) ^ bits(p.z)) * 0x94d049bb133111ebULL;
+  return h ^ (h >> 32);
+}
+
+bool same_point(const Vec3& a, const Vec3& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+}  // namespace
+
+const SurfaceDistanceCache::Slot* SurfaceDistanceCache::find(const Vec3& p) const {
+  if (table_.empty()) return nullptr;
+  const std::size_t mask = table_.size() - 1;
+  for (std::size_t i = point_hash(p) & mask;; i = (i + 1) & mask) {
+    const Slot& s = table_[i];
+    if (!s.used) return nullptr;
+    if (same_point(s.p, p)) return &s;
+  }
+}
+
+std::vector<double> SurfaceDistanceCache::distances(const sim::RayCaster& caster,
+                                                    std::span<const Vec3> points, double cap) {
+  std::vector<double> out(points.size(), cap);
+  std::vector<char> known(points.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 512), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      if (const Slot* s = find(points[i])) {
+        out[i] = s->d;
+        known[i] = 1;
+      }
+    }
+  });
+  std::vector<Vec3> ask;
+  std::vector<std::size_t> at;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!known[i]) {
+      ask.push_back(points[i]);
+      at.push_back(i);
+    }
+  hits_ = points.size() - ask.size();
+  const std::vector<double> fresh = sim::surface_distances(caster, ask, cap);
+  for (std::size_t k = 0; k < at.size(); ++k) out[at[k]] = fresh[k];
+  // The next call sees exactly these points.
+  std::size_t cap_slots = 16;
+  while (cap_slots < 2 * points.size()) cap_slots *= 2;
+  std::vector<Slot> table(cap_slots);
+  const std::size_t mask = cap_slots - 1;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::size_t j = point_hash(points[i]) & mask;
+    while (table[j].used && !same_point(table[j].p, points[i])) j = (j + 1) & mask;
+    table[j] = {points[i], out[i], true};
+  }
+  table_ = std::move(table);
+  return out;
+}
+
 ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable,
                                              const sim::SurfaceSamples& gt_all,
                                              std::span<const Vec3> reconstructed,
                                              const sim::RayCaster& caster,
-                                             const QualityOptions& options) {
+                                             const QualityOptions& options,
+                                             SurfaceDistanceCache* cache) {
   ReconstructionQuality q;
   q.reconstructed_points = reconstructed.size();
   const NearPointIndex index(reconstructed, options.inlier_distance);
@@ -51,7 +115,8 @@ ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scann
     // TSDF zero crossings sit on a regular voxel lattice, so each point stands for about the same
     // surface area: the plain mean is the area-weighted one.
     const std::vector<double> d =
-        sim::surface_distances(caster, reconstructed, options.accuracy_cap);
+        cache ? cache->distances(caster, reconstructed, options.accuracy_cap)
+              : sim::surface_distances(caster, reconstructed, options.accuracy_cap);
     double sum = 0.0;
     for (double v : d) sum += std::min(v, options.accuracy_cap);
     q.accuracy_m = sum / static_cast<double>(d.size());

@@ -29,13 +29,35 @@ struct QualityOptions {
   double accuracy_cap = 1.0;  // distances are capped here so that stray points cannot dominate
 };
 
+/// Distances of reconstructed points to the ground-truth surface, remembered from one call to the
+/// next: the points of TSDF blocks that no frame touched in between come back bit for bit, and
+/// their distances need no new nearest-triangle query. Use one cache per caster and cap.
+class SurfaceDistanceCache {
+ public:
+  /// Per point, min(distance to the surface, cap), as sim::surface_distances.
+  std::vector<double> distances(const sim::RayCaster& caster, std::span<const Vec3> points,
+                                double cap);
+  std::size_t last_hits() const { return hits_; }
+
+ private:
+  struct Slot {
+    Vec3 p{};
+    double d = 0.0;
+    bool used = false;
+  };
+  const Slot* find(const Vec3& p) const;
+  std::vector<Slot> table_;
+  std::size_t hits_ = 0;
+};
+
 /// Area-weighted completeness of both GT sample sets and the mean GT-surface distance of the
-/// points.
+/// points (through `cache` when given: the same numbers, fewer queries).
 ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable,
                                              const sim::SurfaceSamples& gt_all,
                                              std::span<const Vec3> reconstructed,
                                              const sim::RayCaster& caster,
-                                             const QualityOptions& options = {});
+                                             const QualityOptions& options = {},
+                                             SurfaceDistanceCache* cache = nullptr);
 
 /// Share (0..1) of area-weighted samples with a point within `distance` (uniform hash grid).
 double covered_area_fraction(const sim::SurfaceSamples& samples, std::span<const Vec3> points,

@@ -1,10 +1,13 @@
 #include "scanner/loop/planner.hpp"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <unordered_map>
 
 #include "core/error.hpp"
@@ -463,9 +466,20 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
   const std::vector<RobotPlan> dispatched = out.plans;
   const std::vector<int> dispatched_to = out.robot_of_task;
   const auto smooth_all = [&](bool avoid) {
-    for (RobotPlan& plan : out.plans) {
+    // Each robot's route grid, reachable views and smoothing problem are independent of the
+    // others': built on both cores. The solves run one after another (MUMPS, Ipopt's linear
+    // solver, is not thread-safe), in plan order, so the plan is the same whatever the threads.
+    struct Prepared {
+      std::vector<int> kept, dropped;
+      std::optional<SmoothingProblem> problem;
+      std::string error;
+    };
+    std::vector<Prepared> prepared(out.plans.size());
+    tbb::parallel_for(std::size_t{0}, out.plans.size(), [&](std::size_t k) {
+      const RobotPlan& plan = out.plans[k];
       const PlannerRobot& robot = *by_id.at(plan.robot);
-      ss.speed = robot.speed;
+      SmoothingSettings rs = ss;
+      rs.speed = robot.speed;
       // The route's own grid: the interval's, or with the teammates' discs blocked.
       std::unique_ptr<GeodesicOracle> own;
       if (avoid && robots.size() > 1) {
@@ -475,33 +489,51 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
             options_.snap_radius);
       }
       const GeodesicOracle& route_oracle = own ? *own : oracle;
+      Prepared& p = prepared[k];
       std::vector<Pose2> views;
-      std::vector<int> kept;
       for (int t : plan.tasks) {
         const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
         if (std::isfinite(route_oracle.distance(robot.pose.position(), v.position()))) {
           views.push_back(v);
-          kept.push_back(t);
+          p.kept.push_back(t);
         } else {
-          out.robot_of_task[static_cast<std::size_t>(t)] = -1;
-          out.notes.push_back(
-              fmt::format("robot {}: task {} unreachable from it, dropped", robot.id, t));
+          p.dropped.push_back(t);
         }
       }
-      plan.tasks = kept;
-      if (views.empty()) continue;
+      if (views.empty()) return;
       try {
-        SmoothingProblem problem =
-            build_smoothing_problem(robot.pose, views, route_oracle, eta, ss);
+        p.problem = build_smoothing_problem(robot.pose, views, route_oracle, eta, rs);
+      } catch (const InvalidArgument& e) {
+        p.error = e.what();
+      }
+    });
+    for (std::size_t k = 0; k < out.plans.size(); ++k) {
+      RobotPlan& plan = out.plans[k];
+      Prepared& p = prepared[k];
+      for (int t : p.dropped) {
+        out.robot_of_task[static_cast<std::size_t>(t)] = -1;
+        out.notes.push_back(
+            fmt::format("robot {}: task {} unreachable from it, dropped", plan.robot, t));
+      }
+      plan.tasks = p.kept;
+      if (plan.tasks.empty()) continue;
+      if (!p.problem) {
+        out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", plan.robot, p.error));
+        plan.tasks.clear();
+        continue;
+      }
+      try {
+        SmoothingProblem& problem = *p.problem;
         plan.raw_route = problem.polyline;
         problem.unseen = unseen;
         problem.look_ahead = options_.look_ahead;
         plan.smoothing = backends_.smoother->smooth(problem);
-        if (auto f = fallback_record(fmt::format("smoothing robot {}", robot.id),
+        if (auto f = fallback_record(fmt::format("smoothing robot {}", plan.robot),
                                      plan.smoothing.summary))
           out.fallbacks.push_back(*f);
       } catch (const InvalidArgument& e) {
-        out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", robot.id, e.what()));
+        out.notes.push_back(
+            fmt::format("robot {}: no path to its tasks: {}", plan.robot, e.what()));
         plan.tasks.clear();
       }
     }

@@ -1,5 +1,8 @@
 #include "scanner/mapping/scan_state.hpp"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -50,8 +53,11 @@ MapChange ScanState::integrate(const DepthFrame& raw) {
     drop_edge_pixels(filtered.depth, filtered.width(), filtered.height(), options_.edge_max_jump);
   }
   const DepthFrame& frame = options_.edge_max_jump > 0.0 ? filtered : raw;
-  OccupancyUpdate occ = occupancy_.insert(frame);
-  TsdfUpdate ts = tsdf_.integrate(frame);
+  // Occupancy and TSDF share nothing: fused side by side.
+  OccupancyUpdate occ;
+  TsdfUpdate ts;
+  tbb::parallel_invoke([&] { occ = occupancy_.insert(frame); },
+                       [&] { ts = tsdf_.integrate(frame); });
   refresh_weights(ts.blocks);
   change.occupancy = std::move(occ.changed);
   change.tsdf_blocks = std::move(ts.blocks);
@@ -175,19 +181,24 @@ float ScanState::surface_weight(const VoxelIndex& v) const {
 
 void ScanState::refresh_weights(const std::vector<VoxelIndex>& blocks) {
   weights_.ensure(occupancy_.states().box());
-  const double res = resolution(), inv = occupancy_.inv_resolution();
+  const double inv = occupancy_.inv_resolution();
   const double span = kTsdfBlock * tsdf_.voxel_size();
-  for (const VoxelIndex& b : blocks) {
+  // The new values read only the TSDF: computed per block on both cores, written after (the
+  // boxes of neighbouring blocks share a layer of voxels).
+  std::vector<std::vector<std::pair<VoxelIndex, float>>> fresh(blocks.size());
+  tbb::parallel_for(std::size_t{0}, blocks.size(), [&](std::size_t k) {
+    const VoxelIndex& b = blocks[k];
     const Vec3 lo{b.x * span, b.y * span, b.z * span};
     const VoxelIndex a = voxel_of(lo, inv), c = voxel_of(lo + Vec3{span, span, span}, inv);
     for (int z = a.z; z <= c.z; ++z)
       for (int y = a.y; y <= c.y; ++y)
         for (int x = a.x; x <= c.x; ++x) {
           const VoxelIndex v{x, y, z};
-          if (weights_.contains(v)) weights_.set(v, weight_from_tsdf(v));
+          if (weights_.contains(v)) fresh[k].emplace_back(v, weight_from_tsdf(v));
         }
-  }
-  (void)res;
+  });
+  for (const auto& part : fresh)
+    for (const auto& [v, w] : part) weights_.set(v, w);
 }
 
 }  // namespace omtscan

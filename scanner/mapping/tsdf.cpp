@@ -349,30 +349,33 @@ std::vector<T> TsdfVolume::collect_over_blocks(PerBlock&& per_block) const {
 std::vector<SurfacePoint> TsdfVolume::surface_points(float min_weight) const {
   const float wmin = std::max(min_weight, 1e-6f);
   return collect_over_blocks<SurfacePoint>([&](const Block& block, std::vector<SurfacePoint>& out) {
-    for_each_crossing(block, wmin, [&](const VoxelIndex& v, const VoxelIndex& n, int axis,
-                                       const TsdfVoxel& a, const TsdfVoxel& b) {
-      const double f = a.distance / (a.distance - b.distance);
-      const Vec3 pa = center_of(v), pb = center_of(n);
-      SurfacePoint sp;
-      sp.position = pa + (pb - pa) * f;
-      sp.weight = std::min(a.weight, b.weight);
-      Vec3 dir{double(axis == 0), double(axis == 1), double(axis == 2)};
-      if (a.distance >= 0.0f) dir = dir * -1.0;  // towards the positive (free) neighbour
-      sp.normal = surface_normal(sp.position, v, n, dir);
-      out.push_back(sp);
-    });
+    for_each_crossing(block, wmin,
+                      [&](const VoxelIndex& v, const VoxelIndex& n, int axis, const TsdfVoxel& a,
+                          const TsdfVoxel& b) {
+                        const double f = a.distance / (a.distance - b.distance);
+                        const Vec3 pa = center_of(v), pb = center_of(n);
+                        SurfacePoint sp;
+                        sp.position = pa + (pb - pa) * f;
+                        sp.weight = std::min(a.weight, b.weight);
+                        Vec3 dir{double(axis == 0), double(axis == 1), double(axis == 2)};
+                        if (a.distance >= 0.0f)
+                          dir = dir * -1.0;  // towards the positive (free) neighbour
+                        sp.normal = surface_normal(sp.position, v, n, dir);
+                        out.push_back(sp);
+                      });
   });
 }
 
 std::vector<Vec3> TsdfVolume::surface_positions(float min_weight) const {
   const float wmin = std::max(min_weight, 1e-6f);
   return collect_over_blocks<Vec3>([&](const Block& block, std::vector<Vec3>& out) {
-    for_each_crossing(block, wmin, [&](const VoxelIndex& v, const VoxelIndex& n, int,
-                                       const TsdfVoxel& a, const TsdfVoxel& b) {
-      const double f = a.distance / (a.distance - b.distance);
-      const Vec3 pa = center_of(v), pb = center_of(n);
-      out.push_back(pa + (pb - pa) * f);
-    });
+    for_each_crossing(
+        block, wmin,
+        [&](const VoxelIndex& v, const VoxelIndex& n, int, const TsdfVoxel& a, const TsdfVoxel& b) {
+          const double f = a.distance / (a.distance - b.distance);
+          const Vec3 pa = center_of(v), pb = center_of(n);
+          out.push_back(pa + (pb - pa) * f);
+        });
   });
 }
 

@@ -87,7 +87,7 @@ class ValidnessMap {
   std::vector<float> value_, hit_;
   std::vector<std::array<float, 3>> normal_;  // per cell: normal of its layer voxel if occupied
   std::vector<std::uint8_t> has_normal_;
-  std::vector<std::uint8_t> dirty_;  // per slot, during update
+  std::vector<std::uint8_t> dirty_;       // per slot, during update
   std::vector<std::size_t> dirty_cells_;  // free cells with a dirty slot, during update
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <tuple>
 #include <unordered_set>
 
@@ -198,42 +199,18 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
         for (int dx = -options.failure_radius; dx <= options.failure_radius; ++dx)
           failed.insert(key(v + VoxelIndex{dx, dy, dz}));
   };
-  std::vector<Candidate> cands;
-  for (const SeedVoxel& seed : seeds) {
-    if (options.max_views && out.views.size() >= options.max_views) break;
-    if (options.max_heads && static_cast<std::size_t>(out.heads) >= options.max_heads) break;
-    if (failed.count(key(seed.voxel))) {
-      ++out.suppressed;
-      continue;
-    }
+  // The view of a head (or none) depends on the maps only, not on the search's state: heads are
+  // looked at in small batches on both cores, then taken in seed order as the serial search would.
+  auto find_view = [&](const SeedVoxel& seed) -> std::optional<Candidate> {
     const Vec3 hc = occ.center_of(seed.voxel);
-    bool covered = false;
-    for (const Pose2& t : tried) {
-      if (in_frustum(t, mo, hc, mo.d_max) &&
-          (!options.occlusion_aware || voxel_visible(occ, {t.x, t.y, hs}, seed.voxel))) {
-        covered = true;
-        break;
-      }
-    }
-    if (covered) {
-      ++out.covered;
-      continue;
-    }
-    ++out.heads;
     // Ring of horizontal distances from which the head is in range and inside the vertical FOV.
     const double dz = hc.z - hs;
-    if (std::fabs(dz) >= mo.d_max) {
-      fail(seed.voxel);
-      continue;
-    }
+    if (std::fabs(dz) >= mo.d_max) return std::nullopt;
     const double dh_max = std::sqrt(mo.d_max * mo.d_max - dz * dz);
     const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)),
                                    std::fabs(dz) / std::tan(half_v));
-    if (dh_min > dh_max) {
-      fail(seed.voxel);
-      continue;
-    }
-    cands.clear();
+    if (dh_min > dh_max) return std::nullopt;
+    std::vector<Candidate> cands;
     // Head and view cells share the grid, so bearings depend on the integer offset only.
     const Cell hcell{seed.voxel.x - x0, seed.voxel.y - y0};
     const int r = std::min(reach, static_cast<int>(std::ceil(dh_max / geo.resolution)));
@@ -268,32 +245,83 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       }
     }
     std::make_heap(cands.begin(), cands.end(), worse);
-    bool found = false;
-    Candidate pick{};
     for (int n = 0; n < options.max_candidates && !cands.empty(); ++n) {
       std::pop_heap(cands.begin(), cands.end(), worse);
       const Candidate c = cands.back();
       cands.pop_back();
       const Point2 p = geo.cell_center(geo.cell_of_index(c.cell));
-      if (voxel_visible(occ, {p.x, p.y, hs}, seed.voxel)) {
-        pick = c;
-        found = true;
+      if (voxel_visible(occ, {p.x, p.y, hs}, seed.voxel)) return c;
+    }
+    return std::nullopt;
+  };
+  // Whether a view chosen so far, from tried[from] on, already sees the head.
+  auto covered_by_tried = [&](const SeedVoxel& seed, std::size_t from) {
+    const Vec3 hc = occ.center_of(seed.voxel);
+    for (std::size_t k = from; k < tried.size(); ++k) {
+      const Pose2& t = tried[k];
+      if (in_frustum(t, mo, hc, mo.d_max) &&
+          (!options.occlusion_aware || voxel_visible(occ, {t.x, t.y, hs}, seed.voxel)))
+        return true;
+    }
+    return false;
+  };
+  constexpr std::size_t kLook = 4;
+  struct Ahead {
+    std::size_t seed;
+    std::size_t tried_checked;  // tried[0, this) did not cover it when it was looked ahead
+    std::optional<Candidate> view;
+  };
+  std::vector<Ahead> batch;
+  std::size_t next = 0;
+  bool stop = false;
+  while (!stop && next < seeds.size()) {
+    // Look ahead: the next kLook heads that pass the filters as the search stands (and the seeds
+    // that do not, in between) get their views found on both cores.
+    batch.clear();
+    std::vector<char> look;
+    std::size_t looking = 0;
+    for (; next < seeds.size() && looking < kLook; ++next) {
+      const SeedVoxel& seed = seeds[next];
+      const bool passes = !failed.count(key(seed.voxel)) && !covered_by_tried(seed, 0);
+      batch.push_back({next, tried.size(), std::nullopt});
+      look.push_back(passes ? 1 : 0);
+      looking += passes;
+    }
+    tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t k) {
+      if (look[k]) batch[k].view = find_view(seeds[batch[k].seed]);
+    });
+    // Take them in seed order, re-checked against what the heads before them changed.
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const SeedVoxel& seed = seeds[batch[k].seed];
+      if ((options.max_views && out.views.size() >= options.max_views) ||
+          (options.max_heads && static_cast<std::size_t>(out.heads) >= options.max_heads)) {
+        stop = true;
         break;
       }
+      if (failed.count(key(seed.voxel))) {
+        ++out.suppressed;
+        continue;
+      }
+      if (!look[k] || covered_by_tried(seed, batch[k].tried_checked)) {
+        ++out.covered;
+        continue;
+      }
+      ++out.heads;
+      if (!batch[k].view) {
+        fail(seed.voxel);
+        continue;
+      }
+      const Candidate pick = *batch[k].view;
+      const Point2 p = geo.cell_center(geo.cell_of_index(pick.cell));
+      TaskView tv;
+      tv.view = Pose2{p.x, p.y, val.bin_yaw(pick.bin)};
+      tv.validness = pick.validness;
+      tv.target = occ.center_of(seed.voxel);
+      tried.push_back(tv.view);
+      pending.push_back(tv);
+      if (!options.max_views || out.views.size() + pending.size() >= options.max_views)
+        score_pending();
     }
-    if (!found) {
-      fail(seed.voxel);
-      continue;
-    }
-    const Point2 p = geo.cell_center(geo.cell_of_index(pick.cell));
-    TaskView tv;
-    tv.view = Pose2{p.x, p.y, val.bin_yaw(pick.bin)};
-    tv.validness = pick.validness;
-    tv.target = hc;
-    tried.push_back(tv.view);
-    pending.push_back(tv);
-    if (!options.max_views || out.views.size() + pending.size() >= options.max_views)
-      score_pending();
   }
   score_pending();
   (void)res;

@@ -3,6 +3,7 @@ omtscan_test(test_core
     test_config.cpp
     test_geometry.cpp
     test_grid2d.cpp
+    test_near_points.cpp
     test_param_registry.cpp
     test_rng.cpp
   DEPS omtscan::core)
