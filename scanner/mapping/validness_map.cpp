@@ -233,7 +233,12 @@ ValidnessStats ValidnessMap::rebuild(const ScanState& state) {
 // The candidate cells lie in a strip behind the voxel; walk it column by column along the bin's
 // dominant axis, then confirm with an exact slab test (with a small tolerance: marking too much
 // only costs a ray). Writes only the slots of bin b.
-void ValidnessMap::mark_through(int vi, int vj, int b) {
+//
+// The walk stops at the first column (behind the voxel) where every cell the strip overlaps is
+// not free in the layer now (or off the grid): a ray from farther back crosses that column inside
+// the strip, so its walk stopped there, unless the cell it stopped at changed in this update (it
+// was free before), and then that changed voxel's own walk marks the ray.
+void ValidnessMap::mark_through(int vi, int vj, int b, const std::uint8_t* layer) {
   const int w = geom_.width, h = geom_.height;
   const double max_t = options_.d_inf / geom_.resolution;
   const double res = geom_.resolution;
@@ -280,6 +285,18 @@ void ValidnessMap::mark_through(int vi, int vj, int b) {
         if (t_in * res > hit_[s] + 1e-4) continue;
         dirty_[s] = 1;
       }
+      if (k == 0 || !layer) continue;
+      // The strip's cells in this column: lines through the voxel square, main coordinate in
+      // [cm, cm + 1] (a little wider: a wider cut only stops the walk later).
+      const double da = slope * (cm - vm - 1.0), db = slope * (cm + 1.0 - vm);
+      const double nlo = vn + std::min(da, db) - 1e-6, nhi = vn + 1.0 + std::max(da, db) + 1e-6;
+      bool wall = true;
+      for (int cn = static_cast<int>(std::floor(nlo)); wall && cn < nhi; ++cn) {
+        const int ci = xmain ? cm : cn, cj = xmain ? cn : cm;
+        if (ci < 0 || cj < 0 || ci >= w || cj >= h) continue;  // off the grid stops a ray too
+        wall = layer[static_cast<std::size_t>(cj) * w + ci] != kFreeState;
+      }
+      if (wall) break;
     }
   }
 }
@@ -339,8 +356,12 @@ ValidnessStats ValidnessMap::update(const ScanState& state, const MapChange& cha
   }
   stats.changed_voxels = changed_voxels.size();
   // Bins are independent (each writes only its own slots): mark them on both cores.
+  const DenseVoxels<std::uint8_t>& st = state.occupancy().states();
+  const std::uint8_t* layer_states = layer_ >= st.box().lo.z && layer_ < st.box().hi.z
+                                         ? &st[st.index({st.box().lo.x, st.box().lo.y, layer_})]
+                                         : nullptr;
   tbb::parallel_for(0, bins(), [&](int b) {
-    for (const auto& [i, j] : changed_voxels) mark_through(i, j, b);
+    for (const auto& [i, j] : changed_voxels) mark_through(i, j, b, layer_states);
   });
   dirty_cells_.clear();
   if (!changed_voxels.empty()) {

@@ -76,7 +76,7 @@ class ValidnessMap {
   void compute_normal(const ScanState& state, int i, int j);
   void trace(const ScanState& state, std::size_t cell, int bin);
   void trace_cells(const ScanState& state, const std::vector<std::size_t>& cells, bool all_bins);
-  void mark_through(int vi, int vj, int bin);
+  void mark_through(int vi, int vj, int bin, const std::uint8_t* layer);
 
   MapOptions options_;
   std::vector<double> dx_, dy_;  // bin directions

@@ -244,13 +244,34 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
             {best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, best_bin});
       }
     }
+    // A visible head is entered from a known free face neighbour (or from the camera's own
+    // voxel): the one on the side the ray comes from, along the axis of its last step. Heads no
+    // view sees (most of the late search) are mostly settled by these six lookups, not by walks.
+    bool free_face[6];
+    static constexpr int kFace[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    for (int f = 0; f < 6; ++f)
+      free_face[f] = occ.state(seed.voxel + VoxelIndex{kFace[f][0], kFace[f][1], kFace[f][2]}) ==
+                     VoxelState::kFree;
+    auto entry_blocked = [&](const Vec3& from) {
+      const VoxelIndex start = occ.index_of(from);
+      const VoxelIndex& t = seed.voxel;
+      if (std::abs(start.x - t.x) + std::abs(start.y - t.y) + std::abs(start.z - t.z) <= 1)
+        return false;            // the walk skips the camera's voxel, whatever it holds
+      const Vec3 d = hc - from;  // a ray heading -x enters through the +x face, and so on
+      if (std::fabs(d.x) >= 1e-12 && free_face[d.x < 0 ? 0 : 1]) return false;
+      if (std::fabs(d.y) >= 1e-12 && free_face[d.y < 0 ? 2 : 3]) return false;
+      if (std::fabs(d.z) >= 1e-12 && free_face[d.z < 0 ? 4 : 5]) return false;
+      return true;
+    };
     std::make_heap(cands.begin(), cands.end(), worse);
     for (int n = 0; n < options.max_candidates && !cands.empty(); ++n) {
       std::pop_heap(cands.begin(), cands.end(), worse);
       const Candidate c = cands.back();
       cands.pop_back();
       const Point2 p = geo.cell_center(geo.cell_of_index(c.cell));
-      if (voxel_visible(occ, {p.x, p.y, hs}, seed.voxel)) return c;
+      const Vec3 from{p.x, p.y, hs};
+      if (!entry_blocked(from) && voxel_visible(occ, from, seed.voxel)) return c;
     }
     return std::nullopt;
   };
@@ -265,7 +286,7 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     }
     return false;
   };
-  constexpr std::size_t kLook = 4;
+  constexpr std::size_t kLook = 2;  // measured best of 1, 2, 4, 8 (the rest is wasted work)
   struct Ahead {
     std::size_t seed;
     std::size_t tried_checked;  // tried[0, this) did not cover it when it was looked ahead
