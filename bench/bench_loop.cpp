@@ -53,6 +53,8 @@ class ReplanObserver : public LoopObserver {
       sum.assign_ms += p.times.assign_ms;
       sum.route_ms += p.times.route_ms;
       sum.smooth_ms += p.times.smooth_ms;
+      sum.maps_ms += p.times.maps_ms;
+      sum.coordinate_ms += p.times.coordinate_ms;
       tasks = static_cast<int>(p.tasks.tasks.size());
     }
     using C = benchmark::Counter;
@@ -60,6 +62,8 @@ class ReplanObserver : public LoopObserver {
     state_.counters["assign_ms"] = C(sum.assign_ms, C::kAvgIterations);
     state_.counters["route_ms"] = C(sum.route_ms, C::kAvgIterations);
     state_.counters["smooth_ms"] = C(sum.smooth_ms, C::kAvgIterations);
+    state_.counters["maps_ms"] = C(sum.maps_ms, C::kAvgIterations);
+    state_.counters["coordinate_ms"] = C(sum.coordinate_ms, C::kAvgIterations);
     state_.counters["tasks"] = tasks;
     state_.counters["robots"] = static_cast<double>(rec.robots.size());
     ran_ = true;

@@ -64,11 +64,12 @@ OccupancyMap::~OccupancyMap() = default;
 OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
 OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 
-bool OccupancyMap::ensure_covers(const VoxelBox& box) {
+bool OccupancyMap::ensure_covers(const VoxelBox& box, bool pad_z) {
   if (states_.box().contains(box)) return false;
   const int m = static_cast<int>(std::ceil(options_.grow_margin * inv_res_));
-  const VoxelBox padded{{box.lo.x - m, box.lo.y - m, box.lo.z - m},
-                        {box.hi.x + m, box.hi.y + m, box.hi.z + m}};
+  const int mz = pad_z ? m : 0;
+  const VoxelBox padded{{box.lo.x - m, box.lo.y - m, box.lo.z - mz},
+                        {box.hi.x + m, box.hi.y + m, box.hi.z + mz}};
   states_.ensure(padded);
   stamps_.ensure(padded);
   return true;

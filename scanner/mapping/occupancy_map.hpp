@@ -77,8 +77,10 @@ class OccupancyMap {
   /// Dense states (values of VoxelState) over the box that every observation so far falls in;
   /// voxels outside read unknown.
   const DenseVoxels<std::uint8_t>& states() const { return states_; }
-  /// Grows the dense box to contain `box` (plus the grow margin). Returns true when it grew.
-  bool ensure_covers(const VoxelBox& box);
+  /// Grows the dense box to contain `box` (plus the grow margin; in z only when `pad_z`: a
+  /// column over the box's own z range must not add a margin above and below each time).
+  /// Returns true when it grew.
+  bool ensure_covers(const VoxelBox& box, bool pad_z = true);
 
   std::size_t count(VoxelState s) const;
   std::size_t tree_leaf_count() const;

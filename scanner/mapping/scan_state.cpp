@@ -76,7 +76,9 @@ MapChange ScanState::mark_footprint(Point2 centre, double radius) {
   const int y0 = voxel_coord(centre.y - radius, inv), y1 = voxel_coord(centre.y + radius, inv);
   const VoxelBox& box = occupancy_.states().box();
   const int z0 = box.empty() ? 0 : box.lo.z, z1 = box.empty() ? 1 : box.hi.z;
-  occupancy_.ensure_covers({{x0, y0, z0}, {x1 + 1, y1 + 1, z1}});
+  // The box's own z range needs no margin (padding it grew the mirror by 2 m in z at every
+  // footprint that widened the floor: 20 m tall on a 1000 m^2 floor).
+  occupancy_.ensure_covers({{x0, y0, z0}, {x1 + 1, y1 + 1, z1}}, box.empty());
   footprints_.insert(pack(voxel_coord(centre.x, inv), voxel_coord(centre.y, inv)));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
@@ -148,7 +150,7 @@ std::pair<int, int> ScanState::cover_column(Point2 at, const char* who) {
   const int x = voxel_coord(at.x, inv), y = voxel_coord(at.y, inv);
   const VoxelBox& box = occupancy_.states().box();
   const int z0 = box.empty() ? 0 : box.lo.z, z1 = box.empty() ? 1 : box.hi.z;
-  occupancy_.ensure_covers({{x, y, z0}, {x + 1, y + 1, z1}});
+  occupancy_.ensure_covers({{x, y, z0}, {x + 1, y + 1, z1}}, box.empty());  // as mark_footprint
   return {x, y};
 }
 

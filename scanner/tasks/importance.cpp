@@ -88,14 +88,15 @@ ImportanceResult view_importance(const ScanState& state, const MapOptions& maps,
   const std::ptrdiff_t strides[3] = {1, grid.stride_y(), grid.stride_z()};
   const int lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
   // Distinct voxels: a per-thread stamp per mirror voxel (one counter value per call), a hash set
-  // for the few voxels outside the mirror.
+  // for the few voxels outside the mirror. One byte per voxel (a 1000 m^2 floor's mirror has
+  // ~25 M voxels per thread), cleared every 255 calls.
   thread_local KeySet seen_outside;
-  thread_local std::vector<std::uint32_t> stamps;
-  thread_local std::uint32_t call = 0;
+  thread_local std::vector<std::uint8_t> stamps;
+  thread_local std::uint8_t call = 0;
   seen_outside.clear();
   if (stamps.size() < grid.data().size()) stamps.resize(grid.data().size(), 0);
   if (++call == 0) {
-    std::fill(stamps.begin(), stamps.end(), 0u);
+    std::fill(stamps.begin(), stamps.end(), std::uint8_t{0});
     call = 1;
   }
   auto first_time = [&](bool inside, std::size_t li, const VoxelIndex& vx) {
