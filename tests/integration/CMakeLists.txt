@@ -1,7 +1,7 @@
 omtscan_test(test_scan_methods
   SOURCES
     test_scan_methods.cpp
-  DEPS omtscan::run
+  DEPS omtscan::run TBB::tbb
   LABELS integration)
 target_compile_definitions(test_scan_methods PRIVATE OMTSCAN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 

@@ -1,6 +1,7 @@
 // Whole scans through the loop: every method preset on the two small hand-made scenes.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -114,6 +115,33 @@ TEST(ScanReproducibility, SameSeedSameMetrics) {
   EXPECT_EQ(a.config_hash, b.config_hash);
   const EpisodeReport c2 = run(c, 6);
   EXPECT_NE(a.path_lengths, c2.path_lengths);
+}
+
+// Fusion, the validness update, the view search, smoothing preparation and the metrics run on
+// every core TBB offers; none of their results may depend on how many that is.
+TEST(ScanReproducibility, TheSameWhateverTheThreadCount) {
+  const ScanCase c{"full", "builtin:narrow_cross", 3};
+  auto with_threads = [&](int n) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(n));
+    return run(c, 2);
+  };
+  const EpisodeReport one = with_threads(1), four = with_threads(4);
+  EXPECT_EQ(one.metrics.completeness_pct, four.metrics.completeness_pct);
+  EXPECT_EQ(one.metrics.accuracy_m, four.metrics.accuracy_m);
+  EXPECT_EQ(one.metrics.energy_m, four.metrics.energy_m);
+  EXPECT_EQ(one.metrics.frames, four.metrics.frames);
+  EXPECT_EQ(one.path_lengths, four.path_lengths);
+  ASSERT_EQ(one.timeline.size(), four.timeline.size());
+  for (std::size_t k = 0; k < one.timeline.size(); ++k) {
+    EXPECT_EQ(one.timeline[k].completeness_pct, four.timeline[k].completeness_pct) << k;
+    EXPECT_EQ(one.timeline[k].accuracy_m, four.timeline[k].accuracy_m) << k;
+  }
+  ASSERT_EQ(one.result.driven.size(), four.result.driven.size());
+  for (std::size_t k = 0; k < one.result.driven.size(); ++k) {
+    ASSERT_EQ(one.result.driven[k].x, four.result.driven[k].x) << k;
+    ASSERT_EQ(one.result.driven[k].y, four.result.driven[k].y) << k;
+  }
 }
 
 // --dump-intervals: per interval the floor, the 2D uncertainty map, validness slices, tasks,

@@ -277,5 +277,26 @@ TEST(ScanState, FootprintsMarkCellsAndGrowTheGrid) {
   EXPECT_THROW(state.mark_footprint({0.0, 0.0}, -1.0), InvalidArgument);
 }
 
+// Footprints and contacts cover their column over the mirror's own z range: widening the floor
+// must not add the grow margin above and below every time (the mirror of a 1000 m^2 floor was
+// once 20 m tall, and every per-voxel array with it).
+TEST(ScanState, FootprintsThatWidenTheFloorDoNotGrowTheMirrorInZ) {
+  BoxWorld world;
+  world.boxes.push_back({{2.05, -1.0, 0.5}, {2.25, 1.0, 1.7}});
+  ScanState state;
+  state.integrate(world.render({0.0, 0.0, 0.0}));
+  const VoxelBox before = state.occupancy().states().box();
+  for (int k = 1; k <= 12; ++k) {
+    state.mark_footprint({-3.0 * k, 0.5 * k}, 0.18);
+    state.mark_contact({4.0 * k, -0.5 * k});
+  }
+  const VoxelBox after = state.occupancy().states().box();
+  EXPECT_LT(after.lo.x, before.lo.x - 300);  // the floor did widen
+  EXPECT_GT(after.hi.x, before.hi.x + 400);
+  EXPECT_EQ(after.lo.z, before.lo.z);
+  EXPECT_EQ(after.hi.z, before.hi.z);
+  EXPECT_TRUE(state.footprint(voxel_coord(-36.0, 10.0), voxel_coord(6.0, 10.0)));
+}
+
 }  // namespace
 }  // namespace omtscan
