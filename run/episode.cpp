@@ -1,6 +1,7 @@
 #include "run/episode.hpp"
 
 #include <fmt/format.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -135,19 +136,37 @@ class EpisodeObserver : public LoopObserver {
     if (dumper_) dumper_->dump(rec, plan, maps);
   }
 
-  void on_interval(const IntervalRecord& rec) override {
-    const std::vector<Vec3> pts = surface_positions(maps_);
-    const ReconstructionQuality q =
-        reconstruction_quality(scannable_, all_, pts, caster_, QualityOptions{}, &distances_);
-    timeline_.push_back({rec.index, rec.t_end, rec.frames_total, q.completeness_pct, q.accuracy_m});
-    if (opt_.progress) {
-      log::info(
-          "interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | completeness "
-          "{:5.1f}% | PT {:.0f} ms",
-          rec.index, rec.t_end, rec.frames_total, rec.tasks, rec.assigned, q.completeness_pct,
-          rec.times.total_ms());
+  ~EpisodeObserver() noexcept override {
+    try {
+      finish();
+    } catch (...) {  // a metric that failed while the scan itself failed: the scan's error wins
     }
   }
+
+  // The interval's reconstruction is copied now; its completeness and accuracy are measured in
+  // the background while the team drives on (they read only the copy and the ground truth).
+  void on_interval(const IntervalRecord& rec) override {
+    finish();
+    std::vector<Vec3> pts = surface_positions(maps_);
+    const std::size_t slot = timeline_.size();
+    timeline_.push_back({rec.index, rec.t_end, rec.frames_total, 0.0, 0.0});
+    background_.run([this, slot, rec, pts = std::move(pts)] {
+      const ReconstructionQuality q =
+          reconstruction_quality(scannable_, all_, pts, caster_, QualityOptions{}, &distances_);
+      timeline_[slot].completeness_pct = q.completeness_pct;
+      timeline_[slot].accuracy_m = q.accuracy_m;
+      if (opt_.progress) {
+        log::info(
+            "interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | "
+            "completeness {:5.1f}% | PT {:.0f} ms",
+            rec.index, rec.t_end, rec.frames_total, rec.tasks, rec.assigned, q.completeness_pct,
+            rec.times.total_ms());
+      }
+    });
+  }
+
+  /// Waits for the last interval's metrics (rethrows what they threw).
+  void finish() { background_.wait(); }
 
   bool should_stop() override { return opt_.should_stop && opt_.should_stop(); }
 
@@ -160,6 +179,7 @@ class EpisodeObserver : public LoopObserver {
   std::vector<TimelinePoint>& timeline_;
   IntervalDumper* dumper_;
   SurfaceDistanceCache& distances_;
+  tbb::task_group background_;
 };
 
 }  // namespace
@@ -431,6 +451,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   ObserverPair observer(own.get(), opt.observer);
   ScanLoop scan_loop(ScanLoopOptions::from_config(cfg), planner, team, maps, &observer);
   report.result = scan_loop.run();
+  if (auto* episode = dynamic_cast<EpisodeObserver*>(own.get())) episode->finish();
   const EpisodeResult& r = report.result;
 
   // Metrics.
