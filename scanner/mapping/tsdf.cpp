@@ -56,7 +56,6 @@ void TsdfOptions::validate() const {
 
 struct TsdfVolume::Block {
   VoxelIndex index{};
-  std::uint32_t stamp = 0;
   std::array<TsdfVoxel, kBlockVoxels> voxels{};
 };
 
@@ -106,7 +105,6 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
                           std::to_string(frame.depth.size()) + " pixels, camera model says " +
                           std::to_string(w) + " x " + std::to_string(h));
   }
-  ++frame_;
   TsdfUpdate out;
   const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
   const double fx = frame.camera.sim_fx(), fy = frame.camera.sim_fy();
@@ -115,9 +113,37 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
   const Vec3 o = frame.origin;
   auto in_range = [&](double d) { return d >= options_.min_range && d <= options_.max_range; };
 
-  // 1. Allocate the blocks along [d - trunc, d + trunc] of (a subsample of) the returns.
+  // 1. Allocate the blocks along [d - trunc, d + trunc] of (a subsample of) the returns. A frame
+  // meets a few hundred blocks ~10^4 times: a flat set of this frame's block keys answers the
+  // repeats without a lookup in the block map.
   std::vector<Block*> touched;
   const int stride = options_.allocation_stride;
+  constexpr std::uint64_t kNoKey = ~std::uint64_t{0};
+  std::vector<std::uint64_t> seen(1024, kNoKey);
+  std::size_t seen_count = 0;
+  auto first_in_frame = [&](std::uint64_t key) {
+    if (2 * (seen_count + 1) > seen.size()) {  // grow: rehash what is there
+      std::vector<std::uint64_t> old_keys(2 * seen.size(), kNoKey);
+      old_keys.swap(seen);
+      for (std::uint64_t k : old_keys) {
+        if (k == kNoKey) continue;
+        std::size_t i =
+            static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ULL) >> 32) & (seen.size() - 1);
+        while (seen[i] != kNoKey) i = (i + 1) & (seen.size() - 1);
+        seen[i] = k;
+      }
+    }
+    const std::size_t mask = seen.size() - 1;
+    for (std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 32) & mask;;
+         i = (i + 1) & mask) {
+      if (seen[i] == key) return false;
+      if (seen[i] == kNoKey) {
+        seen[i] = key;
+        ++seen_count;
+        return true;
+      }
+    }
+  };
   for (int v = 0; v < h; v += stride) {
     const double yc = (v + 0.5 - cy) / fy;
     for (int u = 0; u < w; u += stride) {
@@ -132,11 +158,8 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
         const VoxelIndex b = tsdf_block_of(index_of(o + r * t));
         if (b == last) continue;
         last = b;
-        Block& block = get_block(b);
-        if (block.stamp != frame_) {
-          block.stamp = frame_;
-          touched.push_back(&block);
-        }
+        if (!first_in_frame(pack(b))) continue;
+        touched.push_back(&get_block(b));
       }
     }
   }

@@ -114,7 +114,6 @@ class TsdfVolume {
   TsdfOptions options_;
   double inv_voxel_;
   std::unordered_map<std::uint64_t, std::unique_ptr<Block>> blocks_;
-  std::uint32_t frame_ = 0;
 };
 
 /// Block containing a TSDF voxel index.
