@@ -42,6 +42,18 @@ profiles:
     set:
       robots.physical: true
     timeout_s: 3600
+  physical_one_seed:  # physical, seed 1 only: the sweep issue 22 times before and after a change
+    methods: [full, no_tv, no_tsp, no_lloyd, no_refine, no_po, grd, seg, mtsp, amtsp, ub]
+    scenes:
+      - builtin:suncg1_like
+      - builtin:mp3d1_like
+      - shared:worlds/aws_small_house/worlds/small_house.world
+      - shared:worlds/turtlebot3/worlds/turtlebot3_house.world
+    robots: [6]
+    seeds: [1]
+    set:
+      robots.physical: true
+    timeout_s: 3600
   one_run:  # one run of each method (a quick check that a change leaves every method's metrics)
     methods: [full, no_tv, no_tsp, no_lloyd, no_refine, no_po, grd, seg, mtsp, amtsp, ub]
     scenes: [builtin:suncg1_like]

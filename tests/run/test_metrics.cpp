@@ -1,0 +1,51 @@
+// The paper's metrics against known answers, and the caches that make them cheap per interval.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "core/rng.hpp"
+#include "robots/sim/ground_truth.hpp"
+#include "robots/sim/ray_caster.hpp"
+#include "run/metrics.hpp"
+#include "tests/sim/sensing_fixtures.hpp"
+
+namespace omtscan {
+namespace {
+
+TEST(Completeness, ShareOfTheAreaWithAPointNearby) {
+  sim::SurfaceSamples samples;
+  samples.samples = {{{0, 0, 0}, {}, 1.0}, {{1, 0, 0}, {}, 2.0}, {{5, 5, 5}, {}, 1.0}};
+  for (const auto& s : samples.samples) samples.total_area += s.area;
+  const std::vector<Vec3> cloud{{0.05, 0, 0}, {1.0, 0.14, 0.0}, {5.2, 5, 5}};
+  EXPECT_DOUBLE_EQ(covered_area_fraction(samples, cloud, 0.15), 3.0 / 4.0);
+  EXPECT_DOUBLE_EQ(covered_area_fraction(samples, cloud, 0.1), 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(covered_area_fraction(samples, {}, 0.15), 0.0);
+}
+
+// A cached call returns exactly what the plain query does, for points that stayed (hits) and
+// points that moved or are new; a cache that fills once per interval never goes stale.
+TEST(SurfaceDistanceCache, SameDistancesAsThePlainQueryAndOnlyNewPointsAsked) {
+  Scene s = sim::test::box_room(0, 0, 6, 4);
+  sim::test::add_box(s.mesh, {2, 1, 0}, {3, 2, 0.8});
+  const sim::RayCaster caster(s.mesh);
+  Rng rng(5);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 400; ++i)
+    pts.push_back({rng.uniform(-0.5, 6.5), rng.uniform(-0.5, 4.5), rng.uniform(-0.2, 2.8)});
+  SurfaceDistanceCache cache;
+  EXPECT_EQ(cache.distances(caster, pts, 1.0), sim::surface_distances(caster, pts, 1.0));
+  EXPECT_EQ(cache.last_hits(), 0u);
+  // The next interval: a quarter of the points moved, some are new, some are gone.
+  std::vector<Vec3> next(pts.begin() + 50, pts.end());
+  for (std::size_t i = 0; i < next.size(); i += 4) next[i].x += 0.01;
+  for (int i = 0; i < 30; ++i)
+    next.push_back({rng.uniform(0.0, 6.0), rng.uniform(0.0, 4.0), rng.uniform(0.0, 2.6)});
+  EXPECT_EQ(cache.distances(caster, next, 1.0), sim::surface_distances(caster, next, 1.0));
+  EXPECT_EQ(cache.last_hits(), 350u - 88u);  // 350 kept, every fourth of them moved
+  // The points of two intervals ago that are back are asked again (the cache holds one interval).
+  EXPECT_EQ(cache.distances(caster, pts, 1.0), sim::surface_distances(caster, pts, 1.0));
+  EXPECT_EQ(cache.last_hits(), 350u - 88u);
+}
+
+}  // namespace
+}  // namespace omtscan
