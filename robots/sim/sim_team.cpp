@@ -1,6 +1,7 @@
 #include "robots/sim/sim_team.hpp"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <string>
@@ -140,15 +141,24 @@ void SimTeam::stop(int i) {
 void SimTeam::sweep(TeamStep& out) {
   const RangeSensorOptions& o = options_.range_sensor;
   const std::vector<TeammateBody> seen = bodies();
+  std::vector<std::size_t> due;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     if (stale(static_cast<int>(i))) continue;
     const Pose2 at = robots_[i]->pose();
     if (last_sweep_[i] && distance(*last_sweep_[i], at.position()) < o.trigger_distance) continue;
     last_sweep_[i] = at.position();
-    out.scans.push_back(
-        {static_cast<int>(i), now_, Vec3{at.x, at.y, camera_->floor_z() + o.height},
-         range_sweep(camera_->caster(), camera_->floor_z(), at, o, seen, static_cast<int>(i))});
+    due.push_back(i);
   }
+  // The sweeps only read the scene: cast on both cores, handed out in robot order.
+  std::vector<RangeScan> scans(due.size());
+  tbb::parallel_for(std::size_t{0}, due.size(), [&](std::size_t k) {
+    const std::size_t i = due[k];
+    const Pose2 at = robots_[i]->pose();
+    scans[k] = {
+        static_cast<int>(i), now_, Vec3{at.x, at.y, camera_->floor_z() + o.height},
+        range_sweep(camera_->caster(), camera_->floor_z(), at, o, seen, static_cast<int>(i))};
+  });
+  for (RangeScan& scan : scans) out.scans.push_back(std::move(scan));
 }
 
 void SimTeam::hold_for_teammates(TeamStep& out) {

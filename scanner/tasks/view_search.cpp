@@ -1,9 +1,11 @@
 #include "scanner/tasks/view_search.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <tuple>
 #include <unordered_set>
@@ -164,17 +166,30 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
   }
 
   std::vector<Pose2> tried;  // every view chosen so far, kept or dropped: its frustum removes seeds
-  // The search never depends on importance, so views are scored in batches, in parallel: a batch
-  // closes when it could fill max_views; views at or below the threshold are dropped after.
-  std::vector<TaskView> pending;
-  auto score_pending = [&] {
-    if (pending.empty()) return;
-    if (options.score) {
-      tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t k) {
-        pending[k].importance =
-            view_importance(importance_state, mo, pending[k].view, options.importance).importance;
-      });
+  // The search never depends on importance: each view is scored in the background as soon as it
+  // is found, while the search goes on. A batch closes when it could fill max_views; it waits for
+  // its scores, and views at or below the threshold are dropped.
+  std::deque<TaskView> pending;  // stable references for the scoring tasks
+  tbb::task_group scoring;
+  struct WaitOnExit {  // no scoring task outlives `pending`, also when the search throws
+    tbb::task_group& group;
+    ~WaitOnExit() {
+      try {
+        group.wait();
+      } catch (...) {
+      }
     }
+  } wait_on_exit{scoring};
+  auto found = [&](const TaskView& tv) {
+    pending.push_back(tv);
+    if (!options.score) return;
+    scoring.run([&, slot = &pending.back()] {
+      slot->importance =
+          view_importance(importance_state, mo, slot->view, options.importance).importance;
+    });
+  };
+  auto score_pending = [&] {
+    scoring.wait();
     for (const TaskView& tv : pending) {
       if (options.score && !(tv.importance > options.threshold)) {
         ++out.dropped;
@@ -339,7 +354,7 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       tv.validness = pick.validness;
       tv.target = occ.center_of(seed.voxel);
       tried.push_back(tv.view);
-      pending.push_back(tv);
+      found(tv);
       if (!options.max_views || out.views.size() + pending.size() >= options.max_views)
         score_pending();
     }
