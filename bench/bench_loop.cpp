@@ -12,6 +12,7 @@
 // Counters: the stage split of the timed plans (ms, mean per plan), tasks and robots.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -45,6 +46,13 @@ class ReplanObserver : public LoopObserver {
     Planner planner(PlannerOptions::from_config(cfg_), planner_backends_from_config(cfg_, 1));
     StageTimes sum;
     int tasks = 0;
+    // Untimed warm-up, long enough for the previous interval's metrics (measured in the
+    // background, run/episode.cpp) to finish: the timed plans then have both cores to themselves.
+    const auto warm_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    while (std::chrono::steady_clock::now() < warm_until) {
+      const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
+      benchmark::DoNotOptimize(planner.plan(fresh, rec.robots, rec.index).plans.data());
+    }
     for (auto _ : state_) {
       const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
       const IntervalPlan p = planner.plan(fresh, rec.robots, rec.index);
