@@ -18,6 +18,18 @@ profiles:
     robots: [2, 4, 6, 8, 10]
     seeds: [1]
     timeout_s: 7200
+  paper:  # issue 21 on this machine: 10 robots, benchmark-paper (20 apartments spanning 35-300 m^2 and the four reference scenes), seeds 1-3
+    methods: [full, grd, seg, mtsp, amtsp, ub]
+    scenes: [benchmark:paper]
+    robots: [10]
+    seeds: [1, 2, 3]
+    timeout_s: 3600
+  paper_cluster:  # the same at the paper's scale, for --backend slurm: benchmark-80, seeds 1-10
+    methods: [full, grd, seg, mtsp, amtsp, ub]
+    scenes: [benchmark:80]
+    robots: [10]
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    timeout_s: 7200
 slurm:
   cpus_per_task: 2
   mem: 4G

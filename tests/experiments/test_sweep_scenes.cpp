@@ -213,6 +213,38 @@ TEST(ShippedBenchmarks, QuickIsASubsetOfBenchmark80WithoutSharedData) {
   }
 }
 
+// The paper profiles' scenes: twenty benchmark-80 apartments from its smallest to its largest,
+// spread (no 50 m^2 band of 35-300 empty), and the four reference scenes.
+TEST(ShippedBenchmarks, PaperIsTwentyBenchmark80ApartmentsSpanningItsAreasAndTheReferenceScenes) {
+  const Benchmark full =
+      load_benchmark(kSource / "experiments/benchmarks/benchmark-80.yaml", "/sd");
+  const Benchmark paper =
+      load_benchmark(kSource / "experiments/benchmarks/benchmark-paper.yaml", "/sd");
+  std::vector<double> areas;
+  std::vector<std::string> others;
+  for (const auto& s : paper.scenes) {
+    EXPECT_TRUE(std::find(full.scenes.begin(), full.scenes.end(), s) != full.scenes.end()) << s;
+    int seed = 0;
+    double area = 0;
+    if (std::sscanf(s.c_str(), "apartment:%d:%lf", &seed, &area) == 2)
+      areas.push_back(area);
+    else
+      others.push_back(s);
+  }
+  ASSERT_EQ(areas.size(), 20u);
+  EXPECT_EQ(*std::min_element(areas.begin(), areas.end()), 35.0);
+  EXPECT_EQ(*std::max_element(areas.begin(), areas.end()), 300.0);
+  for (double lo = 35; lo < 300; lo += 50) {
+    EXPECT_TRUE(std::any_of(areas.begin(), areas.end(), [&](double a) {
+      return a >= lo && a < lo + 50;
+    })) << lo;
+  }
+  EXPECT_THAT(others, ::testing::UnorderedElementsAre(
+                          "builtin:suncg1_like", "builtin:mp3d1_like",
+                          "/sd/worlds/aws_small_house/worlds/small_house.world",
+                          "/sd/worlds/turtlebot3/worlds/turtlebot3_house.world"));
+}
+
 // Every shipped sweep loads, has quick and full profiles, and every run resolves against the real
 // schema (so a misspelt parameter such as tasks.kapa fails here, not an hour into a sweep).
 TEST(ShippedSweeps, EverySweepResolvesAndQuickProfilesFitTheCiBudget) {
