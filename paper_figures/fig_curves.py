@@ -43,6 +43,16 @@ def stat_vs_robots(ax, runs, column, ylabel):
     ax.set_xticks(sorted(runs["robots"].unique()))
 
 
+def scenes_note(specs, most=4):
+    """The scenes named when few, else counted (a benchmark's names would make the title metres wide)."""
+    labels = sorted({C.scene_label(x) for x in specs})
+    if len(labels) <= most:
+        return "scenes: " + ", ".join(labels)
+    apartments = sum(1 for x in set(specs) if str(x).startswith("apartment:"))
+    rest = len(labels) - apartments
+    return f"{len(labels)} scenes: {apartments} apartments and {rest} others" if apartments else f"{len(labels)} scenes"
+
+
 def method_figure(ctx, out, sweep_name, fig_no, name, title):
     s = ctx.sweep(sweep_name)
     runs = s.require(2)
@@ -68,8 +78,7 @@ def method_figure(ctx, out, sweep_name, fig_no, name, title):
     stat_vs_robots(axes[1, 1], runs, "load_balance_cov", "COV of per-robot path length")
     axes[1, 1].set_title("(d) load balance (lower is more even)")
     axes[1, 1].legend(loc="best", ncol=2)
-    scenes = ", ".join(sorted({C.scene_label(x) for x in runs["scene"]}))
-    fig.suptitle(f"Fig. {fig_no} - {title} ({s.note()}; scenes: {scenes})", fontsize=9)
+    fig.suptitle(f"Fig. {fig_no} - {title} ({s.note()}; {scenes_note(runs['scene'])})", fontsize=9)
     fig.tight_layout(rect=(0, 0, 1, 0.96))
     out.figure(fig, name)
 
