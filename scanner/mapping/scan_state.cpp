@@ -77,7 +77,7 @@ MapChange ScanState::mark_footprint(Point2 centre, double radius) {
   const VoxelBox& box = occupancy_.states().box();
   const int z0 = box.empty() ? 0 : box.lo.z, z1 = box.empty() ? 1 : box.hi.z;
   // The box's own z range needs no margin (padding it grew the mirror by 2 m in z at every
-  // footprint that widened the floor: 20 m tall on a 1000 m^2 floor).
+  // footprint that widened the floor: about 70 m tall on a 1000 m^2 floor).
   occupancy_.ensure_covers({{x0, y0, z0}, {x1 + 1, y1 + 1, z1}}, box.empty());
   footprints_.insert(pack(voxel_coord(centre.x, inv), voxel_coord(centre.y, inv)));
   for (int y = y0; y <= y1; ++y) {

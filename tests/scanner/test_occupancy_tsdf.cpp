@@ -279,7 +279,7 @@ TEST(ScanState, FootprintsMarkCellsAndGrowTheGrid) {
 
 // Footprints and contacts cover their column over the mirror's own z range: widening the floor
 // must not add the grow margin above and below every time (the mirror of a 1000 m^2 floor was
-// once 20 m tall, and every per-voxel array with it).
+// once about 70 m tall, and every per-voxel array with it).
 TEST(ScanState, FootprintsThatWidenTheFloorDoNotGrowTheMirrorInZ) {
   BoxWorld world;
   world.boxes.push_back({{2.05, -1.0, 0.5}, {2.25, 1.0, 1.7}});
