@@ -114,36 +114,12 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
   auto in_range = [&](double d) { return d >= options_.min_range && d <= options_.max_range; };
 
   // 1. Allocate the blocks along [d - trunc, d + trunc] of (a subsample of) the returns. A frame
-  // meets a few hundred blocks ~10^4 times: a flat set of this frame's block keys answers the
-  // repeats without a lookup in the block map.
+  // meets a few hundred blocks ~10^4 times: a set of this frame's block keys answers the repeats
+  // without a lookup in the block map.
   std::vector<Block*> touched;
   const int stride = options_.allocation_stride;
-  constexpr std::uint64_t kNoKey = ~std::uint64_t{0};
-  std::vector<std::uint64_t> seen(1024, kNoKey);
-  std::size_t seen_count = 0;
-  auto first_in_frame = [&](std::uint64_t key) {
-    if (2 * (seen_count + 1) > seen.size()) {  // grow: rehash what is there
-      std::vector<std::uint64_t> old_keys(2 * seen.size(), kNoKey);
-      old_keys.swap(seen);
-      for (std::uint64_t k : old_keys) {
-        if (k == kNoKey) continue;
-        std::size_t i =
-            static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ULL) >> 32) & (seen.size() - 1);
-        while (seen[i] != kNoKey) i = (i + 1) & (seen.size() - 1);
-        seen[i] = k;
-      }
-    }
-    const std::size_t mask = seen.size() - 1;
-    for (std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 32) & mask;;
-         i = (i + 1) & mask) {
-      if (seen[i] == key) return false;
-      if (seen[i] == kNoKey) {
-        seen[i] = key;
-        ++seen_count;
-        return true;
-      }
-    }
-  };
+  frame_blocks_.clear();
+
   for (int v = 0; v < h; v += stride) {
     const double yc = (v + 0.5 - cy) / fy;
     for (int u = 0; u < w; u += stride) {
@@ -158,7 +134,7 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
         const VoxelIndex b = tsdf_block_of(index_of(o + r * t));
         if (b == last) continue;
         last = b;
-        if (!first_in_frame(pack(b))) continue;
+        if (!frame_blocks_.insert(pack(b))) continue;
         touched.push_back(&get_block(b));
       }
     }

@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/key_set.hpp"
 #include "core/vec3.hpp"
 #include "scanner/mapping/depth_frame.hpp"
 #include "scanner/mapping/voxel_grid.hpp"
@@ -114,6 +115,7 @@ class TsdfVolume {
   TsdfOptions options_;
   double inv_voxel_;
   std::unordered_map<std::uint64_t, std::unique_ptr<Block>> blocks_;
+  KeySet frame_blocks_;  // the blocks of the frame being fused
 };
 
 /// Block containing a TSDF voxel index.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -275,6 +276,26 @@ TEST(ScanState, FootprintsMarkCellsAndGrowTheGrid) {
   state.mark_path(path, 0.18);
   for (int x = 100; x <= 110; ++x) EXPECT_TRUE(state.footprint(x, -40)) << x;
   EXPECT_THROW(state.mark_footprint({0.0, 0.0}, -1.0), InvalidArgument);
+}
+
+// Merged changes are deduplicated without losing any (ScanMaps compacts its pending changes
+// before they grow without bound).
+TEST(MapChange, CompactKeepsEachChangeOnce) {
+  MapChange a, b;
+  a.occupancy = {{1, 2, 3}, {0, 0, 0}, {-4, 5, 6}};
+  a.tsdf_blocks = {{1, 1, 1}};
+  b.occupancy = {{0, 0, 0}, {1, 2, 3}, {7, 7, 7}};
+  b.tsdf_blocks = {{1, 1, 1}, {-1, 0, 2}};
+  a.merge(b);
+  a.compact();
+  auto has = [](const std::vector<VoxelIndex>& v, VoxelIndex x) {
+    return std::count(v.begin(), v.end(), x);
+  };
+  EXPECT_EQ(a.occupancy.size(), 4u);
+  for (VoxelIndex x : {VoxelIndex{1, 2, 3}, {0, 0, 0}, {-4, 5, 6}, {7, 7, 7}})
+    EXPECT_EQ(has(a.occupancy, x), 1);
+  EXPECT_EQ(a.tsdf_blocks.size(), 2u);
+  EXPECT_EQ(has(a.tsdf_blocks, VoxelIndex{-1, 0, 2}), 1);
 }
 
 // Footprints and contacts cover their column over the mirror's own z range: widening the floor
