@@ -45,7 +45,8 @@ void print_metrics(const EpisodeReport& r, const std::string& out, bool physical
   fmt::print("\n{:<28} {}\n", "termination", m.termination_reason);
   fmt::print("{:<28} {:.1f} %  (with floor/ceiling {:.1f} %)\n", "completeness", m.completeness_pct,
              m.completeness_all_pct);
-  fmt::print("{:<28} {:.4f} m\n", "accuracy (mean distance)", m.accuracy_m);
+  fmt::print("{:<28} {:.4f} m  (RMS {:.4f} m)\n", "accuracy (mean distance)", m.accuracy_m,
+             m.accuracy_rms_m);
   fmt::print("{:<28} {:.1f} m  ({:.3f} m per m^2 of {:.1f} m^2)\n", "total energy", m.energy_m,
              m.energy_per_m2, m.area_m2);
   const double driven = m.waste_taken_m + m.waste_abandoned_m + m.waste_revisit_m + m.waste_other_m;

@@ -17,18 +17,32 @@ def first_run(rows):
     return rows.sort_values("seed").iloc[0]
 
 
-def panel_grid(ctx, out, sweep, cells, row_labels, col_labels, name, title, size=2.6):
-    """cells[i][j] is a summary row or None; draws one picture per cell."""
-    nr, nc = len(row_labels), len(col_labels)
-    aspects = []  # height / width of each row's panels, from the row's first reconstruction
-    for row in cells:
-        a = 1.0
-        first = next((c for c in row if c is not None), None)
-        img = C.reconstruction_image(sweep.run_dir(first["key"])) if first is not None else None
+def row_extent(sweep, row):
+    """(x0, x1, y0, y1) that holds every panel of a row (one scene): the union of the runs'
+    reconstructions and driven paths, so that the panels of a scene line up; None without data."""
+    boxes = []
+    for c in row:
+        if c is None:
+            continue
+        folder = sweep.run_dir(c["key"])
+        img = C.reconstruction_image(folder)
         if img is not None:
-            x0, x1, y0, y1 = img[1]
-            a = float(np.clip((y1 - y0) / max(x1 - x0, 1e-6), 0.4, 2.5))
-        aspects.append(a)
+            boxes.append(img[1])
+        paths = C.read_paths(folder)
+        if paths is not None and len(paths):
+            boxes.append((paths["x"].min() - 0.3, paths["x"].max() + 0.3, paths["y"].min() - 0.3, paths["y"].max() + 0.3))
+    if not boxes:
+        return None
+    b = np.array(boxes, dtype=float)
+    return float(b[:, 0].min()), float(b[:, 1].max()), float(b[:, 2].min()), float(b[:, 3].max())
+
+
+def panel_grid(ctx, out, sweep, cells, row_labels, col_labels, name, title, size=2.6):
+    """cells[i][j] is a summary row or None; draws one picture per cell, every panel of a row on the
+    row's common extent."""
+    nr, nc = len(row_labels), len(col_labels)
+    extents = [row_extent(sweep, row) for row in cells]
+    aspects = [1.0 if e is None else float(np.clip((e[3] - e[2]) / max(e[1] - e[0], 1e-6), 0.4, 2.5)) for e in extents]
     heights = [size * a + 0.6 for a in aspects]
     fig, axes = plt.subplots(nr, nc, figsize=(size * nc, sum(heights) + 0.4), squeeze=False,
                              gridspec_kw={"height_ratios": heights})
@@ -41,6 +55,9 @@ def panel_grid(ctx, out, sweep, cells, row_labels, col_labels, name, title, size
                 ax.text(0.5, 0.5, "no run", ha="center", va="center", transform=ax.transAxes, color="#888")
                 continue
             C.draw_run_paths(ax, sweep.run_dir(row["key"]), title=C.metrics_line(row))
+            if extents[i] is not None:
+                ax.set_xlim(extents[i][0], extents[i][1])
+                ax.set_ylim(extents[i][2], extents[i][3])
             if j == 0:
                 ax.set_ylabel(row_labels[i], fontsize=8)
             if i == 0:

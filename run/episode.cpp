@@ -149,12 +149,13 @@ class EpisodeObserver : public LoopObserver {
     finish();
     std::vector<Vec3> pts = surface_positions(maps_);
     const std::size_t slot = timeline_.size();
-    timeline_.push_back({rec.index, rec.t_end, rec.frames_total, 0.0, 0.0});
+    timeline_.push_back({rec.index, rec.t_end, rec.frames_total, 0.0, 0.0, 0.0});
     background_.run([this, slot, rec, pts = std::move(pts)] {
       const ReconstructionQuality q =
           reconstruction_quality(scannable_, all_, pts, caster_, QualityOptions{}, &distances_);
       timeline_[slot].completeness_pct = q.completeness_pct;
       timeline_[slot].accuracy_m = q.accuracy_m;
+      timeline_[slot].accuracy_rms_m = q.accuracy_rms_m;
       if (opt_.progress) {
         log::info(
             "interval {:3d} | t {:6.1f} s | {:5d} frames | {:3d} tasks ({} assigned) | "
@@ -189,6 +190,7 @@ json metrics_json(const EpisodeMetrics& m) {
       {"completeness_pct", m.completeness_pct},
       {"completeness_all_pct", m.completeness_all_pct},
       {"accuracy_m", m.accuracy_m},
+      {"accuracy_rms_m", m.accuracy_rms_m},
       {"energy_m", m.energy_m},
       {"energy_per_m2", m.energy_per_m2},
       {"load_balance_cov", m.load_balance_cov},
@@ -463,6 +465,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
     m.completeness_pct = q.completeness_pct;
     m.completeness_all_pct = q.completeness_all_pct;
     m.accuracy_m = q.accuracy_m;
+    m.accuracy_rms_m = q.accuracy_rms_m;
     m.area_m2 = world->reach.area_m2;
     if (report.oracle) {
       m.observable_pct = report.oracle->observable_pct;

@@ -39,10 +39,12 @@ struct TimelinePoint {
   int frames = 0;
   double completeness_pct = 0.0;
   double accuracy_m = 0.0;
+  double accuracy_rms_m = 0.0;
 };
 
 struct EpisodeMetrics {
-  double completeness_pct = 0.0, completeness_all_pct = 0.0, accuracy_m = 0.0;
+  double completeness_pct = 0.0, completeness_all_pct = 0.0, accuracy_m = 0.0,
+         accuracy_rms_m = 0.0;
   double energy_m = 0.0, energy_per_m2 = 0.0, load_balance_cov = 0.0;
   int frames = 0, intervals = 0, collisions = 0, blocked_replans = 0, fallbacks = 0,
       stale_events = 0, robot_contacts = 0;

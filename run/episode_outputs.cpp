@@ -256,7 +256,8 @@ void write_episode_files(const EpisodeFiles& f) {
                         {"t", t.t},
                         {"frames", t.frames},
                         {"completeness_pct", t.completeness_pct},
-                        {"accuracy_m", t.accuracy_m}});
+                        {"accuracy_m", t.accuracy_m},
+                        {"accuracy_rms_m", t.accuracy_rms_m}});
   }
   run["timeline"] = timeline;
   json intervals = json::array();

@@ -117,9 +117,14 @@ ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scann
     const std::vector<double> d =
         cache ? cache->distances(caster, reconstructed, options.accuracy_cap)
               : sim::surface_distances(caster, reconstructed, options.accuracy_cap);
-    double sum = 0.0;
-    for (double v : d) sum += std::min(v, options.accuracy_cap);
+    double sum = 0.0, sum_sq = 0.0;
+    for (double v : d) {
+      const double c = std::min(v, options.accuracy_cap);
+      sum += c;
+      sum_sq += c * c;
+    }
     q.accuracy_m = sum / static_cast<double>(d.size());
+    q.accuracy_rms_m = std::sqrt(sum_sq / static_cast<double>(d.size()));
   }
   return q;
 }

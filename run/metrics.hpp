@@ -20,6 +20,7 @@ struct ReconstructionQuality {
       0.0;  // area share of GT samples (floor/ceiling excluded) near the reconstruction
   double completeness_all_pct = 0.0;  // the same with floor and ceiling
   double accuracy_m = 0.0;            // mean distance from reconstructed points to the GT surface
+  double accuracy_rms_m = 0.0;        // root mean square of the same distances (the paper's figure)
   std::size_t reconstructed_points = 0;
 };
 
@@ -50,8 +51,8 @@ class SurfaceDistanceCache {
   std::size_t hits_ = 0;
 };
 
-/// Area-weighted completeness of both GT sample sets and the mean GT-surface distance of the
-/// points (through `cache` when given: the same numbers, fewer queries).
+/// Area-weighted completeness of both GT sample sets and the mean and RMS GT-surface distance of
+/// the points (through `cache` when given: the same numbers, fewer queries).
 ReconstructionQuality reconstruction_quality(const sim::SurfaceSamples& gt_scannable,
                                              const sim::SurfaceSamples& gt_all,
                                              std::span<const Vec3> reconstructed,

@@ -61,7 +61,8 @@ def fake_run(method, scene, robots, seed, labels):
         f = (i + 1) * frames_per + int(rng.integers(0, 5))
         c = final_c * (1 - math.exp(-2.5 * (i + 1) / n_int))
         timeline.append({"interval": i, "t": 10.0 * (i + 1), "frames": f, "completeness_pct": c,
-                         "accuracy_m": 0.002 + 0.001 * rng.random()})
+                         "accuracy_m": 0.002 + 0.001 * rng.random(),
+                         "accuracy_rms_m": 0.004 + 0.002 * rng.random()})
         stages = {"maps": 1.0, "tasks": 5 * kappa, "assign": 2 * kappa * robots, "route": 0.5 * kappa,
                   "smooth": 8.0 * robots}
         stages["total"] = sum(stages.values())
@@ -76,6 +77,7 @@ def fake_run(method, scene, robots, seed, labels):
     cov = float(np.std(lengths) / np.mean(lengths)) if robots > 1 else 0.0
     metrics = {
         "completeness_pct": final_c, "completeness_all_pct": final_c * 0.8, "accuracy_m": timeline[-1]["accuracy_m"],
+        "accuracy_rms_m": timeline[-1]["accuracy_rms_m"],
         "energy_m": energy, "energy_per_m2": energy / area, "load_balance_cov": cov, "frames": timeline[-1]["frames"],
         "sim_time_s": 10.0 * n_int, "wall_time_s": 2.0 + rng.random(), "intervals": n_int,
         "interval_duration_s_mean": 10.0, "collisions": 0, "fallbacks": 0, "stale_events": 0,

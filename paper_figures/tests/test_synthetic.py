@@ -64,7 +64,11 @@ def main():
         print("   ", p)
     expect(not problems, f"all sweeps: check_outputs finds every one of {len(names)} outputs valid")
     t1 = open(os.path.join(full, "figures", "table1_ablation.md")).read()
-    expect("| Full |" in t1 and "| NoPO |" in t1 and "0.525" in t1, "table 1 lists the methods and the paper's numbers")
+    expect("| Full |" in t1 and "| NoPO |" in t1 and "0.525" in t1 and "81.90" in t1 and "0.0576" in t1,
+           "table 1 lists the methods and every method's paper numbers")
+    paired = open(os.path.join(full, "figures", "table1_ablation_paired.md")).read()
+    expect("| NoPO |" in paired and "| Full |" not in paired and "±" in paired,
+           "table 1's paired differences list each method against Full")
     tex = open(os.path.join(full, "figures", "table3_timing.tex")).read()
     expect("\\begin{tabular}" in tex and "\\_" not in tex.split("\\caption")[0], "table 3 is LaTeX")
 

@@ -1,6 +1,7 @@
 // The paper's metrics against known answers, and the caches that make them cheap per interval.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -45,6 +46,23 @@ TEST(SurfaceDistanceCache, SameDistancesAsThePlainQueryAndOnlyNewPointsAsked) {
   // The points of two intervals ago that are back are asked again (the cache holds one interval).
   EXPECT_EQ(cache.distances(caster, pts, 1.0), sim::surface_distances(caster, pts, 1.0));
   EXPECT_EQ(cache.last_hits(), 350u - 88u);
+}
+
+// Mean and RMS distance of points at known heights above the floor of a box room, and the cap.
+TEST(ReconstructionQuality, MeanAndRmsDistanceOfPointsAtKnownDistances) {
+  const Scene s = sim::test::box_room(0, 0, 6, 4);
+  const sim::RayCaster caster(s.mesh);
+  const sim::SurfaceSamples none;
+  // 0.1, 0.3 and 0.5 m above the floor in the middle of the room (the walls are 2 m away).
+  const std::vector<Vec3> pts{{3, 2, 0.1}, {3, 2, 0.3}, {3, 2, 0.5}};
+  const ReconstructionQuality q = reconstruction_quality(none, none, pts, caster);
+  EXPECT_NEAR(q.accuracy_m, 0.3, 1e-9);
+  EXPECT_NEAR(q.accuracy_rms_m, std::sqrt((0.01 + 0.09 + 0.25) / 3.0), 1e-9);
+  EXPECT_GT(q.accuracy_rms_m, q.accuracy_m);  // RMS weighs the far points more
+  const ReconstructionQuality capped = reconstruction_quality(
+      none, none, std::vector<Vec3>{{3, 2, 0.1}, {3, 2, 1.4}}, caster, QualityOptions{0.15, 0.5});
+  EXPECT_NEAR(capped.accuracy_m, 0.3, 1e-9);
+  EXPECT_NEAR(capped.accuracy_rms_m, std::sqrt((0.01 + 0.25) / 2.0), 1e-9);
 }
 
 }  // namespace
