@@ -33,14 +33,27 @@ def methods_of(runs):
 
 
 def stat_vs_robots(ax, runs, column, ylabel):
-    for i, m in enumerate(methods_of(runs)):
+    """Mean ± std of a column against the robot count per method; with one robot count (the paper
+    profiles run 10 robots only) one bar per method instead."""
+    methods = methods_of(runs)
+    counts = sorted(runs["robots"].unique())
+    if len(counts) == 1:
+        vals = [pd.to_numeric(runs[runs["method"] == m][column], errors="coerce") for m in methods]
+        ax.bar(range(len(methods)), [v.mean() for v in vals], yerr=[v.std(ddof=0) for v in vals], capsize=2,
+               color=[color(m, i) for i, m in enumerate(methods)])
+        ax.set_xticks(range(len(methods)))
+        ax.set_xticklabels([C.label(m) for m in methods], fontsize=8)
+        ax.set_xlabel(f"method ({counts[0]} robots)")
+        ax.set_ylabel(ylabel)
+        return
+    for i, m in enumerate(methods):
         g = runs[runs["method"] == m].groupby("robots")[column]
         mean, std = g.mean(), g.std(ddof=0).fillna(0)
         ax.errorbar(mean.index, mean.values, yerr=std.values, color=color(m, i), marker="o", ms=3.5, lw=1.2,
                     capsize=2, label=C.label(m))
     ax.set_xlabel("robots")
     ax.set_ylabel(ylabel)
-    ax.set_xticks(sorted(runs["robots"].unique()))
+    ax.set_xticks(counts)
 
 
 def scenes_note(specs, most=4):
@@ -62,22 +75,26 @@ def method_figure(ctx, out, sweep_name, fig_no, name, title):
     per_method = {m: at[at["method"] == m] for m in methods_of(at)}
     tls = {m: timelines(s, rows) for m, rows in per_method.items()}
     grid = frame_grid([tl for v in tls.values() for tl in v])
+    # The paper's error is an RMS; sweeps from before it was recorded show the mean distance.
+    rms = all("accuracy_rms_m" in tl for v in tls.values() for tl in v if not tl.empty)
+    error = "accuracy_rms_m" if rms else "accuracy_m"
     for i, (m, t) in enumerate(tls.items()):
         C.band_plot(axes[0, 0], grid, C.curve_on_frames(t, "completeness_pct", grid), color(m, i), C.label(m))
-        C.band_plot(axes[0, 1], grid, C.curve_on_frames(t, "accuracy_m", grid) * 1000.0, color(m, i), C.label(m))
+        C.band_plot(axes[0, 1], grid, C.curve_on_frames(t, error, grid) * 1000.0, color(m, i), C.label(m))
     n_each = ", ".join(sorted({str(len(v)) for v in per_method.values()}))
     axes[0, 0].set_title(f"(a) completeness, {r_star} robots (mean ± std of {n_each} runs each)")
     axes[0, 0].set_xlabel("frames (all robots)")
     axes[0, 0].set_ylabel("completeness (%)")
     axes[0, 0].legend(loc="lower right", ncol=2)
-    axes[0, 1].set_title(f"(b) accuracy (mean distance to the ground truth), {r_star} robots")
+    axes[0, 1].set_title(f"(b) accuracy ({'RMS' if rms else 'mean'} distance to the ground truth), {r_star} robots")
     axes[0, 1].set_xlabel("frames (all robots)")
     axes[0, 1].set_ylabel("error (mm)")
     stat_vs_robots(axes[1, 0], runs, "energy_per_m2", "total path length per m² (m/m²)")
     axes[1, 0].set_title("(c) total energy")
     stat_vs_robots(axes[1, 1], runs, "load_balance_cov", "COV of per-robot path length")
     axes[1, 1].set_title("(d) load balance (lower is more even)")
-    axes[1, 1].legend(loc="best", ncol=2)
+    if runs["robots"].nunique() > 1:
+        axes[1, 1].legend(loc="best", ncol=2)
     fig.suptitle(f"Fig. {fig_no} - {title} ({s.note()}; {scenes_note(runs['scene'])})", fontsize=9)
     fig.tight_layout(rect=(0, 0, 1, 0.96))
     out.figure(fig, name)

@@ -18,6 +18,12 @@ profiles:
     robots: [1, 3, 5, 7, 9]
     seeds: [1, 2, 3]
     timeout_s: 7200
+  paper:  # issue 21 on this machine: Fig. 15 on two reference scenes and a 152 m^2 apartment, one seed (60 runs)
+    methods: [full, mtsp, seg, grd]
+    scenes: [builtin:suncg1_like, builtin:mp3d1_like, apartment:1060:152]
+    robots: [1, 3, 5, 7, 9]
+    seeds: [1]
+    timeout_s: 3600
   physical:  # Fig. 15 on suncg1_like with robots that interfere (issue 18)
     methods: [full, mtsp, seg, grd]
     scenes: [builtin:suncg1_like]
