@@ -210,6 +210,7 @@ json metrics_json(const EpisodeMetrics& m) {
       {"teammate_hits_dropped", m.teammate_hits_dropped},
       {"blocked_replans", m.blocked_replans},
       {"covered_view_stops", m.covered_view_stops},
+      {"unseen_looks", m.unseen_looks},
       {"fallbacks", m.fallbacks},
       {"stale_events", m.stale_events},
       {"planning_time_ms_mean", m.planning_ms_mean},
@@ -499,6 +500,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
   m.planned_waits = static_cast<int>(r.waits.size());
   m.blocked_replans = r.blocked_replans();
   m.covered_view_stops = r.covered_view_stops;
+  m.unseen_looks = r.unseen_looks;
   m.stale_events = r.count(RobotEvent::Kind::kStale);
   double objective_sum = 0.0;
   for (const auto& rec : r.intervals) {

@@ -43,8 +43,7 @@ struct TimelinePoint {
 };
 
 struct EpisodeMetrics {
-  double completeness_pct = 0.0, completeness_all_pct = 0.0, accuracy_m = 0.0,
-         accuracy_rms_m = 0.0;
+  double completeness_pct = 0.0, completeness_all_pct = 0.0, accuracy_m = 0.0, accuracy_rms_m = 0.0;
   double energy_m = 0.0, energy_per_m2 = 0.0, load_balance_cov = 0.0;
   int frames = 0, intervals = 0, collisions = 0, blocked_replans = 0, fallbacks = 0,
       stale_events = 0, robot_contacts = 0;
@@ -54,6 +53,7 @@ struct EpisodeMetrics {
   double coordination_wait_s = 0.0, planned_wait_s = 0.0, safety_hold_s = 0.0;
   int coordination_replans = 0, planned_waits = 0;
   int covered_view_stops = 0;  // loop.recheck_views_s
+  int unseen_looks = 0;        // loop.unseen_look_m
   int deadlocks_resolved = 0, teammate_pixels_dropped = 0, teammate_hits_dropped = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
   double planning_ms_mean = 0.0, planning_ms_max = 0.0, interval_s_mean = 0.0;

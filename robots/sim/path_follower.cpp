@@ -35,6 +35,7 @@ PathFollower::PathFollower(Pose2 start, const DiscCollider& collider, MotionOpti
 
 void PathFollower::follow(TimedPath path) {
   path.validate();
+  look_.reset();
   const TimedPathSample& first = path.samples.front();
   const double gap = distance(first.position(), pose_.position());
   if (gap > 1e-6) {
@@ -64,6 +65,7 @@ void PathFollower::follow(TimedPath path) {
 
 void PathFollower::stop() {
   has_path_ = false;
+  look_.reset();
 }
 
 double PathFollower::clearance_ahead(Point2 p, double metres) const {
@@ -135,8 +137,9 @@ double PathFollower::yaw_at(double tau) const {
   return yaws_[i] + f * (yaws_[i + 1] - yaws_[i]);
 }
 
-std::optional<FrameTrigger> PathFollower::check_triggers(bool at_task_view, int sample) {
-  std::uint8_t reasons = 0;
+std::optional<FrameTrigger> PathFollower::check_triggers(bool at_task_view, int sample,
+                                                         bool look_done) {
+  std::uint8_t reasons = look_done ? kFrameLook : 0;
   if (!has_frame_) {
     reasons |= kFrameInitial;
   } else {
@@ -176,7 +179,20 @@ StepResult PathFollower::step() {
   time_ += dt;
   bool at_task_view = false;
   int task_sample = -1;
-  if (has_path_ && held_) {
+  bool look_done = false;
+  if (has_path_ && look_) {
+    // Looking: the path waits as when held; the camera turns to the look's yaw, rate limited,
+    // and the frame there ends the look.
+    const double diff = angle_diff(*look_, pose_.theta);
+    const double max_turn = options_.max_yaw_rate * dt;
+    if (std::abs(diff) <= max_turn) {
+      pose_.theta = wrap_angle(*look_);
+      look_.reset();
+      look_done = true;
+    } else {
+      pose_.theta = wrap_angle(pose_.theta + std::copysign(max_turn, diff));
+    }
+  } else if (has_path_ && held_) {
     // Waiting: the path's clock waits too (elapsed_ does not advance).
   } else if (has_path_ && !blocked_) {
     elapsed_ += dt;
@@ -220,7 +236,7 @@ StepResult PathFollower::step() {
       if (tau_ >= end && pending_task_view_ < 0 && yaw_settled) has_path_ = false;
     }
   }
-  result.frame = check_triggers(at_task_view, task_sample);
+  result.frame = check_triggers(at_task_view, task_sample, look_done);
   return result;
 }
 

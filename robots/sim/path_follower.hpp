@@ -40,6 +40,7 @@ enum FrameReason : std::uint8_t {
   kFrameMoved = 1 << 1,
   kFrameTurned = 1 << 2,
   kFrameTaskView = 1 << 3,
+  kFrameLook = 1 << 4,  // the end of a look (PathFollower::look)
 };
 
 struct FrameTrigger {
@@ -82,6 +83,13 @@ class PathFollower {
   /// from where it stopped at no more than its speed.
   void hold(bool on) { held_ = on; }
   bool held() const { return held_; }
+  /// A look: the robot stands still as when held while its camera turns to `yaw` (at its yaw
+  /// rate), takes a frame there and goes on along its path (the camera turning back as it
+  /// drives). Ignored without a path; a new look replaces one under way.
+  void look(double yaw) {
+    if (has_path_) look_ = yaw;
+  }
+  bool looking() const { return look_.has_value(); }
   /// The unit direction the robot is about to move in (along its path, `ahead` metres on), or
   /// none when it is not moving along a path.
   std::optional<Point2> motion_direction(double ahead = 0.1) const;
@@ -119,7 +127,7 @@ class PathFollower {
   Point2 position_at(double tau) const;
   double yaw_at(double tau) const;
   int next_task_view(int from) const;
-  std::optional<FrameTrigger> check_triggers(bool at_task_view, int sample);
+  std::optional<FrameTrigger> check_triggers(bool at_task_view, int sample, bool look_done = false);
 
   const DiscCollider* collider_;
   MotionOptions options_;
@@ -128,6 +136,7 @@ class PathFollower {
   double odometer_ = 0.0;
   bool blocked_ = false;
   bool held_ = false;
+  std::optional<double> look_;  // the yaw of a look under way
 
   bool has_path_ = false;
   TimedPath path_;  // as followed, with a lead-in sample first when lead_ == 1

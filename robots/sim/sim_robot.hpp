@@ -37,6 +37,7 @@ class SimRobot {
   void follow(TimedPath path) { follower_.follow(std::move(path)); }
   void stop() { follower_.stop(); }
   void hold(bool on) { follower_.hold(on); }
+  void look(double yaw) { follower_.look(yaw); }
 
   /// One time step of motion; the frame (if triggered) is not captured yet. A collision carries
   /// this robot's id.

@@ -119,6 +119,7 @@ RobotState SimTeam::state(int i) const {
   s.speed = speeds_[static_cast<std::size_t>(i)];
   s.wait_s = safety_.wait_s(static_cast<std::size_t>(i));
   s.radius = options_.motion.radius;
+  s.looking = r.motion().looking();
   if (!r.idle()) {
     s.plan_time_s = r.motion().path_time();
     s.plan_views_reached = r.motion().task_views_reached();
@@ -136,6 +137,13 @@ void SimTeam::follow(int i, const TimedTrajectory& plan) {
 
 void SimTeam::stop(int i) {
   robots_.at(static_cast<std::size_t>(i))->stop();
+}
+
+bool SimTeam::look(int i, double yaw) {
+  SimRobot& r = *robots_.at(static_cast<std::size_t>(i));
+  if (r.idle() || r.blocked()) return false;
+  r.look(yaw);
+  return true;
 }
 
 void SimTeam::sweep(TeamStep& out) {

@@ -63,6 +63,7 @@ class SimTeam : public RobotTeam {
   double now() const override { return now_; }
   void follow(int i, const TimedTrajectory& plan) override;
   void stop(int i) override;
+  bool look(int i, double yaw) override;
   TeamStep advance(double dt) override;
 
   const SimRobot& robot(int i) const { return *robots_[static_cast<std::size_t>(i)]; }

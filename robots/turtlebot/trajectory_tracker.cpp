@@ -34,11 +34,20 @@ void TrajectoryTracker::follow(const TimedTrajectory& t, double now) {
   pending_ = next_task_point(-1);
   waiting_ = arrived_ = false;
   wait_start_ = now;
+  look_.reset();
 }
 
 void TrajectoryTracker::stop() {
   active_ = false;
   waiting_ = arrived_ = held_ = false;
+  look_.reset();
+}
+
+void TrajectoryTracker::look(double yaw, double now) {
+  if (!active_) return;
+  look_ = yaw;
+  look_aligned_ = false;
+  look_start_ = now;
 }
 
 double TrajectoryTracker::clearance_ahead(Point2 base, Point2 p, double metres) const {
@@ -73,7 +82,16 @@ double TrajectoryTracker::yaw_at(double t) const {
 
 void TrajectoryTracker::advance_schedule(double dt, const Pose2& base, double camera_yaw,
                                          double now) {
-  if (!active_ || held_) return;
+  if (!active_) return;
+  if (look_) {  // the schedule waits for the look's frame (or gives up on it)
+    if (!look_aligned_ && std::abs(angle_diff(camera_yaw, *look_)) <= options_.yaw_tolerance) {
+      look_aligned_ = true;
+      look_aligned_t_ = now;
+    }
+    if (now - look_start_ > options_.task_view_timeout_s) look_.reset();
+    return;
+  }
+  if (held_) return;
   const double pos_tol = options_.control == ControlMode::kMoveBase
                              ? std::max(kMoveBaseTolerance, options_.position_tolerance_m)
                              : options_.position_tolerance_m;
@@ -148,6 +166,13 @@ TrackerCommand TrajectoryTracker::command(const Pose2& base, double camera_yaw) 
   c.pan = options_.camera == CameraMount::kPan ? angle_diff(camera_yaw, base.theta) : 0.0;  // hold
   if (!active_) return c;
   const double wmax = options_.max_angular_speed;
+  if (look_) {  // stand; the camera (or the base, for a fixed camera) turns to the look
+    if (options_.camera == CameraMount::kPan)
+      c.pan = angle_diff(*look_, base.theta);
+    else
+      c.w = std::clamp(options_.angular_gain * angle_diff(*look_, base.theta), -wmax, wmax);
+    return c;
+  }
   if (options_.control ==
       ControlMode::kMoveBase) {  // move_base drives; the camera looks as the goal will
     if (options_.camera == CameraMount::kPan) c.pan = angle_diff(goal()->pose.theta, base.theta);

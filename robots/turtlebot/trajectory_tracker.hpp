@@ -72,6 +72,17 @@ class TrajectoryTracker {
   /// The task view's frame was taken: the schedule moves on.
   void task_frame_taken();
 
+  /// A look (the scan loop's unseen_look_m): the schedule waits while the robot stands and its
+  /// camera turns to `yaw` (the pan unit, or the base with a fixed camera); a frame taken once it
+  /// is there ends the look (look_frame_taken), as does task_view_timeout_s. Ignored when idle.
+  void look(double yaw, double now);
+  bool looking() const { return look_.has_value(); }
+  /// True while a look's camera is at its yaw since looked_at(): a frame stamped at or after it
+  /// is the look's frame.
+  bool wants_look_frame() const { return look_.has_value() && look_aligned_; }
+  double looked_at() const { return look_aligned_t_; }
+  void look_frame_taken() { look_.reset(); }
+
   /// The safety layer holds the robot: the schedule does not move on while held.
   void hold(bool on) { held_ = on; }
   bool held() const { return held_; }
@@ -101,6 +112,9 @@ class TrajectoryTracker {
   bool arrived_ = false;  // ... and the robot is there, camera aligned
   double arrived_t_ = 0.0;
   double wait_start_ = 0.0;
+  std::optional<double> look_;  // the yaw of a look under way
+  bool look_aligned_ = false;
+  double look_start_ = 0.0, look_aligned_t_ = 0.0;
   int task_views_done_ = 0;
   int task_views_skipped_ = 0;
 };

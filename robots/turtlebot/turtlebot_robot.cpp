@@ -375,7 +375,7 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
   const RigidTransform rt = rigid(T.transform);
   const Pose2 cam{rt.t.x, rt.t.y, optical_heading(rt)};
   const double stamp = rel(m->header.stamp);
-  bool at_task = false;
+  bool at_task = false, at_look = false;
   {
     std::lock_guard<std::mutex> lock(mu_);
     const double now = rel(ros::Time::now());
@@ -391,11 +391,12 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
       return;
     }
     at_task = tracker_.wants_task_frame() && stamp >= tracker_.arrived_at();
+    at_look = tracker_.wants_look_frame() && stamp >= tracker_.looked_at();
     const bool moved =
         !last_frame_ ||
         distance(cam.position(), last_frame_->position()) > options_.trigger_distance ||
         std::abs(angle_diff(cam.theta, last_frame_->theta)) > options_.trigger_angle;
-    if (!at_task && !moved) return;
+    if (!at_task && !at_look && !moved) return;
   }
   ProjectionResult r = project_cloud(layout, rt, po);
   std::lock_guard<std::mutex> lock(mu_);
@@ -408,6 +409,7 @@ void TurtlebotRobot::on_cloud(const sensor_msgs::PointCloud2::ConstPtr& m) {
   r.frame->stamp_s = stamp;
   r.frame->at_task_view = at_task;
   if (at_task) tracker_.task_frame_taken();
+  if (at_look) tracker_.look_frame_taken();
   last_frame_ = cam;
   ++counters_.frames;
   frames_.push_back(std::move(*r.frame));
@@ -421,6 +423,7 @@ RobotState TurtlebotRobot::state(double now) {
   if (filter_.has_pose()) s.pose = {filter_.pose().x, filter_.pose().y, camera_yaw_};
   s.odometer_m = filter_.odometer();
   s.idle = tracker_.idle();
+  s.looking = tracker_.looking();
   s.responsive = !filter_.stale(now);
   s.speed = options_.config.speed;
   s.radius = options_.config.radius;
@@ -461,6 +464,13 @@ void TurtlebotRobot::follow(const TimedTrajectory& plan, double now) {
 void TurtlebotRobot::close() {
   closing_ = true;
   stop();
+}
+
+bool TurtlebotRobot::look(double yaw, double now) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (tracker_.idle() || options_.config.control == ControlMode::kMoveBase) return false;
+  tracker_.look(yaw, now);
+  return true;
 }
 
 void TurtlebotRobot::stop() {

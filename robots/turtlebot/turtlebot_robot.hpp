@@ -48,6 +48,8 @@ class TurtlebotRobot {
   bool has_pose() const;
   void follow(const TimedTrajectory& plan, double now);
   void stop();
+  /// A look (RobotTeam::look) at team time `now`; false when idle or driven by move_base.
+  bool look(double yaw, double now);
   /// Stops the robot and makes callbacks that wait return at once (before the spinners stop).
   void close();
   /// The loop let `dt` of the plan's schedule pass (team time `now`).

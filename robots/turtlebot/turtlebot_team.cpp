@@ -145,6 +145,10 @@ void TurtlebotTeam::stop(int i) {
   impl_->robots.at(static_cast<std::size_t>(i))->stop();
 }
 
+bool TurtlebotTeam::look(int i, double yaw) {
+  return impl_->robots.at(static_cast<std::size_t>(i))->look(yaw, now());
+}
+
 TeamStep TurtlebotTeam::advance(double dt) {
   Impl& m = *impl_;
   const double start = now();

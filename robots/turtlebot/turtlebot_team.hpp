@@ -62,6 +62,7 @@ class TurtlebotTeam : public RobotTeam {
   double now() const override;
   void follow(int i, const TimedTrajectory& plan) override;
   void stop(int i) override;
+  bool look(int i, double yaw) override;
   TeamStep advance(double dt) override;
 
   /// Stops every robot (zero velocity) and the callback threads.

@@ -29,6 +29,8 @@ struct RobotState {
   double plan_time_s = -1.0;
   /// Task views of its current plan it has taken so far; -1: the team cannot tell.
   int plan_views_reached = -1;
+  /// Standing still for a look (RobotTeam::look) that has not ended.
+  bool looking = false;
 };
 
 struct RobotEvent {
@@ -76,6 +78,9 @@ class RobotTeam {
   /// Replaces robot i's plan (the trajectory starts now).
   virtual void follow(int i, const TimedTrajectory& plan) = 0;
   virtual void stop(int i) = 0;
+  /// Robot i stops where it is, turns its camera to `yaw`, takes a frame and goes on along its
+  /// plan. False when the team cannot (the loop then does without).
+  virtual bool look(int /*i*/, double /*yaw*/) { return false; }
   /// Lets `dt` seconds pass and returns what happened meanwhile.
   virtual TeamStep advance(double dt) = 0;
 };

@@ -168,7 +168,11 @@ ConfigSchema run_config_schema() {
        P::real("recheck_views_s", 0.0, 0.0, 3600.0,
                "this often each driving robot's next task view is re-scored on the scan so far; "
                "one no longer above the termination threshold ends the robot's plan there (0: "
-               "off, the paper)")});
+               "off, the paper)"),
+       P::real("unseen_look_m", 1.5, 0.0, 100.0,
+               "physical teams: a driving robot whose disc would within this many metres of its "
+               "path cover floor not yet seen at every height, its camera turned away, stops "
+               "and looks there first (0: off), m")});
   s.add_section(
       "faults",
       "fault injection for tests (omtscan scan --stale-robot/--stale-after): recorded "

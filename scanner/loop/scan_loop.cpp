@@ -10,6 +10,8 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "scanner/mapping/planning_maps.hpp"
+#include "scanner/mapping/traversability.hpp"
+#include "scanner/mapping/voxel_grid.hpp"
 #include "scanner/tasks/importance.hpp"
 
 namespace omtscan {
@@ -102,6 +104,7 @@ ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
   o.yaw_rate = robots.get_double("max_yaw_rate_deg") * kPi / 180.0;
   o.teammate_filter = robots.get_bool("physical");
   o.camera_replan = robots.get_bool("physical");
+  o.unseen_look_m = robots.get_bool("physical") ? loop.get_double("unseen_look_m") : 0.0;
   o.body_height = robots.get_double("height");
   if (const std::string why = o.validate(); !why.empty())
     throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()}, "loop",
@@ -126,6 +129,8 @@ std::string ScanLoopOptions::validate() const {
     return fmt::format("recheck_views_s must be >= 0 (is {})", recheck_views_s);
   if (!(std::isfinite(view_threshold) && view_threshold >= 0.0))
     return fmt::format("view_threshold must be >= 0 (is {})", view_threshold);
+  if (!(std::isfinite(unseen_look_m) && unseen_look_m >= 0.0))
+    return fmt::format("unseen_look_m must be >= 0 (is {})", unseen_look_m);
   if (!(std::isfinite(teammate_margin) && teammate_margin >= 0.0))
     return fmt::format("teammate_margin must be >= 0 (is {})", teammate_margin);
   return {};
@@ -291,6 +296,7 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
 void ScanLoop::execute(double horizon, const std::vector<bool>& planned, EpisodeResult& result) {
   const double t0 = team_.now();
   double next_recheck = t0 + options_.recheck_views_s;
+  double next_look = t0;
   fresh_hits_.clear();  // the plan knew those
   fresh_voxels_.clear();
   for (auto& hits : sweep_hits_) hits.clear();
@@ -330,6 +336,11 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
     fresh_voxels_.clear();
     for (auto& hits : sweep_hits_) hits.clear();
     if (blocked) break;
+    // Looks are decided every kLookCheck_s (a robot drives 6 cm meanwhile at 0.3 m/s).
+    if (options_.unseen_look_m > 0.0 && team_.now() + 1e-9 >= next_look) {
+      next_look += kLookCheck_s;
+      look_before_unseen(planned, result);
+    }
     // A view covered on the way (loop.recheck_views_s): the robot stops there, done.
     if (options_.recheck_views_s > 0.0 && team_.now() + 1e-9 >= next_recheck) {
       next_recheck += options_.recheck_views_s;
@@ -379,6 +390,91 @@ void ScanLoop::execute(double horizon, const std::vector<bool>& planned, Episode
     const bool all_end = options_.interval_end == IntervalEnd::kAllFinished;
     if (!any_busy || (any_finished && !all_end) || (all_end && !any_moving)) break;
     if (observer_ && observer_->should_stop()) break;
+  }
+}
+
+std::optional<Point2> ScanLoop::unseen_ahead(int i, const RobotState& s) {
+  const auto k = static_cast<std::size_t>(i);
+  const TimedTrajectory& plan = plans_[k];
+  if (plan.points.size() < 2) return std::nullopt;
+  const ScanState& state = maps_.state();
+  const MapOptions& mo = maps_.options();
+  const double res = state.resolution(), inv = 1.0 / res;
+  const double tau = s.plan_time_s >= 0.0 ? s.plan_time_s : team_.now() - plan_t0_[k];
+  // The disc's columns at points every half cell along the next unseen_look_m of the plan, from
+  // where the robot stands (its own cells are footprints).
+  const double reach = s.radius + 0.5 * res;
+  std::optional<Point2> first;
+  std::unordered_set<std::uint64_t> found, visited;
+  visited.reserve(256);
+  const auto check = [&](Point2 c) {
+    const int x0 = voxel_coord(c.x - reach, inv), x1 = voxel_coord(c.x + reach, inv);
+    const int y0 = voxel_coord(c.y - reach, inv), y1 = voxel_coord(c.y + reach, inv);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const Point2 centre{(x + 0.5) * res, (y + 0.5) * res};
+        if (distance(centre, c) > reach) continue;
+        const std::uint64_t key =
+            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
+            static_cast<std::uint32_t>(y);
+        if (!visited.insert(key).second || looked_at_.count(key) || state.footprint(x, y) ||
+            !column_unseen(state, mo, x, y))
+          continue;
+        found.insert(key);
+        if (!first) first = c;  // the camera looks along the path, to where the disc meets it
+      }
+    }
+  };
+  Point2 from = s.pose.position();
+  double ahead = 0.0;
+  // A column met within kNear of the robot is looked at along the path from kNear on (the
+  // direction to a point under the robot means nothing).
+  constexpr double kNear = 0.5;
+  std::optional<Point2> beyond;
+  for (const TrajectoryPoint& q : plan.points) {
+    if (q.t <= tau) continue;
+    const Point2 to{q.x, q.y};
+    const double len = distance(from, to);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / (0.5 * res))));
+    for (int j = 1; j <= n && ahead + len * j / n <= options_.unseen_look_m; ++j) {
+      const Point2 c = from + (to - from) * (static_cast<double>(j) / n);
+      check(c);
+      if (!beyond && ahead + len * j / n >= kNear) beyond = c;
+    }
+    ahead += len;
+    from = to;
+    if (ahead >= options_.unseen_look_m) break;
+  }
+  if (!first) return std::nullopt;
+  // One look covers the stretch: every unseen column on it counts as looked at (a look from
+  // close cannot see a column's foot either, and looking again would not either).
+  looked_at_.insert(found.begin(), found.end());
+  if (distance(*first, s.pose.position()) >= kNear) return first;
+  if (beyond) return beyond;
+  return from;
+}
+
+void ScanLoop::look_before_unseen(const std::vector<bool>& planned, EpisodeResult& result) {
+  const CameraModel& camera = maps_.options().camera;
+  // Inside this half angle of the camera's axis, and beyond its near range, the next frames see
+  // the column anyway: no look.
+  const double half = 0.5 * camera.hfov() * 0.8;
+  for (int i = 0; i < team_.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!planned[k] || stale_[k]) continue;
+    const RobotState s = team_.state(i);
+    if (s.idle || s.looking) continue;
+    const std::optional<Point2> at = unseen_ahead(i, s);
+    if (!at) continue;
+    const Point2 d = *at - s.pose.position();
+    if (d.norm() < 1e-3) continue;  // its plan ends where it stands
+    const double yaw = std::atan2(d.y, d.x);
+    if (std::abs(angle_diff(yaw, s.pose.theta)) < half && d.norm() > maps_.options().min_range)
+      continue;
+    if (!team_.look(i, yaw)) continue;
+    ++result.unseen_looks;
+    log::debug("robot {}: floor by ({:.2f}, {:.2f}) ahead not seen at every height; looking", i,
+               at->x, at->y);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "core/config.hpp"
@@ -88,6 +89,8 @@ struct EpisodeResult {
   /// loop.recheck_views_s: robots stopped because the next view on their plan had nothing left
   /// worth scanning (teammates' or their own frames on the way covered it).
   int covered_view_stops = 0;
+  /// loop.unseen_look_m: looks a robot stopped for, at floor ahead not yet seen at every height.
+  int unseen_looks = 0;
   double sim_time_s = 0.0;
   double planning_time_ms = 0.0;           // summed over intervals
   IntervalPlan last_plan;                  // the last non-empty plan (for pictures)
@@ -158,6 +161,13 @@ struct ScanLoopOptions {
   /// remaining path stops it and replans (a table top seen only when the camera looks ahead).
   /// On for physical robots.
   bool camera_replan = true;
+  /// loop.unseen_look_m > 0 (physical teams): a driving robot whose disc would within this many
+  /// metres of its path cover floor not yet seen at every height (Traversability2D::unseen,
+  /// not driven over), with the camera turned away from it, stops and looks there first; what
+  /// the look finds occupied stops it (camera_replan). Each column is looked at once. As
+  /// path.look_ahead, 1.5 m by default: from there the camera at 1.1 m sees a column from 0.5 m
+  /// up. 0: off (the paper).
+  double unseen_look_m = 0.0;
   double teammate_margin = 0.1;  // m
 
   static ScanLoopOptions from_config(const ResolvedConfig& config);
@@ -187,8 +197,14 @@ class ScanLoop {
   };
   static constexpr double kOwnSweepLookahead =
       1.0;                                       // m of path checked against the robot's own sweep
+  static constexpr double kLookCheck_s = 0.2;    // s between unseen_look_m checks
   static constexpr double kContactInset = 0.05;  // m from the hit towards the path, marked occupied
   std::optional<PathConflict> blocking_hit(int i) const;
+  /// loop.unseen_look_m: the first point within unseen_look_m along robot i's remaining plan
+  /// where its disc would cover an unseen column not looked at before; none if there is none. The
+  /// unseen columns of the whole stretch are then remembered as looked at.
+  std::optional<Point2> unseen_ahead(int i, const RobotState& s);
+  void look_before_unseen(const std::vector<bool>& planned, EpisodeResult& result);
   /// The rest of robot i's plan from where it has got, starting at its pose now (t = 0), with the
   /// task views it has not taken; empty when it is idle or nearly done.
   TimedTrajectory rest_of_plan(int i) const;
@@ -206,6 +222,7 @@ class ScanLoop {
   std::vector<double> plan_t0_;         // ... since this time
   std::vector<Point2> fresh_hits_;      // range hits in newly marked cells since the plan
   std::vector<Point2> fresh_voxels_;    // band voxels a frame newly found occupied (camera_replan)
+  std::unordered_set<std::uint64_t> looked_at_;  // unseen columns a look was for (unseen_look_m)
   std::vector<std::vector<Point2>> sweep_hits_;  // per robot: its sweep's in-band hits this step
   /// Every robot's recent poses (time, position), for the teammate filter at a frame's stamp.
   std::vector<std::vector<std::pair<double, Point2>>> pose_history_;

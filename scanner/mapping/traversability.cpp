@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "formulations/grid/distance_field.hpp"
 
@@ -79,6 +80,30 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
 }
 
 namespace {
+// The occupancy layers of the seen test: seen_min to band_max.
+std::pair<int, int> seen_layers(const ScanState& state, const MapOptions& options) {
+  const double inv = 1.0 / state.resolution();
+  return {voxel_coord(options.seen_min + 1e-9, inv), voxel_coord(options.band_max - 1e-9, inv)};
+}
+
+bool unseen_column(const DenseVoxels<std::uint8_t>& s, int z0, int z1, int x, int y) {
+  const VoxelBox& box = s.box();
+  if (box.empty() || x < box.lo.x || y < box.lo.y || x >= box.hi.x || y >= box.hi.y ||
+      z0 < box.lo.z || z1 >= box.hi.z)
+    return true;
+  const auto unknown = static_cast<std::uint8_t>(VoxelState::kUnknown);
+  for (int z = z0; z <= z1; ++z)
+    if (s[s.index({x, y, z})] == unknown) return true;
+  return false;
+}
+}  // namespace
+
+bool column_unseen(const ScanState& state, const MapOptions& options, int x, int y) {
+  const auto [z0, z1] = seen_layers(state, options);
+  return unseen_column(state.occupancy().states(), z0, z1, x, y);
+}
+
+namespace {
 
 // Free cells with an unknown voxel in [seen_min, band_max] (outside the mapped box: unknown).
 Grid2D<std::uint8_t> unseen_cells(const ScanState& state, const MapOptions& options,
@@ -88,19 +113,12 @@ Grid2D<std::uint8_t> unseen_cells(const ScanState& state, const MapOptions& opti
   const VoxelBox& box = s.box();
   const auto fre = static_cast<std::uint8_t>(FloorState::kFree);
   if (box.empty()) return out;
-  const double inv = 1.0 / state.resolution();
-  const int z0 = voxel_coord(options.seen_min + 1e-9, inv);
-  const int z1 = voxel_coord(options.band_max - 1e-9, inv);
-  const auto unknown = static_cast<std::uint8_t>(VoxelState::kUnknown);
+  const auto [z0, z1] = seen_layers(state, options);
   const GridGeometry& geo = floor.geometry();
   for (int j = 0; j < geo.height; ++j) {
     for (int i = 0; i < geo.width; ++i) {
       if (floor[Cell{i, j}] != fre) continue;
-      const int x = box.lo.x + i, y = box.lo.y + j;
-      bool seen = z0 >= box.lo.z && z1 < box.hi.z;
-      for (int z = std::max(z0, box.lo.z); seen && z <= std::min(z1, box.hi.z - 1); ++z)
-        seen = s[s.index({x, y, z})] != unknown;
-      out[Cell{i, j}] = seen ? 0 : 1;
+      out[Cell{i, j}] = unseen_column(s, z0, z1, box.lo.x + i, box.lo.y + j) ? 1 : 0;
     }
   }
   return out;

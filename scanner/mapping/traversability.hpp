@@ -31,6 +31,10 @@ FloorLayers floor_layers(double resolution, const MapOptions& options);
 /// if a robot footprint covers it; else unknown. Values are FloorState.
 Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& options);
 
+/// Whether world voxel column (x, y) has a voxel not yet known between MapOptions::seen_min and
+/// band_max (outside the mapped box: yes), the test behind Traversability2D::unseen.
+bool column_unseen(const ScanState& state, const MapOptions& options, int x, int y);
+
 struct Traversability2D {
   Grid2D<std::uint8_t> floor;   // FloorState per cell
   Grid2D<double> clearance;     // m from the cell centre to the nearest non-free cell centre

@@ -49,11 +49,33 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
   EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
-  // The control: without the rule the same run collides (if a change elsewhere makes this pass
-  // without the rule, the case no longer exercises it; find another).
+  // The control: without the rule (and without the look before unseen floor, which also keeps
+  // this robot off the counter) the same run collides. If a change elsewhere makes this pass
+  // without the rules, the case no longer exercises them; find another.
   const EpisodeReport without =
-      scan("no_lloyd", house, 6, {"robots.physical=true", "maps.overhang_reach=0"}, 1);
+      scan("no_lloyd", house, 6,
+           {"robots.physical=true", "maps.overhang_reach=0", "loop.unseen_look_m=0"}, 1);
   EXPECT_GE(without.metrics.collisions, 1);
+}
+
+// Floor beside a robot's way that its camera never looked at at every height (it was turned to
+// a task view while the route passed a counter, and the floor below had been seen free). With
+// loop.unseen_look_m the robot stops 1.5 m before such floor and looks; without, the same run
+// drives into the counter (full, 3 robots, seed 4, every setting as shipped; found by a search
+// over 24 turtlebot3_house runs with the look off: 2 collided).
+TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
+  OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
+  const std::string house =
+      (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
+  const EpisodeReport with = scan("full", house, 3, {"robots.physical=true"}, 4);
+  EXPECT_EQ(with.metrics.collisions, 0);
+  EXPECT_EQ(with.metrics.robot_contacts, 0);
+  EXPECT_GE(with.metrics.unseen_looks, 1);
+  EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
+  const EpisodeReport without =
+      scan("full", house, 3, {"robots.physical=true", "loop.unseen_look_m=0"}, 4);
+  EXPECT_GE(without.metrics.collisions, 1);  // the control (see the test above)
+  EXPECT_EQ(without.metrics.unseen_looks, 0);
 }
 
 }  // namespace

@@ -380,6 +380,51 @@ TEST(TrajectoryTracker, PanCameraReachesTheTaskViewAlignedAndFinishes) {
   EXPECT_LT(d.steps * 0.05, 2.0 * drive_with_task().duration());
 }
 
+// A look (the loop's unseen_look_m) half a metre into a straight drive: the robot stands while
+// the camera (the pan unit, or the base with a fixed camera) turns to the look's yaw, the frame
+// taken there ends it, and the drive goes on to its end.
+TEST(TrajectoryTracker, ALookStandsTurnsTheCameraAndGoesOnAfterItsFrame) {
+  for (const bool pan : {true, false}) {
+    const NoObstacles free;
+    FakeBaseOptions bo;
+    bo.pan = pan;
+    FakeBase base({0, 0, 0}, free, bo);
+    TrackerOptions o;
+    o.camera = pan ? CameraMount::kPan : CameraMount::kFixed;
+    TrajectoryTracker tr(o);
+    TimedTrajectory t;
+    for (int k = 0; k <= 20; ++k) t.points.push_back({0.1 * k / 0.3, 0.1 * k, 0.0, 0.0, -1});
+    tr.follow(t, 0.0);
+    const double dt = 0.05;
+    double time = 0.0;
+    bool looked = false, frame = false;
+    double at_look = 0.0;
+    for (int step = 0; step < 4000 && tr.active(); ++step, time += dt) {
+      if (!looked && base.pose().x >= 0.5) {
+        tr.look(kPi / 2, time);
+        looked = true;
+        at_look = base.pose().x;
+      }
+      const TrackerCommand c = tr.command(base.pose(), base.camera_yaw());
+      base.command(c.v, c.w, time);
+      base.pan_command(c.pan);
+      base.step(dt, time);
+      tr.advance_schedule(dt, base.pose(), base.camera_yaw(), time);
+      if (tr.looking()) {
+        EXPECT_LT(base.pose().x, at_look + 0.1) << pan;  // it stands (and brakes)
+      }
+      if (tr.wants_look_frame() && time >= tr.looked_at()) {
+        EXPECT_LE(std::abs(angle_diff(base.camera_yaw(), kPi / 2)), o.yaw_tolerance + 1e-9) << pan;
+        tr.look_frame_taken();
+        frame = true;
+      }
+    }
+    EXPECT_TRUE(looked && frame) << pan;
+    EXPECT_TRUE(tr.idle()) << pan;
+    EXPECT_NEAR(base.pose().x, 2.0, 2 * o.position_tolerance_m) << pan;
+  }
+}
+
 TEST(TrajectoryTracker, FixedCameraTurnsTheBaseAtTheTaskView) {
   const NoObstacles free;
   FakeBaseOptions bo;

@@ -51,6 +51,10 @@ class FakeTeam final : public RobotTeam {
     r.state.idle = true;
     stopped.push_back(i);
   }
+  bool look(int i, double yaw) override {
+    looks.push_back({i, yaw, now_});
+    return can_look;
+  }
   TeamStep advance(double dt) override {
     now_ += dt;
     for (Robot& r : robots_) {
@@ -71,6 +75,12 @@ class FakeTeam final : public RobotTeam {
   /// Called after every step with what the step reports (add scans and events here).
   std::function<void(FakeTeam&, TeamStep&)> on_step;
   std::vector<int> followed, stopped;  // robot ids in call order
+  struct Look {
+    int robot;
+    double yaw, t;
+  };
+  std::vector<Look> looks;  // every look asked for (it ends at once: no frames, no turning)
+  bool can_look = true;
 
  private:
   struct Robot {

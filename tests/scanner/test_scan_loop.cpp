@@ -394,6 +394,41 @@ TEST(ScanLoop, ATableEdgeTheCameraSeesOnTheRouteStopsTheRobotWhenCameraReplanIsO
   }
 }
 
+// loop.unseen_look_m: nothing is seen yet (no frames), so every column ahead is unseen. A robot
+// whose camera looks along its way needs no look; one whose camera is turned away looks once
+// along its path (every column of the stretch then counts as looked at); not with the rule off,
+// and not counted when the team cannot look.
+TEST(ScanLoop, ARobotLooksAtUnseenFloorAheadOnlyWhenItsCameraIsTurnedAway) {
+  struct Case {
+    double camera_yaw, look_m;
+    bool can_look;
+    int looks;
+  };
+  for (const Case& c : {Case{0.0, 1.5, true, 0}, Case{kPi / 2, 1.5, true, 1},
+                        Case{kPi / 2, 0.0, true, 0}, Case{kPi / 2, 1.5, false, 0}}) {
+    FakeTeam team(row(1));
+    team.can_look = c.can_look;
+    StubPlanner planner;
+    planner.script = [&](const std::vector<PlannerRobot>& robots, int interval) {
+      if (interval > 0) return IntervalPlan{};
+      IntervalPlan p = drive_each(robots, 1.2);  // within one look's stretch
+      for (TrajectoryPoint& q : p.plans[0].smoothing.trajectory.points) q.yaw = c.camera_yaw;
+      return p;
+    };
+    ScanMaps maps;
+    ScanLoopOptions o = quick_options();
+    o.unseen_look_m = c.look_m;
+    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    EXPECT_EQ(r.unseen_looks, c.looks) << c.camera_yaw << " " << c.look_m << " " << c.can_look;
+    EXPECT_EQ(static_cast<int>(team.looks.size()), c.look_m > 0 && c.camera_yaw != 0.0 ? 1 : 0);
+    if (c.looks == 1) {
+      EXPECT_NEAR(team.looks[0].yaw, 0.0, 1e-9);  // along the path (+x)
+      EXPECT_NEAR(team.looks[0].t, 0.0, 0.06);    // at once
+    }
+    EXPECT_NEAR(team.state(0).odometer_m, 1.2, 1e-9);  // it drove all the way
+  }
+}
+
 TEST(ScanLoop, AReturnAboveTheBandDoesNotBlock) {
   FakeTeam team(row(1));
   team.on_step = [&](FakeTeam& t, TeamStep& step) {

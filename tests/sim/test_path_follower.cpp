@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/error.hpp"
@@ -189,6 +190,46 @@ TEST(PathFollower, WaitsAtATaskViewUntilTheCameraIsThere) {
   ASSERT_TRUE(tv.has_value());
   EXPECT_NEAR(tv->t, (kPi / 2) / o.max_yaw_rate, o.dt + 1e-9);
   EXPECT_NEAR(f.pose().x, 0.3, 1e-9);
+}
+
+// A look (the loop's unseen_look_m): the robot stands still while its camera turns to the look's
+// yaw at the rate limit, a frame there ends the look, and the path goes on from where it stopped.
+TEST(PathFollower, ALookStopsTheRobotTurnsTheCameraTakesAFrameAndGoesOn) {
+  NoObstacles none;
+  MotionOptions o;
+  o.max_yaw_rate = 1.0;
+  PathFollower f({0, 0, 0}, none, o);
+  f.follow(straight({0, 0}, {1.5, 0}, 0.3));  // 5 s, the camera along the way
+  for (int k = 0; k < 10; ++k) f.step();
+  const double x0 = f.pose().x;
+  EXPECT_NEAR(x0, 0.15, 1e-9);
+  f.look(kPi / 2);
+  EXPECT_TRUE(f.looking());
+  std::optional<FrameTrigger> look;
+  int steps = 0;
+  while (f.looking() && steps < 200) {
+    const StepResult r = f.step();
+    ++steps;
+    EXPECT_NEAR(f.pose().x, x0, 1e-12);  // stands still
+    if (r.frame && (r.frame->reasons & kFrameLook)) look = r.frame;
+  }
+  ASSERT_TRUE(look.has_value());
+  EXPECT_NEAR(look->pose.theta, kPi / 2, 1e-12);
+  EXPECT_NEAR(steps * o.dt, (kPi / 2) / o.max_yaw_rate, o.dt + 1e-9);
+  // Goes on along the path, the camera turning back at the rate limit.
+  f.step();
+  EXPECT_NEAR(f.pose().x, x0 + 0.3 * o.dt, 1e-9);
+  EXPECT_NEAR(f.pose().theta, kPi / 2 - o.max_yaw_rate * o.dt, 1e-9);
+  while (!f.idle()) f.step();
+  EXPECT_NEAR(f.pose().x, 1.5, 1e-9);
+  EXPECT_NEAR(f.pose().theta, 0.0, 1e-12);
+  // Without a path there is nothing to look for; a stop ends a look.
+  f.look(1.0);
+  EXPECT_FALSE(f.looking());
+  f.follow(straight({1.5, 0}, {2, 0}, 0.3));
+  f.look(1.0);
+  f.stop();
+  EXPECT_FALSE(f.looking());
 }
 
 TEST(PathFollower, ReportsACollisionAndStops) {
