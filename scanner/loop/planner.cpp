@@ -473,7 +473,6 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
       std::vector<int> kept, dropped;
       std::optional<SmoothingProblem> problem;
       std::string error;
-      bool through_teammates = false;
     };
     std::vector<Prepared> prepared(out.plans.size());
     tbb::parallel_for(std::size_t{0}, out.plans.size(), [&](std::size_t k) {
@@ -489,35 +488,21 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
                               2.0 * options_.radius + options_.teammate_gap),
             options_.snap_radius);
       }
-      const GeodesicOracle* route_oracle = own ? own.get() : &oracle;
+      const GeodesicOracle& route_oracle = own ? *own : oracle;
       Prepared& p = prepared[k];
       std::vector<Pose2> views;
-      const auto reachable = [&](const GeodesicOracle& o) {
-        views.clear();
-        p.kept.clear();
-        p.dropped.clear();
-        for (int t : plan.tasks) {
-          const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
-          if (std::isfinite(o.distance(robot.pose.position(), v.position()))) {
-            views.push_back(v);
-            p.kept.push_back(t);
-          } else {
-            p.dropped.push_back(t);
-          }
+      for (int t : plan.tasks) {
+        const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
+        if (std::isfinite(route_oracle.distance(robot.pose.position(), v.position()))) {
+          views.push_back(v);
+          p.kept.push_back(t);
+        } else {
+          p.dropped.push_back(t);
         }
-      };
-      reachable(*route_oracle);
-      if (views.empty() && own) {
-        // Teammates wall it in (a start cluster in a corridor): planned through them, or it would
-        // lose its tasks every interval while the others stand; the coordination stage and the
-        // safety layer sequence the team.
-        route_oracle = &oracle;
-        reachable(oracle);
-        p.through_teammates = !views.empty();
       }
       if (views.empty()) return;
       try {
-        p.problem = build_smoothing_problem(robot.pose, views, *route_oracle, eta, rs);
+        p.problem = build_smoothing_problem(robot.pose, views, route_oracle, eta, rs);
       } catch (const InvalidArgument& e) {
         p.error = e.what();
       }
@@ -532,9 +517,6 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
       }
       plan.tasks = p.kept;
       if (plan.tasks.empty()) continue;
-      if (p.through_teammates)
-        out.notes.push_back(fmt::format(
-            "robot {}: teammates stand in its every route: planned through them", plan.robot));
       if (!p.problem) {
         out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", plan.robot, p.error));
         plan.tasks.clear();
