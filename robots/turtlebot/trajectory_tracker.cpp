@@ -88,7 +88,13 @@ void TrajectoryTracker::advance_schedule(double dt, const Pose2& base, double ca
       look_aligned_ = true;
       look_aligned_t_ = now;
     }
-    if (now - look_start_ > options_.task_view_timeout_s) look_.reset();
+    // A look waits for its frame a little once the camera is there, and for the camera no longer
+    // than a turn takes: a pan unit that cannot reach the yaw, or clouds that stop, must not
+    // keep the robot standing (the loop asks for each unseen column once).
+    const double turn_s = kPi / std::max(options_.max_angular_speed, 1e-3) + kLookDwell_s;
+    if ((look_aligned_ && now - look_aligned_t_ > kLookDwell_s) ||
+        now - look_start_ > std::min(options_.task_view_timeout_s, turn_s))
+      look_.reset();
     return;
   }
   if (held_) return;

@@ -74,7 +74,8 @@ class TrajectoryTracker {
 
   /// A look (the scan loop's unseen_look_m): the schedule waits while the robot stands and its
   /// camera turns to `yaw` (the pan unit, or the base with a fixed camera); a frame taken once it
-  /// is there ends the look (look_frame_taken), as does task_view_timeout_s. Ignored when idle.
+  /// is there ends the look (look_frame_taken), as do 1 s there without one and, before the
+  /// camera gets there, the time a half turn takes plus 1 s. Ignored when idle.
   void look(double yaw, double now);
   bool looking() const { return look_.has_value(); }
   /// True while a look's camera is at its yaw since looked_at(): a frame stamped at or after it
@@ -112,7 +113,8 @@ class TrajectoryTracker {
   bool arrived_ = false;  // ... and the robot is there, camera aligned
   double arrived_t_ = 0.0;
   double wait_start_ = 0.0;
-  std::optional<double> look_;  // the yaw of a look under way
+  static constexpr double kLookDwell_s = 1.0;  // a look's wait for its frame once aligned
+  std::optional<double> look_;                 // the yaw of a look under way
   bool look_aligned_ = false;
   double look_start_ = 0.0, look_aligned_t_ = 0.0;
   int task_views_done_ = 0;

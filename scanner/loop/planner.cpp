@@ -473,6 +473,7 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
       std::vector<int> kept, dropped;
       std::optional<SmoothingProblem> problem;
       std::string error;
+      bool walled_in = false, through_teammates = false;
     };
     std::vector<Prepared> prepared(out.plans.size());
     tbb::parallel_for(std::size_t{0}, out.plans.size(), [&](std::size_t k) {
@@ -488,21 +489,46 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
                               2.0 * options_.radius + options_.teammate_gap),
             options_.snap_radius);
       }
-      const GeodesicOracle& route_oracle = own ? *own : oracle;
+      const GeodesicOracle* route_oracle = own ? own.get() : &oracle;
       Prepared& p = prepared[k];
       std::vector<Pose2> views;
-      for (int t : plan.tasks) {
-        const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
-        if (std::isfinite(route_oracle.distance(robot.pose.position(), v.position()))) {
-          views.push_back(v);
-          p.kept.push_back(t);
-        } else {
-          p.dropped.push_back(t);
+      const auto reachable = [&](const GeodesicOracle& o) {
+        views.clear();
+        p.kept.clear();
+        p.dropped.clear();
+        for (int t : plan.tasks) {
+          const Pose2 v = out.tasks.tasks[static_cast<std::size_t>(t)].view;
+          if (std::isfinite(o.distance(robot.pose.position(), v.position()))) {
+            views.push_back(v);
+            p.kept.push_back(t);
+          } else {
+            p.dropped.push_back(t);
+          }
+        }
+      };
+      reachable(*route_oracle);
+      if (views.empty() && own) {
+        // Teammates wall it in. For an interval or a few that is usual (they drive off): it
+        // waits. For kWalledInIntervals in a row (a start cluster in a corridor, where it would
+        // lose its tasks every interval while the others stand): planned through them; the
+        // coordination stage and the safety layer sequence the team. (plan_keeping plans an
+        // interval twice: the intervals before this one are what count.)
+        p.walled_in = true;
+        const auto w = walled_in_.find(robot.id);
+        int before = 0;  // consecutive intervals walled in, up to the last one
+        if (w != walled_in_.end()) {
+          const auto [last, run, run_before] = w->second;
+          before = last == interval ? run_before : last == interval - 1 ? run : 0;
+        }
+        if (before + 1 >= kWalledInIntervals) {
+          route_oracle = &oracle;
+          reachable(oracle);
+          p.through_teammates = !views.empty();
         }
       }
       if (views.empty()) return;
       try {
-        p.problem = build_smoothing_problem(robot.pose, views, route_oracle, eta, rs);
+        p.problem = build_smoothing_problem(robot.pose, views, *route_oracle, eta, rs);
       } catch (const InvalidArgument& e) {
         p.error = e.what();
       }
@@ -510,6 +536,14 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
     for (std::size_t k = 0; k < out.plans.size(); ++k) {
       RobotPlan& plan = out.plans[k];
       Prepared& p = prepared[k];
+      if (p.walled_in) {
+        auto& [last, run, run_before] = walled_in_.try_emplace(plan.robot, -2, 0, 0).first->second;
+        if (last != interval) {
+          run_before = last == interval - 1 ? run : 0;
+          run = run_before + 1;
+          last = interval;
+        }
+      }
       for (int t : p.dropped) {
         out.robot_of_task[static_cast<std::size_t>(t)] = -1;
         out.notes.push_back(
@@ -517,6 +551,9 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
       }
       plan.tasks = p.kept;
       if (plan.tasks.empty()) continue;
+      if (p.through_teammates)
+        out.notes.push_back(fmt::format(
+            "robot {}: teammates stand in its every route: planned through them", plan.robot));
       if (!p.problem) {
         out.notes.push_back(fmt::format("robot {}: no path to its tasks: {}", plan.robot, p.error));
         plan.tasks.clear();

@@ -11,9 +11,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/config.hpp"
@@ -232,6 +235,12 @@ class Planner final : public IntervalPlanner {
 
   PlannerOptions options_;
   PlannerBackends backends_;
+  /// A robot walled in by teammates (no task reachable around them) this many intervals in a
+  /// row is planned through them.
+  static constexpr int kWalledInIntervals = 5;
+  /// Per robot: the last interval it was walled in, the intervals in a row up to it, and the
+  /// same up to the one before.
+  std::map<int, std::tuple<int, int, int>> walled_in_;
 };
 
 }  // namespace omtscan

@@ -59,22 +59,25 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
 }
 
 // Floor beside a robot's way that its camera never looked at at every height (it was turned to
-// a task view while the route passed a counter, and the floor below had been seen free). With
-// loop.unseen_look_m the robot stops 1.5 m before such floor and looks; without, the same run
-// drives into the counter (full, 3 robots, seed 4, every setting as shipped; found by a search
-// over 24 turtlebot3_house runs with the look off: 2 collided).
+// a task view while the route passed a counter edge 0.92-0.98 m up, and the floor below had been
+// seen free). With loop.unseen_look_m the robot stops 1.5 m before such floor and looks; without,
+// the same run drives into the counter (full, 6 robots, seed 3, termination threshold 3 m^2: one
+// of 24 turtlebot3_house runs with the look off that collided). If a change elsewhere makes the
+// control pass, search again (3 and 6 robots, seeds 1-6, thresholds 1.5 and 3, the look off).
 TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house =
       (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
-  const EpisodeReport with = scan("full", house, 3, {"robots.physical=true"}, 4);
+  const std::vector<std::string> base{"robots.physical=true", "loop.termination_threshold=3.0"};
+  const EpisodeReport with = scan("full", house, 6, base, 3);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
   EXPECT_GE(with.metrics.unseen_looks, 1);
   EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
-  const EpisodeReport without =
-      scan("full", house, 3, {"robots.physical=true", "loop.unseen_look_m=0"}, 4);
-  EXPECT_GE(without.metrics.collisions, 1);  // the control (see the test above)
+  std::vector<std::string> off = base;
+  off.push_back("loop.unseen_look_m=0");
+  const EpisodeReport without = scan("full", house, 6, off, 3);
+  EXPECT_GE(without.metrics.collisions, 1);  // the control
   EXPECT_EQ(without.metrics.unseen_looks, 0);
 }
 

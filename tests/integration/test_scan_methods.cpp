@@ -215,6 +215,23 @@ TEST(IntervalDumps, EveryIntervalHoldsItsMapsTasksAndRobots) {
   fs::remove_all(opt.out_dir);
 }
 
+// Ten robots start in a cluster on mp3d1_like; with routes that keep off teammates' discs the
+// inner ones reach nothing. Before a robot walled in for 5 intervals in a row was planned through
+// its teammates, NoPO (seed 2) lost those robots' tasks every interval and stopped at the
+// 200-interval cap with 26 % (the paper profile's sweep); now it ends on its own.
+TEST(ScanWalledIn, ARobotWalledInByTeammatesIsPlannedThroughThemAndTheScanEnds) {
+  const EpisodeReport r = run({"no_po", "builtin:mp3d1_like", 10}, 2, {"loop.max_intervals=120"});
+  EXPECT_EQ(r.result.termination, Termination::kNoTaskAboveThreshold);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_EQ(r.metrics.robot_contacts, 0);
+  EXPECT_GT(r.metrics.completeness_pct, 70.0);
+  int through = 0;
+  for (const IntervalRecord& rec : r.result.intervals)
+    for (const std::string& n : rec.notes)
+      if (n.find("planned through them") != std::string::npos) ++through;
+  EXPECT_GE(through, 1);
+}
+
 TEST(ScanFaults, StaleRobotIsDroppedAndTheOthersFinish) {
   RunSpec spec{"full",
                "builtin:empty_square",
