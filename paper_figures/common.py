@@ -7,6 +7,7 @@ sub-folder per sweep (RESULTS/<sweep>/{sweep.json, summary.csv, runs/<key>/...})
 and optionally scan folders with interval dumps (RESULTS/interval_dump/{run.json, intervals/}).
 """
 
+import functools
 import json
 import os
 import struct
@@ -191,9 +192,11 @@ def read_ply_points(path, max_points=None):
     return pts
 
 
+@functools.lru_cache(maxsize=128)
 def reconstruction_image(run_folder, cell=0.05, z_band=(0.2, 2.0)):
     """Top view of the reconstructed surface: (image, extent) with cells holding surface points,
-    or None without a reconstruction.ply. Walls and furniture show; the floor does not."""
+    or None without a reconstruction.ply. Walls and furniture show; the floor does not. Cached:
+    a gallery asks for each run twice (its row's extent, then its panel); do not modify it."""
     p = os.path.join(run_folder, "reconstruction.ply")
     if not os.path.exists(p):
         return None

@@ -173,6 +173,17 @@ Point2 PathFollower::contact_direction(Point2 attempted) const {
                             : Point2{std::cos(pose_.theta), std::sin(pose_.theta)};
 }
 
+bool PathFollower::turn_camera_to(double target) {
+  const double diff = angle_diff(target, pose_.theta);
+  const double max_turn = options_.max_yaw_rate * options_.dt;
+  if (std::abs(diff) <= max_turn) {
+    pose_.theta = wrap_angle(target);
+    return true;
+  }
+  pose_.theta = wrap_angle(pose_.theta + std::copysign(max_turn, diff));
+  return false;
+}
+
 StepResult PathFollower::step() {
   StepResult result;
   const double dt = options_.dt;
@@ -183,14 +194,9 @@ StepResult PathFollower::step() {
   if (has_path_ && look_) {
     // Looking: the path waits as when held; the camera turns to the look's yaw, rate limited,
     // and the frame there ends the look.
-    const double diff = angle_diff(*look_, pose_.theta);
-    const double max_turn = options_.max_yaw_rate * dt;
-    if (std::abs(diff) <= max_turn) {
-      pose_.theta = wrap_angle(*look_);
+    if (turn_camera_to(*look_)) {
       look_.reset();
       look_done = true;
-    } else {
-      pose_.theta = wrap_angle(pose_.theta + std::copysign(max_turn, diff));
     }
   } else if (has_path_ && held_) {
     // Waiting: the path's clock waits too (elapsed_ does not advance).
@@ -220,11 +226,7 @@ StepResult PathFollower::step() {
       tau_ = tau_new;
       // Camera yaw towards the path's yaw, rate limited; snapped when within one step.
       const double target = yaw_at(tau_);
-      const double diff = angle_diff(target, pose_.theta);
-      const double max_turn = options_.max_yaw_rate * dt;
-      pose_.theta = std::abs(diff) <= max_turn
-                        ? wrap_angle(target)
-                        : wrap_angle(pose_.theta + std::copysign(max_turn, diff));
+      turn_camera_to(target);
       const bool yaw_settled =
           std::abs(angle_diff(target, pose_.theta)) <= options_.task_view_yaw_tolerance;
       if (pending_task_view_ >= 0 && tau_ >= times_[pending_task_view_] && yaw_settled) {

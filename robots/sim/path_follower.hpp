@@ -122,6 +122,9 @@ class PathFollower {
 
  private:
   Point2 contact_direction(Point2 attempted) const;
+  /// The camera one step towards `target` at the yaw-rate limit, snapped when within the step;
+  /// true when it is there.
+  bool turn_camera_to(double target);
   double length_at(double tau) const;
   double tau_at_length(double s) const;
   Point2 position_at(double tau) const;

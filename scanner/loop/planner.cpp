@@ -515,10 +515,10 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
         // interval twice: the intervals before this one are what count.)
         p.walled_in = true;
         const auto w = walled_in_.find(robot.id);
-        int before = 0;  // consecutive intervals walled in, up to the last one
+        int before = 0;  // intervals in a row walled in, up to the one before this
         if (w != walled_in_.end()) {
-          const auto [last, run, run_before] = w->second;
-          before = last == interval ? run_before : last == interval - 1 ? run : 0;
+          const auto [last, run] = w->second;
+          before = last == interval ? run - 1 : last == interval - 1 ? run : 0;
         }
         if (before + 1 >= kWalledInIntervals) {
           route_oracle = &oracle;
@@ -537,10 +537,9 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
       RobotPlan& plan = out.plans[k];
       Prepared& p = prepared[k];
       if (p.walled_in) {
-        auto& [last, run, run_before] = walled_in_.try_emplace(plan.robot, -2, 0, 0).first->second;
+        auto& [last, run] = walled_in_.try_emplace(plan.robot, -2, 0).first->second;
         if (last != interval) {
-          run_before = last == interval - 1 ? run : 0;
-          run = run_before + 1;
+          run = (last == interval - 1 ? run : 0) + 1;
           last = interval;
         }
       }

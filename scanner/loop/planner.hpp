@@ -15,7 +15,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -238,9 +237,8 @@ class Planner final : public IntervalPlanner {
   /// A robot walled in by teammates (no task reachable around them) this many intervals in a
   /// row is planned through them.
   static constexpr int kWalledInIntervals = 5;
-  /// Per robot: the last interval it was walled in, the intervals in a row up to it, and the
-  /// same up to the one before.
-  std::map<int, std::tuple<int, int, int>> walled_in_;
+  /// Per robot: the last interval it was walled in and how many intervals in a row up to it.
+  std::map<int, std::pair<int, int>> walled_in_;
 };
 
 }  // namespace omtscan

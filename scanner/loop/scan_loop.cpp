@@ -405,8 +405,9 @@ std::optional<Point2> ScanLoop::unseen_ahead(int i, const RobotState& s) {
   // where the robot stands (its own cells are footprints).
   const double reach = s.radius + 0.5 * res;
   std::optional<Point2> first;
-  std::unordered_set<std::uint64_t> found, visited;
+  std::unordered_set<std::uint64_t> visited;  // every column tested once
   visited.reserve(256);
+  std::vector<std::uint64_t> found;  // the unseen ones
   const auto check = [&](Point2 c) {
     const int x0 = voxel_coord(c.x - reach, inv), x1 = voxel_coord(c.x + reach, inv);
     const int y0 = voxel_coord(c.y - reach, inv), y1 = voxel_coord(c.y + reach, inv);
@@ -420,7 +421,7 @@ std::optional<Point2> ScanLoop::unseen_ahead(int i, const RobotState& s) {
         if (!visited.insert(key).second || looked_at_.count(key) || state.footprint(x, y) ||
             !column_unseen(state, mo, x, y))
           continue;
-        found.insert(key);
+        found.push_back(key);
         if (!first) first = c;  // the camera looks along the path, to where the disc meets it
       }
     }
