@@ -140,21 +140,34 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
   const int bin_reach = static_cast<int>(std::floor(half_h / bin_width)) + 1;
   const int nbins = val.bins();
   // Offsets from a head's column to a view cell, within d_max: squared distance (m^2), the
-  // nearest bin of the bearing from the cell to the head, and that bin's offset from it.
+  // nearest bin of the bearing from the cell to the head, and the bin steps from it whose yaw
+  // keeps the head inside the margin of the field of view, in the order the search prefers them
+  // (nearest the bearing first, then the lower step).
   struct Offset {
     double dh2;
     int bin;
-    double off0;
+    int steps_begin, steps_end;  // into `steps`
   };
   const int reach = static_cast<int>(std::ceil(mo.d_max / geo.resolution));
   std::vector<Offset> offsets(static_cast<std::size_t>((2 * reach + 1) * (2 * reach + 1)));
+  std::vector<int> steps;
+  std::vector<std::pair<double, int>> order;
   for (int dj = -reach; dj <= reach; ++dj)
     for (int di = -reach; di <= reach; ++di) {
       const double ddx = -di * geo.resolution, ddy = -dj * geo.resolution;  // cell -> head
       const double bearing = std::atan2(ddy, ddx);
       const int b = val.bin_of(bearing);
+      const double off0 = angle_diff(b * bin_width, bearing);  // |off0| <= half a bin
+      order.clear();
+      for (int k = -bin_reach; k <= bin_reach; ++k) {
+        const double off = std::fabs(off0 + k * bin_width);
+        if (off <= half_h) order.emplace_back(off, k);
+      }
+      std::sort(order.begin(), order.end());
+      const int begin = static_cast<int>(steps.size());
+      for (const auto& [off, k] : order) steps.push_back(k);
       offsets[static_cast<std::size_t>((dj + reach) * (2 * reach + 1) + (di + reach))] = {
-          ddx * ddx + ddy * ddy, b, angle_diff(b * bin_width, bearing)};
+          ddx * ddx + ddy * ddy, b, begin, static_cast<int>(steps.size())};
     }
   const VoxelBox& vbox = occ.states().box();
   const int x0 = vbox.lo.x, y0 = vbox.lo.y;  // voxel column of floor cell (0, 0)
@@ -231,32 +244,46 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     const int r = std::min(reach, static_cast<int>(std::ceil(dh_max / geo.resolution)));
     const Cell lo{hcell.ix - r, hcell.iy - r}, hi{hcell.ix + r, hcell.iy + r};
     for (int j = std::max(lo.iy, 0); j <= std::min(hi.iy, geo.height - 1); ++j) {
-      for (int i = std::max(lo.ix, 0); i <= std::min(hi.ix, geo.width - 1); ++i) {
-        const std::size_t ci = static_cast<std::size_t>(j) * geo.width + i;
-        if (!admissible[ci]) continue;
-        const Offset& of = offsets[static_cast<std::size_t>(
-            (j - hcell.iy + reach) * (2 * reach + 1) + (i - hcell.ix + reach))];
-        const double dh2 = of.dh2;
-        if (dh2 < dh_min * dh_min || dh2 > dh_max * dh_max) continue;
-        const int b0 = of.bin;
-        const double off0 = of.off0;  // |off0| <= half a bin
-        float best = -1.0f;
-        int best_bin = b0;
-        double best_off = 0.0;
-        for (int k = -bin_reach; k <= bin_reach; ++k) {
-          const double off = std::fabs(off0 + k * bin_width);
-          if (off > half_h) continue;
-          const int b = b0 + k < 0 ? b0 + k + nbins : (b0 + k >= nbins ? b0 + k - nbins : b0 + k);
-          const float v = val.value_unchecked(ci, b);
-          if (v > best || (v == best && off < best_off)) {
-            best = v;
-            best_bin = b;
-            best_off = off;
+      // The cells of this row inside the ring, with a cell to spare on each side (the exact test
+      // is below): |di| in [inner, outer].
+      const double ddy = (j - hcell.iy) * geo.resolution, ddy2 = ddy * ddy;
+      if (ddy2 > dh_max * dh_max + geo.resolution) continue;
+      const int outer = std::min(
+          r,
+          static_cast<int>(std::sqrt(std::max(0.0, dh_max * dh_max - ddy2)) / geo.resolution) + 1);
+      const int inner = std::max(
+          0,
+          static_cast<int>(std::sqrt(std::max(0.0, dh_min * dh_min - ddy2)) / geo.resolution) - 1);
+      for (int side = 0; side < 2; ++side) {
+        // side 0: di in [-outer, -inner]; side 1: di in [max(inner, 1 if inner == 0), outer]
+        const int from = side == 0 ? -outer : (inner == 0 ? 1 : inner);
+        const int to = side == 0 ? -inner : outer;
+        for (int i = std::max(hcell.ix + from, 0); i <= std::min(hcell.ix + to, geo.width - 1);
+             ++i) {
+          const std::size_t ci = static_cast<std::size_t>(j) * geo.width + i;
+          if (!admissible[ci]) continue;
+          const Offset& of = offsets[static_cast<std::size_t>(
+              (j - hcell.iy + reach) * (2 * reach + 1) + (i - hcell.ix + reach))];
+          const double dh2 = of.dh2;
+          if (dh2 < dh_min * dh_min || dh2 > dh_max * dh_max) continue;
+          // The most valid bin, the nearest the bearing among equals: the first of the
+          // preferred order that no later one beats; 1 is the most a bin can hold.
+          float best = -1.0f;
+          int best_bin = of.bin;
+          for (int q = of.steps_begin; q < of.steps_end; ++q) {
+            const int bk = of.bin + steps[static_cast<std::size_t>(q)];
+            const int b = bk < 0 ? bk + nbins : (bk >= nbins ? bk - nbins : bk);
+            const float v = val.value_unchecked(ci, b);
+            if (v > best) {
+              best = v;
+              best_bin = b;
+              if (v >= 1.0f) break;
+            }
           }
+          if (best < 0.0f) continue;
+          cands.push_back({best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance),
+                           ci, best_bin});
         }
-        if (best < 0.0f) continue;
-        cands.push_back(
-            {best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, best_bin});
       }
     }
     // A visible head is entered from a known free face neighbour (or from the camera's own

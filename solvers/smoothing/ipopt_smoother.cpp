@@ -309,36 +309,46 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
   auto* nlp = new SmoothingNlp(problem, std::move(start), options_.clearance_constraints,
                                options_.stall_iterations, options_.stall_tolerance);
   const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = nlp;  // owns nlp
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::OptionsList& o = *app->Options();
-  o.SetIntegerValue("print_level", 0);
-  o.SetStringValue("sb", "yes");  // no banner
-  o.SetIntegerValue("max_iter", options_.max_iterations);
-  o.SetNumericValue("tol", options_.tolerance);
-  o.SetStringValue("hessian_approximation", "exact");
-  o.SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
-  // The first barrier parameter counts only for the monotone strategy (the adaptive one picks its
-  // own); below Ipopt's 0.1 it keeps a warm-started iterate near its start.
-  if (!options_.adaptive_mu) o.SetNumericValue("mu_init", options_.mu_init);
-  // From the cholmod warm start (a near-minimum, constraints barely active) skip the
-  // least-squares multiplier estimate: one KKT factorisation less per solve, half the cost of a
-  // one-iteration solve here; the multipliers start at zero. From the raw route it pays off.
-  if (near_minimum) o.SetNumericValue("constr_mult_init_max", 0.0);
-  // MUMPS defaults tuned for big systems: 1000 % extra workspace (allocated per factorisation)
-  // and an automatic ordering; the KKT system of a path is banded, AMD suffices.
-  o.SetIntegerValue("mumps_mem_percent", 5);
-  o.SetIntegerValue("mumps_pivot_order", 0);
-  Ipopt::ApplicationReturnStatus status = app->Initialize("");  // "": read no options file
-  if (status != Ipopt::Solve_Succeeded) {
-    r.summary = SolveSummary::failure("ipopt", SolveStatus::kFailed, "Ipopt failed to initialise");
-    return r;
-  }
+  Ipopt::ApplicationReturnStatus status;
+  int iterations = 0;
   {
+    // One application for the process, made once: building one registers every Ipopt option
+    // (about a third of a short solve). Every option this back-end uses is set on each solve, so
+    // no solve sees another's settings.
     std::lock_guard lock(ipopt_mutex());
+    static Ipopt::IpoptApplication* const app = [] {
+      Ipopt::SmartPtr<Ipopt::IpoptApplication> made = IpoptApplicationFactory();
+      Ipopt::IpoptApplication* raw = Ipopt::GetRawPtr(made);
+      raw->AddRef(nullptr);  // kept for the process's life (no destruction-order questions)
+      made->Options()->SetIntegerValue("print_level", 0);
+      made->Options()->SetStringValue("sb", "yes");                           // no banner
+      return made->Initialize("") == Ipopt::Solve_Succeeded ? raw : nullptr;  // "": no file
+    }();
+    if (!app) {
+      r.summary =
+          SolveSummary::failure("ipopt", SolveStatus::kFailed, "Ipopt failed to initialise");
+      return r;
+    }
+    Ipopt::OptionsList& o = *app->Options();
+    o.SetIntegerValue("max_iter", options_.max_iterations);
+    o.SetNumericValue("tol", options_.tolerance);
+    o.SetStringValue("hessian_approximation", "exact");
+    o.SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
+    // The first barrier parameter counts only for the monotone strategy (the adaptive one picks
+    // its own); below Ipopt's 0.1 it keeps a warm-started iterate near its start.
+    o.SetNumericValue("mu_init", options_.adaptive_mu ? 0.1 : options_.mu_init);
+    // From the cholmod warm start (a near-minimum, constraints barely active) skip the
+    // least-squares multiplier estimate: one KKT factorisation less per solve, half the cost of
+    // a one-iteration solve here; the multipliers start at zero. From the raw route it pays off
+    // (Ipopt's default 1000).
+    o.SetNumericValue("constr_mult_init_max", near_minimum ? 0.0 : 1000.0);
+    // MUMPS defaults tuned for big systems: 1000 % extra workspace (allocated per factorisation)
+    // and an automatic ordering; the KKT system of a path is banded, AMD suffices.
+    o.SetIntegerValue("mumps_mem_percent", 5);
+    o.SetIntegerValue("mumps_pivot_order", 0);
     status = app->OptimizeTNLP(tnlp);
+    iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   }
-  const int iterations =
-      Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   SolveStatus s = status_of(status);
   std::string what = fmt::format("Ipopt: {} ({})", status_name(status), start_note);
   if (status == Ipopt::User_Requested_Stop && nlp->stalled()) {
