@@ -19,6 +19,13 @@ void BM_GeodesicField(benchmark::State& state) {
 }
 BENCHMARK(BM_GeodesicField)->Unit(benchmark::kMillisecond);
 
+// One source, distances only (the route oracle's fields).
+void BM_GeodesicDistance(benchmark::State& state) {
+  const auto g = room_grid();
+  for (auto _ : state) benchmark::DoNotOptimize(omtscan::geodesic_distance(g, {5, 5}));
+}
+BENCHMARK(BM_GeodesicDistance)->Unit(benchmark::kMillisecond);
+
 void BM_DistanceTransform(benchmark::State& state) {
   auto g = room_grid();
   for (auto& c : g.data()) c = c ? 0 : 1;

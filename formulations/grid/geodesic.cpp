@@ -28,52 +28,75 @@ bool step_allowed(const TraversableGrid& g, Cell c, int k) {
 
 }  // namespace
 
-GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> sources) {
+namespace {
+
+// A 4-ary min-heap of (distance, cell) items. A cell is pushed again only with a strictly smaller
+// distance, so no two items are equal and every heap pops them in the same order: by distance,
+// then by cell index (as a binary heap of pairs would).
+class CellHeap {
+ public:
+  struct Item {
+    double d;
+    std::uint32_t i;
+  };
+  explicit CellHeap(std::size_t reserve) { items_.reserve(reserve); }
+  bool empty() const { return items_.empty(); }
+  void push(double d, std::uint32_t i) {
+    items_.push_back({d, i});
+    std::push_heap(items_.begin(), items_.end(), greater);
+  }
+  Item pop() {
+    std::pop_heap(items_.begin(), items_.end(), greater);
+    const Item top = items_.back();
+    items_.pop_back();
+    return top;
+  }
+
+ private:
+  static bool greater(const Item& a, const Item& b) {
+    return a.d > b.d || (a.d == b.d && a.i > b.i);
+  }
+  std::vector<Item> items_;
+};
+
+// 8-connected Dijkstra over `free` (step cost: length times the mean of the two cells' costs);
+// `label`, when given, receives the index of each cell's nearest source.
+void dijkstra(const TraversableGrid& free, std::span<const Cell> sources, double* dist,
+              std::int32_t* label) {
   const GridGeometry& geo = free.geometry();
-  GeodesicField f{Grid2D<double>(geo, kUnreachable), Grid2D<std::int32_t>(geo, -1)};
   const int w = geo.width, h = geo.height;
   const std::uint8_t* open_cell = free.data().data();
-  double* dist = f.distance.data().data();
-  std::int32_t* label = f.source.data().data();
-  using Item = std::pair<double, std::size_t>;
-  std::vector<Item> heap;
-  heap.reserve(geo.size() / 4 + 16);
-  auto push = [&heap](double d, std::size_t i) {
-    heap.emplace_back(d, i);
-    std::push_heap(heap.begin(), heap.end(), std::greater<>());
-  };
+  CellHeap heap(geo.size() / 4 + 16);
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const Cell c = sources[s];
     if (!open(free, c)) continue;
     const std::size_t i = geo.index(c);
     if (dist[i] == 0.0) continue;  // duplicate source: first one wins
     dist[i] = 0.0;
-    label[i] = static_cast<std::int32_t>(s);
-    push(0.0, i);
+    if (label) label[i] = static_cast<std::int32_t>(s);
+    heap.push(0.0, static_cast<std::uint32_t>(i));
   }
   const double hs = geo.resolution, hd = geo.resolution * std::sqrt(2.0);
   const std::ptrdiff_t W = w;
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-    // Plain variables, not a structured binding: clang 14 cannot capture those in the lambda below.
-    const double d = heap.back().first;
-    const std::size_t i = heap.back().second;
-    heap.pop_back();
-    if (d > dist[i]) continue;
-    const int x = static_cast<int>(i % static_cast<std::size_t>(w)),
-              y = static_cast<int>(i / static_cast<std::size_t>(w));
+    const CellHeap::Item top = heap.pop();
+    const double d = top.d;
+    const std::ptrdiff_t ii = top.i;
+    if (d > dist[ii]) continue;
+    const int x = static_cast<int>(top.i % static_cast<std::uint32_t>(w)),
+              y = static_cast<int>(top.i / static_cast<std::uint32_t>(w));
     const bool xl = x > 0, xr = x + 1 < w, yd = y > 0, yu = y + 1 < h;
-    const std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(i);
     // Orthogonal neighbours, and whether they are open (diagonals may not cut a blocked corner).
     const bool ol = xl && open_cell[ii - 1], orr = xr && open_cell[ii + 1];
     const bool od = yd && open_cell[ii - W], ou = yu && open_cell[ii + W];
     const double fi = open_cell[ii];
-    auto relax = [&](std::ptrdiff_t j, double step) {
+    const std::int32_t li = label ? label[ii] : 0;
+    const auto relax = [&](std::ptrdiff_t j, double step) __attribute__((always_inline)) {
       const double nd = d + step * 0.5 * (fi + open_cell[j]);
       if (nd < dist[j]) {
         dist[j] = nd;
-        label[j] = label[i];
-        push(nd, static_cast<std::size_t>(j));
+        if (label) label[j] = li;
+        heap.push(nd, static_cast<std::uint32_t>(j));
       }
     };
     if (ol) relax(ii - 1, hs);
@@ -85,7 +108,79 @@ GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> 
     if (ol && ou && open_cell[ii + W - 1]) relax(ii + W - 1, hd);
     if (orr && ou && open_cell[ii + W + 1]) relax(ii + W + 1, hd);
   }
+}
+
+}  // namespace
+
+GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> sources) {
+  const GridGeometry& geo = free.geometry();
+  GeodesicField f{Grid2D<double>(geo, kUnreachable), Grid2D<std::int32_t>(geo, -1)};
+  dijkstra(free, sources, f.distance.data().data(), f.source.data().data());
   return f;
+}
+
+Grid2D<double> geodesic_distance(const TraversableGrid& free, Cell source) {
+  // Buckets one straight step of the cheapest cell wide (Dial's algorithm): every step costs at
+  // least that, so a relaxation never lands in the bucket being emptied and a bucket's cells are
+  // final in any order; a rounding that lands one there anyway is re-examined when popped. The
+  // distance of each cell is then the minimum over its neighbours, as Dijkstra's: the same
+  // values, far fewer branches than a heap.
+  const GridGeometry& geo = free.geometry();
+  Grid2D<double> out(geo, kUnreachable);
+  if (!open(free, source)) return out;
+  const int w = geo.width, h = geo.height;
+  const std::uint8_t* open_cell = free.data().data();
+  double* dist = out.data().data();
+  const double hs = geo.resolution, hd = geo.resolution * std::sqrt(2.0);
+  const std::uint8_t cmax = *std::max_element(free.data().begin(), free.data().end());
+  const double inv_width = 1.0 / hs;
+  // A step reaches at most hd * cmax / hs buckets ahead.
+  const std::size_t nb = static_cast<std::size_t>(std::ceil(hd * cmax * inv_width)) + 3;
+  struct Item {
+    double d;
+    std::uint32_t i;
+  };
+  std::vector<std::vector<Item>> buckets(nb);
+  const std::size_t src = geo.index(source);
+  dist[src] = 0.0;
+  buckets[0].push_back({0.0, static_cast<std::uint32_t>(src)});
+  std::size_t pending = 1;
+  const std::ptrdiff_t W = w;
+  for (std::size_t cur = 0; pending > 0; ++cur) {
+    std::vector<Item>& bucket = buckets[cur % nb];
+    while (!bucket.empty()) {
+      const Item top = bucket.back();
+      bucket.pop_back();
+      --pending;
+      const double d = top.d;
+      const std::ptrdiff_t ii = top.i;
+      if (d > dist[ii]) continue;
+      const int x = static_cast<int>(top.i % static_cast<std::uint32_t>(w)),
+                y = static_cast<int>(top.i / static_cast<std::uint32_t>(w));
+      const bool xl = x > 0, xr = x + 1 < w, yd = y > 0, yu = y + 1 < h;
+      const bool ol = xl && open_cell[ii - 1], orr = xr && open_cell[ii + 1];
+      const bool od = yd && open_cell[ii - W], ou = yu && open_cell[ii + W];
+      const double fi = open_cell[ii];
+      const auto relax = [&](std::ptrdiff_t j, double step) __attribute__((always_inline)) {
+        const double nd = d + step * 0.5 * (fi + open_cell[j]);
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          const std::size_t k = std::max(cur, static_cast<std::size_t>(nd * inv_width));
+          buckets[k % nb].push_back({nd, static_cast<std::uint32_t>(j)});
+          ++pending;
+        }
+      };
+      if (ol) relax(ii - 1, hs);
+      if (orr) relax(ii + 1, hs);
+      if (od) relax(ii - W, hs);
+      if (ou) relax(ii + W, hs);
+      if (ol && od && open_cell[ii - W - 1]) relax(ii - W - 1, hd);
+      if (orr && od && open_cell[ii - W + 1]) relax(ii - W + 1, hd);
+      if (ol && ou && open_cell[ii + W - 1]) relax(ii + W - 1, hd);
+      if (orr && ou && open_cell[ii + W + 1]) relax(ii + W + 1, hd);
+    }
+  }
+  return out;
 }
 
 std::vector<Cell> descend_path(const TraversableGrid& free, const Grid2D<double>& distance,
@@ -159,8 +254,7 @@ const Grid2D<double>* GeodesicOracle::field_for(Cell c) const {
     if (it != cache_.end()) return it->second.get();
   }
   // Computed outside the lock so that several threads can fill the cache at once.
-  const Cell sources[1] = {c};
-  auto field = std::make_unique<Grid2D<double>>(geodesic_field(free_, sources).distance);
+  auto field = std::make_unique<Grid2D<double>>(geodesic_distance(free_, c));
   std::lock_guard lock(mutex_);
   auto [it, inserted] = cache_.emplace(key, std::move(field));
   return it->second.get();  // another thread's identical field when it won the race

@@ -34,6 +34,8 @@ struct GeodesicField {
 /// Multi-source 8-connected Dijkstra. Sources outside the grid or on blocked cells are ignored.
 /// Diagonal moves may not cut a blocked corner.
 GeodesicField geodesic_field(const TraversableGrid& free, std::span<const Cell> sources);
+/// The distance of geodesic_field from one source, without the labels.
+Grid2D<double> geodesic_distance(const TraversableGrid& free, Cell source);
 
 /// Cells from `from` down to the nearest source along the field (from first, source last),
 /// stepping to the Dijkstra predecessor each time, so its length equals distance[from].

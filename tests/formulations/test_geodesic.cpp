@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/error.hpp"
 #include "formulations/grid/geodesic.hpp"
@@ -30,6 +32,33 @@ TEST(Geodesic, OpenGridDistanceIsOctile) {
   EXPECT_NEAR(f.distance[C(10, 0)], 1.0, 1e-9);
   EXPECT_NEAR(f.distance[C(10, 10)], 10 * 0.1 * std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(f.distance[C(10, 4)], 0.1 * (6 + 4 * std::sqrt(2.0)), 1e-9);
+}
+
+// The one-source distances (bucket queue) equal the heap Dijkstra's bit for bit: on random grids
+// with walls, blocked cells and cell costs from 1 to 255, at several resolutions, from every kind
+// of source (blocked sources give an all-unreachable field).
+TEST(Geodesic, OneSourceDistanceEqualsTheFieldBitForBit) {
+  std::mt19937 rng(20261223);
+  for (int trial = 0; trial < 60; ++trial) {
+    const double res = std::array{0.05, 0.1, 0.137, 0.25}[trial % 4];
+    const int w = 5 + static_cast<int>(rng() % 60), h = 5 + static_cast<int>(rng() % 60);
+    TraversableGrid g(GridGeometry{{-1.3, 2.1}, res, w, h}, 1);
+    const int max_cost = std::array{1, 3, 40, 255}[(trial / 4) % 4];
+    for (auto& c : g.data()) {
+      const unsigned r = rng() % 100;
+      c = r < 20 ? 0 : static_cast<std::uint8_t>(1 + rng() % static_cast<unsigned>(max_cost));
+    }
+    for (int k = 0; k < 3; ++k) {
+      const Cell src{static_cast<int>(rng() % static_cast<unsigned>(w)),
+                     static_cast<int>(rng() % static_cast<unsigned>(h))};
+      const Cell sources[1] = {src};
+      const Grid2D<double> expected = geodesic_field(g, sources).distance;
+      const Grid2D<double> got = geodesic_distance(g, src);
+      ASSERT_EQ(got.size(), expected.size());
+      for (std::size_t i = 0; i < got.size(); ++i)
+        ASSERT_EQ(got[i], expected[i]) << "trial " << trial << " source " << k << " cell " << i;
+    }
+  }
 }
 
 TEST(Geodesic, GoesAroundAWall) {
