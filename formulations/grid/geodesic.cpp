@@ -140,7 +140,9 @@ Grid2D<double> geodesic_distance(const TraversableGrid& free, Cell source) {
     double d;
     std::uint32_t i;
   };
-  std::vector<std::vector<Item>> buckets(nb);
+  // Kept per thread: their capacity is what the next field needs (all empty between calls).
+  thread_local std::vector<std::vector<Item>> buckets;
+  if (buckets.size() < nb) buckets.resize(nb);
   const std::size_t src = geo.index(source);
   dist[src] = 0.0;
   buckets[0].push_back({0.0, static_cast<std::uint32_t>(src)});
