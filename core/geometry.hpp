@@ -35,7 +35,9 @@ struct Point2 {
   constexpr double dot(Point2 o) const { return x * o.x + y * o.y; }
   constexpr double cross(Point2 o) const { return x * o.y - y * o.x; }
   constexpr double squared_norm() const { return x * x + y * y; }
-  double norm() const { return std::hypot(x, y); }
+  // sqrt of the square, not std::hypot: metre-scale values neither overflow nor underflow, and
+  // hypot was 3 % of an episode.
+  double norm() const { return std::sqrt(x * x + y * y); }
 };
 
 constexpr Point2 operator*(double s, Point2 p) {
