@@ -119,8 +119,14 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
   std::vector<Block*> touched;
   const int stride = options_.allocation_stride;
   frame_blocks_.clear();
-
-  for (int v = 0; v < h; v += stride) {
+  // The walks along the returns are most of this step: row by row on both cores, each row's
+  // block keys in walk order (a pixel's repeats dropped); then taken in row order as one walk
+  // over the image would, so the blocks are allocated in the same order.
+  const int rows = (h + stride - 1) / stride;
+  std::vector<std::vector<VoxelIndex>> row_blocks(static_cast<std::size_t>(rows));
+  tbb::parallel_for(0, rows, [&](int row) {
+    const int v = row * stride;
+    std::vector<VoxelIndex>& keys = row_blocks[static_cast<std::size_t>(row)];
     const double yc = (v + 0.5 - cy) / fy;
     for (int u = 0; u < w; u += stride) {
       const double d = frame.depth[static_cast<std::size_t>(v) * w + u];
@@ -134,11 +140,13 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
         const VoxelIndex b = tsdf_block_of(index_of(o + r * t));
         if (b == last) continue;
         last = b;
-        if (!frame_blocks_.insert(pack(b))) continue;
-        touched.push_back(&get_block(b));
+        keys.push_back(b);
       }
     }
-  }
+  });
+  for (const std::vector<VoxelIndex>& keys : row_blocks)
+    for (const VoxelIndex& b : keys)
+      if (frame_blocks_.insert(pack(b))) touched.push_back(&get_block(b));
 
   // 2. Project every voxel of those blocks into the image; nearest pixel, distance along the ray.
   const Vec3 fwd{c, s, 0.0}, right{s, -c, 0.0}, down{0.0, 0.0, -1.0};
