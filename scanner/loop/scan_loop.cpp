@@ -271,8 +271,14 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
   // surface points, finer than the cells the route keeps its clearance from) over the next metre.
   const auto conflict = [&](const std::vector<Point2>& hits, Point2 a,
                             Point2 b) -> std::optional<PathConflict> {
+    // Within the radius of the segment is within its bounding box grown by the radius: most
+    // hits fail that cheaper test.
+    const double r = options_.radius, g = r + 1e-9;  // g: no rounding decides
+    const double x0 = std::min(a.x, b.x) - g, x1 = std::max(a.x, b.x) + g;
+    const double y0 = std::min(a.y, b.y) - g, y1 = std::max(a.y, b.y) + g;
     for (Point2 h : hits) {
-      if (distance_to_segment(h, a, b) < options_.radius) return PathConflict{h, a, b};
+      if (h.x < x0 || h.x > x1 || h.y < y0 || h.y > y1) continue;
+      if (distance_to_segment(h, a, b) < r) return PathConflict{h, a, b};
     }
     return std::nullopt;
   };

@@ -1,5 +1,7 @@
 #include "scanner/mapping/depth_edge_filter.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -17,9 +19,10 @@ int drop_edge_pixels(std::vector<float>& depth, int width, int height, double ma
   if (!(max_jump > 0.0)) return 0;
   // Decide on the unfiltered image, then drop: the result does not depend on the scan order.
   std::vector<char> drop(depth.size(), 0);
-  int dropped = 0;
   const auto at = [&](int u, int v) { return depth[static_cast<std::size_t>(v) * width + u]; };
-  for (int v = 0; v < height; ++v) {
+  // Rows on both cores: each decides on the unfiltered image alone.
+  std::vector<int> row_dropped(static_cast<std::size_t>(height), 0);
+  tbb::parallel_for(0, height, [&](int v) {
     for (int u = 0; u < width; ++u) {
       const float d = at(u, v);
       if (!(d > 0.0f)) continue;
@@ -37,13 +40,14 @@ int drop_edge_pixels(std::vector<float>& depth, int width, int height, double ma
           }
         }
       }
-      const bool edge = nearer && farther;
-      if (edge) {
+      if (nearer && farther) {
         drop[static_cast<std::size_t>(v) * width + u] = 1;
-        ++dropped;
+        ++row_dropped[static_cast<std::size_t>(v)];
       }
     }
-  }
+  });
+  int dropped = 0;
+  for (int n : row_dropped) dropped += n;
   for (std::size_t i = 0; i < depth.size(); ++i) {
     if (drop[i]) depth[i] = kDroppedDepth;
   }
