@@ -1,5 +1,7 @@
 #include "robots/sim/depth_noise.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -199,16 +201,20 @@ std::vector<float> add_depth_noise(std::span<const float> clean, const CameraMod
   const double shift_sigma = o.pixel_shift_sigma_px / camera.downsample;
   NormalStream normal(rng.engine()());  // one draw of the caller's stream per image
   const Quantiser quant(camera.fx, o);
-  for (int v = 0; v < h; ++v) {
+  // The draws in pixel order (three per pixel), then the pixels row by row on both cores.
+  std::vector<double> draws(3 * clean.size());
+  for (double& d : draws) d = normal();
+  tbb::parallel_for(0, h, [&](int v) {
     for (int u = 0; u < w; ++u) {
-      const double dx = shift_sigma * normal();
-      const double dy = shift_sigma * normal();
-      const double n = normal();
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      const double dx = shift_sigma * draws[3 * i];
+      const double dy = shift_sigma * draws[3 * i + 1];
+      const double n = draws[3 * i + 2];
       const double z = bilinear(clean, w, h, u + dx, v + dy);
       if (!(z > 0.0)) continue;
-      out[static_cast<std::size_t>(v) * w + u] = static_cast<float>(quant.both(z, n));
+      out[i] = static_cast<float>(quant.both(z, n));
     }
-  }
+  });
   return out;
 }
 
