@@ -1,6 +1,7 @@
 #include "robots/sim/ray_caster.hpp"
 
 #include <embree3/rtcore.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -242,6 +243,22 @@ void RayCaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, RayQuery
   if (hits.size() != rays.size()) {
     throw InvalidArgument("RayCaster::cast: hits.size() must equal rays.size()");
   }
+  // A whole image or sweep in chunks on every core (each ray is cast alone or in the same
+  // packets as in one pass: the same hits); a few rays in one go.
+  constexpr std::size_t kChunk = 1024;  // a multiple of every packet and stream chunk size
+  if (rays.size() < 2 * kChunk) {
+    cast_chunk(rays, hits, mode);
+    return;
+  }
+  const std::size_t chunks = (rays.size() + kChunk - 1) / kChunk;
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    const std::size_t i = c * kChunk, m = std::min(kChunk, rays.size() - i);
+    cast_chunk(rays.subspan(i, m), hits.subspan(i, m), mode);
+  });
+}
+
+void RayCaster::cast_chunk(std::span<const Ray> rays, std::span<RayHit> hits,
+                           RayQueryMode mode) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;

@@ -62,8 +62,9 @@ class RayCaster {
   RayHit cast(const Vec3& origin, const Vec3& direction, double max_distance) const {
     return cast(Ray{origin, direction, max_distance});
   }
-  /// Casts rays.size() rays into hits (same size) in the given mode, on the calling thread.
-  /// Packet modes assume neighbouring rays are coherent (image tiles).
+  /// Casts rays.size() rays into hits (same size) in the given mode; 2048 rays or more in
+  /// chunks on every core (the same hits). Packet modes assume neighbouring rays are coherent
+  /// (image tiles).
   void cast(std::span<const Ray> rays, std::span<RayHit> hits,
             RayQueryMode mode = RayQueryMode::kPacket16) const;
   /// True when nothing lies strictly between a and b (ends excluded by a small margin).
@@ -83,6 +84,7 @@ class RayCaster {
   const TriangleMesh& mesh() const;
 
  private:
+  void cast_chunk(std::span<const Ray> rays, std::span<RayHit> hits, RayQueryMode mode) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
