@@ -192,11 +192,13 @@ void ScanState::refresh_weights(const std::vector<VoxelIndex>& blocks) {
     const VoxelIndex& b = blocks[k];
     const Vec3 lo{b.x * span, b.y * span, b.z * span};
     const VoxelIndex a = voxel_of(lo, inv), c = voxel_of(lo + Vec3{span, span, span}, inv);
+    const std::vector<float> w = tsdf_.max_weights_of_cells(a, c, resolution());
+    std::size_t i = 0;
     for (int z = a.z; z <= c.z; ++z)
       for (int y = a.y; y <= c.y; ++y)
-        for (int x = a.x; x <= c.x; ++x) {
+        for (int x = a.x; x <= c.x; ++x, ++i) {
           const VoxelIndex v{x, y, z};
-          if (weights_.contains(v)) fresh[k].emplace_back(v, weight_from_tsdf(v));
+          if (weights_.contains(v)) fresh[k].emplace_back(v, w[i]);
         }
   });
   for (const auto& part : fresh)

@@ -282,6 +282,43 @@ float TsdfVolume::max_weight_in(const Vec3& lo, const Vec3& hi) const {
   return best;
 }
 
+std::vector<float> TsdfVolume::max_weights_of_cells(const VoxelIndex& a, const VoxelIndex& c,
+                                                    double cell) const {
+  auto first = [&](double x) { return static_cast<int>(std::ceil(x * inv_voxel_ - 0.5 - 1e-9)); };
+  // Per axis, the voxel range of each cell, as max_weight_in computes it from lo and lo + cell.
+  auto ranges = [&](int from, int to) {
+    std::vector<std::pair<int, int>> r;
+    for (int v = from; v <= to; ++v) {
+      const double lo = v * cell;
+      r.emplace_back(first(lo), first(lo + cell) - 1);
+    }
+    return r;
+  };
+  const auto rx = ranges(a.x, c.x), ry = ranges(a.y, c.y), rz = ranges(a.z, c.z);
+  std::vector<float> out;
+  out.reserve(rx.size() * ry.size() * rz.size());
+  const Block* cached = nullptr;
+  VoxelIndex cached_index{1 << 30, 0, 0};
+  for (const auto& [z0, z1] : rz)
+    for (const auto& [y0, y1] : ry)
+      for (const auto& [x0, x1] : rx) {
+        float best = 0.0f;
+        for (int z = z0; z <= z1; ++z)
+          for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+              const VoxelIndex v{x, y, z};
+              const VoxelIndex bi = tsdf_block_of(v);
+              if (!(bi == cached_index)) {
+                cached = find_block(bi);
+                cached_index = bi;
+              }
+              if (cached) best = std::max(best, cached->voxels[local_index(v, bi)].weight);
+            }
+        out.push_back(best);
+      }
+  return out;
+}
+
 bool TsdfVolume::genuine_crossing(float a, float b) const {
   if ((a >= 0.0f) == (b >= 0.0f)) return false;
   return std::fabs(a - b) <= kMaxCrossingJumpVoxels * static_cast<float>(options_.voxel_size);

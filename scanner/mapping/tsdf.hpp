@@ -86,6 +86,10 @@ class TsdfVolume {
 
   /// Largest weight among the voxels whose centres lie in the axis-aligned box [lo, hi).
   float max_weight_in(const Vec3& lo, const Vec3& hi) const;
+  /// max_weight_in(lo, lo + (cell, cell, cell)) with lo = v * cell, for every cell v of the box
+  /// [a, c] (inclusive), x fastest: the same values, the index ranges worked out once per row.
+  std::vector<float> max_weights_of_cells(const VoxelIndex& a, const VoxelIndex& c,
+                                          double cell) const;
 
   /// Zero crossings between observed neighbours (x, y, z edges), interpolated linearly; crossings
   /// between voxels both at the truncation limit (depth discontinuities) are skipped.

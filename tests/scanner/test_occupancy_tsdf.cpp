@@ -264,6 +264,35 @@ TEST(Tsdf, DistanceAndGradientOfAPlane) {
   EXPECT_THROW(TsdfVolume{bad}, InvalidArgument);
 }
 
+// The batched cell weights equal max_weight_in cell by cell, at the occupancy resolution and at
+// cells that are not voxel-sized, over a box that straddles observed and unobserved blocks.
+TEST(Tsdf, CellWeightsInABoxEqualTheOneByOneQuery) {
+  BoxWorld world;
+  world.boxes.push_back({{1.5, -2.0, 0.0}, {1.7, 2.0, 2.0}});
+  world.boxes.push_back({{0.9, 0.3, 0.0}, {1.1, 0.6, 0.6}});
+  ScanState state;
+  state.integrate(world.render({0.0, 0.0, 0.0}));
+  state.integrate(world.render({0.2, -0.4, 0.3}));
+  const TsdfVolume& t = state.tsdf();
+  for (const double cell : {state.resolution(), 0.07, 0.12}) {
+    const VoxelIndex a{static_cast<int>(0.6 / cell), static_cast<int>(-0.8 / cell), 0};
+    const VoxelIndex c{static_cast<int>(1.9 / cell), static_cast<int>(0.9 / cell),
+                       static_cast<int>(1.2 / cell)};
+    const std::vector<float> got = t.max_weights_of_cells(a, c, cell);
+    std::size_t i = 0, positive = 0;
+    for (int z = a.z; z <= c.z; ++z)
+      for (int y = a.y; y <= c.y; ++y)
+        for (int x = a.x; x <= c.x; ++x, ++i) {
+          const Vec3 lo{x * cell, y * cell, z * cell};
+          const float want = t.max_weight_in(lo, lo + Vec3{cell, cell, cell});
+          ASSERT_EQ(got.at(i), want) << "cell " << cell << " at " << x << " " << y << " " << z;
+          positive += want > 0.0f;
+        }
+    EXPECT_EQ(i, got.size());
+    EXPECT_GT(positive, 100u);  // the box holds scanned surface, not only empty space
+  }
+}
+
 TEST(ScanState, FootprintsMarkCellsAndGrowTheGrid) {
   ScanState state;
   state.mark_footprint({10.0, -4.0}, 0.18);
