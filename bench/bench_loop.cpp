@@ -6,7 +6,8 @@
 //                            importance threshold 0.1 m^2 so that the views source finds many.
 //   BM_PlanningInterval50Robots300Tasks  R = 50 with K = 300 task views on the same flat (interval
 //   0). BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s
-//   wall.
+//   wall. BM_EpisodeWithoutLooks   the same with loop.unseen_look_m = 0 (the episode of the code
+//   before the look, issue 19).
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
 // Counters: the stage split of the timed plans (ms, mean per plan), tasks and robots.
@@ -120,8 +121,8 @@ void BM_PlanningInterval50Robots300Tasks(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanningInterval50Robots300Tasks)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-void BM_Episode(benchmark::State& state) {
-  const ResolvedConfig cfg = config("full", "builtin:suncg1_like", 3, 200);
+void run_whole_episode(benchmark::State& state, std::vector<std::string> extra) {
+  const ResolvedConfig cfg = config("full", "builtin:suncg1_like", 3, 200, std::move(extra));
   EpisodeOptions opt;
   opt.scene = "builtin:suncg1_like";
   opt.method = "full";
@@ -135,7 +136,18 @@ void BM_Episode(benchmark::State& state) {
     state.counters["collisions"] = r.metrics.collisions;
   }
 }
+void BM_Episode(benchmark::State& state) {
+  run_whole_episode(state, {});
+}
 BENCHMARK(BM_Episode)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+// The same scan without the look before unseen floor (issue 19, which made it 37 s longer): the
+// very episode the code before that ran (145.8 s simulated, 78.9 %), so that wall times before
+// and after compare the same work.
+void BM_EpisodeWithoutLooks(benchmark::State& state) {
+  run_whole_episode(state, {"loop.unseen_look_m=0"});
+}
+BENCHMARK(BM_EpisodeWithoutLooks)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

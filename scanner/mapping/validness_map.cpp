@@ -332,17 +332,20 @@ ValidnessStats ValidnessMap::update(const ScanState& state, const MapChange& cha
     flag_columns(v.x - 1, v.x + 1, v.y - 1, v.y + 1, check);
     if (v.z == layer_) flag_columns(v.x, v.x, v.y, v.y, changed);
   }
-  for (int j = 0; j < h; ++j) {
+  // Rows on both cores: a column's normal reads the maps and writes only its own slots.
+  std::vector<std::size_t> row_normals(static_cast<std::size_t>(h), 0);
+  tbb::parallel_for(0, h, [&](int j) {
     for (int i = 0; i < w; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * w + i;
       if (!check[c]) continue;
       const std::uint8_t had = has_normal_[c];
       const std::array<float, 3> before = normal_[c];
       compute_normal(state, i, j);
-      ++stats.normals_computed;
+      ++row_normals[static_cast<std::size_t>(j)];
       if (had != has_normal_[c] || before != normal_[c]) changed[c] = 1;
     }
-  }
+  });
+  for (std::size_t n : row_normals) stats.normals_computed += n;
 
   // 2. Rays through changed voxels, on cells free before and after.
   std::vector<std::uint8_t> free_now(geom_.size(), 0);
