@@ -30,9 +30,8 @@ bool step_allowed(const TraversableGrid& g, Cell c, int k) {
 
 namespace {
 
-// A 4-ary min-heap of (distance, cell) items. A cell is pushed again only with a strictly smaller
-// distance, so no two items are equal and every heap pops them in the same order: by distance,
-// then by cell index (as a binary heap of pairs would).
+// A min-heap of (distance, cell) items, popped by distance, then by cell index. A cell is pushed
+// again only with a strictly smaller distance, so no two items are equal.
 class CellHeap {
  public:
   struct Item {
@@ -59,6 +58,32 @@ class CellHeap {
   std::vector<Item> items_;
 };
 
+// The 8-connected steps out of cell i: relax(j, cost) for each open neighbour j, a diagonal only
+// when both orthogonal cells beside it are open (no corner is cut); the cost is the step's length
+// times the mean of the two cells' costs.
+template <class Relax>
+[[gnu::always_inline]] inline void for_each_step(const std::uint8_t* open_cell, int w, int h,
+                                                 std::uint32_t i, double hs, double hd,
+                                                 Relax&& relax) {
+  const std::ptrdiff_t ii = i, W = w;
+  const int x = static_cast<int>(i % static_cast<std::uint32_t>(w)),
+            y = static_cast<int>(i / static_cast<std::uint32_t>(w));
+  const bool ol = x > 0 && open_cell[ii - 1], orr = x + 1 < w && open_cell[ii + 1];
+  const bool od = y > 0 && open_cell[ii - W], ou = y + 1 < h && open_cell[ii + W];
+  const double fi = open_cell[ii];
+  const auto step = [&](std::ptrdiff_t j, double length) __attribute__((always_inline)) {
+    relax(j, length * 0.5 * (fi + open_cell[j]));
+  };
+  if (ol) step(ii - 1, hs);
+  if (orr) step(ii + 1, hs);
+  if (od) step(ii - W, hs);
+  if (ou) step(ii + W, hs);
+  if (ol && od && open_cell[ii - W - 1]) step(ii - W - 1, hd);
+  if (orr && od && open_cell[ii - W + 1]) step(ii - W + 1, hd);
+  if (ol && ou && open_cell[ii + W - 1]) step(ii + W - 1, hd);
+  if (orr && ou && open_cell[ii + W + 1]) step(ii + W + 1, hd);
+}
+
 // 8-connected Dijkstra over `free` (step cost: length times the mean of the two cells' costs);
 // `label`, when given, receives the index of each cell's nearest source.
 void dijkstra(const TraversableGrid& free, std::span<const Cell> sources, double* dist,
@@ -77,36 +102,21 @@ void dijkstra(const TraversableGrid& free, std::span<const Cell> sources, double
     heap.push(0.0, static_cast<std::uint32_t>(i));
   }
   const double hs = geo.resolution, hd = geo.resolution * std::sqrt(2.0);
-  const std::ptrdiff_t W = w;
   while (!heap.empty()) {
     const CellHeap::Item top = heap.pop();
     const double d = top.d;
-    const std::ptrdiff_t ii = top.i;
-    if (d > dist[ii]) continue;
-    const int x = static_cast<int>(top.i % static_cast<std::uint32_t>(w)),
-              y = static_cast<int>(top.i / static_cast<std::uint32_t>(w));
-    const bool xl = x > 0, xr = x + 1 < w, yd = y > 0, yu = y + 1 < h;
-    // Orthogonal neighbours, and whether they are open (diagonals may not cut a blocked corner).
-    const bool ol = xl && open_cell[ii - 1], orr = xr && open_cell[ii + 1];
-    const bool od = yd && open_cell[ii - W], ou = yu && open_cell[ii + W];
-    const double fi = open_cell[ii];
-    const std::int32_t li = label ? label[ii] : 0;
-    const auto relax = [&](std::ptrdiff_t j, double step) __attribute__((always_inline)) {
-      const double nd = d + step * 0.5 * (fi + open_cell[j]);
-      if (nd < dist[j]) {
-        dist[j] = nd;
-        if (label) label[j] = li;
-        heap.push(nd, static_cast<std::uint32_t>(j));
-      }
-    };
-    if (ol) relax(ii - 1, hs);
-    if (orr) relax(ii + 1, hs);
-    if (od) relax(ii - W, hs);
-    if (ou) relax(ii + W, hs);
-    if (ol && od && open_cell[ii - W - 1]) relax(ii - W - 1, hd);
-    if (orr && od && open_cell[ii - W + 1]) relax(ii - W + 1, hd);
-    if (ol && ou && open_cell[ii + W - 1]) relax(ii + W - 1, hd);
-    if (orr && ou && open_cell[ii + W + 1]) relax(ii + W + 1, hd);
+    if (d > dist[top.i]) continue;
+    const std::int32_t li = label ? label[top.i] : 0;
+    for_each_step(
+        open_cell, w, h, top.i, hs,
+        hd, [&](std::ptrdiff_t j, double cost) __attribute__((always_inline)) {
+          const double nd = d + cost;
+          if (nd < dist[j]) {
+            dist[j] = nd;
+            if (label) label[j] = li;
+            heap.push(nd, static_cast<std::uint32_t>(j));
+          }
+        });
   }
 }
 
@@ -147,7 +157,6 @@ Grid2D<double> geodesic_distance(const TraversableGrid& free, Cell source) {
   dist[src] = 0.0;
   buckets[0].push_back({0.0, static_cast<std::uint32_t>(src)});
   std::size_t pending = 1;
-  const std::ptrdiff_t W = w;
   for (std::size_t cur = 0; pending > 0; ++cur) {
     std::vector<Item>& bucket = buckets[cur % nb];
     while (!bucket.empty()) {
@@ -155,31 +164,18 @@ Grid2D<double> geodesic_distance(const TraversableGrid& free, Cell source) {
       bucket.pop_back();
       --pending;
       const double d = top.d;
-      const std::ptrdiff_t ii = top.i;
-      if (d > dist[ii]) continue;
-      const int x = static_cast<int>(top.i % static_cast<std::uint32_t>(w)),
-                y = static_cast<int>(top.i / static_cast<std::uint32_t>(w));
-      const bool xl = x > 0, xr = x + 1 < w, yd = y > 0, yu = y + 1 < h;
-      const bool ol = xl && open_cell[ii - 1], orr = xr && open_cell[ii + 1];
-      const bool od = yd && open_cell[ii - W], ou = yu && open_cell[ii + W];
-      const double fi = open_cell[ii];
-      const auto relax = [&](std::ptrdiff_t j, double step) __attribute__((always_inline)) {
-        const double nd = d + step * 0.5 * (fi + open_cell[j]);
-        if (nd < dist[j]) {
-          dist[j] = nd;
-          const std::size_t k = std::max(cur, static_cast<std::size_t>(nd * inv_width));
-          buckets[k % nb].push_back({nd, static_cast<std::uint32_t>(j)});
-          ++pending;
-        }
-      };
-      if (ol) relax(ii - 1, hs);
-      if (orr) relax(ii + 1, hs);
-      if (od) relax(ii - W, hs);
-      if (ou) relax(ii + W, hs);
-      if (ol && od && open_cell[ii - W - 1]) relax(ii - W - 1, hd);
-      if (orr && od && open_cell[ii - W + 1]) relax(ii - W + 1, hd);
-      if (ol && ou && open_cell[ii + W - 1]) relax(ii + W - 1, hd);
-      if (orr && ou && open_cell[ii + W + 1]) relax(ii + W + 1, hd);
+      if (d > dist[top.i]) continue;
+      for_each_step(
+          open_cell, w, h, top.i, hs,
+          hd, [&](std::ptrdiff_t j, double cost) __attribute__((always_inline)) {
+            const double nd = d + cost;
+            if (nd < dist[j]) {
+              dist[j] = nd;
+              const std::size_t k = std::max(cur, static_cast<std::size_t>(nd * inv_width));
+              buckets[k % nb].push_back({nd, static_cast<std::uint32_t>(j)});
+              ++pending;
+            }
+          });
     }
   }
   return out;

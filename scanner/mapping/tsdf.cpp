@@ -261,21 +261,23 @@ std::optional<Vec3> TsdfVolume::gradient(const Vec3& p) const {
 
 float TsdfVolume::max_weight_in(const Vec3& lo, const Vec3& hi) const {
   auto first = [&](double a) { return static_cast<int>(std::ceil(a * inv_voxel_ - 0.5 - 1e-9)); };
-  const VoxelIndex a{first(lo.x), first(lo.y), first(lo.z)};
-  const VoxelIndex b{first(hi.x) - 1, first(hi.y) - 1, first(hi.z) - 1};
+  BlockCursor at;
+  return max_weight_over({first(lo.x), first(lo.y), first(lo.z)},
+                         {first(hi.x) - 1, first(hi.y) - 1, first(hi.z) - 1}, at);
+}
+
+float TsdfVolume::max_weight_over(const VoxelIndex& a, const VoxelIndex& b, BlockCursor& at) const {
   float best = 0.0f;
-  const Block* cached = nullptr;
-  VoxelIndex cached_index{1 << 30, 0, 0};
   for (int z = a.z; z <= b.z; ++z) {
     for (int y = a.y; y <= b.y; ++y) {
       for (int x = a.x; x <= b.x; ++x) {
         const VoxelIndex v{x, y, z};
         const VoxelIndex bi = tsdf_block_of(v);
-        if (!(bi == cached_index)) {
-          cached = find_block(bi);
-          cached_index = bi;
+        if (!(bi == at.index)) {
+          at.block = find_block(bi);
+          at.index = bi;
         }
-        if (cached) best = std::max(best, cached->voxels[local_index(v, bi)].weight);
+        if (at.block) best = std::max(best, at.block->voxels[local_index(v, bi)].weight);
       }
     }
   }
@@ -297,25 +299,11 @@ std::vector<float> TsdfVolume::max_weights_of_cells(const VoxelIndex& a, const V
   const auto rx = ranges(a.x, c.x), ry = ranges(a.y, c.y), rz = ranges(a.z, c.z);
   std::vector<float> out;
   out.reserve(rx.size() * ry.size() * rz.size());
-  const Block* cached = nullptr;
-  VoxelIndex cached_index{1 << 30, 0, 0};
+  BlockCursor at;  // neighbouring cells mostly share a block
   for (const auto& [z0, z1] : rz)
     for (const auto& [y0, y1] : ry)
-      for (const auto& [x0, x1] : rx) {
-        float best = 0.0f;
-        for (int z = z0; z <= z1; ++z)
-          for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-              const VoxelIndex v{x, y, z};
-              const VoxelIndex bi = tsdf_block_of(v);
-              if (!(bi == cached_index)) {
-                cached = find_block(bi);
-                cached_index = bi;
-              }
-              if (cached) best = std::max(best, cached->voxels[local_index(v, bi)].weight);
-            }
-        out.push_back(best);
-      }
+      for (const auto& [x0, x1] : rx)
+        out.push_back(max_weight_over({x0, y0, z0}, {x1, y1, z1}, at));
   return out;
 }
 

@@ -106,6 +106,13 @@ class TsdfVolume {
  private:
   struct Block;
   Block* find_block(const VoxelIndex& b) const;
+  // The last block a run of lookups found, so that the next voxel in it needs no lookup.
+  struct BlockCursor {
+    const Block* block = nullptr;
+    VoxelIndex index{1 << 30, 0, 0};
+  };
+  // Largest weight over the voxels [a, b] (inclusive).
+  float max_weight_over(const VoxelIndex& a, const VoxelIndex& b, BlockCursor& at) const;
   Block& get_block(const VoxelIndex& b);
   bool genuine_crossing(float a, float b) const;
   template <class Emit>
