@@ -306,16 +306,19 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
       near_minimum = true;
     }
   }
-  auto* nlp = new SmoothingNlp(problem, std::move(start), options_.clearance_constraints,
-                               options_.stall_iterations, options_.stall_tolerance);
-  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = nlp;  // owns nlp
   Ipopt::ApplicationReturnStatus status;
   int iterations = 0;
+  bool stalled = false;
   {
     // One application for the process, made once: building one registers every Ipopt option
     // (about a third of a short solve). Every option this back-end uses is set on each solve, so
-    // no solve sees another's settings.
+    // no solve sees another's settings. The application keeps the last problem until the next
+    // solve, and Ipopt's reference counts are not atomic: the problem is made, read and let go
+    // only under the lock.
     std::lock_guard lock(ipopt_mutex());
+    auto* nlp = new SmoothingNlp(problem, std::move(start), options_.clearance_constraints,
+                                 options_.stall_iterations, options_.stall_tolerance);
+    const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = nlp;  // owns nlp (with the application)
     static Ipopt::IpoptApplication* const app = [] {
       Ipopt::SmartPtr<Ipopt::IpoptApplication> made = IpoptApplicationFactory();
       Ipopt::IpoptApplication* raw = Ipopt::GetRawPtr(made);
@@ -348,15 +351,16 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
     o.SetIntegerValue("mumps_pivot_order", 0);
     status = app->OptimizeTNLP(tnlp);
     iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
+    stalled = nlp->stalled();
+    r.path = nlp->solution();
   }
   SolveStatus s = status_of(status);
   std::string what = fmt::format("Ipopt: {} ({})", status_name(status), start_note);
-  if (status == Ipopt::User_Requested_Stop && nlp->stalled()) {
+  if (status == Ipopt::User_Requested_Stop && stalled) {
     s = SolveStatus::kSuccess;
     what = fmt::format("Ipopt: energy stalled for {} iterations ({})", options_.stall_iterations,
                        start_note);
   }
-  r.path = nlp->solution();
   r.energy_after = SmoothingEnergy(problem).value(r.path);
   r.summary = s == SolveStatus::kSuccess ? SolveSummary::success("ipopt", iterations, what)
                                          : SolveSummary::failure("ipopt", s, what);
