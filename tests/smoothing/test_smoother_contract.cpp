@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -220,6 +221,38 @@ TEST(SmootherCrossCheck, ConstrainedBackendsHoldTheContinuousClearanceBound) {
     EXPECT_LT(r.energy_after, r.energy_before);
     // The constrained minimum costs a little more than the unconstrained one.
     EXPECT_GE(r.energy_after, free.energy_after * (1 - 1e-3));
+  }
+}
+
+// Ipopt's one application serves the whole process (ipopt_smoother.cpp): solves started from
+// several threads at once, with two option sets interleaved, each give what the same solve gives
+// alone.
+TEST(IpoptSmoother, SolvesFromSeveralThreadsAtOnceEqualTheSameSolvesAlone) {
+  const SmoothingScene scene = random_room_scene(7, 6, 120);
+  const IpoptSmoother polish;  // from the cholmod pass
+  const IpoptSmoother from_route(
+      IpoptSmootherOptions{.stall_iterations = 30, .warm_start = IpoptWarmStart::kRoute});
+  std::vector<SmoothingProblem> problems;
+  for (std::size_t r = 0; r < scene.robots.size(); ++r) problems.push_back(scene.problem(r));
+  const std::size_t n = 2 * problems.size();
+  auto solve = [&](std::size_t k) {
+    const SmoothingProblem& p = problems[k / 2];
+    return (k % 2 ? from_route : polish).smooth_unchecked(p);
+  };
+  std::vector<SmoothingResult> alone;
+  for (std::size_t k = 0; k < n; ++k) alone.push_back(solve(k));
+  for (int round = 0; round < 3; ++round) {
+    std::vector<SmoothingResult> together(n);
+    std::vector<std::thread> threads;
+    for (std::size_t k = 0; k < n; ++k)
+      threads.emplace_back([&, k] { together[k] = solve(k); });
+    for (std::thread& t : threads) t.join();
+    for (std::size_t k = 0; k < n; ++k) {
+      SCOPED_TRACE("round " + std::to_string(round) + ", solve " + std::to_string(k));
+      ASSERT_TRUE(alone[k].summary.usable()) << alone[k].summary.brief();
+      EXPECT_EQ(together[k].summary.iterations, alone[k].summary.iterations);
+      EXPECT_EQ(together[k].path, alone[k].path);
+    }
   }
 }
 
