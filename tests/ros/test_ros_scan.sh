@@ -11,7 +11,8 @@
 # MODE close:  3 robots start close together (robots.start_spread 0.4 m); the fakes are physical to
 #              each other (they see each other's bodies and refuse moves into each other): 0 robot
 #              contacts in the fakes and in run.json, discs never closer than two radii, and the
-#              teammate filter removed the teammates the fakes' clouds show.
+#              teammate filter removed the teammates the fakes' clouds show (lidar hits always;
+#              depth pixels whenever a teammate stood squarely in a camera's view for 10 steps).
 # Every mode: the fakes report 0 collisions and 0 robot contacts.
 # Starts its own roscore on 127.0.0.1 (port 11400 + pid % 1000) with its own ROS_HOME and
 # ROS_LOG_DIR, and stops every process it started, by PID, whatever happens.
@@ -181,8 +182,24 @@ elif mode == "close":
     print(f"starts at most {gap:.2f} m apart")
     if gap > 1.0:
         fail(f"the robots did not start close together ({gap:.2f} m)")
-    if m["teammate_pixels_dropped"] == 0:
-        fail("the teammate filter dropped no depth pixel: the fakes' clouds showed no teammate?")
+    # Whether a teammate stood squarely in a camera's view (0.8-2.5 m ahead, within 0.4 rad of
+    # its axis: well inside the depth range and the field of view) is up to the run's timing;
+    # starting 0.45 m apart they are too close for the depth camera, and some runs spread out
+    # looking away from each other. The lidar sees them whatever the heading.
+    poses = {}
+    for t, rb, x, y, yaw in rows:
+        poses.setdefault(t, {})[int(rb)] = (float(x), float(y), float(yaw))
+    in_view = 0
+    for ps in poses.values():
+        for i, (x, y, yaw) in ps.items():
+            for k, (u, v, _) in ps.items():
+                off = (math.atan2(v - y, u - x) - yaw + math.pi) % (2 * math.pi) - math.pi
+                in_view += i != k and 0.8 <= math.dist((x, y), (u, v)) <= 2.5 and abs(off) < 0.4
+    print(f"a teammate squarely in a camera's view at {in_view} robot-steps")
+    if m["teammate_hits_dropped"] == 0:
+        fail("the teammate filter dropped no lidar hit: the fakes' sweeps showed no teammate?")
+    if in_view >= 10 and m["teammate_pixels_dropped"] == 0:
+        fail("the teammate filter dropped no depth pixel though a teammate stood in view")
 elif mode == "fault":
     stale = [e for e in r["events"] if e["kind"] == "stale" and e["robot"] == 1]
     if not stale:
