@@ -244,8 +244,7 @@ TEST(IpoptSmoother, SolvesFromSeveralThreadsAtOnceEqualTheSameSolvesAlone) {
   for (int round = 0; round < 3; ++round) {
     std::vector<SmoothingResult> together(n);
     std::vector<std::thread> threads;
-    for (std::size_t k = 0; k < n; ++k)
-      threads.emplace_back([&, k] { together[k] = solve(k); });
+    for (std::size_t k = 0; k < n; ++k) threads.emplace_back([&, k] { together[k] = solve(k); });
     for (std::thread& t : threads) t.join();
     for (std::size_t k = 0; k < n; ++k) {
       SCOPED_TRACE("round " + std::to_string(round) + ", solve " + std::to_string(k));
