@@ -30,34 +30,6 @@ bool step_allowed(const TraversableGrid& g, Cell c, int k) {
 
 namespace {
 
-// A min-heap of (distance, cell) items, popped by distance, then by cell index. A cell is pushed
-// again only with a strictly smaller distance, so no two items are equal.
-class CellHeap {
- public:
-  struct Item {
-    double d;
-    std::uint32_t i;
-  };
-  explicit CellHeap(std::size_t reserve) { items_.reserve(reserve); }
-  bool empty() const { return items_.empty(); }
-  void push(double d, std::uint32_t i) {
-    items_.push_back({d, i});
-    std::push_heap(items_.begin(), items_.end(), greater);
-  }
-  Item pop() {
-    std::pop_heap(items_.begin(), items_.end(), greater);
-    const Item top = items_.back();
-    items_.pop_back();
-    return top;
-  }
-
- private:
-  static bool greater(const Item& a, const Item& b) {
-    return a.d > b.d || (a.d == b.d && a.i > b.i);
-  }
-  std::vector<Item> items_;
-};
-
 // The 8-connected steps out of cell i: relax(j, cost) for each open neighbour j, a diagonal only
 // when both orthogonal cells beside it are open (no corner is cut); the cost is the step's length
 // times the mean of the two cells' costs.
@@ -91,7 +63,14 @@ void dijkstra(const TraversableGrid& free, std::span<const Cell> sources, double
   const GridGeometry& geo = free.geometry();
   const int w = geo.width, h = geo.height;
   const std::uint8_t* open_cell = free.data().data();
-  CellHeap heap(geo.size() / 4 + 16);
+  // Popped by distance, then by cell index (a cell is pushed again only with a smaller distance).
+  using Item = std::pair<double, std::uint32_t>;
+  std::vector<Item> heap;
+  heap.reserve(geo.size() / 4 + 16);
+  const auto push = [&heap](double d, std::uint32_t i) {
+    heap.emplace_back(d, i);
+    std::push_heap(heap.begin(), heap.end(), std::greater<>());
+  };
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const Cell c = sources[s];
     if (!open(free, c)) continue;
@@ -99,22 +78,25 @@ void dijkstra(const TraversableGrid& free, std::span<const Cell> sources, double
     if (dist[i] == 0.0) continue;  // duplicate source: first one wins
     dist[i] = 0.0;
     if (label) label[i] = static_cast<std::int32_t>(s);
-    heap.push(0.0, static_cast<std::uint32_t>(i));
+    push(0.0, static_cast<std::uint32_t>(i));
   }
   const double hs = geo.resolution, hd = geo.resolution * std::sqrt(2.0);
   while (!heap.empty()) {
-    const CellHeap::Item top = heap.pop();
-    const double d = top.d;
-    if (d > dist[top.i]) continue;
-    const std::int32_t li = label ? label[top.i] : 0;
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    // Plain variables, not a structured binding: clang 14 cannot capture those in a lambda.
+    const double d = heap.back().first;
+    const std::uint32_t i = heap.back().second;
+    heap.pop_back();
+    if (d > dist[i]) continue;
+    const std::int32_t li = label ? label[i] : 0;
     for_each_step(
-        open_cell, w, h, top.i, hs,
+        open_cell, w, h, i, hs,
         hd, [&](std::ptrdiff_t j, double cost) __attribute__((always_inline)) {
           const double nd = d + cost;
           if (nd < dist[j]) {
             dist[j] = nd;
             if (label) label[j] = li;
-            heap.push(nd, static_cast<std::uint32_t>(j));
+            push(nd, static_cast<std::uint32_t>(j));
           }
         });
   }
@@ -142,10 +124,10 @@ Grid2D<double> geodesic_distance(const TraversableGrid& free, Cell source) {
   const std::uint8_t* open_cell = free.data().data();
   double* dist = out.data().data();
   const double hs = geo.resolution, hd = geo.resolution * std::sqrt(2.0);
-  const std::uint8_t cmax = *std::max_element(free.data().begin(), free.data().end());
   const double inv_width = 1.0 / hs;
-  // A step reaches at most hd * cmax / hs buckets ahead.
-  const std::size_t nb = static_cast<std::size_t>(std::ceil(hd * cmax * inv_width)) + 3;
+  // A step reaches at most hd * 255 / hs buckets ahead (cell costs are bytes): no pass over the
+  // grid for its largest cost, and a larger ring of buckets costs nothing per field.
+  const std::size_t nb = static_cast<std::size_t>(std::ceil(hd * 255.0 * inv_width)) + 3;
   struct Item {
     double d;
     std::uint32_t i;
