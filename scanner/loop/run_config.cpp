@@ -172,7 +172,13 @@ ConfigSchema run_config_schema() {
        P::real("unseen_look_m", 1.5, 0.0, 100.0,
                "physical teams: a driving robot whose disc would within this many metres of its "
                "path cover floor not yet seen at every height, its camera turned away, stops "
-               "and looks there first (0: off), m")});
+               "and looks there first (0: off), m"),
+       P::boolean("voxel_cell_reach", true,
+                  "physical teams: a band voxel a frame newly finds occupied blocks a path that "
+                  "comes within the radius plus half its cell's diagonal of its centre (a surface "
+                  "anywhere in the cell; the clearance routes keep), and the look before unseen "
+                  "floor tests the columns within that of the path; false: within the radius, "
+                  "and the radius plus half a cell (the rule before session 16)")});
   s.add_section(
       "faults",
       "fault injection for tests (omtscan scan --stale-robot/--stale-after): recorded "

@@ -105,6 +105,7 @@ ScanLoopOptions ScanLoopOptions::from_config(const ResolvedConfig& config) {
   o.teammate_filter = robots.get_bool("physical");
   o.camera_replan = robots.get_bool("physical");
   o.unseen_look_m = robots.get_bool("physical") ? loop.get_double("unseen_look_m") : 0.0;
+  o.voxel_cell_reach = loop.get_bool("voxel_cell_reach");
   o.body_height = robots.get_double("height");
   if (const std::string why = o.validate(); !why.empty())
     throw ConfigError({config.sources.empty() ? std::string() : config.sources.back()}, "loop",
@@ -269,11 +270,17 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
   double ahead = 0.0;
   // Newly marked cells anywhere along the rest of the path; the robot's own latest sweep (exact
   // surface points, finer than the cells the route keeps its clearance from) over the next metre.
-  const auto conflict = [&](const std::vector<Point2>& hits, Point2 a,
-                            Point2 b) -> std::optional<PathConflict> {
+  // A camera voxel stands for a surface anywhere in its cell: the disc can touch it from as far
+  // as the radius plus half the cell's diagonal, the clearance routes keep from cell centres
+  // (nav_clearance). Range hits and the own sweep are surface points: the radius.
+  const double voxel_reach = options_.voxel_cell_reach
+                                 ? nav_clearance(options_.radius, maps_.state().resolution())
+                                 : options_.radius;
+  const auto conflict = [&](const std::vector<Point2>& hits, Point2 a, Point2 b,
+                            double r) -> std::optional<PathConflict> {
     // Within the radius of the segment is within its bounding box grown by the radius: most
     // hits fail that cheaper test.
-    const double r = options_.radius, g = r + 1e-9;  // g: no rounding decides
+    const double g = r + 1e-9;  // g: no rounding decides
     const double x0 = std::min(a.x, b.x) - g, x1 = std::max(a.x, b.x) + g;
     const double y0 = std::min(a.y, b.y) - g, y1 = std::max(a.y, b.y) + g;
     for (Point2 h : hits) {
@@ -285,13 +292,13 @@ std::optional<ScanLoop::PathConflict> ScanLoop::blocking_hit(int i) const {
   for (const TrajectoryPoint& q : plan.points) {
     if (q.t <= t) continue;
     const Point2 to{q.x, q.y};
-    if (auto c = conflict(fresh_hits_, from, to)) return c;
-    if (auto c = conflict(fresh_voxels_, from, to)) {
+    if (auto c = conflict(fresh_hits_, from, to, options_.radius)) return c;
+    if (auto c = conflict(fresh_voxels_, from, to, voxel_reach)) {
       c->mapped = true;
       return c;
     }
     if (ahead < kOwnSweepLookahead) {
-      if (auto c = conflict(own, from, to)) return c;
+      if (auto c = conflict(own, from, to, options_.radius)) return c;
     }
     ahead += distance(from, to);
     from = to;
@@ -408,8 +415,10 @@ std::optional<Point2> ScanLoop::unseen_ahead(int i, const RobotState& s) {
   const double res = state.resolution(), inv = 1.0 / res;
   const double tau = s.plan_time_s >= 0.0 ? s.plan_time_s : team_.now() - plan_t0_[k];
   // The disc's columns at points every half cell along the next unseen_look_m of the plan, from
-  // where the robot stands (its own cells are footprints).
-  const double reach = s.radius + 0.5 * res;
+  // where the robot stands (its own cells are footprints): every column whose cell the disc can
+  // touch, centres within the radius plus half the cell's diagonal.
+  const double reach = options_.voxel_cell_reach ? nav_clearance(s.radius, res)
+                                                 : s.radius + 0.5 * res;
   std::optional<Point2> first;
   std::unordered_set<std::uint64_t> visited;  // every column tested once
   visited.reserve(256);

@@ -168,6 +168,11 @@ struct ScanLoopOptions {
   /// path.look_ahead, 1.5 m by default: from there the camera at 1.1 m sees a column from 0.5 m
   /// up. 0: off (the paper).
   double unseen_look_m = 0.0;
+  /// A camera voxel stands for a surface anywhere in its cell: it blocks a path within the radius
+  /// plus half the cell's diagonal of its centre (the clearance routes keep from cell centres),
+  /// and the look tests the columns within that of the path. false: the radius, and the radius
+  /// plus half a cell (loop.voxel_cell_reach; the rule before, kept for the blind-spot controls).
+  bool voxel_cell_reach = true;
   double teammate_margin = 0.1;  // m
 
   static ScanLoopOptions from_config(const ResolvedConfig& config);

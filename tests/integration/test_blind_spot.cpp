@@ -1,5 +1,5 @@
-// The blind-spot rule (issue 18, item 4): physical robots do not drive into table tops the low
-// lidar cannot see. On builtin:table_pass a wall desk's top overhangs the only corridor just round
+// The blind-spot rules (issue 18, item 4; issue 19): physical robots do not drive into table tops
+// the low lidar cannot see. On builtin:table_pass a wall desk's top overhangs the only corridor just round
 // a corner; on turtlebot3_house (a real Gazebo world) a counter top stands beside a doorway, and
 // with the overhang rule off (maps.overhang_reach 0) a robot that had just replanned beside it
 // drove into it (no_lloyd, 6 robots, seed 1).
@@ -49,12 +49,14 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
   EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
-  // The control: without the rule (and without the look before unseen floor, which also keeps
-  // this robot off the counter) the same run collides. If a change elsewhere makes this pass
-  // without the rules, the case no longer exercises them; find another.
-  const EpisodeReport without =
-      scan("no_lloyd", house, 6,
-           {"robots.physical=true", "maps.overhang_reach=0", "loop.unseen_look_m=0"}, 1);
+  // The control: without the rule (and without the look before unseen floor and the cell reach
+  // of camera voxels, which also keep this robot off the counter) the same run collides. If a
+  // change elsewhere makes this pass without the rules, the case no longer exercises them; find
+  // another.
+  const EpisodeReport without = scan("no_lloyd", house, 6,
+                                     {"robots.physical=true", "maps.overhang_reach=0",
+                                      "loop.unseen_look_m=0", "loop.voxel_cell_reach=false"},
+                                     1);
   EXPECT_GE(without.metrics.collisions, 1);
 }
 
@@ -64,6 +66,9 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
 // the same run drives into the counter (full, 6 robots, seed 3, termination threshold 3 m^2: one
 // of 24 turtlebot3_house runs with the look off that collided). If a change elsewhere makes the
 // control pass, search again (3 and 6 robots, seeds 1-6, thresholds 1.5 and 3, the look off).
+// Since the cell reach of camera voxels (below) the control needs it off too: with it on, 36
+// runs of that search with the look off (and 12 with the overhang rule off as well) had no
+// collision.
 TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house =
@@ -76,9 +81,32 @@ TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
   EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
   std::vector<std::string> off = base;
   off.push_back("loop.unseen_look_m=0");
+  off.push_back("loop.voxel_cell_reach=false");
   const EpisodeReport without = scan("full", house, 6, off, 3);
   EXPECT_GE(without.metrics.collisions, 1);  // the control
   EXPECT_EQ(without.metrics.unseen_looks, 0);
+}
+
+// A counter top seen late: the robot turned towards it 0.4 m away, the frame marked its edge cell
+// (centre 0.22 m from the route, the edge itself 0.18 m: the disc's radius) and the path went on,
+// since the cell's centre was farther than the radius. loop.voxel_cell_reach stops a path within
+// the radius plus half the cell's diagonal of a fresh camera voxel, the clearance the route keeps
+// from cell centres. The case: full, 6 robots, seed 1, assignment.strategy time (the one
+// collision in 96 runs of four sweeps of turtlebot3_house and three other scenes, session 16).
+TEST(BlindSpot, ACounterEdgeSeenLateStopsTheRobotWhereTheDiscCouldTouchItsCell) {
+  OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
+  const std::string house =
+      (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
+  const std::vector<std::string> base{"robots.physical=true", "assignment.strategy=time"};
+  const EpisodeReport with = scan("full", house, 6, base, 1);
+  EXPECT_EQ(with.metrics.collisions, 0);
+  EXPECT_EQ(with.metrics.robot_contacts, 0);
+  EXPECT_GE(with.metrics.blocked_replans, 1);
+  EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
+  std::vector<std::string> off = base;
+  off.push_back("loop.voxel_cell_reach=false");
+  const EpisodeReport without = scan("full", house, 6, off, 1);
+  EXPECT_GE(without.metrics.collisions, 1);  // the control
 }
 
 }  // namespace

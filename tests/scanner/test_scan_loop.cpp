@@ -352,15 +352,16 @@ TEST(ScanLoop, AnObstacleOnTheRouteStopsTheRobotAndReplans) {
 }
 
 // A depth frame from a camera at (x, y, 1.1) looking along +x whose only returns are a patch
-// `ahead` m in front at height z (a table edge); every other pixel is dropped.
-DepthFrame table_edge_frame(Pose2 at, double ahead, double z, double t) {
+// `ahead` m in front at height z (a table edge), `left` m to the left of the camera's axis; every
+// other pixel is dropped.
+DepthFrame table_edge_frame(Pose2 at, double ahead, double z, double t, double left = 0.0) {
   DepthFrame f;
   f.robot = 0;
   f.stamp_s = t;
   f.origin = {at.x, at.y, 1.1};
   f.yaw = 0.0;
   f.depth.assign(static_cast<std::size_t>(f.width()) * f.height(), kDroppedDepth);
-  const int u0 = static_cast<int>(f.camera.sim_cx());
+  const int u0 = static_cast<int>(f.camera.sim_cx() - left / ahead * f.camera.sim_fx());
   const int v0 = static_cast<int>(f.camera.sim_cy() + (1.1 - z) / ahead * f.camera.sim_fy());
   for (int v = v0 - 2; v <= v0 + 2; ++v)
     for (int u = u0 - 2; u <= u0 + 2; ++u)
@@ -391,6 +392,34 @@ TEST(ScanLoop, ATableEdgeTheCameraSeesOnTheRouteStopsTheRobotWhenCameraReplanIsO
       ASSERT_GE(planner.at.size(), 2u);
       EXPECT_NEAR(planner.at[1], 1.0, 0.06);  // replanned at once
     }
+  }
+}
+
+// A camera voxel stands for a surface anywhere in its 0.1 m cell: the route keeps its clearance
+// from cell centres (radius + half the cell's diagonal, 0.2507 m), so a voxel seen whose centre
+// is within that of the route stops the robot, though farther than the radius (turtlebot3_house,
+// 6 robots, seed 1, assignment.strategy time: a counter top's edge cell centred 0.22 m from the
+// route, the disc touched its edge at 0.18 m). The route runs along y = 0; the patch 0.25 m to
+// its left lies in the cell centred at y = 0.25, the one 0.35 m to the left at y = 0.35.
+TEST(ScanLoop, ACameraVoxelTheDiscCouldTouchStopsTheRobotThoughItsCentreIsBeyondTheRadius) {
+  for (const double left : {0.25, 0.35}) {
+    FakeTeam team(row(1));
+    bool sent = false;
+    team.on_step = [&](FakeTeam& t, TeamStep& step) {
+      if (sent || t.now() < 1.0) return;
+      sent = true;
+      step.frames.push_back(table_edge_frame(t.state(0).pose, 1.4, 0.75, t.now(), left));
+    };
+    StubPlanner planner;
+    planner.team = &team;
+    planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+      return interval < 2 ? drive_each(robots, 3.0) : IntervalPlan{};
+    };
+    ScanMaps maps;
+    ScanLoopOptions o = quick_options();
+    o.camera_replan = true;
+    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    EXPECT_EQ(r.blocked_replans(), left < 0.3 ? 1 : 0) << left;
   }
 }
 
