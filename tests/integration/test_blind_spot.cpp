@@ -1,8 +1,8 @@
 // The blind-spot rules (issue 18, item 4; issue 19): physical robots do not drive into table tops
-// the low lidar cannot see. On builtin:table_pass a wall desk's top overhangs the only corridor just round
-// a corner; on turtlebot3_house (a real Gazebo world) a counter top stands beside a doorway, and
-// with the overhang rule off (maps.overhang_reach 0) a robot that had just replanned beside it
-// drove into it (no_lloyd, 6 robots, seed 1).
+// the low lidar cannot see. On builtin:table_pass a wall desk's top overhangs the only corridor
+// just round a corner; on turtlebot3_house (a real Gazebo world) a counter top stands beside a
+// doorway, and with the overhang rule off (maps.overhang_reach 0) a robot that had just replanned
+// beside it drove into it (no_lloyd, 6 robots, seed 1).
 #include <gtest/gtest.h>
 
 #include <algorithm>
