@@ -417,8 +417,8 @@ std::optional<Point2> ScanLoop::unseen_ahead(int i, const RobotState& s) {
   // The disc's columns at points every half cell along the next unseen_look_m of the plan, from
   // where the robot stands (its own cells are footprints): every column whose cell the disc can
   // touch, centres within the radius plus half the cell's diagonal.
-  const double reach = options_.voxel_cell_reach ? nav_clearance(s.radius, res)
-                                                 : s.radius + 0.5 * res;
+  const double reach =
+      options_.voxel_cell_reach ? nav_clearance(s.radius, res) : s.radius + 0.5 * res;
   std::optional<Point2> first;
   std::unordered_set<std::uint64_t> visited;  // every column tested once
   visited.reserve(256);
