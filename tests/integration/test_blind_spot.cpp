@@ -27,6 +27,10 @@ EpisodeReport scan(const std::string& method, const std::string& scene, int robo
   return run_episode(cfg, opt);
 }
 
+std::string house_world() {
+  return (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
+}
+
 TEST(BlindSpot, PhysicalRobotsPassBesideTheTopAndScanTheFarRoom) {
   for (const int robots : {1, 3}) {
     const EpisodeReport r = scan("full", "builtin:table_pass", robots, {"robots.physical=true"}, 1);
@@ -43,8 +47,7 @@ TEST(BlindSpot, PhysicalRobotsPassBesideTheTopAndScanTheFarRoom) {
 
 TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
-  const std::string house =
-      (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
+  const std::string house = house_world();
   const EpisodeReport with = scan("no_lloyd", house, 6, {"robots.physical=true"}, 1);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
@@ -71,8 +74,7 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
 // collision.
 TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
-  const std::string house =
-      (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
+  const std::string house = house_world();
   const std::vector<std::string> base{"robots.physical=true", "loop.termination_threshold=3.0"};
   const EpisodeReport with = scan("full", house, 6, base, 3);
   EXPECT_EQ(with.metrics.collisions, 0);
@@ -95,8 +97,7 @@ TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
 // collision in 96 runs of four sweeps of turtlebot3_house and three other scenes, session 16).
 TEST(BlindSpot, ACounterEdgeSeenLateStopsTheRobotWhereTheDiscCouldTouchItsCell) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
-  const std::string house =
-      (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
+  const std::string house = house_world();
   const std::vector<std::string> base{"robots.physical=true", "assignment.strategy=time"};
   const EpisodeReport with = scan("full", house, 6, base, 1);
   EXPECT_EQ(with.metrics.collisions, 0);

@@ -369,28 +369,40 @@ DepthFrame table_edge_frame(Pose2 at, double ahead, double z, double t, double l
   return f;
 }
 
+// One robot drives 3 m along +x (y = 0); at t = 1 s a frame shows a table edge 1.4 m ahead, `left`
+// m to the left of the route. The episode and the team times of its plans.
+struct TableEdgeRun {
+  EpisodeResult result;
+  std::vector<double> plan_times;
+};
+TableEdgeRun drive_past_table_edge(double left, const ScanLoopOptions& o) {
+  FakeTeam team(row(1));
+  bool sent = false;
+  team.on_step = [&](FakeTeam& t, TeamStep& step) {
+    if (sent || t.now() < 1.0) return;
+    sent = true;
+    step.frames.push_back(table_edge_frame(t.state(0).pose, 1.4, 0.75, t.now(), left));
+  };
+  StubPlanner planner;
+  planner.team = &team;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
+    return interval < 2 ? drive_each(robots, 3.0) : IntervalPlan{};
+  };
+  ScanMaps maps;
+  TableEdgeRun out{ScanLoop(o, planner, team, maps).run(), {}};
+  out.plan_times = planner.at;
+  return out;
+}
+
 TEST(ScanLoop, ATableEdgeTheCameraSeesOnTheRouteStopsTheRobotWhenCameraReplanIsOn) {
   for (const bool on : {false, true}) {
-    FakeTeam team(row(1));
-    bool sent = false;
-    team.on_step = [&](FakeTeam& t, TeamStep& step) {
-      if (sent || t.now() < 1.0) return;
-      sent = true;
-      step.frames.push_back(table_edge_frame(t.state(0).pose, 1.4, 0.75, t.now()));
-    };
-    StubPlanner planner;
-    planner.team = &team;
-    planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
-      return interval < 2 ? drive_each(robots, 3.0) : IntervalPlan{};
-    };
-    ScanMaps maps;
     ScanLoopOptions o = quick_options();
     o.camera_replan = on;
-    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
-    EXPECT_EQ(r.blocked_replans(), on ? 1 : 0) << on;
+    const TableEdgeRun r = drive_past_table_edge(0.0, o);
+    EXPECT_EQ(r.result.blocked_replans(), on ? 1 : 0) << on;
     if (on) {
-      ASSERT_GE(planner.at.size(), 2u);
-      EXPECT_NEAR(planner.at[1], 1.0, 0.06);  // replanned at once
+      ASSERT_GE(r.plan_times.size(), 2u);
+      EXPECT_NEAR(r.plan_times[1], 1.0, 0.06);  // replanned at once
     }
   }
 }
@@ -399,27 +411,21 @@ TEST(ScanLoop, ATableEdgeTheCameraSeesOnTheRouteStopsTheRobotWhenCameraReplanIsO
 // from cell centres (radius + half the cell's diagonal, 0.2507 m), so a voxel seen whose centre
 // is within that of the route stops the robot, though farther than the radius (turtlebot3_house,
 // 6 robots, seed 1, assignment.strategy time: a counter top's edge cell centred 0.22 m from the
-// route, the disc touched its edge at 0.18 m). The route runs along y = 0; the patch 0.25 m to
-// its left lies in the cell centred at y = 0.25, the one 0.35 m to the left at y = 0.35.
+// route, the disc touched its edge at 0.18 m). The patch 0.25 m to the route's left lies in the
+// cell centred at y = 0.25, the one 0.35 m to the left at y = 0.35; with voxel_cell_reach off
+// (the rule before) only the radius counts.
 TEST(ScanLoop, ACameraVoxelTheDiscCouldTouchStopsTheRobotThoughItsCentreIsBeyondTheRadius) {
-  for (const double left : {0.25, 0.35}) {
-    FakeTeam team(row(1));
-    bool sent = false;
-    team.on_step = [&](FakeTeam& t, TeamStep& step) {
-      if (sent || t.now() < 1.0) return;
-      sent = true;
-      step.frames.push_back(table_edge_frame(t.state(0).pose, 1.4, 0.75, t.now(), left));
-    };
-    StubPlanner planner;
-    planner.team = &team;
-    planner.script = [](const std::vector<PlannerRobot>& robots, int interval) {
-      return interval < 2 ? drive_each(robots, 3.0) : IntervalPlan{};
-    };
-    ScanMaps maps;
+  struct Case {
+    double left;
+    bool cell_reach;
+    int blocked;
+  };
+  for (const Case& c : {Case{0.25, true, 1}, Case{0.35, true, 0}, Case{0.25, false, 0}}) {
     ScanLoopOptions o = quick_options();
     o.camera_replan = true;
-    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
-    EXPECT_EQ(r.blocked_replans(), left < 0.3 ? 1 : 0) << left;
+    o.voxel_cell_reach = c.cell_reach;
+    EXPECT_EQ(drive_past_table_edge(c.left, o).result.blocked_replans(), c.blocked)
+        << c.left << " " << c.cell_reach;
   }
 }
 
