@@ -6,8 +6,8 @@
 //                            importance threshold 0.1 m^2 so that the views source finds many.
 //   BM_PlanningInterval50Robots300Tasks  R = 50 with K = 300 task views on the same flat (interval
 //   0). BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s
-//   wall. BM_EpisodeWithoutLooks   the same with loop.unseen_look_m = 0 (the episode of the code
-//   before the look, issue 19).
+//   wall. BM_EpisodeWithoutLooks   the same with loop.unseen_look_m = 0 and loop.voxel_cell_reach
+//   = false (the episode of the code before the look, issue 19).
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
 // Counters: the stage split of the timed plans (ms, mean per plan), tasks and robots.
@@ -141,11 +141,12 @@ void BM_Episode(benchmark::State& state) {
 }
 BENCHMARK(BM_Episode)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
-// The same scan without the look before unseen floor (issue 19, which made it 37 s longer): the
-// very episode the code before that ran (145.8 s simulated, 78.9 %), so that wall times before
-// and after compare the same work.
+// The same scan without the look before unseen floor (issue 19, which made it 37 s longer) and
+// with the camera voxel test of the radius only (the rule before session 16): the very episode
+// the code before both ran (145.8 s simulated, 78.9 %), so that wall times before and after
+// compare the same work.
 void BM_EpisodeWithoutLooks(benchmark::State& state) {
-  run_whole_episode(state, {"loop.unseen_look_m=0"});
+  run_whole_episode(state, {"loop.unseen_look_m=0", "loop.voxel_cell_reach=false"});
 }
 BENCHMARK(BM_EpisodeWithoutLooks)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
