@@ -370,18 +370,23 @@ DepthFrame table_edge_frame(Pose2 at, double ahead, double z, double t, double l
 }
 
 // One robot drives 3 m along +x (y = 0); at t = 1 s a frame shows a table edge 1.4 m ahead, `left`
-// m to the left of the route. The episode and the team times of its plans.
+// m to the left of the route. The episode, the team times of its plans, and whether the map holds
+// the edge's voxel as occupied at the end (the frame was fused there).
 struct TableEdgeRun {
   EpisodeResult result;
   std::vector<double> plan_times;
+  bool edge_mapped = false;
 };
 TableEdgeRun drive_past_table_edge(double left, const ScanLoopOptions& o) {
   FakeTeam team(row(1));
   bool sent = false;
+  Vec3 edge{};
   team.on_step = [&](FakeTeam& t, TeamStep& step) {
     if (sent || t.now() < 1.0) return;
     sent = true;
-    step.frames.push_back(table_edge_frame(t.state(0).pose, 1.4, 0.75, t.now(), left));
+    const Pose2 at = t.state(0).pose;
+    edge = {at.x + 1.4, at.y + left, 0.75};
+    step.frames.push_back(table_edge_frame(at, 1.4, 0.75, t.now(), left));
   };
   StubPlanner planner;
   planner.team = &team;
@@ -391,6 +396,12 @@ TableEdgeRun drive_past_table_edge(double left, const ScanLoopOptions& o) {
   ScanMaps maps;
   TableEdgeRun out{ScanLoop(o, planner, team, maps).run(), {}};
   out.plan_times = planner.at;
+  const OccupancyMap& occ = maps.state().occupancy();
+  // The patch's depth lands within a voxel or so of `edge` along the ray; its row and height are
+  // those of the edge.
+  for (double dx = -0.15; dx <= 0.15 + 1e-9; dx += 0.05)
+    out.edge_mapped = out.edge_mapped || (sent && occ.state(occ.index_of(edge + Vec3{dx, 0, 0})) ==
+                                                      VoxelState::kOccupied);
   return out;
 }
 
@@ -424,8 +435,9 @@ TEST(ScanLoop, ACameraVoxelTheDiscCouldTouchStopsTheRobotThoughItsCentreIsBeyond
     ScanLoopOptions o = quick_options();
     o.camera_replan = true;
     o.voxel_cell_reach = c.cell_reach;
-    EXPECT_EQ(drive_past_table_edge(c.left, o).result.blocked_replans(), c.blocked)
-        << c.left << " " << c.cell_reach;
+    const TableEdgeRun r = drive_past_table_edge(c.left, o);
+    EXPECT_TRUE(r.edge_mapped) << c.left << " " << c.cell_reach;  // seen in every case
+    EXPECT_EQ(r.result.blocked_replans(), c.blocked) << c.left << " " << c.cell_reach;
   }
 }
 
