@@ -602,6 +602,7 @@ EpisodeResult ScanLoop::run() {
   if (options_.initial_scan) initial_scan(result);
 
   bool last_all_instant = false;
+  int still_intervals = 0;  // in a row: no robot drove, no frame fused (kStillIntervals)
   for (int interval = 0;; ++interval) {
     if (observer_ && observer_->should_stop()) {
       result.termination = Termination::kStopped;
@@ -715,8 +716,17 @@ EpisodeResult ScanLoop::run() {
       if (!planned[static_cast<std::size_t>(i)]) team_.stop(i);  // robots without tasks wait
     }
     const double t_plan = team_.now();
+    const auto driven = [&] {
+      double sum = 0.0;
+      for (int i = 0; i < team_.size(); ++i) sum += team_.state(i).odometer_m;
+      return sum;
+    };
+    const double driven_before = driven();
+    const int frames_before = result.frames;
     execute(options_.horizon_s, planned, result);
     rec.t_end = team_.now();
+    const bool still = driven() - driven_before < 0.01 && result.frames == frames_before;
+    still_intervals = still ? still_intervals + 1 : 0;
     // The planned waits that fell before the interval ended (a replan drops the rest).
     for (const RobotPlan& p : plan.plans) {
       for (const CoordinationWait& w : p.waits) {
@@ -730,6 +740,14 @@ EpisodeResult ScanLoop::run() {
     result.intervals.push_back(rec);
     result.last_plan = std::move(plan);
     if (observer_) observer_->on_interval(result.intervals.back());
+    if (still_intervals >= kStillIntervals) {
+      result.termination = Termination::kNoTaskAboveThreshold;
+      result.termination_detail = fmt::format(
+          "the tasks left are out of reach: no robot drove and no frame was fused for {} "
+          "intervals in a row",
+          kStillIntervals);
+      break;
+    }
   }
   for (int i = 0; i < team_.size(); ++i) team_.stop(i);
   result.sim_time_s = team_.now();

@@ -182,6 +182,9 @@ struct ScanLoopOptions {
 
 class ScanLoop {
  public:
+  // Intervals in a row in which no robot drove a centimetre and no frame was fused: the tasks left
+  // are out of reach (behind a robot that stopped responding, say) and nothing will change.
+  static constexpr int kStillIntervals = 10;
   /// Runs `planner`'s plans on `team`, fusing into `maps`. Throws InvalidArgument naming the
   /// violated constraint for bad options.
   ScanLoop(ScanLoopOptions options, IntervalPlanner& planner, RobotTeam& team, ScanMaps& maps,

@@ -221,6 +221,31 @@ TEST(ScanLoop, PlansThatNeverMoveARobotEndTheRun) {
   }
 }
 
+// Plans that the team cannot carry out (robots held for ever, as behind a teammate that stopped
+// responding: ros_end_to_end_fault once ran into the interval cap this way, 178 intervals without
+// a metre or a frame): kStillIntervals such intervals in a row end the run; robots that creep
+// a centimetre an interval do not.
+TEST(ScanLoop, IntervalsInWhichNoRobotMovesAndNothingIsFusedEndTheRun) {
+  for (const double speed : {1e-6, 0.3}) {
+    FakeTeam team(row(1), speed);
+    StubPlanner planner;
+    planner.script = [](const std::vector<PlannerRobot>& robots, int) {
+      return drive_each(robots, 0.3);
+    };
+    ScanLoopOptions o = quick_options();
+    o.max_intervals = 30;
+    ScanMaps maps;
+    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    if (speed < 1e-3) {
+      EXPECT_EQ(r.termination, Termination::kNoTaskAboveThreshold);
+      EXPECT_EQ(static_cast<int>(r.intervals.size()), ScanLoop::kStillIntervals);
+      EXPECT_NE(r.termination_detail.find("out of reach"), std::string::npos);
+    } else {
+      EXPECT_EQ(r.termination, Termination::kIntervalCap);  // it drives 0.3 m every interval
+    }
+  }
+}
+
 TEST(ScanLoop, TheIntervalCapEndsARunThatNeverFinishes) {
   FakeTeam team(row(1));
   StubPlanner planner;
