@@ -25,7 +25,7 @@ struct Candidate {
   float validness;
   double penalty;  // |distance - preferred|
   std::size_t cell;
-  int bin;
+  int offset;  // into the head-to-cell offsets: the bin is found for the returned candidate only
 };
 
 // Heap order: highest validness, then closest to the preferred distance, then lowest cell index.
@@ -147,6 +147,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     double dh2;
     int bin;
     int steps_begin, steps_end;  // into `steps`
+    int window_begin = 0;        // the steps span [window_begin, window_begin + width) mod bins
+    int width = 0;
   };
   const int reach = static_cast<int>(std::ceil(mo.d_max / geo.resolution));
   std::vector<Offset> offsets(static_cast<std::size_t>((2 * reach + 1) * (2 * reach + 1)));
@@ -165,18 +167,54 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       }
       std::sort(order.begin(), order.end());
       const int begin = static_cast<int>(steps.size());
-      for (const auto& [off, k] : order) steps.push_back(k);
-      offsets[static_cast<std::size_t>((dj + reach) * (2 * reach + 1) + (di + reach))] = {
-          ddx * ddx + ddy * ddy, b, begin, static_cast<int>(steps.size())};
+      int kmin = bin_reach + 1, kmax = -bin_reach - 1;
+      for (const auto& [off, k] : order) {
+        steps.push_back(k);
+        kmin = std::min(kmin, k);
+        kmax = std::max(kmax, k);
+      }
+      Offset& of = offsets[static_cast<std::size_t>((dj + reach) * (2 * reach + 1) + (di + reach))];
+      of = {ddx * ddx + ddy * ddy, b, begin, static_cast<int>(steps.size())};
+      if (!order.empty()) {  // |off0 + k w| <= half_h holds on an interval of k: no gaps
+        of.window_begin = ((b + kmin) % nbins + nbins) % nbins;
+        of.width = std::min(kmax - kmin + 1, nbins);
+      }
     }
+  // The most a bin holds within a window of bins is the value of the view the search prefers
+  // there (the bin is needed for the returned view only): a window of w >= span bins is the max
+  // of the span-wide maxima at its first bin and at its last span bins, each a table lookup
+  // (sparse table; max is idempotent, so overlap does not matter).
+  int min_width = nbins;
+  for (const Offset& of : offsets)
+    if (of.width > 0) min_width = std::min(min_width, of.width);
+  int span = 1;
+  while (span * 2 <= min_width) span *= 2;
   const VoxelBox& vbox = occ.states().box();
   const int x0 = vbox.lo.x, y0 = vbox.lo.y;  // voxel column of floor cell (0, 0)
-  // Admissible view cells, once.
-  std::vector<std::uint8_t> admissible(geo.size(), 0);
+  // Admissible view cells, once, each with its span-wide bin maxima (circular).
+  std::vector<std::int32_t> slot_of(geo.size(), -1);
+  std::int32_t slots = 0;
   for (std::size_t i = 0; i < geo.size(); ++i) {
     const Cell c = geo.cell_of_index(i);
-    admissible[i] = floor.clear(c, min_clear) && val.free(c) && (!reachable || (*reachable)[i]);
+    if (floor.clear(c, min_clear) && val.free(c) && (!reachable || (*reachable)[i]))
+      slot_of[i] = slots++;
   }
+  const auto nb = static_cast<std::size_t>(nbins);
+  std::vector<std::size_t> cell_of_slot(static_cast<std::size_t>(slots));
+  for (std::size_t i = 0; i < geo.size(); ++i)
+    if (slot_of[i] >= 0) cell_of_slot[static_cast<std::size_t>(slot_of[i])] = i;
+  std::vector<float> span_max(static_cast<std::size_t>(slots) * nb);
+  tbb::parallel_for(std::size_t{0}, cell_of_slot.size(), [&](std::size_t k) {
+    const std::size_t ci = cell_of_slot[k];
+    thread_local std::vector<float> ext;  // the bins twice over
+    ext.resize(2 * nb);
+    for (std::size_t b = 0; b < nb; ++b)
+      ext[b] = ext[b + nb] = val.value_unchecked(ci, static_cast<int>(b));
+    for (std::size_t len = 1; len < static_cast<std::size_t>(span); len *= 2)
+      for (std::size_t b = 0; b + len < 2 * nb; ++b) ext[b] = std::max(ext[b], ext[b + len]);
+    std::copy(ext.begin(), ext.begin() + static_cast<std::ptrdiff_t>(nb),
+              span_max.begin() + static_cast<std::ptrdiff_t>(k * nb));
+  });
 
   std::vector<Pose2> tried;  // every view chosen so far, kept or dropped: its frustum removes seeds
   // The search never depends on importance: each view is scored in the background as soon as it
@@ -261,28 +299,22 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
         for (int i = std::max(hcell.ix + from, 0); i <= std::min(hcell.ix + to, geo.width - 1);
              ++i) {
           const std::size_t ci = static_cast<std::size_t>(j) * geo.width + i;
-          if (!admissible[ci]) continue;
-          const Offset& of = offsets[static_cast<std::size_t>(
-              (j - hcell.iy + reach) * (2 * reach + 1) + (i - hcell.ix + reach))];
+          const std::int32_t sl = slot_of[ci];
+          if (sl < 0) continue;
+          const int oi = (j - hcell.iy + reach) * (2 * reach + 1) + (i - hcell.ix + reach);
+          const Offset& of = offsets[static_cast<std::size_t>(oi)];
           const double dh2 = of.dh2;
           if (dh2 < dh_min * dh_min || dh2 > dh_max * dh_max) continue;
-          // The most valid bin, the nearest the bearing among equals: the first of the
-          // preferred order that no later one beats; 1 is the most a bin can hold.
-          float best = -1.0f;
-          int best_bin = of.bin;
-          for (int q = of.steps_begin; q < of.steps_end; ++q) {
-            const int bk = of.bin + steps[static_cast<std::size_t>(q)];
-            const int b = bk < 0 ? bk + nbins : (bk >= nbins ? bk - nbins : bk);
-            const float v = val.value_unchecked(ci, b);
-            if (v > best) {
-              best = v;
-              best_bin = b;
-              if (v >= 1.0f) break;
-            }
+          if (of.width == 0) continue;
+          const float* m = span_max.data() + static_cast<std::size_t>(sl) * nb;
+          float best = m[of.window_begin];
+          for (int a = span; a < of.width; a += span) {
+            const int last = std::min(a, of.width - span) + of.window_begin;
+            best = std::max(best, m[last >= nbins ? last - nbins : last]);
           }
           if (best < 0.0f) continue;
-          cands.push_back({best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance),
-                           ci, best_bin});
+          cands.push_back(
+              {best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, oi});
         }
       }
     }
@@ -316,6 +348,24 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       if (!entry_blocked(from) && voxel_visible(occ, from, seed.voxel)) return c;
     }
     return std::nullopt;
+  };
+  // The bin of a view: the most valid in the window, the nearest the bearing among equals (the
+  // first of the preferred order that no later one beats; 1 is the most a bin can hold).
+  auto view_bin = [&](const Candidate& c) {
+    const Offset& of = offsets[static_cast<std::size_t>(c.offset)];
+    float best = -1.0f;
+    int best_bin = of.bin;
+    for (int q = of.steps_begin; q < of.steps_end; ++q) {
+      const int bk = of.bin + steps[static_cast<std::size_t>(q)];
+      const int b = bk < 0 ? bk + nbins : (bk >= nbins ? bk - nbins : bk);
+      const float v = val.value_unchecked(c.cell, b);
+      if (v > best) {
+        best = v;
+        best_bin = b;
+        if (v >= 1.0f) break;
+      }
+    }
+    return best_bin;
   };
   // Whether a view chosen so far, from tried[from] on, already sees the head.
   auto covered_by_tried = [&](const SeedVoxel& seed, std::size_t from) {
@@ -377,7 +427,7 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       const Candidate pick = *batch[k].view;
       const Point2 p = geo.cell_center(geo.cell_of_index(pick.cell));
       TaskView tv;
-      tv.view = Pose2{p.x, p.y, val.bin_yaw(pick.bin)};
+      tv.view = Pose2{p.x, p.y, val.bin_yaw(view_bin(pick))};
       tv.validness = pick.validness;
       tv.target = occ.center_of(seed.voxel);
       tried.push_back(tv.view);
