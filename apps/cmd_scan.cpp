@@ -57,6 +57,14 @@ void print_metrics(const EpisodeReport& r, const std::string& out, bool physical
         "over floor driven before, {:.0f} % with no view ahead\n",
         "  where the metres went", pct(m.waste_taken_m), pct(m.waste_abandoned_m),
         pct(m.waste_revisit_m), pct(m.waste_other_m));
+    const WasteTotals& w = r.waste.total;
+    if (w.revisit_m > 0.0)
+      fmt::print(
+          "{:<28} {:.0f} % towards views found after that floor was driven, {:.0f} % towards "
+          "views known then, {:.0f} % with no view ahead\n",
+          "  of the returns", 100.0 * w.revisit_found_later_m / w.revisit_m,
+          100.0 * w.revisit_known_m / w.revisit_m,
+          100.0 * (w.revisit_m - w.revisit_found_later_m - w.revisit_known_m) / w.revisit_m);
     fmt::print("{:<28} {} handed out, {} taken, {} abandoned; {:.0f} robot-s idle\n",
                "  task views", m.views_planned, m.views_taken, m.views_abandoned, m.idle_robot_s);
   }

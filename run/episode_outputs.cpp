@@ -56,6 +56,8 @@ json totals_json(const WasteTotals& w) {
           {"towards_taken_m", w.taken_m},
           {"towards_abandoned_m", w.abandoned_m},
           {"revisit_m", w.revisit_m},
+          {"revisit_found_later_m", w.revisit_found_later_m},
+          {"revisit_known_m", w.revisit_known_m},
           {"other_m", w.other_m},
           {"planned_m", w.planned_m},
           {"views_planned", w.views_planned},

@@ -18,6 +18,7 @@ std::string WasteOptions::validate() const {
   if (!positive(cell_m)) return "cell_m must be > 0";
   if (!(std::isfinite(revisit_after_s) && revisit_after_s >= 0.0))
     return "revisit_after_s must be >= 0";
+  if (!(std::isfinite(same_target_m) && same_target_m >= 0.0)) return "same_target_m must be >= 0";
   return {};
 }
 
@@ -36,7 +37,8 @@ int interval_at(const std::vector<IntervalRecord>& intervals, double t) {
 
 struct RouteProgress {
   const PlannedRoute* route = nullptr;
-  std::vector<double> reached_at;  // per view: when first taken (+inf: never)
+  std::vector<double> reached_at;   // per view: when first taken (+inf: never)
+  std::vector<double> first_known;  // per view: when a view of its target was first handed out
   /// The interval whose route holds the views: this one, or for a route carried over
   /// (asynchronous replanning) the interval that first handed them out.
   int origin = -1;
@@ -70,6 +72,38 @@ WasteReport account_waste(const EpisodeResult& result, int robots,
         p.reached_at.assign(r.views.size(), kNever);
       }
     }
+  }
+  // When each view's target was first handed out (to any robot): its target is that of the
+  // dispatched task view at the same pose (its position when the record holds none).
+  {
+    struct Handed {
+      Vec3 target;
+      double t;
+      double* first_known;
+    };
+    std::vector<Handed> handed;
+    for (std::size_t k = 0; k < intervals.size(); ++k) {
+      for (std::size_t r = 0; r < n; ++r) {
+        RouteProgress& p = progress[k][r];
+        if (!p.route || p.origin != static_cast<int>(k)) continue;
+        p.first_known.assign(p.route->views.size(), intervals[k].t_start);
+        for (std::size_t v = 0; v < p.route->views.size(); ++v) {
+          const Pose2& view = p.route->views[v];
+          Vec3 target{view.x, view.y, 0.0};
+          for (const DispatchedView& d : result.dispatched)
+            if (d.interval == intervals[k].index && d.robot == static_cast<int>(r) &&
+                distance(d.view.view.position(), view.position()) < 1e-9) {
+              target = d.view.target;
+              break;
+            }
+          handed.push_back({target, intervals[k].t_start, &p.first_known[v]});
+        }
+      }
+    }
+    for (Handed& h : handed)
+      for (const Handed& o : handed)
+        if (o.t < *h.first_known && (o.target - h.target).norm() <= options.same_target_m)
+          *h.first_known = o.t;
   }
   // The route whose views robot r heads for in interval k (null: none).
   const auto views_of = [&](int k, std::size_t r) -> RouteProgress* {
@@ -176,6 +210,15 @@ WasteReport account_waste(const EpisodeResult& result, int robots,
     const auto [it, fresh] = first_visit.try_emplace(cell, s.t);
     if (!fresh && it->second < s.t - options.revisit_after_s) {
       mine.revisit_m += ds;
+      // The view it heads for: the first not taken yet.
+      if (const RouteProgress* p = k >= 0 ? views_of(k, r) : nullptr) {
+        for (std::size_t v = 0; v < p->reached_at.size(); ++v) {
+          if (p->reached_at[v] <= a->t) continue;
+          (p->first_known[v] > it->second ? mine.revisit_found_later_m : mine.revisit_known_m) +=
+              ds;
+          break;
+        }
+      }
       continue;
     }
     // New floor: what the robot was heading for.
@@ -211,6 +254,8 @@ WasteReport account_waste(const EpisodeResult& result, int robots,
     out.total.taken_m += m.taken_m;
     out.total.abandoned_m += m.abandoned_m;
     out.total.revisit_m += m.revisit_m;
+    out.total.revisit_found_later_m += m.revisit_found_later_m;
+    out.total.revisit_known_m += m.revisit_known_m;
     out.total.other_m += m.other_m;
     out.total.views_planned += m.views_planned;
     out.total.views_taken += m.views_taken;

@@ -7,6 +7,10 @@
 //   - other: with no task view ahead (making way for a teammate, after its last view);
 // so that driven = revisit + taken + abandoned + other, per robot and per run. Per interval and
 // robot: planned and driven length, task views planned, taken and abandoned, idle robot-seconds.
+// A return is further split by the view it heads for: found later (no view of a target within
+// same_target_m of its target had been handed out when that floor was first driven: the return
+// is for something the team could not have known when it was there) or known (one had: a plan
+// that took it then would have saved the return).
 // A pure function of the loop's record (EpisodeResult); knows no files and no clock.
 #pragma once
 
@@ -22,6 +26,7 @@ struct WasteOptions {
   double view_tolerance_rad = 0.1745;  // ... with its camera this close to the view's yaw (10 deg)
   double cell_m = 0.3;                 // floor cells for "driven over before" (about a body)
   double revisit_after_s = 10.0;       // driven over this long before counts as a return
+  double same_target_m = 0.3;  // views whose targets are this close count as one (replanned)
   /// "" when valid, else the violated constraint naming the field.
   std::string validate() const;
 };
@@ -38,10 +43,13 @@ struct IntervalWaste {
 
 struct WasteTotals {
   double driven_m = 0.0;
-  double taken_m = 0.0;      // towards task views then taken, over new floor
-  double abandoned_m = 0.0;  // towards task views never taken, over new floor
-  double revisit_m = 0.0;    // over floor driven before
-  double other_m = 0.0;      // no task view ahead, over new floor
+  double taken_m = 0.0;                // towards task views then taken, over new floor
+  double abandoned_m = 0.0;            // towards task views never taken, over new floor
+  double revisit_m = 0.0;              // over floor driven before
+  double revisit_found_later_m = 0.0;  // ... towards a view first handed out after that floor
+  double revisit_known_m = 0.0;        // ... towards a view handed out before it (the rest of
+                                       // revisit_m: no view ahead)
+  double other_m = 0.0;                // no task view ahead, over new floor
   int views_planned = 0, views_taken = 0, views_abandoned = 0;
   double idle_s = 0.0;     // robot-seconds
   double planned_m = 0.0;  // summed over every plan handed out

@@ -145,11 +145,73 @@ TEST(WasteAccounting, AViewTakenAfterItsRouteWasCarriedOverIsTakenOnce) {
   EXPECT_EQ(w.intervals[1].views_planned, 0);
 }
 
+// One robot drives to (2, 0) for a view and back to (0, 0) for another, whose target was handed
+// out first in the second interval (found later) or, when `known`, already in the first interval
+// to an idle teammate (known when the floor was first driven).
+EpisodeResult there_and_back(bool known) {
+  EpisodeResult r;
+  r.driven.push_back({0.0, 0, 0.0, 0.0, 0.0});
+  r.driven.push_back({0.0, 1, 5.0, 5.0, 0.0});
+  drive(r, 0, {0.0, 0.0}, {2.0, 0.0}, 0.0, 10.0);
+  drive(r, 0, {2.0, 0.0}, {0.0, 0.0}, 10.0, 20.0);
+  std::stable_sort(r.driven.begin(), r.driven.end(),
+                   [](const PathSample& x, const PathSample& y) { return x.t < y.t; });
+  const auto handed = [&](int interval, int robot, Pose2 view, Vec3 target) {
+    TaskView tv;
+    tv.view = view;
+    tv.target = target;
+    r.dispatched.push_back({interval, robot, tv});
+  };
+  IntervalRecord a;
+  a.index = 0;
+  a.t_start = 0.0;
+  a.t_end = 10.0;
+  a.robots = {{0, {0.0, 0.0, 0.0}, kSpeed}, {1, {5.0, 5.0, 0.0}, kSpeed}};
+  a.routes.push_back({0, 2.0, {{2.0, 0.0, 0.0}}});
+  handed(0, 0, {2.0, 0.0, 0.0}, {2.5, 0.0, 0.5});
+  if (known) {  // the same target, from another pose, to the teammate (which never goes)
+    a.routes.push_back({1, 6.0, {{0.0, 1.0, -1.5}}});
+    handed(0, 1, {0.0, 1.0, -1.5}, {-0.4, 0.1, 0.5});
+  }
+  IntervalRecord b = a;
+  b.index = 1;
+  b.t_start = 10.0;
+  b.t_end = 20.0;
+  b.robots = {{0, {2.0, 0.0, 0.0}, kSpeed}, {1, {5.0, 5.0, 0.0}, kSpeed}};
+  b.routes = {{0, 2.0, {{0.0, 0.0, kPi}}}};
+  handed(1, 0, {0.0, 0.0, kPi}, {-0.5, 0.0, 0.5});
+  r.intervals = {a, b};
+  return r;
+}
+
+TEST(WasteAccounting, AReturnIsSplitByWhenItsViewWasFirstHandedOut) {
+  for (const bool known : {false, true}) {
+    SCOPED_TRACE(known ? "known when the floor was driven" : "found later");
+    const WasteReport w = account_waste(there_and_back(known), 2, {}, waste_opts());
+    const WasteTotals& t = w.robots[0];
+    EXPECT_NEAR(t.driven_m, 4.0, 1e-9);
+    // Floor first driven more than 5 s before: x < 1.5 m on the way back (cells of 0.3 m).
+    EXPECT_GT(t.revisit_m, 1.0);
+    EXPECT_LT(t.revisit_m, 1.8);
+    EXPECT_NEAR(t.revisit_found_later_m + t.revisit_known_m, t.revisit_m, 1e-9);
+    EXPECT_NEAR(known ? t.revisit_known_m : t.revisit_found_later_m, t.revisit_m, 1e-9);
+    EXPECT_NEAR(w.total.revisit_known_m, t.revisit_known_m, 1e-9);
+  }
+  // A target farther than same_target_m from the one handed out before is another view.
+  WasteOptions o = waste_opts();
+  o.same_target_m = 0.05;
+  const WasteReport w = account_waste(there_and_back(true), 2, {}, o);
+  EXPECT_NEAR(w.robots[0].revisit_found_later_m, w.robots[0].revisit_m, 1e-9);
+}
+
 TEST(WasteAccounting, BadOptionsNameTheField) {
   WasteOptions o;
   o.cell_m = 0.0;
   EXPECT_NE(o.validate().find("cell_m"), std::string::npos);
   EXPECT_THROW(account_waste(EpisodeResult{}, 1, {}, o), InvalidArgument);
+  o = WasteOptions{};
+  o.same_target_m = -1.0;
+  EXPECT_NE(o.validate().find("same_target_m"), std::string::npos);
 }
 
 }  // namespace
