@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 
@@ -65,6 +66,9 @@ void print_metrics(const EpisodeReport& r, const std::string& out, bool physical
           "  of the returns", 100.0 * w.revisit_found_later_m / w.revisit_m,
           100.0 * w.revisit_known_m / w.revisit_m,
           100.0 * (w.revisit_m - w.revisit_found_later_m - w.revisit_known_m) / w.revisit_m);
+    if (std::isfinite(m.driven_off_floor_m) && m.driven_off_floor_m > 0.0)
+      fmt::print("{:<28} {:.1f} m ({:.0f} %) off the scene's floor\n", "  driven",
+                 m.driven_off_floor_m, pct(m.driven_off_floor_m));
     fmt::print("{:<28} {} handed out, {} taken, {} abandoned; {:.0f} robot-s idle\n",
                "  task views", m.views_planned, m.views_taken, m.views_abandoned, m.idle_robot_s);
   }

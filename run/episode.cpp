@@ -12,8 +12,10 @@
 #include "core/log.hpp"
 #include "core/rng.hpp"
 #include "core/version.hpp"
+#include "formulations/grid/distance_field.hpp"
 #include "io/atomic_file.hpp"
 #include "robots/sim/ground_truth.hpp"
+#include "robots/sim/scene_plan.hpp"
 #include "robots/sim/scene_spec.hpp"
 #include "robots/sim/sim_team.hpp"
 #include "robots/sim/start_positions.hpp"
@@ -52,11 +54,28 @@ std::array<double, 4> scene_region(const Scene& scene, double band_min) {
   return {r[0] - kMargin, r[1] - kMargin, r[2] + kMargin, r[3] + kMargin};
 }
 
+// The scene's floor (floor geometry, or the inside of its walls when it has too little) grown by
+// kMargin: the scan region of maps.scene_region = floor. Null when the scene has no floor cells.
+std::shared_ptr<const Grid2D<std::uint8_t>> scene_floor_cells(const Scene& scene) {
+  constexpr double kMargin = 0.3;
+  const ScenePlan plan = rasterize_plan(scene);
+  const Grid2D<std::uint8_t>& floor = plan.floor;
+  bool any = false;
+  for (std::size_t i = 0; i < floor.size() && !any; ++i) any = floor[i] != 0;
+  if (!any) return nullptr;
+  const Grid2D<double> to_floor = euclidean_distance_transform(floor);  // 0 on the floor
+  auto out = std::make_shared<Grid2D<std::uint8_t>>(floor.geometry(), 0);
+  for (std::size_t i = 0; i < floor.size(); ++i) (*out)[i] = to_floor[i] <= kMargin;
+  return out;
+}
+
 MapOptions episode_map_options(const ResolvedConfig& cfg, const Scene* scene) {
   MapOptions mo = map_options_from_config(cfg);
   if (scene) {
     const std::array<double, 4> r = scene_region(*scene, mo.band_min);
     if (r[0] < r[2] && r[1] < r[3]) mo.region = r;
+    if (cfg.params("maps").get_string("scene_region") == "floor")
+      mo.region_cells = scene_floor_cells(*scene);
   }
   return mo;
 }
@@ -231,6 +250,8 @@ json metrics_json(const EpisodeMetrics& m) {
       {"views_taken", m.views_taken},
       {"views_abandoned", m.views_abandoned},
       {"idle_robot_s", m.idle_robot_s},
+      {"driven_off_floor_m",
+       std::isfinite(m.driven_off_floor_m) ? json(m.driven_off_floor_m) : json(nullptr)},
       {"termination_reason", m.termination_reason}};
 }
 
@@ -468,6 +489,7 @@ EpisodeReport run_episode_with_team(const ResolvedConfig& cfg, const EpisodeOpti
     m.accuracy_m = q.accuracy_m;
     m.accuracy_rms_m = q.accuracy_rms_m;
     m.area_m2 = world->reach.area_m2;
+    m.driven_off_floor_m = driven_off_floor_m(r.driven, world->reach.covered);
     if (report.oracle) {
       m.observable_pct = report.oracle->observable_pct;
       m.completeness_observable_pct = observable_completeness_pct(

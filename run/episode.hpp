@@ -72,6 +72,10 @@ struct EpisodeMetrics {
   double waste_taken_m = 0.0, waste_abandoned_m = 0.0, waste_revisit_m = 0.0, waste_other_m = 0.0;
   int views_planned = 0, views_taken = 0, views_abandoned = 0;
   double idle_robot_s = 0.0;
+  /// Metres driven with the robot's centre off the scene's floor (cells of the ground-truth map
+  /// outside the area reachable from the start: a yard through an open door, say), where no
+  /// surface the metrics count lies; NaN (null) without a simulated world.
+  double driven_off_floor_m = std::numeric_limits<double>::quiet_NaN();
   std::string termination_reason;
 };
 

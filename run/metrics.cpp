@@ -144,4 +144,22 @@ EnergyMetrics energy_metrics(std::span<const double> lengths, double area_m2) {
   return e;
 }
 
+double driven_off_floor_m(std::span<const PathSample> driven, const Grid2D<std::uint8_t>& floor) {
+  std::vector<const PathSample*> last;
+  double off = 0.0;
+  for (const PathSample& s : driven) {
+    if (s.robot < 0) continue;
+    const auto r = static_cast<std::size_t>(s.robot);
+    if (last.size() <= r) last.resize(r + 1, nullptr);
+    if (const PathSample* a = last[r]) {
+      const Point2 mid{0.5 * (a->x + s.x), 0.5 * (a->y + s.y)};
+      const Cell c = floor.geometry().world_to_cell(mid);
+      if (!floor.geometry().in_bounds(c) || floor[c] == 0)
+        off += distance(Point2{a->x, a->y}, Point2{s.x, s.y});
+    }
+    last[r] = &s;
+  }
+  return off;
+}
+
 }  // namespace omtscan

@@ -6,7 +6,9 @@
 #include <span>
 #include <vector>
 
+#include "core/grid2d.hpp"
 #include "core/vec3.hpp"
+#include "scanner/loop/scan_loop.hpp"
 
 namespace omtscan {
 
@@ -71,5 +73,9 @@ struct EnergyMetrics {
 };
 
 EnergyMetrics energy_metrics(std::span<const double> per_robot_length_m, double area_m2);
+
+/// Metres of `driven` (every robot's poses in time order) with the midpoint of a step off
+/// `floor` (1 on the scene's floor cells; outside the grid counts as off).
+double driven_off_floor_m(std::span<const PathSample> driven, const Grid2D<std::uint8_t>& floor);
 
 }  // namespace omtscan

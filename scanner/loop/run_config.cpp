@@ -142,7 +142,11 @@ ConfigSchema run_config_schema() {
        P::real("validness_sigma", 0.6, 0.01, 10.0, "angle falloff sigma of validness, rad"),
        P::real("d_min", 0.5, 0.0, 100.0, "valid scanning range from, m"),
        P::real("d_max", 3.0, 0.0, 100.0, "valid scanning range up to, m"),
-       P::real("d_inf", 6.0, 0.0, 100.0, "validness falls to 0 at this distance, m")});
+       P::real("d_inf", 6.0, 0.0, 100.0, "validness falls to 0 at this distance, m"),
+       P::text("scene_region", "box", {"box", "floor"},
+               "simulated scenes: what confines the scan: box (the box around the scene's "
+               "walls) or floor (the scene's floor and 0.3 m around it, so that a yard inside the "
+               "box of an L-shaped building is not driven into through an open door)")});
   s.add_section(
       "loop", "the scan-and-plan loop",
       {P::real("horizon_s", 15.0, 0.1, 3600.0, "planning horizon: execute at most this long, s"),

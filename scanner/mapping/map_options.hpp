@@ -3,9 +3,12 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "core/config.hpp"
+#include "core/grid2d.hpp"
 #include "scanner/mapping/camera_model.hpp"
 #include "scanner/mapping/scan_state.hpp"
 
@@ -44,6 +47,10 @@ struct MapOptions {
   /// outside add no importance. Unset: everywhere. The simulator confines a scan to its scene's
   /// walls, so that robots do not drive out of an open door into an empty world.
   std::optional<std::array<double, 4>> region;
+  /// Where the scan happens, finer: floor whose cell centre falls on a 0 (or off the grid) of
+  /// this mask counts as occupied too (the region box still bounds importance). Unset: the box
+  /// alone.
+  std::shared_ptr<const Grid2D<std::uint8_t>> region_cells;
   /// Throws InvalidArgument naming the broken field.
   void validate() const;
 };

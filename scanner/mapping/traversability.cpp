@@ -74,6 +74,15 @@ Grid2D<std::uint8_t> project_floor(const ScanState& state, const MapOptions& opt
       }
     }
   }
+  if (options.region_cells) {
+    const Grid2D<std::uint8_t>& mask = *options.region_cells;
+    for (int j = 0; j < geo.height; ++j) {
+      for (int i = 0; i < geo.width; ++i) {
+        const Cell m = mask.geometry().world_to_cell(geo.cell_center({i, j}));
+        if (!mask.geometry().in_bounds(m) || mask[m] == 0) out[Cell{i, j}] = occupied;
+      }
+    }
+  }
   // A robot bumped into something here: occupied, even if a footprint covered the cell.
   mark_cells(out, state.contact_cells(), box, occupied);
   return out;

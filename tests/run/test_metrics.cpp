@@ -65,5 +65,23 @@ TEST(ReconstructionQuality, MeanAndRmsDistanceOfPointsAtKnownDistances) {
   EXPECT_NEAR(capped.accuracy_rms_m, std::sqrt((0.01 + 0.25) / 2.0), 1e-9);
 }
 
+// Two robots on a 2 x 1 m floor (cells of 0.5 m) that ends at x = 1: robot 0 drives 3 m along
+// y = 0.25 to x = 3, robot 1 shuffles on the floor; 2 m of robot 0's are off it.
+TEST(DrivenOffFloor, MetresWhoseStepMidpointIsOffTheFloorOrTheGrid) {
+  const GridGeometry g{{0.0, 0.0}, 0.5, 4, 2};
+  Grid2D<std::uint8_t> floor(g, 0);
+  for (int x = 0; x < 2; ++x)
+    for (int y = 0; y < 2; ++y) floor[Cell{x, y}] = 1;
+  std::vector<PathSample> driven;
+  for (int k = 0; k <= 6; ++k) {
+    driven.push_back({0.5 * k, 0, 0.5 * k, 0.25, 0.0});
+    driven.push_back({0.5 * k, 1, 0.25 + 0.1 * (k % 2), 0.75, 0.0});
+  }
+  // Steps of robot 0 with midpoints 0.25, 0.75 (on), 1.25, 1.75 (off, in the grid), 2.25, 2.75
+  // (off the grid).
+  EXPECT_NEAR(driven_off_floor_m(driven, floor), 2.0, 1e-12);
+  EXPECT_NEAR(driven_off_floor_m({}, floor), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace omtscan
