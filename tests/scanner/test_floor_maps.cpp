@@ -188,5 +188,32 @@ TEST(Floor, OutsideTheScanRegionIsAVirtualWall) {
   EXPECT_THROW(half.validate(), InvalidArgument);
 }
 
+// A region mask (maps.scene_region = floor): floor on its zeros, or off its grid, is a virtual
+// wall too; the rest stays as scanned.
+TEST(Traversability, FloorOffTheRegionMaskIsAVirtualWall) {
+  test::BoxWorld world;
+  world.add_room(0.0, 0.0, 4.0, 4.0);
+  ScanState state;
+  for (const Pose2& p : test::turn_in_place({2.0, 2.0}, 8)) state.integrate(world.render(p));
+  MapOptions masked;
+  // 0.5 m cells over x in [0, 3], y in [0, 4]: the west half 1, the cells from x = 1.5 on 0.
+  auto mask = std::make_shared<Grid2D<std::uint8_t>>(GridGeometry{{0.0, 0.0}, 0.5, 6, 8}, 0);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 3; ++x) (*mask)[Cell{x, y}] = 1;
+  masked.region_cells = mask;
+  const Traversability2D a = Traversability2D::build(state, MapOptions{}),
+                         m = Traversability2D::build(state, masked);
+  for (const Point2 p : {Point2{1.25, 2.05}, Point2{2.25, 2.05}, Point2{3.45, 2.05}})
+    EXPECT_EQ(a.floor[a.geometry().world_to_cell(p)], static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_EQ(m.floor[m.geometry().world_to_cell({1.25, 2.05})],
+            static_cast<std::uint8_t>(FloorState::kFree));
+  EXPECT_EQ(m.floor[m.geometry().world_to_cell({2.25, 2.05})],  // a 0 of the mask
+            static_cast<std::uint8_t>(FloorState::kOccupied));
+  EXPECT_EQ(m.floor[m.geometry().world_to_cell({3.45, 2.05})],  // off the mask's grid
+            static_cast<std::uint8_t>(FloorState::kOccupied));
+  EXPECT_TRUE(m.traversable[m.geometry().world_to_cell({0.95, 2.05})]);
+  EXPECT_FALSE(m.traversable[m.geometry().world_to_cell({1.45, 2.05})]);  // next to the wall
+}
+
 }  // namespace
 }  // namespace omtscan
