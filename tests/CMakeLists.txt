@@ -26,7 +26,10 @@ endfunction()
 # The tree's own rules: includes respect the layers (docs/architecture.md), code is clang-formatted.
 add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers ${PROJECT_SOURCE_DIR})
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format ${PROJECT_SOURCE_DIR})
-set_tests_properties(layers clang_format PROPERTIES LABELS unit)
+# energy_vs_oracle at the same completeness (scripts/oracle-pairs) on synthetic curves.
+add_test(NAME oracle_pairs_self_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/oracle-pairs --self-test)
+set_tests_properties(layers clang_format oracle_pairs_self_test PROPERTIES LABELS unit)
 
 add_subdirectory(core)
 add_subdirectory(formulations)
