@@ -181,6 +181,10 @@ TsdfUpdate TsdfVolume::integrate(const DepthFrame& frame) {
             const double d00 = frame.depth[i00], d10 = frame.depth[i00 + 1];
             const double d01 = frame.depth[i00 + w], d11 = frame.depth[i00 + w + 1];
             const double lo = std::min({d00, d10, d01, d11}), hi = std::max({d00, d10, d01, d11});
+            // Far behind any depth the voxel can take (the nearest pixel is one of the four, a
+            // blend lies between lo and hi): sdf = (d - z) |q| / z <= d - z < -trunc, as |q| >= z,
+            // so the voxel is skipped before the blend and the norm. The margin covers rounding.
+            if (hi - z < -trunc * (1.0 + 1e-9) - 1e-12) continue;
             if (in_range(lo) && in_range(hi) && hi - lo < kSmoothDepthJump) {
               const double fu = gu - u0, fv = gv - v0;
               d = (1 - fv) * ((1 - fu) * d00 + fu * d10) + fv * ((1 - fu) * d01 + fu * d11);
