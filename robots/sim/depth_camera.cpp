@@ -1,6 +1,7 @@
 #include "robots/sim/depth_camera.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <cmath>
 #include <limits>
@@ -181,10 +182,26 @@ DepthCapture DepthCamera::capture(const CaptureRequest& req) const {
   f.robot = req.robot;
   f.stamp_s = req.stamp_s;
   f.at_task_view = req.at_task_view;
-  f.depth = render(*caster_, f, cast_range(options_), options_.query);
-  add_bodies(f.depth, f, req.bodies, req.robot, cast_range(options_));
+  // The noise's draws depend on one draw of the request's stream only: they are made while the
+  // image renders (a serial stretch otherwise), the same draws as add_depth_noise makes.
+  std::vector<double> draws;
+  tbb::task_group drawing;
   if (options_.noise.enabled) {
-    f.depth = add_depth_noise(f.depth, options_.camera, options_.noise, *req.rng);
+    const std::uint64_t seed = req.rng->engine()();
+    const std::size_t pixels = static_cast<std::size_t>(options_.camera.sim_width()) *
+                               static_cast<std::size_t>(options_.camera.sim_height());
+    drawing.run([&draws, seed, pixels] { draws = depth_noise_draws(seed, pixels); });
+  }
+  try {
+    f.depth = render(*caster_, f, cast_range(options_), options_.query);
+    add_bodies(f.depth, f, req.bodies, req.robot, cast_range(options_));
+  } catch (...) {
+    drawing.wait();  // the task writes `draws`
+    throw;
+  }
+  drawing.wait();
+  if (options_.noise.enabled) {
+    f.depth = apply_depth_noise(f.depth, options_.camera, options_.noise, draws);
   }
   const float lo = static_cast<float>(options_.min_range);
   const float hi = static_cast<float>(options_.max_range);

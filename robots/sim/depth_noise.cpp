@@ -197,13 +197,31 @@ std::vector<float> add_depth_noise(std::span<const float> clean, const CameraMod
     throw InvalidArgument("add_depth_noise: image has " + std::to_string(clean.size()) +
                           " pixels, the camera " + std::to_string(w) + " x " + std::to_string(h));
   }
+  const std::uint64_t seed = rng.engine()();  // one draw of the caller's stream per image
+  return apply_depth_noise(clean, camera, o, depth_noise_draws(seed, clean.size()));
+}
+
+std::vector<double> depth_noise_draws(std::uint64_t seed, std::size_t pixels) {
+  // Three per pixel, in pixel order.
+  NormalStream normal(seed);
+  std::vector<double> draws(3 * pixels);
+  for (double& d : draws) d = normal();
+  return draws;
+}
+
+std::vector<float> apply_depth_noise(std::span<const float> clean, const CameraModel& camera,
+                                     const DepthNoiseOptions& o, std::span<const double> draws) {
+  const int w = camera.sim_width(), h = camera.sim_height();
+  if (clean.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h) ||
+      draws.size() != 3 * clean.size()) {
+    throw InvalidArgument("apply_depth_noise: image has " + std::to_string(clean.size()) +
+                          " pixels and " + std::to_string(draws.size()) + " draws, the camera " +
+                          std::to_string(w) + " x " + std::to_string(h));
+  }
   std::vector<float> out(clean.size(), 0.0f);
   const double shift_sigma = o.pixel_shift_sigma_px / camera.downsample;
-  NormalStream normal(rng.engine()());  // one draw of the caller's stream per image
   const Quantiser quant(camera.fx, o);
-  // The draws in pixel order (three per pixel), then the pixels row by row on both cores.
-  std::vector<double> draws(3 * clean.size());
-  for (double& d : draws) d = normal();
+  // The pixels row by row on both cores.
   tbb::parallel_for(0, h, [&](int v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;

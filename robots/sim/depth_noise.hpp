@@ -69,4 +69,11 @@ double kinect_quantise(double z_m, double standard_normal, const DepthNoiseOptio
 std::vector<float> add_depth_noise(std::span<const float> clean, const CameraModel& camera,
                                    const DepthNoiseOptions& options, Rng& rng);
 
+/// The two halves of add_depth_noise, so that the draws can be made while the image renders: the
+/// seed is the one draw add_depth_noise takes from its rng, `pixels` the image's size.
+std::vector<double> depth_noise_draws(std::uint64_t seed, std::size_t pixels);
+std::vector<float> apply_depth_noise(std::span<const float> clean, const CameraModel& camera,
+                                     const DepthNoiseOptions& options,
+                                     std::span<const double> draws);
+
 }  // namespace omtscan::sim
