@@ -188,6 +188,30 @@ TEST(DepthNoise, ImageModelIsTheComposedSteps) {
   }
 }
 
+// The camera makes the draws while the image renders: the two halves give add_depth_noise's image
+// bit for bit from the same stream, which they advance by the same one draw.
+TEST(DepthNoise, DrawsThenApplyIsAddDepthNoise) {
+  CameraModel cam;
+  std::vector<float> img(160 * 120);
+  for (std::size_t i = 0; i < img.size(); ++i)
+    img[i] = static_cast<float>(0.3 + 2.5 * ((i * 7919) % img.size()) / img.size());
+  const DepthNoiseOptions o;
+  Rng a(11), b(11);
+  const std::vector<float> whole = add_depth_noise(img, cam, o, a);
+  const std::vector<double> draws = depth_noise_draws(b.engine()(), img.size());
+  const std::vector<float> halves = apply_depth_noise(img, cam, o, draws);
+  ASSERT_EQ(whole.size(), halves.size());
+  int moved = 0;
+  for (std::size_t i = 0; i < img.size(); ++i) {
+    EXPECT_EQ(whole[i], halves[i]) << i;
+    moved += whole[i] != img[i];
+  }
+  EXPECT_GT(moved, static_cast<int>(img.size()) / 2);  // the noise did something
+  EXPECT_EQ(a.engine()(), b.engine()());
+  EXPECT_THROW(apply_depth_noise(img, cam, o, std::span<const double>(draws).first(10)),
+               InvalidArgument);
+}
+
 TEST(DepthNoise, MissesStayMissesAndSizesAreChecked) {
   CameraModel cam;
   cam.downsample = 40;  // 16 x 12
