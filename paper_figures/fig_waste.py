@@ -1,6 +1,6 @@
 """Where the metres go (issue 19): for a sweep, each method's drive split into metres towards task
-views it took, towards views it abandoned, over floor driven before, and with no view ahead (per m^2
-of floor, mean over runs); the task views handed out against taken; and the completeness gained
+views it took, towards views it abandoned, over floor driven before (for views first handed out
+since that floor was driven, and other), and with no view ahead (per m^2 of floor, mean over runs); the task views handed out against taken; and the completeness gained
 per metre over the run. Reads summary.csv (waste_* columns) and each run.json's `waste` section."""
 
 import matplotlib.pyplot as plt
@@ -38,15 +38,30 @@ def where_the_meters_go(ctx, out):
     runs = s.runs.copy()
     groups = [(m, r) for m, r in sorted(runs.groupby("method"), key=lambda g: C.method_sort_key(g[0]))]
     fig, axes = plt.subplots(1, 3, figsize=(13.0, 4.0))
-    # (a) metres per m^2 by bucket.
+    # (a) metres per m^2 by bucket; the returns split by when the view they head for was first
+    # handed out, where every run.json has it (run.json waste.total.revisit_found_later_m).
     ax = axes[0]
     x = np.arange(len(groups))
     bottom = np.zeros(len(groups))
+    later = []
+    for _, r in groups:
+        totals = [s.run_json(k).get("waste", {}).get("total", {}) for k in r["key"]]
+        if not all("revisit_found_later_m" in t for t in totals):
+            later = None
+            break
+        later.append(np.mean([t["revisit_found_later_m"] / a for t, a in zip(totals, r["scene.area_m2"])]))
     for col, name, colour in BUCKETS:
         v = np.array([(r[col] / r["scene.area_m2"]).mean() for _, r in groups])
+        if col == "waste_revisit_m" and later is not None:
+            ax.bar(x, later, bottom=bottom, color=colour, width=0.7,
+                   label="over floor driven before, for views found since")
+            bottom += later
+            v = v - np.array(later)
+            name, colour = "over floor driven before, other", "#ffbb78"
         ax.bar(x, v, bottom=bottom, color=colour, label=name, width=0.7)
         bottom += v
     ax.set_xticks(x, [C.label(m) for m, _ in groups], rotation=45, ha="right")
+    ax.set_ylim(0.0, 1.7 * max(1e-6, float(bottom.max())))  # room for the legend above the bars
     ax.set_ylabel("metres driven per m² of floor (mean over runs)")
     ax.set_title("(a) where the metres go")
     ax.legend(loc="upper left", fontsize=7)
