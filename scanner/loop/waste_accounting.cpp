@@ -92,7 +92,8 @@ WasteReport account_waste(const EpisodeResult& result, int robots,
           Vec3 target{view.x, view.y, 0.0};
           for (const DispatchedView& d : result.dispatched)
             if (d.interval == intervals[k].index && d.robot == static_cast<int>(r) &&
-                distance(d.view.view.position(), view.position()) < 1e-9) {
+                distance(d.view.view.position(), view.position()) < 1e-9 &&
+                std::abs(angle_diff(d.view.view.theta, view.theta)) < 1e-9) {
               target = d.view.target;
               break;
             }
