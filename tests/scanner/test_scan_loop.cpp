@@ -221,21 +221,28 @@ TEST(ScanLoop, PlansThatNeverMoveARobotEndTheRun) {
   }
 }
 
+// One robot planned 0.3 m every interval, driving at `speed`, for at most `max_intervals`; the
+// record and how often the planner was asked.
+std::pair<EpisodeResult, std::size_t> run_never_finishing(int max_intervals, double speed = 0.3) {
+  FakeTeam team(row(1), speed);
+  StubPlanner planner;
+  planner.script = [](const std::vector<PlannerRobot>& robots, int) {
+    return drive_each(robots, 0.3);
+  };
+  ScanLoopOptions o = quick_options();
+  o.max_intervals = max_intervals;
+  ScanMaps maps;
+  EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+  return {std::move(r), planner.seen.size()};
+}
+
 // Plans that the team cannot carry out (robots held for ever, as behind a teammate that stopped
 // responding: ros_end_to_end_fault once ran into the interval cap this way, 178 intervals without
-// a metre or a frame): kStillIntervals such intervals in a row end the run; robots that creep
-// a centimetre an interval do not.
+// a metre or a frame): kStillIntervals such intervals in a row end the run; a robot that
+// drives its 0.3 m every interval runs to the cap.
 TEST(ScanLoop, IntervalsInWhichNoRobotMovesAndNothingIsFusedEndTheRun) {
   for (const double speed : {1e-6, 0.3}) {
-    FakeTeam team(row(1), speed);
-    StubPlanner planner;
-    planner.script = [](const std::vector<PlannerRobot>& robots, int) {
-      return drive_each(robots, 0.3);
-    };
-    ScanLoopOptions o = quick_options();
-    o.max_intervals = 30;
-    ScanMaps maps;
-    const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+    const EpisodeResult r = run_never_finishing(30, speed).first;
     if (speed < 1e-3) {
       EXPECT_EQ(r.termination, Termination::kNoTaskAboveThreshold);
       EXPECT_EQ(static_cast<int>(r.intervals.size()), ScanLoop::kStillIntervals);
@@ -247,18 +254,10 @@ TEST(ScanLoop, IntervalsInWhichNoRobotMovesAndNothingIsFusedEndTheRun) {
 }
 
 TEST(ScanLoop, TheIntervalCapEndsARunThatNeverFinishes) {
-  FakeTeam team(row(1));
-  StubPlanner planner;
-  planner.script = [](const std::vector<PlannerRobot>& robots, int) {
-    return drive_each(robots, 0.3);
-  };
-  ScanLoopOptions o = quick_options();
-  o.max_intervals = 4;
-  ScanMaps maps;
-  const EpisodeResult r = ScanLoop(o, planner, team, maps).run();
+  const auto [r, plans] = run_never_finishing(4);
   EXPECT_EQ(r.termination, Termination::kIntervalCap);
   EXPECT_EQ(r.intervals.size(), 4u);
-  EXPECT_EQ(planner.seen.size(), 4u);
+  EXPECT_EQ(plans, 4u);
 }
 
 TEST(ScanLoop, TheTimeCapEndsARunThatNeverFinishes) {
