@@ -274,6 +274,15 @@ const char* status_name(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+// True when no free sample's clearance is more than `tolerance` below its bound.
+bool within_bounds(const SmoothingProblem& problem, const std::vector<Point2>& path,
+                   double tolerance) {
+  const std::vector<double> bound = clearance_bounds(problem);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (problem.eta->value(path[i]) < bound[i] - tolerance) return false;
+  return true;
+}
+
 // MUMPS as built into Debian's Ipopt 3.11 is not re-entrant: one solve at a time per process.
 std::mutex& ipopt_mutex() {
   static std::mutex m;
@@ -301,6 +310,19 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
     pre.max_iterations = options_.cholmod_iterations;
     const SmoothingResult gn = CholmodSmoother(pre).smooth_unchecked(problem);
     if (gn.summary.usable() && gn.path.size() == start.size()) {
+      if (options_.polish == IpoptPolish::kUnfinished &&
+          gn.summary.status == SolveStatus::kSuccess &&
+          (!options_.clearance_constraints ||
+           within_bounds(problem, gn.path, options_.accept_tolerance))) {
+        r.path = gn.path;
+        r.energy_after = gn.energy_after;
+        r.summary = SolveSummary::success(
+            "ipopt", 0,
+            fmt::format("the cholmod warm start converged in {} iterations within the clearance "
+                        "bounds: no Ipopt polish",
+                        gn.summary.iterations));
+        return r;
+      }
       start = gn.path;
       start_note = fmt::format("from {} cholmod iterations", gn.summary.iterations);
       near_minimum = true;

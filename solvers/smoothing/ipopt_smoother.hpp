@@ -15,6 +15,14 @@ namespace omtscan {
 
 enum class IpoptWarmStart { kRoute, kCholmod };
 
+/// When Ipopt runs after the cholmod warm start. kAlways: on every problem. kUnfinished: only
+/// where the warm start left work, i.e. it did not converge, or a sample lies more than
+/// `accept_tolerance` below its clearance bound. Measured on whole scans, Ipopt's polish of a
+/// converged warm start returned it unchanged (the stall test ends the solve after one
+/// iteration), and where the projection left a sample a millimetre short of its bound Ipopt
+/// could not start from it and returned a rougher path (docs/profile_issue22.md, session 18).
+enum class IpoptPolish { kAlways, kUnfinished };
+
 struct IpoptSmootherOptions {
   int max_iterations = 200;  // Ipopt max_iter; no wall-clock limit
   double tolerance = 1e-7;   // Ipopt tol
@@ -31,6 +39,8 @@ struct IpoptSmootherOptions {
   /// kRoute: the raw route itself.
   IpoptWarmStart warm_start = IpoptWarmStart::kCholmod;
   int cholmod_iterations = 50;  // at most; the Gauss-Newton pass stops once converged
+  IpoptPolish polish = IpoptPolish::kUnfinished;  // with the cholmod warm start only
+  double accept_tolerance = 0.005;  // m, against a bound of clearance + margin (0.09 m)
 };
 
 class IpoptSmoother final : public Smoother {

@@ -79,7 +79,14 @@ const Registry<Smoother>& smoother_registry() {
                      "stop when the best energy improved by less than stall_tolerance over this "
                      "many iterations (0: never)"),
           P::real("stall_tolerance", ipopt.stall_tolerance, 0.0, 1.0,
-                  "relative energy improvement that counts as progress")}},
+                  "relative energy improvement that counts as progress"),
+          P::text("polish", ipopt.polish == IpoptPolish::kAlways ? "always" : "unfinished",
+                  {"unfinished", "always"},
+                  "after the cholmod warm start, run Ipopt on every problem, or only where the "
+                  "warm start did not converge or is outside the clearance bounds"),
+          P::real("accept_tolerance", ipopt.accept_tolerance, 0.0, 1.0,
+                  "m: with polish unfinished, a converged warm start no more than this below "
+                  "every clearance bound is returned as is")}},
         [](const ParamSet& p) {
           IpoptSmootherOptions o;
           o.max_iterations = static_cast<int>(p.get_int("max_iterations"));
@@ -92,6 +99,9 @@ const Registry<Smoother>& smoother_registry() {
           o.cholmod_iterations = static_cast<int>(p.get_int("cholmod_iterations"));
           o.stall_iterations = static_cast<int>(p.get_int("stall_iterations"));
           o.stall_tolerance = p.get_double("stall_tolerance");
+          o.polish =
+              p.get_string("polish") == "always" ? IpoptPolish::kAlways : IpoptPolish::kUnfinished;
+          o.accept_tolerance = p.get_double("accept_tolerance");
           return with_yaw(std::make_unique<IpoptSmoother>(o), p);
         },
         fallback_chain({"cholmod", "none"}));

@@ -27,6 +27,11 @@ EpisodeReport scan(const std::string& method, const std::string& scene, int robo
   return run_episode(cfg, opt);
 }
 
+// The house cases below are particular scans, found by search: this keeps the smoothing they were
+// found with (Ipopt on every path; the default since session 18 runs it only where the cholmod
+// warm start left work, which moves these scans elsewhere).
+constexpr const char* kFoundWith = "smoothing.polish=always";
+
 std::string house_world() {
   return (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
 }
@@ -48,7 +53,7 @@ TEST(BlindSpot, PhysicalRobotsPassBesideTheTopAndScanTheFarRoom) {
 TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house = house_world();
-  const EpisodeReport with = scan("no_lloyd", house, 6, {"robots.physical=true"}, 1);
+  const EpisodeReport with = scan("no_lloyd", house, 6, {"robots.physical=true", kFoundWith}, 1);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
   EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
@@ -57,7 +62,7 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
   // change elsewhere makes this pass without the rules, the case no longer exercises them; find
   // another.
   const EpisodeReport without = scan("no_lloyd", house, 6,
-                                     {"robots.physical=true", "maps.overhang_reach=0",
+                                     {"robots.physical=true", kFoundWith, "maps.overhang_reach=0",
                                       "loop.unseen_look_m=0", "loop.voxel_cell_reach=false"},
                                      1);
   EXPECT_GE(without.metrics.collisions, 1);
@@ -75,7 +80,8 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
 TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house = house_world();
-  const std::vector<std::string> base{"robots.physical=true", "loop.termination_threshold=3.0"};
+  const std::vector<std::string> base{"robots.physical=true", "loop.termination_threshold=3.0",
+                                      kFoundWith};
   const EpisodeReport with = scan("full", house, 6, base, 3);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
@@ -98,7 +104,8 @@ TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
 TEST(BlindSpot, ACounterEdgeSeenLateStopsTheRobotWhereTheDiscCouldTouchItsCell) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house = house_world();
-  const std::vector<std::string> base{"robots.physical=true", "assignment.strategy=time"};
+  const std::vector<std::string> base{"robots.physical=true", "assignment.strategy=time",
+                                      kFoundWith};
   const EpisodeReport with = scan("full", house, 6, base, 1);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);

@@ -229,7 +229,7 @@ TEST(SmootherCrossCheck, ConstrainedBackendsHoldTheContinuousClearanceBound) {
 // alone.
 TEST(IpoptSmoother, SolvesFromSeveralThreadsAtOnceEqualTheSameSolvesAlone) {
   const SmoothingScene scene = random_room_scene(7, 6, 120);
-  const IpoptSmoother polish;  // from the cholmod pass
+  const IpoptSmoother polish(IpoptSmootherOptions{.polish = IpoptPolish::kAlways});  // on cholmod
   const IpoptSmoother from_route(
       IpoptSmootherOptions{.stall_iterations = 30, .warm_start = IpoptWarmStart::kRoute});
   std::vector<SmoothingProblem> problems;
@@ -251,6 +251,42 @@ TEST(IpoptSmoother, SolvesFromSeveralThreadsAtOnceEqualTheSameSolvesAlone) {
       ASSERT_TRUE(alone[k].summary.usable()) << alone[k].summary.brief();
       EXPECT_EQ(together[k].summary.iterations, alone[k].summary.iterations);
       EXPECT_EQ(together[k].path, alone[k].path);
+    }
+  }
+}
+
+// With `polish: unfinished` (the default) Ipopt runs only where the cholmod warm start left work;
+// a converged warm start within the clearance bounds is returned as the cholmod pass left it.
+TEST(IpoptSmoother, PolishesOnlyWhatTheWarmStartLeftUnfinished) {
+  for (const SmoothingScene& scene : {open_room_scene(), corridor_turn_scene()}) {
+    SCOPED_TRACE(scene.name);
+    const SmoothingProblem p = scene.problem();
+    const IpoptSmootherOptions defaults;
+    const SmoothingResult gn =
+        CholmodSmoother(CholmodSmootherOptions{.max_iterations = defaults.cholmod_iterations})
+            .smooth_unchecked(p);
+    ASSERT_EQ(gn.summary.status, SolveStatus::kSuccess) << gn.summary.brief();
+    const std::vector<double> bound = clearance_bounds(p);
+    for (std::size_t i = 1; i < gn.path.size(); ++i)
+      ASSERT_GE(p.eta->value(gn.path[i]), bound[i] - defaults.accept_tolerance) << i;
+
+    const SmoothingResult kept = IpoptSmoother().smooth_unchecked(p);
+    ASSERT_EQ(kept.summary.status, SolveStatus::kSuccess) << kept.summary.brief();
+    EXPECT_EQ(kept.summary.iterations, 0) << kept.summary.brief();
+    EXPECT_EQ(kept.path, gn.path);
+
+    // Every other way in runs Ipopt: asked to always, a warm start that did not converge, one
+    // outside the bounds by more than the tolerance.
+    const std::vector<std::pair<std::string, IpoptSmootherOptions>> polished{
+        {"always", {.polish = IpoptPolish::kAlways}},
+        {"unconverged", {.cholmod_iterations = 1}},
+        {"outside the tolerance", {.accept_tolerance = -1.0}}};
+    for (const auto& [name, o] : polished) {
+      SCOPED_TRACE(name);
+      const SmoothingResult r = IpoptSmoother(o).smooth_unchecked(p);
+      ASSERT_TRUE(r.summary.usable()) << r.summary.brief();
+      EXPECT_GE(r.summary.iterations, 1) << r.summary.brief();
+      EXPECT_LT(r.energy_after, r.energy_before);
     }
   }
 }
