@@ -466,14 +466,17 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
   const std::vector<RobotPlan> dispatched = out.plans;
   const std::vector<int> dispatched_to = out.robot_of_task;
   const auto smooth_all = [&](bool avoid) {
-    // Each robot's route grid, reachable views and smoothing problem are independent of the
-    // others': built on both cores. The solves run one after another (MUMPS, Ipopt's linear
-    // solver, is not thread-safe), in plan order, so the plan is the same whatever the threads.
+    // Each robot's route grid, reachable views, smoothing problem and its solve are independent
+    // of the others': done on both cores (Ipopt's own solves take turns: MUMPS, its linear
+    // solver, is not thread-safe), then taken in plan order, so the plan is the same whatever the
+    // threads.
     struct Prepared {
       std::vector<int> kept, dropped;
       std::optional<SmoothingProblem> problem;
       std::string error;
       bool walled_in = false, through_teammates = false;
+      std::optional<SmoothingResult> smoothed;
+      std::string smoothing_error;  // the smoother rejected the problem
     };
     std::vector<Prepared> prepared(out.plans.size());
     tbb::parallel_for(std::size_t{0}, out.plans.size(), [&](std::size_t k) {
@@ -531,6 +534,14 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
         p.problem = build_smoothing_problem(robot.pose, views, *route_oracle, eta, rs);
       } catch (const InvalidArgument& e) {
         p.error = e.what();
+        return;
+      }
+      try {
+        p.problem->unseen = unseen;
+        p.problem->look_ahead = options_.look_ahead;
+        p.smoothed = backends_.smoother->smooth(*p.problem);
+      } catch (const InvalidArgument& e) {
+        p.smoothing_error = e.what();
       }
     });
     for (std::size_t k = 0; k < out.plans.size(); ++k) {
@@ -558,20 +569,17 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
         plan.tasks.clear();
         continue;
       }
-      try {
-        SmoothingProblem& problem = *p.problem;
-        plan.raw_route = problem.polyline;
-        problem.unseen = unseen;
-        problem.look_ahead = options_.look_ahead;
-        plan.smoothing = backends_.smoother->smooth(problem);
-        if (auto f = fallback_record(fmt::format("smoothing robot {}", plan.robot),
-                                     plan.smoothing.summary))
-          out.fallbacks.push_back(*f);
-      } catch (const InvalidArgument& e) {
+      if (!p.smoothed) {
         out.notes.push_back(
-            fmt::format("robot {}: no path to its tasks: {}", plan.robot, e.what()));
+            fmt::format("robot {}: no path to its tasks: {}", plan.robot, p.smoothing_error));
         plan.tasks.clear();
+        continue;
       }
+      plan.raw_route = p.problem->polyline;
+      plan.smoothing = std::move(*p.smoothed);
+      if (auto f =
+              fallback_record(fmt::format("smoothing robot {}", plan.robot), plan.smoothing.summary))
+        out.fallbacks.push_back(*f);
     }
     std::erase_if(out.plans, [](const RobotPlan& p) {
       return p.tasks.empty() || p.smoothing.trajectory.points.empty();
