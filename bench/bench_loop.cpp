@@ -8,6 +8,8 @@
 //   0). BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s
 //   wall. BM_EpisodeWithoutLooks   the same with loop.unseen_look_m = 0 and loop.voxel_cell_reach
 //   = false (the episode of the code before the look, issue 19).
+//   BM_PlanningIntervalsMean/10, /50  the mean plan over intervals 1-8 (1-4 at R = 50) of three
+//   seeds' scans: the planning time a change of results can be timed by.
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
 // Counters: the stage split of the timed plans (ms, mean per plan), tasks and robots.
@@ -136,6 +138,97 @@ void run_whole_episode(benchmark::State& state, std::vector<std::string> extra) 
     state.counters["collisions"] = r.metrics.collisions;
   }
 }
+// Every interval from `first` to `last` of a scan, each planned `reps` times on its own maps after
+// an untimed warm-up: the mean time of a plan over these states. One interval's maps depend on
+// the whole scan before it, so a change of results moves BM_PlanningInterval to another state;
+// a mean over several intervals and seeds is what a change of results can be timed by.
+class ReplanEveryObserver : public LoopObserver {
+ public:
+  ReplanEveryObserver(const ResolvedConfig& cfg, int first, int last, int reps)
+      : cfg_(cfg), first_(first), last_(last), reps_(reps) {}
+  void on_plan(const IntervalRecord& rec, const IntervalPlan& plan,
+               const PlanningMaps& maps) override {
+    if (rec.index < first_ || rec.index > last_) return;
+    (void)plan;
+    Planner planner(PlannerOptions::from_config(cfg_), planner_backends_from_config(cfg_, 1));
+    auto plan_once = [&] {
+      const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
+      const IntervalPlan p = planner.plan(fresh, rec.robots, rec.index);
+      benchmark::DoNotOptimize(p.plans.data());
+      return p.tasks.tasks.size();
+    };
+    const auto warm_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+    while (std::chrono::steady_clock::now() < warm_until) plan_once();
+    for (int k = 0; k < reps_; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      tasks_ += static_cast<double>(plan_once());
+      seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++plans_;
+    }
+    ++intervals_;
+  }
+  double mean_s() const { return plans_ ? seconds_ / plans_ : 0.0; }
+  double mean_tasks() const { return plans_ ? tasks_ / plans_ : 0.0; }
+  int intervals() const { return intervals_; }
+
+ private:
+  const ResolvedConfig& cfg_;
+  int first_, last_, reps_;
+  double seconds_ = 0.0, tasks_ = 0.0;
+  int plans_ = 0, intervals_ = 0;
+};
+
+// Settings the timed plans of BM_PlanningIntervalsMean use on top of the scan's (`--plan-set
+// key=value`, repeatable): a planner change timed on the very states of the scans without it.
+std::vector<std::string>& plan_sets() {
+  static std::vector<std::string> sets;
+  return sets;
+}
+
+// Intervals 1-8 of `full` with R robots, seeds 1-3 (R = 10: mp3d1_like; R = 50: the 300 m^2
+// flat of BM_PlanningInterval/50, intervals 1-4).
+void BM_PlanningIntervalsMean(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  const bool big = robots > 10;
+  const std::string scene = big ? "apartment:7:300" : "builtin:mp3d1_like";
+  const int last = big ? 4 : 8;
+  for (auto _ : state) {
+    double sum_s = 0.0, sum_tasks = 0.0;
+    int intervals = 0;
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      std::vector<std::string> extra{"loop.max_intervals=" + std::to_string(last + 1),
+                                     big ? "robots.start_spread=4" : "robots.start_spread=1"};
+      if (big) extra.push_back("loop.termination_threshold=0.1");
+      RunSpec spec{"full", scene, robots, seed, extra, {}};
+      const ResolvedConfig cfg = resolve_run_config(
+          spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
+      EpisodeOptions opt;
+      opt.scene = spec.scene;
+      opt.method = "full";
+      opt.progress = false;
+      RunSpec plan_spec = spec;
+      for (const std::string& kv : plan_sets()) plan_spec.overrides.push_back(kv);
+      const ResolvedConfig plan_cfg = resolve_run_config(
+          plan_spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
+      ReplanEveryObserver obs(plan_cfg, 1, last, 5);
+      opt.observer = &obs;
+      run_episode(cfg, opt);
+      sum_s += obs.mean_s() * obs.intervals();
+      sum_tasks += obs.mean_tasks() * obs.intervals();
+      intervals += obs.intervals();
+    }
+    state.SetIterationTime(intervals ? sum_s / intervals : 0.0);
+    state.counters["intervals"] = intervals;
+    state.counters["tasks_mean"] = intervals ? sum_tasks / intervals : 0.0;
+  }
+}
+BENCHMARK(BM_PlanningIntervalsMean)
+    ->Arg(10)
+    ->Arg(50)
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
 void BM_Episode(benchmark::State& state) {
   run_whole_episode(state, {});
 }
@@ -152,4 +245,20 @@ BENCHMARK(BM_EpisodeWithoutLooks)->Iterations(1)->Unit(benchmark::kSecond)->UseR
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--plan-set" && i + 1 < argc) {
+      plan_sets().push_back(argv[++i]);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int n = static_cast<int>(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <deque>
 #include <optional>
 #include <tuple>
@@ -22,15 +24,31 @@ constexpr auto kUnknown = static_cast<std::uint8_t>(VoxelState::kUnknown);
 constexpr auto kOcc = static_cast<std::uint8_t>(VoxelState::kOccupied);
 
 struct Candidate {
+  // The search's preference as one 128-bit key, higher first: validness, then the distance to
+  // the preferred one (nearer first), then the cell index (lower first). Non-negative floats and
+  // doubles order as their bit patterns, so the key orders exactly as those three would.
+  std::uint64_t hi, lo;
   float validness;
-  double penalty;  // |distance - preferred|
   std::size_t cell;
   int offset;  // into the head-to-cell offsets: the bin is found for the returned candidate only
 };
 
-// Heap order: highest validness, then closest to the preferred distance, then lowest cell index.
+Candidate candidate(float validness, double penalty, std::size_t cell, int offset) {
+  const float v = validness + 0.0f;  // -0 as +0
+  const double p = penalty + 0.0;
+  std::uint32_t vb;
+  std::uint64_t pb;
+  std::memcpy(&vb, &v, sizeof vb);
+  std::memcpy(&pb, &p, sizeof pb);
+  const std::uint64_t np = ~pb;
+  const auto nc = static_cast<std::uint64_t>(0xffffffffu - static_cast<std::uint32_t>(cell));
+  return {(static_cast<std::uint64_t>(vb) << 32) | (np >> 32), (np << 32) | nc, validness, cell,
+          offset};
+}
+
+// Heap order: the lower key is the worse candidate.
 bool worse(const Candidate& a, const Candidate& b) {
-  return std::tie(a.validness, b.penalty, b.cell) < std::tie(b.validness, a.penalty, a.cell);
+  return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
 }
 
 }  // namespace
@@ -276,7 +294,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)),
                                    std::fabs(dz) / std::tan(half_v));
     if (dh_min > dh_max) return std::nullopt;
-    std::vector<Candidate> cands;
+    thread_local std::vector<Candidate> cands;  // kept across heads: no allocation per head
+    cands.clear();
     // Head and view cells share the grid, so bearings depend on the integer offset only.
     const Cell hcell{seed.voxel.x - x0, seed.voxel.y - y0};
     const int r = std::min(reach, static_cast<int>(std::ceil(dh_max / geo.resolution)));
@@ -313,8 +332,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
             best = std::max(best, m[last >= nbins ? last - nbins : last]);
           }
           if (best < 0.0f) continue;
-          cands.push_back(
-              {best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, oi});
+          cands.push_back(candidate(
+              best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, oi));
         }
       }
     }
