@@ -200,8 +200,8 @@ void BM_PlanningIntervalsMean(benchmark::State& state) {
                                      big ? "robots.start_spread=4" : "robots.start_spread=1"};
       if (big) extra.push_back("loop.termination_threshold=0.1");
       RunSpec spec{"full", scene, robots, seed, extra, {}};
-      const ResolvedConfig cfg = resolve_run_config(
-          spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
+      const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(),
+                                                    {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
       EpisodeOptions opt;
       opt.scene = spec.scene;
       opt.method = "full";

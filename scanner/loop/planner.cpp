@@ -577,8 +577,8 @@ IntervalPlan Planner::plan_tasks(const PlanningMaps& maps, const std::vector<Pla
       }
       plan.raw_route = p.problem->polyline;
       plan.smoothing = std::move(*p.smoothed);
-      if (auto f =
-              fallback_record(fmt::format("smoothing robot {}", plan.robot), plan.smoothing.summary))
+      if (auto f = fallback_record(fmt::format("smoothing robot {}", plan.robot),
+                                   plan.smoothing.summary))
         out.fallbacks.push_back(*f);
     }
     std::erase_if(out.plans, [](const RobotPlan& p) {
