@@ -294,8 +294,12 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
     const double dh_min = std::max(std::sqrt(std::max(0.0, mo.d_min * mo.d_min - dz * dz)),
                                    std::fabs(dz) / std::tan(half_v));
     if (dh_min > dh_max) return std::nullopt;
+    // The best max_candidates candidates, as a heap whose front is the worst kept: only these are
+    // ever tried, in the order of their keys (a total order), so they are all the search needs.
     thread_local std::vector<Candidate> cands;  // kept across heads: no allocation per head
     cands.clear();
+    const auto cap = static_cast<std::size_t>(std::max(0, options.max_candidates));
+    const auto better = [](const Candidate& a, const Candidate& b) { return worse(b, a); };
     // Head and view cells share the grid, so bearings depend on the integer offset only.
     const Cell hcell{seed.voxel.x - x0, seed.voxel.y - y0};
     const int r = std::min(reach, static_cast<int>(std::ceil(dh_max / geo.resolution)));
@@ -332,8 +336,17 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
             best = std::max(best, m[last >= nbins ? last - nbins : last]);
           }
           if (best < 0.0f) continue;
-          cands.push_back(candidate(
-              best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, oi));
+          if (cands.size() == cap && (cap == 0 || best < cands.front().validness)) continue;
+          const Candidate c = candidate(
+              best, std::fabs(std::sqrt(dh2 + dz * dz) - options.preferred_distance), ci, oi);
+          if (cands.size() < cap) {
+            cands.push_back(c);
+            std::push_heap(cands.begin(), cands.end(), better);
+          } else if (worse(cands.front(), c)) {
+            std::pop_heap(cands.begin(), cands.end(), better);
+            cands.back() = c;
+            std::push_heap(cands.begin(), cands.end(), better);
+          }
         }
       }
     }
@@ -357,11 +370,8 @@ ViewSearchResult search_views(const PlanningMaps& maps, std::vector<SeedVoxel> s
       if (std::fabs(d.z) >= 1e-12 && free_face[d.z < 0 ? 4 : 5]) return false;
       return true;
     };
-    std::make_heap(cands.begin(), cands.end(), worse);
-    for (int n = 0; n < options.max_candidates && !cands.empty(); ++n) {
-      std::pop_heap(cands.begin(), cands.end(), worse);
-      const Candidate c = cands.back();
-      cands.pop_back();
+    std::sort(cands.begin(), cands.end(), better);  // the best first
+    for (const Candidate& c : cands) {
       const Point2 p = geo.cell_center(geo.cell_of_index(c.cell));
       const Vec3 from{p.x, p.y, hs};
       if (!entry_blocked(from) && voxel_visible(occ, from, seed.voxel)) return c;
