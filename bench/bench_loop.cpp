@@ -1,15 +1,17 @@
 // The scan loop as a whole (issue 8): one planning interval with every stage (2D maps, task views,
 // OMT assignment, Christofides paths, Ipopt smoothing) mid-scan, and a whole episode.
-//   BM_PlanningInterval/10   R = 10, kappa = 6 on mp3d1_like at interval 4. Goal: <= 100 ms.
-//   BM_PlanningInterval/50   R = 50, kappa = 6 (up to 300 tasks) on a 300 m^2 apartment at interval
-//   2,
-//                            importance threshold 0.1 m^2 so that the views source finds many.
-//   BM_PlanningInterval50Robots300Tasks  R = 50 with K = 300 task views on the same flat (interval
-//   0). BM_Episode               3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s
-//   wall. BM_EpisodeWithoutLooks   the same with loop.unseen_look_m = 0 and loop.voxel_cell_reach
-//   = false (the episode of the code before the look, issue 19).
-//   BM_PlanningIntervalsMean/10, /50  the mean plan over intervals 1-8 (1-4 at R = 50) of three
+//
+// - BM_PlanningInterval/10: R = 10, kappa = 6 on mp3d1_like at interval 4. Goal: <= 100 ms.
+// - BM_PlanningInterval/50: R = 50, kappa = 6 (up to 300 tasks) on a 300 m^2 apartment at
+//   interval 2, importance threshold 0.1 m^2 so that the views source finds many.
+// - BM_PlanningInterval50Robots300Tasks: R = 50 with K = 300 task views on the same flat
+//   (interval 0).
+// - BM_PlanningIntervalsMean/10, /50: the mean plan over intervals 1-8 (1-4 at R = 50) of three
 //   seeds' scans: the planning time a change of results can be timed by.
+// - BM_Episode: 3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s wall.
+// - BM_EpisodeWithoutLooks: the same with loop.unseen_look_m = 0, loop.voxel_cell_reach = false
+//   and smoothing.polish = always (the episode of the code before, cb2aa5a).
+//
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
 // Counters: the stage split of the timed plans (ms, mean per plan), tasks and robots.
@@ -234,12 +236,13 @@ void BM_Episode(benchmark::State& state) {
 }
 BENCHMARK(BM_Episode)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
-// The same scan without the look before unseen floor (issue 19, which made it 37 s longer) and
-// with the camera voxel test of the radius only (the rule before session 16): the very episode
-// the code before both ran (145.8 s simulated, 78.9 %), so that wall times before and after
-// compare the same work.
+// The same scan without the look before unseen floor (issue 19, which made it 37 s longer), with
+// the camera voxel test of the radius only (the rule before session 16) and with Ipopt polishing
+// every path (the default before session 18): the very episode the code before all three ran
+// (145.8 s simulated, 78.9 %), so that wall times before and after compare the same work.
 void BM_EpisodeWithoutLooks(benchmark::State& state) {
-  run_whole_episode(state, {"loop.unseen_look_m=0", "loop.voxel_cell_reach=false"});
+  run_whole_episode(
+      state, {"loop.unseen_look_m=0", "loop.voxel_cell_reach=false", "smoothing.polish=always"});
 }
 BENCHMARK(BM_EpisodeWithoutLooks)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
