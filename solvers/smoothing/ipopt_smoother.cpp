@@ -7,6 +7,7 @@
 #include <coin/IpTNLP.hpp>
 #include <limits>
 #include <mutex>
+#include <optional>
 
 #include "formulations/smoothing/smoothing_energy.hpp"
 #include "solvers/smoothing/cholmod_smoother.hpp"
@@ -274,6 +275,10 @@ const char* status_name(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+bool usable(SolveStatus s) {
+  return s == SolveStatus::kSuccess || s == SolveStatus::kApproximate;
+}
+
 // True when no free sample's clearance is more than `tolerance` below its bound.
 bool within_bounds(const SmoothingProblem& problem, const std::vector<Point2>& path,
                    double tolerance) {
@@ -302,7 +307,8 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
   }
   std::vector<Point2> start = problem.polyline;
   std::string start_note = "from the route";
-  bool near_minimum = false;  // started from the cholmod pass
+  bool near_minimum = false;                  // started from the cholmod pass
+  std::optional<SmoothingResult> unfinished;  // a warm start within the bounds, not converged
   if (options_.warm_start == IpoptWarmStart::kCholmod) {
     // A few frozen-weight Gauss-Newton steps bring the start near the minimum; Ipopt then only
     // polishes it under the clearance constraints.
@@ -326,6 +332,12 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
       start = gn.path;
       start_note = fmt::format("from {} cholmod iterations", gn.summary.iterations);
       near_minimum = true;
+      // Ipopt only starts from a point feasible to 1e-9: from one a hair outside a bound it
+      // returned a rougher path than its start (measured), which is kept only if it is better.
+      if (options_.polish == IpoptPolish::kUnfinished &&
+          (!options_.clearance_constraints ||
+           within_bounds(problem, gn.path, options_.accept_tolerance)))
+        unfinished = gn;
     }
   }
   Ipopt::ApplicationReturnStatus status;
@@ -384,6 +396,14 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
                        start_note);
   }
   r.energy_after = SmoothingEnergy(problem).value(r.path);
+  if (unfinished && (!usable(s) || unfinished->energy_after < r.energy_after)) {
+    r.path = std::move(unfinished->path);
+    r.energy_after = unfinished->energy_after;
+    s = SolveStatus::kApproximate;
+    what =
+        fmt::format("the cholmod warm start ({}), not converged, kept: Ipopt ({}) ended above it",
+                    unfinished->summary.message, what);
+  }
   r.summary = s == SolveStatus::kSuccess ? SolveSummary::success("ipopt", iterations, what)
                                          : SolveSummary::failure("ipopt", s, what);
   r.summary.iterations = iterations;
