@@ -9,8 +9,8 @@
 // - BM_PlanningIntervalsMean/10, /50: the mean plan over intervals 1-8 (1-4 at R = 50) of three
 //   seeds' scans: the planning time a change of results can be timed by.
 // - BM_Episode: 3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s wall.
-// - BM_EpisodeWithoutLooks: the same with loop.unseen_look_m = 0, loop.voxel_cell_reach = false
-//   and smoothing.polish = always (the episode of the code before, cb2aa5a).
+// - BM_EpisodeWithoutLooks: the same with loop.unseen_look_m = 0, loop.voxel_cell_reach = false,
+//   smoothing.polish = always and tasks.importance_stride = 5 (the episode of cb2aa5a).
 //
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
@@ -90,17 +90,28 @@ class ReplanObserver : public LoopObserver {
   bool ran_ = false;
 };
 
-// Runs `method` on `scene` up to interval `at` and times the planning of that interval.
+// The settings before session 18's changes of results (Ipopt on every path, importance rays 5
+// pixels apart): the scan up to the timed interval runs with them, so that the interval is the
+// same state as before them (a change of results anywhere moves the scan to another state, and
+// one state can cost twice another; BM_PlanningIntervalsMean averages over many).
+const std::vector<std::string> kStateSettings{"smoothing.polish=always",
+                                              "tasks.importance_stride=5"};
+
+// Runs `method` on `scene` up to interval `at` (with kStateSettings) and times the planning of
+// that interval with the defaults.
 void time_interval(benchmark::State& state, const std::string& method, const std::string& scene,
                    int robots, int at, std::vector<std::string> extra) {
-  const ResolvedConfig cfg = config(method, scene, robots, at + 1, std::move(extra));
+  const ResolvedConfig cfg = config(method, scene, robots, at + 1, extra);
+  std::vector<std::string> pinned = extra;
+  pinned.insert(pinned.end(), kStateSettings.begin(), kStateSettings.end());
+  const ResolvedConfig scan_cfg = config(method, scene, robots, at + 1, pinned);
   EpisodeOptions opt;
   opt.scene = scene;
   opt.method = method;
   opt.progress = false;
   ReplanObserver obs(state, cfg, at);
   opt.observer = &obs;
-  run_episode(cfg, opt);
+  run_episode(scan_cfg, opt);
   if (!obs.ran()) state.SkipWithError("the scan ended before the interval to time");
 }
 
@@ -237,12 +248,13 @@ void BM_Episode(benchmark::State& state) {
 BENCHMARK(BM_Episode)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // The same scan without the look before unseen floor (issue 19, which made it 37 s longer), with
-// the camera voxel test of the radius only (the rule before session 16) and with Ipopt polishing
-// every path (the default before session 18): the very episode the code before all three ran
-// (145.8 s simulated, 78.9 %), so that wall times before and after compare the same work.
+// the camera voxel test of the radius only (the rule before session 16), with Ipopt polishing
+// every path and importance rays 5 pixels apart (the defaults before session 18): the very
+// episode the code before ran (145.8 s simulated, 78.9 %), so that wall times before and after
+// compare the same work.
 void BM_EpisodeWithoutLooks(benchmark::State& state) {
-  run_whole_episode(
-      state, {"loop.unseen_look_m=0", "loop.voxel_cell_reach=false", "smoothing.polish=always"});
+  run_whole_episode(state, {"loop.unseen_look_m=0", "loop.voxel_cell_reach=false",
+                            "smoothing.polish=always", "tasks.importance_stride=5"});
 }
 BENCHMARK(BM_EpisodeWithoutLooks)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 

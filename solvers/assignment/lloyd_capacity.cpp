@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <string>
@@ -139,24 +141,56 @@ class LloydRun {
   void assign_step() {
     fill_distances();
     const std::size_t C = clusters_.size();
-    std::vector<std::tuple<double, int, int>> pairs;
+    // (distance, task, cluster) in increasing order, sorted as two integers: a non-negative
+    // double orders as its bits, and (task, cluster) as task << 32 | cluster.
+    struct Pair {
+      std::uint64_t d, tc;
+      bool operator<(const Pair& o) const { return d < o.d || (d == o.d && tc < o.tc); }
+    };
+    thread_local std::vector<Pair> pairs;
+    pairs.clear();
     pairs.reserve(participants_.size() * C);
     for (int t : participants_) {
       for (std::size_t c = 0; c < C; ++c) {
-        if (std::isfinite(D(t, c))) pairs.emplace_back(D(t, c), t, static_cast<int>(c));
+        const double d = D(t, c) + 0.0;  // -0 as +0
+        if (!std::isfinite(d)) continue;
+        std::uint64_t bits;
+        std::memcpy(&bits, &d, sizeof bits);
+        pairs.push_back({bits, (static_cast<std::uint64_t>(t) << 32) | c});
       }
     }
-    std::sort(pairs.begin(), pairs.end());
+    // Only a prefix of the order is ever walked (a pass ends once every task is owned, or past
+    // delta): it is sorted a chunk at a time, each chunk the next smallest (nth_element).
+    std::size_t sorted = 0;  // pairs[0, sorted) are the smallest, in order
+    const std::size_t chunk = 4 * participants_.size() + 64;
+    auto sorted_through = [&](std::size_t i) {
+      while (sorted <= i) {
+        const std::size_t k = std::min(pairs.size() - sorted, std::max(sorted, chunk));
+        const auto first = pairs.begin() + static_cast<std::ptrdiff_t>(sorted);
+        const auto mid = first + static_cast<std::ptrdiff_t>(k);
+        if (mid != pairs.end()) std::nth_element(first, mid, pairs.end());
+        std::sort(first, mid);
+        sorted += k;
+      }
+    };
     load_.assign(C, 0);
     std::fill(owner_.begin(), owner_.end(), -1);
+    std::size_t owned = 0;
     auto take = [&](bool robots_first) {
-      for (const auto& [d, t, c] : pairs) {
-        if (robots_first && (c >= static_cast<int>(geo_.robots()) || d > keep_radius_)) continue;
+      for (std::size_t i = 0; i < pairs.size() && owned < participants_.size(); ++i) {
+        sorted_through(i);
+        const Pair& p = pairs[i];
+        double d;
+        std::memcpy(&d, &p.d, sizeof d);
+        const int t = static_cast<int>(p.tc >> 32), c = static_cast<int>(p.tc & 0xffffffffu);
+        if (robots_first && d > keep_radius_) break;  // every later pair is farther
+        if (robots_first && c >= static_cast<int>(geo_.robots())) continue;
         if (owner_[static_cast<std::size_t>(t)] != -1 ||
             load_[static_cast<std::size_t>(c)] >= clusters_[static_cast<std::size_t>(c)].capacity)
           continue;
         owner_[static_cast<std::size_t>(t)] = c;
         ++load_[static_cast<std::size_t>(c)];
+        ++owned;
       }
     };
     // Robot clusters fill first with the tasks within delta: a leftover cluster only takes what
@@ -208,6 +242,18 @@ class LloydRun {
       for (std::size_t i = 0; i < C; ++i) {
         for (std::size_t j = i + 1; j < C; ++j) {
           if (members[i].empty() || members[j].empty()) continue;
+          // The first pair (the two largest gains) decides whether any swap pays: most cluster
+          // pairs are settled by these maxima alone, without the sorts.
+          double best_a = -kUnreachable, best_b = -kUnreachable;
+          bool any_a = false, any_b = false;
+          for (int t : members[i]) {
+            if (std::isfinite(D(t, j))) best_a = std::max(best_a, D(t, i) - D(t, j)), any_a = true;
+          }
+          if (!any_a) continue;
+          for (int t : members[j]) {
+            if (std::isfinite(D(t, i))) best_b = std::max(best_b, D(t, j) - D(t, i)), any_b = true;
+          }
+          if (!any_b || best_a + best_b <= kGainEps) continue;
           a.clear();
           b.clear();
           for (int t : members[i]) {
