@@ -9,8 +9,8 @@
 // - BM_PlanningIntervalsMean/10, /50: the mean plan over intervals 1-8 (1-4 at R = 50) of three
 //   seeds' scans: the planning time a change of results can be timed by.
 // - BM_Episode: 3 robots, `full`, suncg1_like, seed 1, whole scan. Goal: <= 30 s wall.
-// - BM_EpisodeWithoutLooks: the same with loop.unseen_look_m = 0, loop.voxel_cell_reach = false,
-//   smoothing.polish = always and tasks.importance_stride = 5 (the episode of cb2aa5a).
+// - BM_EpisodeWithoutLooks: the same with loop.unseen_look_m = 0, loop.voxel_cell_reach = false
+//   and smoothing.polish = always (the episode of cb2aa5a).
 //
 // The mid-scan maps come from the real loop: a scan runs up to the interval and the observer plans
 // that interval again and again on the same maps (the loop itself plans it once more afterwards).
@@ -90,12 +90,11 @@ class ReplanObserver : public LoopObserver {
   bool ran_ = false;
 };
 
-// The settings before session 18's changes of results (Ipopt on every path, importance rays 5
-// pixels apart): the scan up to the timed interval runs with them, so that the interval is the
-// same state as before them (a change of results anywhere moves the scan to another state, and
-// one state can cost twice another; BM_PlanningIntervalsMean averages over many).
-const std::vector<std::string> kStateSettings{"smoothing.polish=always",
-                                              "tasks.importance_stride=5"};
+// The setting before session 18's change of results (Ipopt on every path): the scan up to the
+// timed interval runs with it, so that the interval is the same state as before (a change of
+// results anywhere moves the scan to another state, and one state can cost twice another;
+// BM_PlanningIntervalsMean averages over many).
+const std::vector<std::string> kStateSettings{"smoothing.polish=always"};
 
 // Runs `method` on `scene` up to interval `at` (with kStateSettings) and times the planning of
 // that interval with the defaults.
@@ -248,13 +247,12 @@ void BM_Episode(benchmark::State& state) {
 BENCHMARK(BM_Episode)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // The same scan without the look before unseen floor (issue 19, which made it 37 s longer), with
-// the camera voxel test of the radius only (the rule before session 16), with Ipopt polishing
-// every path and importance rays 5 pixels apart (the defaults before session 18): the very
-// episode the code before ran (145.8 s simulated, 78.9 %), so that wall times before and after
-// compare the same work.
+// the camera voxel test of the radius only (the rule before session 16) and with Ipopt polishing
+// every path (the default before session 18): the very episode the code before ran (145.8 s
+// simulated, 78.9 %), so that wall times before and after compare the same work.
 void BM_EpisodeWithoutLooks(benchmark::State& state) {
-  run_whole_episode(state, {"loop.unseen_look_m=0", "loop.voxel_cell_reach=false",
-                            "smoothing.polish=always", "tasks.importance_stride=5"});
+  run_whole_episode(
+      state, {"loop.unseen_look_m=0", "loop.voxel_cell_reach=false", "smoothing.polish=always"});
 }
 BENCHMARK(BM_EpisodeWithoutLooks)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 

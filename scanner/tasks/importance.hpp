@@ -23,10 +23,7 @@
 namespace omtscan {
 
 struct ImportanceOptions {
-  // Ray subsampling at the simulated resolution: 27 x 20 rays at 160 x 120, 2.2 deg apart (11 cm
-  // at the 3 m range, about a 10 cm voxel). 5 (32 x 24) until session 18: the 24-run A/B of 6
-  // against 5 was within noise, for 30 % fewer rays (docs/profile_issue22.md).
-  int stride_px = 6;
+  int stride_px = 5;                // ray subsampling at the simulated resolution (32 x 24 rays)
   double observation_weight = 1.0;  // w, as in the TSDF
   double count_z_min = 0.1;         // counting band, m
   double count_z_max = 1.5;

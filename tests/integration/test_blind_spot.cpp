@@ -30,7 +30,10 @@ EpisodeReport scan(const std::string& method, const std::string& scene, int robo
 // The house cases below are particular scans, found by search: this keeps the smoothing they were
 // found with (Ipopt on every path; the default since session 18 runs it only where the cholmod
 // warm start left work, which moves these scans elsewhere).
-constexpr const char* kFoundWith = "smoothing.polish=always";
+std::vector<std::string> found_with(std::vector<std::string> overrides) {
+  overrides.push_back("smoothing.polish=always");
+  return overrides;
+}
 
 std::string house_world() {
   return (test::shared_data_dir() / "worlds/turtlebot3/worlds/turtlebot3_house.world").string();
@@ -53,7 +56,7 @@ TEST(BlindSpot, PhysicalRobotsPassBesideTheTopAndScanTheFarRoom) {
 TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house = house_world();
-  const EpisodeReport with = scan("no_lloyd", house, 6, {"robots.physical=true", kFoundWith}, 1);
+  const EpisodeReport with = scan("no_lloyd", house, 6, found_with({"robots.physical=true"}), 1);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
   EXPECT_EQ(with.result.termination, Termination::kNoTaskAboveThreshold);
@@ -61,10 +64,11 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
   // of camera voxels, which also keep this robot off the counter) the same run collides. If a
   // change elsewhere makes this pass without the rules, the case no longer exercises them; find
   // another.
-  const EpisodeReport without = scan("no_lloyd", house, 6,
-                                     {"robots.physical=true", kFoundWith, "maps.overhang_reach=0",
-                                      "loop.unseen_look_m=0", "loop.voxel_cell_reach=false"},
-                                     1);
+  const EpisodeReport without =
+      scan("no_lloyd", house, 6,
+           found_with({"robots.physical=true", "maps.overhang_reach=0", "loop.unseen_look_m=0",
+                       "loop.voxel_cell_reach=false"}),
+           1);
   EXPECT_GE(without.metrics.collisions, 1);
 }
 
@@ -80,8 +84,8 @@ TEST(BlindSpot, OnARealHouseTheOverhangRuleKeepsRobotsOffACounterTop) {
 TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house = house_world();
-  const std::vector<std::string> base{"robots.physical=true", "loop.termination_threshold=3.0",
-                                      kFoundWith};
+  const std::vector<std::string> base =
+      found_with({"robots.physical=true", "loop.termination_threshold=3.0"});
   const EpisodeReport with = scan("full", house, 6, base, 3);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
@@ -104,8 +108,8 @@ TEST(BlindSpot, ARobotLooksAtFloorAheadItsCameraNeverSawAndMissesTheCounter) {
 TEST(BlindSpot, ACounterEdgeSeenLateStopsTheRobotWhereTheDiscCouldTouchItsCell) {
   OMTSCAN_REQUIRE_SHARED_DATA("worlds/turtlebot3/worlds/turtlebot3_house.world");
   const std::string house = house_world();
-  const std::vector<std::string> base{"robots.physical=true", "assignment.strategy=time",
-                                      kFoundWith};
+  const std::vector<std::string> base =
+      found_with({"robots.physical=true", "assignment.strategy=time"});
   const EpisodeReport with = scan("full", house, 6, base, 1);
   EXPECT_EQ(with.metrics.collisions, 0);
   EXPECT_EQ(with.metrics.robot_contacts, 0);
