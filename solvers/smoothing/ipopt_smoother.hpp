@@ -17,10 +17,11 @@ enum class IpoptWarmStart { kRoute, kCholmod };
 
 /// When Ipopt runs after the cholmod warm start. kAlways: on every problem. kUnfinished: only
 /// where the warm start left work, i.e. it did not converge, or a sample lies more than
-/// `accept_tolerance` below its clearance bound. Measured on whole scans, Ipopt's polish of a
-/// converged warm start returned it unchanged (the stall test ends the solve after one
-/// iteration), and where the projection left a sample a millimetre short of its bound Ipopt
-/// could not start from it and returned a rougher path (docs/profile_issue22.md, session 18).
+/// `accept_tolerance` below its clearance bound; where it runs, its result is kept only if it
+/// beats the warm start. Measured on whole scans, Ipopt's polish of a converged warm start
+/// returned it unchanged (the stall test ends the solve after one iteration), and where the
+/// projection left a sample a hair below its bound Ipopt could not start from it and returned a
+/// rougher path (the counts: docs/design_history.md, "Smoothing").
 enum class IpoptPolish { kAlways, kUnfinished };
 
 struct IpoptSmootherOptions {
