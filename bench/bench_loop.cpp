@@ -162,14 +162,17 @@ class ReplanEveryObserver : public LoopObserver {
                const PlanningMaps& maps) override {
     if (rec.index < first_ || rec.index > last_) return;
     (void)plan;
-    Planner planner(PlannerOptions::from_config(cfg_), planner_backends_from_config(cfg_, 1));
+    // The planner of the scan's own seed, as the loop makes it (run/episode.cpp).
+    const auto seed = static_cast<std::uint64_t>(cfg_.params("run").get_int("seed"));
+    Planner planner(PlannerOptions::from_config(cfg_), planner_backends_from_config(cfg_, seed));
     auto plan_once = [&] {
       const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
       const IntervalPlan p = planner.plan(fresh, rec.robots, rec.index);
       benchmark::DoNotOptimize(p.plans.data());
       return p.tasks.tasks.size();
     };
-    const auto warm_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+    // As in ReplanObserver: long enough for the interval's background metrics to finish.
+    const auto warm_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
     while (std::chrono::steady_clock::now() < warm_until) plan_once();
     for (int k = 0; k < reps_; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -229,9 +232,13 @@ void BM_PlanningIntervalsMean(benchmark::State& state) {
       sum_tasks += obs.mean_tasks() * obs.intervals();
       intervals += obs.intervals();
     }
-    state.SetIterationTime(intervals ? sum_s / intervals : 0.0);
+    if (intervals == 0) {
+      state.SkipWithError("no scan reached an interval to time");
+      break;
+    }
+    state.SetIterationTime(sum_s / intervals);
     state.counters["intervals"] = intervals;
-    state.counters["tasks_mean"] = intervals ? sum_tasks / intervals : 0.0;
+    state.counters["tasks_mean"] = sum_tasks / intervals;
   }
 }
 BENCHMARK(BM_PlanningIntervalsMean)
@@ -264,6 +271,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--plan-set" && i + 1 < argc) {
       plan_sets().push_back(argv[++i]);
+    } else if (a.starts_with("--plan-set=")) {
+      plan_sets().push_back(a.substr(std::string("--plan-set=").size()));
     } else {
       rest.push_back(argv[i]);
     }

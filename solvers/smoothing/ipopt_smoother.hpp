@@ -17,11 +17,12 @@ enum class IpoptWarmStart { kRoute, kCholmod };
 
 /// When Ipopt runs after the cholmod warm start. kAlways: on every problem. kUnfinished: only
 /// where the warm start left work, i.e. it did not converge, or a sample lies more than
-/// `accept_tolerance` below its clearance bound; where it runs, its result is kept only if it
-/// beats the warm start. Measured on whole scans, Ipopt's polish of a converged warm start
-/// returned it unchanged (the stall test ends the solve after one iteration), and where the
-/// projection left a sample a hair below its bound Ipopt could not start from it and returned a
-/// rougher path (the counts: docs/design_history.md, "Smoothing").
+/// `accept_tolerance` below its clearance bound; where it runs from an unconverged warm start
+/// within that tolerance, its result is kept only if it beats the warm start. Measured on whole
+/// scans, Ipopt's polish of a converged warm start returned it unchanged (the stall test ends the
+/// solve after one iteration), and where the projection left a sample a hair below its bound Ipopt
+/// could not start from it and returned a rougher path (the counts: docs/design_history.md,
+/// "Smoothing").
 enum class IpoptPolish { kAlways, kUnfinished };
 
 struct IpoptSmootherOptions {
@@ -41,7 +42,9 @@ struct IpoptSmootherOptions {
   IpoptWarmStart warm_start = IpoptWarmStart::kCholmod;
   int cholmod_iterations = 50;  // at most; the Gauss-Newton pass stops once converged
   IpoptPolish polish = IpoptPolish::kUnfinished;  // with the cholmod warm start only
-  double accept_tolerance = 0.005;  // m, against a bound of clearance + margin (0.09 m)
+  // m, against a bound of clearance + margin (0.09 m by default; at most 0.05 as a parameter).
+  // The Smoother base repairs any cell of the result closer than the clearance.
+  double accept_tolerance = 0.005;
 };
 
 class IpoptSmoother final : public Smoother {

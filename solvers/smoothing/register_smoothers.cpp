@@ -84,7 +84,7 @@ const Registry<Smoother>& smoother_registry() {
                   {"unfinished", "always"},
                   "after the cholmod warm start, run Ipopt on every problem, or only where the "
                   "warm start did not converge or is outside the clearance bounds"),
-          P::real("accept_tolerance", ipopt.accept_tolerance, 0.0, 1.0,
+          P::real("accept_tolerance", ipopt.accept_tolerance, 0.0, 0.05,
                   "m: with polish unfinished, a converged warm start no more than this below "
                   "every clearance bound is returned as is")}},
         [](const ParamSet& p) {
