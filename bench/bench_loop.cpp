@@ -31,13 +31,39 @@ namespace {
 using namespace omtscan;
 
 ResolvedConfig config(const std::string& method, const std::string& scene, int robots,
-                      int max_intervals, std::vector<std::string> extra = {}) {
+                      int max_intervals, std::vector<std::string> extra = {},
+                      std::uint64_t seed = 1) {
   extra.push_back("loop.max_intervals=" + std::to_string(max_intervals));
   // Fifty robots do not fit within the default 1 m of the start point.
   extra.push_back(robots > 10 ? "robots.start_spread=4" : "robots.start_spread=1");
-  RunSpec spec{method, scene, robots, 1, extra, {}};
+  RunSpec spec{method, scene, robots, seed, extra, {}};
   return resolve_run_config(spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
 }
+
+// A planner of its own for the run of `cfg` (its config and seed, as run/episode.cpp makes it),
+// planning on maps built afresh from a mid-scan state, as the loop does each interval.
+class Replanner {
+ public:
+  explicit Replanner(const ResolvedConfig& cfg)
+      : planner_(PlannerOptions::from_config(cfg),
+                 planner_backends_from_config(
+                     cfg, static_cast<std::uint64_t>(cfg.params("run").get_int("seed")))) {}
+  IntervalPlan plan(const IntervalRecord& rec, const PlanningMaps& maps) {
+    const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
+    IntervalPlan p = planner_.plan(fresh, rec.robots, rec.index);
+    benchmark::DoNotOptimize(p.plans.data());
+    return p;
+  }
+  // Untimed plans, long enough for the previous interval's metrics (measured in the background,
+  // run/episode.cpp) to finish: the timed plans then have both cores to themselves.
+  void warm_up(const IntervalRecord& rec, const PlanningMaps& maps) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    while (std::chrono::steady_clock::now() < until) plan(rec, maps);
+  }
+
+ private:
+  Planner planner_;
+};
 
 // Plans interval `at` inside the benchmark loop, with a planner of its own (same config and seed).
 class ReplanObserver : public LoopObserver {
@@ -48,20 +74,12 @@ class ReplanObserver : public LoopObserver {
                const PlanningMaps& maps) override {
     if (rec.index != at_) return;
     (void)plan;
-    Planner planner(PlannerOptions::from_config(cfg_), planner_backends_from_config(cfg_, 1));
+    Replanner planner(cfg_);
     StageTimes sum;
     int tasks = 0;
-    // Untimed warm-up, long enough for the previous interval's metrics (measured in the
-    // background, run/episode.cpp) to finish: the timed plans then have both cores to themselves.
-    const auto warm_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-    while (std::chrono::steady_clock::now() < warm_until) {
-      const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
-      benchmark::DoNotOptimize(planner.plan(fresh, rec.robots, rec.index).plans.data());
-    }
+    planner.warm_up(rec, maps);
     for (auto _ : state_) {
-      const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
-      const IntervalPlan p = planner.plan(fresh, rec.robots, rec.index);
-      benchmark::DoNotOptimize(p.plans.data());
+      const IntervalPlan p = planner.plan(rec, maps);
       sum.tasks_ms += p.times.tasks_ms;
       sum.assign_ms += p.times.assign_ms;
       sum.route_ms += p.times.route_ms;
@@ -162,28 +180,20 @@ class ReplanEveryObserver : public LoopObserver {
                const PlanningMaps& maps) override {
     if (rec.index < first_ || rec.index > last_) return;
     (void)plan;
-    // The planner of the scan's own seed, as the loop makes it (run/episode.cpp).
-    const auto seed = static_cast<std::uint64_t>(cfg_.params("run").get_int("seed"));
-    Planner planner(PlannerOptions::from_config(cfg_), planner_backends_from_config(cfg_, seed));
-    auto plan_once = [&] {
-      const PlanningMaps fresh = PlanningMaps::build(*maps.state, *maps.validness, maps.options);
-      const IntervalPlan p = planner.plan(fresh, rec.robots, rec.index);
-      benchmark::DoNotOptimize(p.plans.data());
-      return p.tasks.tasks.size();
-    };
-    // As in ReplanObserver: long enough for the interval's background metrics to finish.
-    const auto warm_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-    while (std::chrono::steady_clock::now() < warm_until) plan_once();
+    Replanner planner(cfg_);
+    planner.warm_up(rec, maps);
     for (int k = 0; k < reps_; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      tasks_ += static_cast<double>(plan_once());
+      tasks_ += static_cast<double>(planner.plan(rec, maps).tasks.tasks.size());
       seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++plans_;
     }
     ++intervals_;
   }
-  double mean_s() const { return plans_ ? seconds_ / plans_ : 0.0; }
-  double mean_tasks() const { return plans_ ? tasks_ / plans_ : 0.0; }
+  // Totals over the timed plans.
+  double seconds() const { return seconds_; }
+  double tasks() const { return tasks_; }
+  int plans() const { return plans_; }
   int intervals() const { return intervals_; }
 
  private:
@@ -208,37 +218,33 @@ void BM_PlanningIntervalsMean(benchmark::State& state) {
   const std::string scene = big ? "apartment:7:300" : "builtin:mp3d1_like";
   const int last = big ? 4 : 8;
   for (auto _ : state) {
-    double sum_s = 0.0, sum_tasks = 0.0;
-    int intervals = 0;
+    double seconds = 0.0, tasks = 0.0;
+    int plans = 0, intervals = 0;
     for (const std::uint64_t seed : {1, 2, 3}) {
-      std::vector<std::string> extra{"loop.max_intervals=" + std::to_string(last + 1),
-                                     big ? "robots.start_spread=4" : "robots.start_spread=1"};
+      std::vector<std::string> extra;
       if (big) extra.push_back("loop.termination_threshold=0.1");
-      RunSpec spec{"full", scene, robots, seed, extra, {}};
-      const ResolvedConfig cfg = resolve_run_config(spec, run_config_schema(),
-                                                    {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
+      const ResolvedConfig cfg = config("full", scene, robots, last + 1, extra, seed);
+      extra.insert(extra.end(), plan_sets().begin(), plan_sets().end());
+      const ResolvedConfig plan_cfg = config("full", scene, robots, last + 1, extra, seed);
       EpisodeOptions opt;
-      opt.scene = spec.scene;
+      opt.scene = scene;
       opt.method = "full";
       opt.progress = false;
-      RunSpec plan_spec = spec;
-      for (const std::string& kv : plan_sets()) plan_spec.overrides.push_back(kv);
-      const ResolvedConfig plan_cfg = resolve_run_config(
-          plan_spec, run_config_schema(), {std::filesystem::path(OMTSCAN_CONFIG_DIR)});
       ReplanEveryObserver obs(plan_cfg, 1, last, 5);
       opt.observer = &obs;
       run_episode(cfg, opt);
-      sum_s += obs.mean_s() * obs.intervals();
-      sum_tasks += obs.mean_tasks() * obs.intervals();
+      seconds += obs.seconds();
+      tasks += obs.tasks();
+      plans += obs.plans();
       intervals += obs.intervals();
     }
-    if (intervals == 0) {
+    if (plans == 0) {
       state.SkipWithError("no scan reached an interval to time");
       break;
     }
-    state.SetIterationTime(sum_s / intervals);
+    state.SetIterationTime(seconds / plans);
     state.counters["intervals"] = intervals;
-    state.counters["tasks_mean"] = sum_tasks / intervals;
+    state.counters["tasks_mean"] = tasks / plans;
   }
 }
 BENCHMARK(BM_PlanningIntervalsMean)

@@ -16,6 +16,11 @@ enum class SolveStatus {
 
 std::string_view to_string(SolveStatus s);
 
+/// A result that may be used: converged, or stopped early with a usable point.
+inline bool usable(SolveStatus s) {
+  return s == SolveStatus::kSuccess || s == SolveStatus::kApproximate;
+}
+
 struct SolveSummary {
   SolveStatus status = SolveStatus::kFailed;
   std::string message;
@@ -24,9 +29,7 @@ struct SolveSummary {
   double time_s = 0.0;        // filled by the caller that timed the call; solvers own no clock
   std::string fallback_from;  // non-empty when a simpler back-end took over from this one
 
-  bool usable() const {
-    return status == SolveStatus::kSuccess || status == SolveStatus::kApproximate;
-  }
+  bool usable() const { return omtscan::usable(status); }
   /// One line: "backend: status (iterations, time) message".
   std::string brief() const;
 

@@ -275,10 +275,6 @@ const char* status_name(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
-bool usable(SolveStatus s) {
-  return s == SolveStatus::kSuccess || s == SolveStatus::kApproximate;
-}
-
 // True when no free sample's clearance is more than `tolerance` below its bound.
 bool within_bounds(const SmoothingProblem& problem, const std::vector<Point2>& path,
                    double tolerance) {
@@ -316,10 +312,10 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
     pre.max_iterations = options_.cholmod_iterations;
     const SmoothingResult gn = CholmodSmoother(pre).smooth_unchecked(problem);
     if (gn.summary.usable() && gn.path.size() == start.size()) {
-      if (options_.polish == IpoptPolish::kUnfinished &&
-          gn.summary.status == SolveStatus::kSuccess &&
-          (!options_.clearance_constraints ||
-           within_bounds(problem, gn.path, options_.accept_tolerance))) {
+      const bool in_bounds = options_.polish == IpoptPolish::kUnfinished &&
+                             (!options_.clearance_constraints ||
+                              within_bounds(problem, gn.path, options_.accept_tolerance));
+      if (in_bounds && gn.summary.status == SolveStatus::kSuccess) {
         r.path = gn.path;
         r.energy_after = gn.energy_after;
         r.summary = SolveSummary::success(
@@ -334,10 +330,7 @@ SmoothingResult IpoptSmoother::solve(const SmoothingProblem& problem) const {
       near_minimum = true;
       // Ipopt only starts from a point feasible to 1e-9: from one a hair outside a bound it
       // returned a rougher path than its start (measured), which is kept only if it is better.
-      if (options_.polish == IpoptPolish::kUnfinished &&
-          (!options_.clearance_constraints ||
-           within_bounds(problem, gn.path, options_.accept_tolerance)))
-        unfinished = gn;
+      if (in_bounds) unfinished = gn;
     }
   }
   Ipopt::ApplicationReturnStatus status;

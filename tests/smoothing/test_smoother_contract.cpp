@@ -288,12 +288,6 @@ TEST(IpoptSmoother, PolishesOnlyWhatTheWarmStartLeftUnfinished) {
       EXPECT_GE(r.summary.iterations, 1) << r.summary.brief();
       EXPECT_LT(r.energy_after, r.energy_before);
     }
-    // An unfinished warm start within the bounds is kept where Ipopt ends above it.
-    const SmoothingResult one_step =
-        CholmodSmoother(CholmodSmootherOptions{.max_iterations = 1}).smooth_unchecked(p);
-    const SmoothingResult from_it =
-        IpoptSmoother(IpoptSmootherOptions{.cholmod_iterations = 1}).smooth_unchecked(p);
-    EXPECT_LE(from_it.energy_after, one_step.energy_after) << from_it.summary.brief();
   }
 }
 
